@@ -1,0 +1,101 @@
+import { z } from "zod";
+import { ROBOT_ID_RE } from "./topics.js";
+
+/**
+ * Every MQTT payload of ARCHITECTURE.md §3 as a zod schema plus its type. Publishers build these types;
+ * receivers validate with `parseWith` and drop (and count) what fails, never crash.
+ */
+
+const shortText = z.string().min(1).max(200);
+export const ReasonSchema = z.enum(["user", "temperature", "time", "obstacle", "sensor-timeout", "robot-lost"]);
+export type StopReason = z.infer<typeof ReasonSchema>;
+
+export const PhaseSchema = z.enum(["idle", "cleaning", "returning", "stopped", "done"]);
+export type Phase = z.infer<typeof PhaseSchema>;
+
+/** console → cleaner (seed: usercmd / ctrlAppl(go|halt)) */
+export const CmdSchema = z
+  .object({
+    cmd: z.enum(["start", "stop"]),
+    id: z.string().regex(/^[A-Za-z0-9-]{1,64}$/),
+    /** the authenticated console user who pressed the button */
+    user: z.string().min(1).max(64),
+  })
+  .strict();
+export type Cmd = z.infer<typeof CmdSchema>;
+
+/** cleaner → console: the answer to one command */
+export const CmdReplySchema = z
+  .object({
+    id: z.string().max(64),
+    ok: z.boolean(),
+    /** a sentence a person understands, when ok is false */
+    reason: z.string().max(300).nullable().optional(),
+  })
+  .strict();
+export type CmdReply = z.infer<typeof CmdReplySchema>;
+
+/** w forward, s backward, a turn left, d turn right, h halt (seed: moveRobot) */
+export const MoveKindSchema = z.enum(["w", "s", "a", "d", "h"]);
+export type MoveKind = z.infer<typeof MoveKindSchema>;
+
+export const MoveSchema = z
+  .object({
+    move: MoveKindSchema,
+    /** duration in ms; < 0 on w/s means "until a collision or a halt" */
+    ms: z.number().int().min(-1).max(60_000),
+    seq: z.number().int().min(0),
+  })
+  .strict();
+export type Move = z.infer<typeof MoveSchema>;
+
+/** robot adapter → cleaner */
+export const RobotEventSchema = z.discriminatedUnion("type", [
+  z
+    .object({
+      type: z.literal("collision"),
+      object: shortText,
+      /** the move that was interrupted, when there was one */
+      seq: z.number().int().min(0).optional(),
+      /** how long the interrupted move ran before it was stopped, so the cleaner can back up exactly */
+      elapsedMs: z.number().min(0).optional(),
+    })
+    .strict(),
+  z.object({ type: z.literal("moveDone"), seq: z.number().int().min(0) }).strict(),
+  /** the adapter's link to the robot came up (true) or went down (false) */
+  z.object({ type: z.literal("connection"), connected: z.boolean() }).strict(),
+]);
+export type RobotEvent = z.infer<typeof RobotEventSchema>;
+
+const ts = z.number().int().min(0);
+
+/** sonar1 / sonar2: distance in tiles from the sonar to the robot along the beam, null when the beam is empty */
+export const SonarReadingSchema = z
+  .object({
+    origin: z.enum(["sonar1", "sonar2"]),
+    value: z.object({ distance: z.number().min(0).nullable() }).strict(),
+    ts,
+  })
+  .strict();
+export type SonarReading = z.infer<typeof SonarReadingSchema>;
+
+/** seed: sensorEvent(thermometer, V) — °C */
+export const ThermometerReadingSchema = z
+  .object({ origin: z.literal("thermometer"), value: z.number().min(-60).max(100), ts })
+  .strict();
+export type ThermometerReading = z.infer<typeof ThermometerReadingSchema>;
+
+export const CLOCK_RE = /^([01]\d|2[0-3]):[0-5]\d:[0-5]\d$/;
+/** seed: sensorEvent(clock, V) — local time of day HH:MM:SS */
+export const ClockReadingSchema = z
+  .object({ origin: z.literal("clock"), value: z.string().regex(CLOCK_RE), ts })
+  .strict();
+export type ClockReading = z.infer<typeof ClockReadingSchema>;
+
+/** seed: ctrlMsg(blinker, on|off) and ctrlEvent(hueLamp|robotLed, on|off) */
+export const CtrlSchema = z
+  .object({ target: z.enum(["blinker", "hueLamp", "robotLed"]), payload: z.enum(["on", "off"]) })
+  .strict();
+export type Ctrl = z.infer<typeof CtrlSchema>;
+
+export const robotIdSchema = z.string().regex(ROBOT_ID_RE, "must be 1-32 lowercase letters, digits or '-'");

@@ -1,0 +1,165 @@
+import { z } from "zod";
+import { describeZodError } from "./validation.js";
+
+/**
+ * The scene format (ARCHITECTURE.md §5). Tile units, x right, y down, origin top-left of the floor.
+ * A scene is the simulator's ground truth; the cleaner only ever learns its `RoomInfo` (size, start, end).
+ */
+const facing = z.enum(["n", "e", "s", "w"], { error: "must be one of n, e, s, w" });
+const num = z.number({ error: "must be a number" }).refine(Number.isFinite, "must be a finite number");
+const int = z.number({ error: "must be a number" }).int("must be an integer");
+const name = z
+  .string({ error: "must be a string" })
+  .regex(/^[A-Za-z0-9 _.-]{1,40}$/, "must be 1-40 letters, digits, spaces, '_', '.' or '-'");
+
+const cell = z.object({ col: int.min(0, "must be >= 0"), row: int.min(0, "must be >= 0") }, { error: "must be an object" });
+
+const point = z.object({ x: num, y: num });
+
+const staticObstacle = z
+  .object({
+    name,
+    x: num,
+    y: num,
+    w: num.refine((v) => v > 0, "must be > 0"),
+    h: num.refine((v) => v > 0, "must be > 0"),
+    activeMs: z
+      .tuple([num.refine((v) => v >= 0, "must be >= 0"), num])
+      .refine(([from, to]) => to > from, "the end must be after the start")
+      .optional(),
+  })
+  .strict();
+
+/** A moving obstacle's box; each `path` point is the box's top-left corner, like a static obstacle's x, y. */
+const movingObstacle = z
+  .object({
+    name,
+    w: num.refine((v) => v > 0, "must be > 0"),
+    h: num.refine((v) => v > 0, "must be > 0"),
+    speed: num.refine((v) => v > 0, "must be > 0"),
+    path: z.array(point).min(2, "needs at least 2 points"),
+  })
+  .strict();
+
+const sonar = z
+  .object({ name: z.enum(["sonar1", "sonar2"], { error: "must be sonar1 or sonar2" }), x: num, y: num, facing })
+  .strict();
+
+export const SceneSchema = z
+  .object({
+    name: z.string().regex(/^[a-z0-9-]{1,40}$/, "must be 1-40 lowercase letters, digits or '-'"),
+    room: z
+      .object({
+        cols: int.min(2, "must be >= 2").max(400, "must be <= 400"),
+        rows: int.min(2, "must be >= 2").max(400, "must be <= 400"),
+        tileSize: num.refine((v) => v > 0, "must be > 0").default(0.3),
+      })
+      .strict(),
+    robot: z.object({ col: int.min(0, "must be >= 0"), row: int.min(0, "must be >= 0"), facing }).strict(),
+    start: cell.optional(),
+    end: cell.optional(),
+    sonars: z.array(sonar).optional(),
+    staticObstacles: z.array(staticObstacle).default([]),
+    movingObstacles: z.array(movingObstacle).default([]),
+  })
+  .strict();
+
+export type SceneInput = z.input<typeof SceneSchema>;
+export type StaticObstacle = z.infer<typeof staticObstacle>;
+export type MovingObstacle = z.infer<typeof movingObstacle>;
+export type SonarSpec = z.infer<typeof sonar>;
+
+/** A validated scene with every default filled in. */
+export interface Scene {
+  name: string;
+  room: { cols: number; rows: number; tileSize: number };
+  robot: { col: number; row: number; facing: "n" | "e" | "s" | "w" };
+  start: { col: number; row: number };
+  end: { col: number; row: number };
+  sonars: SonarSpec[];
+  staticObstacles: StaticObstacle[];
+  movingObstacles: MovingObstacle[];
+}
+
+/** What the cleaner is told about a room: its size and the two points, never the furniture. */
+export interface RoomInfo {
+  name: string;
+  cols: number;
+  rows: number;
+  start: { col: number; row: number };
+  end: { col: number; row: number };
+  robot: { col: number; row: number; facing: "n" | "e" | "s" | "w" };
+}
+
+export class SceneError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = "SceneError";
+  }
+}
+
+/** sonar1 top-left looking down, sonar2 bottom-right looking left (report §1). */
+export function defaultSonars(cols: number, rows: number): SonarSpec[] {
+  return [
+    { name: "sonar1", x: 0.5, y: 0, facing: "s" },
+    { name: "sonar2", x: cols, y: rows - 0.5, facing: "w" },
+  ];
+}
+
+/**
+ * Validate a parsed scene object. `label` (usually the file name) starts every message:
+ * `fixed.json: staticObstacles[2].w: must be > 0`.
+ */
+export function parseScene(data: unknown, label = "scene"): Scene {
+  const result = SceneSchema.safeParse(data);
+  if (!result.success) throw new SceneError(`${label}: ${describeZodError(result.error)}`);
+  const s = result.data;
+  const { cols, rows } = s.room;
+  const scene: Scene = {
+    name: s.name,
+    room: { cols, rows, tileSize: s.room.tileSize },
+    robot: s.robot,
+    start: s.start ?? { col: 0, row: 0 },
+    end: s.end ?? { col: cols - 1, row: rows - 1 },
+    sonars: s.sonars ?? defaultSonars(cols, rows),
+    staticObstacles: s.staticObstacles,
+    movingObstacles: s.movingObstacles,
+  };
+  const fail = (field: string, why: string): never => {
+    throw new SceneError(`${label}: ${field}: ${why}`);
+  };
+  const inside = (c: { col: number; row: number }) => c.col < cols && c.row < rows;
+  if (!inside(scene.robot)) fail("robot", `must be inside the ${cols}×${rows} room`);
+  if (!inside(scene.start)) fail("start", `must be inside the ${cols}×${rows} room`);
+  if (!inside(scene.end)) fail("end", `must be inside the ${cols}×${rows} room`);
+  scene.staticObstacles.forEach((o, i) => {
+    if (o.x < 0 || o.y < 0 || o.x + o.w > cols || o.y + o.h > rows)
+      fail(`staticObstacles[${i}]`, `must lie inside the ${cols}×${rows} room`);
+    const coversRobot =
+      o.x < scene.robot.col + 1 && o.x + o.w > scene.robot.col && o.y < scene.robot.row + 1 && o.y + o.h > scene.robot.row;
+    if (coversRobot && !o.activeMs) fail(`staticObstacles[${i}]`, "must not cover the robot's starting tile");
+  });
+  scene.movingObstacles.forEach((o, i) =>
+    o.path.forEach((p, j) => {
+      if (p.x < 0 || p.y < 0 || p.x + o.w > cols || p.y + o.h > rows)
+        fail(`movingObstacles[${i}].path[${j}]`, `must keep the obstacle inside the ${cols}×${rows} room`);
+    }),
+  );
+  const names = new Set<string>();
+  scene.sonars.forEach((so, i) => {
+    if (names.has(so.name)) fail(`sonars[${i}].name`, `${so.name} is listed twice`);
+    names.add(so.name);
+  });
+  return scene;
+}
+
+export function roomInfo(scene: Scene): RoomInfo {
+  return {
+    name: scene.name,
+    cols: scene.room.cols,
+    rows: scene.room.rows,
+    start: scene.start,
+    end: scene.end,
+    robot: scene.robot,
+  };
+}

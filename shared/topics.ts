@@ -1,0 +1,53 @@
+/**
+ * Every MQTT topic of the system (ARCHITECTURE.md §3). Build topics only through these functions:
+ * they validate the robot id before it goes into a topic string, so a hostile id can never add levels
+ * or wildcards.
+ */
+export const ROBOT_ID_RE = /^[a-z0-9-]{1,32}$/;
+export const DEFAULT_ROBOT_ID = "ddr";
+
+export class InvalidRobotIdError extends Error {
+  constructor(id: string) {
+    super(`robot id "${id.slice(0, 40)}" must match ${ROBOT_ID_RE.source}`);
+    this.name = "InvalidRobotIdError";
+  }
+}
+
+export function assertRobotId(id: string): string {
+  if (!ROBOT_ID_RE.test(id)) throw new InvalidRobotIdError(id);
+  return id;
+}
+
+export const SENSOR_NAMES = ["sonar1", "sonar2", "thermometer", "clock"] as const;
+export type SensorName = (typeof SENSOR_NAMES)[number];
+
+export const CTRL_TARGETS = ["blinker", "hueLamp", "robotLed"] as const;
+export type CtrlTarget = (typeof CTRL_TARGETS)[number];
+
+export const topics = {
+  /** console → cleaner: START / STOP */
+  cmd: (robot: string) => `ddr/${assertRobotId(robot)}/cmd`,
+  /** cleaner → console: the answer to one command, matched by id */
+  cmdReply: (robot: string) => `ddr/${assertRobotId(robot)}/cmd/reply`,
+  /** cleaner → robot adapter: one move */
+  move: (robot: string) => `ddr/${assertRobotId(robot)}/move`,
+  /** robot adapter → cleaner: collisions, move completions, connection changes */
+  event: (robot: string) => `ddr/${assertRobotId(robot)}/event`,
+  /** cleaner → everyone (retained): the robot's whole state */
+  state: (robot: string) => `ddr/${assertRobotId(robot)}/state`,
+  /** sim → browsers (retained): the scene being simulated, for drawing */
+  scene: (robot: string) => `ddr/${assertRobotId(robot)}/scene`,
+  /** sim → browsers: ground-truth snapshots for the 3D view, ~20 per second while anything moves */
+  sim: (robot: string) => `ddr/${assertRobotId(robot)}/sim`,
+  sensor: (name: SensorName) => `ddr/sensors/${name}`,
+  ctrl: (target: CtrlTarget) => `ddr/ctrl/${target}`,
+} as const;
+
+/** Topic filters a logged-in browser may subscribe to (read-only, never publish). */
+export const BROWSER_SUBSCRIBE_FILTERS = [
+  "ddr/+/state",
+  "ddr/+/scene",
+  "ddr/+/sim",
+  "ddr/sensors/+",
+  "ddr/ctrl/+",
+] as const;
