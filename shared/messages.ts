@@ -99,3 +99,13 @@ export const CtrlSchema = z
 export type Ctrl = z.infer<typeof CtrlSchema>;
 
 export const robotIdSchema = z.string().regex(ROBOT_ID_RE, "must be 1-32 lowercase letters, digits or '-'");
+
+/** console → virtual thermometer: the new temperature, °C */
+export const ThermometerSetSchema = z.object({ value: z.number().min(-60).max(100) }).strict();
+export type ThermometerSet = z.infer<typeof ThermometerSetSchema>;
+
+/** console → virtual clock: the new time of day; the clock then runs on from it */
+export const ClockSetSchema = z
+  .object({ time: z.string().regex(/^([01]\d|2[0-3]):[0-5]\d(:[0-5]\d)?$/, 'must be a time of day "HH:MM" or "HH:MM:SS"') })
+  .strict();
+export type ClockSet = z.infer<typeof ClockSetSchema>;

@@ -40,6 +40,8 @@ export const topics = {
   /** sim → browsers: ground-truth snapshots for the 3D view, ~20 per second while anything moves */
   sim: (robot: string) => `ddr/${assertRobotId(robot)}/sim`,
   sensor: (name: SensorName) => `ddr/sensors/${name}`,
+  /** console → a virtual device: set its value (the simulated-devices panel) */
+  deviceSet: (device: "thermometer" | "clock") => `ddr/devices/${device}/set`,
   ctrl: (target: CtrlTarget) => `ddr/ctrl/${target}`,
 } as const;
 

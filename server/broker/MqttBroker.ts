@@ -1,0 +1,177 @@
+import { timingSafeEqual } from "node:crypto";
+import type { IncomingMessage, Server as HttpServer } from "node:http";
+import net from "node:net";
+import type { Duplex } from "node:stream";
+import { Aedes, type Client } from "aedes";
+import { WebSocketServer, createWebSocketStream, type WebSocket } from "ws";
+import type { Logger } from "../../shared/logger.js";
+import { BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
+import { topicMatches } from "../mqtt/MqttBus.js";
+
+export interface Credential {
+  username: string;
+  password: string;
+}
+
+export interface BrowserIdentity {
+  user: string;
+  sessionId: string;
+}
+
+export interface MqttBrokerOptions {
+  host: string;
+  port: number;
+  logger: Logger;
+  /** accounts of services and devices (TCP clients); anonymous clients are refused */
+  credentials: Credential[];
+  /** largest PUBLISH payload accepted, bytes */
+  maxPayloadBytes?: number;
+}
+
+/** MQTT 3.1.1 §3.2.2.3 CONNACK return codes */
+const BAD_USERNAME_OR_PASSWORD = 4;
+const NOT_AUTHORIZED = 5;
+
+/**
+ * The embedded broker (aedes): TCP for services and devices, WebSocket at /mqtt for browsers.
+ * Browsers are authenticated by their console session on the HTTP upgrade, may subscribe only to the
+ * read-only filters of shared/topics.ts, and may never publish: no move can reach the robot from a browser.
+ */
+export class MqttBroker {
+  private aedes: Aedes | null = null;
+  private tcp: net.Server | null = null;
+  private wss: WebSocketServer | null = null;
+  private readonly browsers = new WeakMap<IncomingMessage, BrowserIdentity>();
+  private readonly sockets = new Map<string, Set<WebSocket>>();
+  private readonly maxPayload: number;
+  private boundPort = 0;
+
+  constructor(private readonly opts: MqttBrokerOptions) {
+    this.maxPayload = opts.maxPayloadBytes ?? 64 * 1024;
+  }
+
+  get port(): number {
+    return this.boundPort;
+  }
+
+  async start(): Promise<number> {
+    const log = this.opts.logger;
+    const aedes = await Aedes.createBroker({
+      authenticate: (client, username, password, done) => this.authenticate(client, username, password, done),
+      authorizePublish: (client, packet, done) => {
+        if (client && this.browserOf(client)) return done(new Error("browsers may not publish"));
+        if (packet.payload.length > this.maxPayload)
+          return done(new Error(`payload of ${packet.payload.length} bytes exceeds ${this.maxPayload}`));
+        done(null);
+      },
+      authorizeSubscribe: (client, sub, done) => {
+        if (!this.browserOf(client)) return done(null, sub);
+        const allowed = BROWSER_SUBSCRIBE_FILTERS.some((f) => f === sub.topic || (!/[+#]/.test(sub.topic) && topicMatches(f, sub.topic)));
+        if (!allowed) log.warn({ topic: sub.topic }, "refused a browser subscription");
+        // A null subscription makes aedes answer SUBACK 0x80 (failure) for this filter (§3.9.3).
+        done(null, allowed ? sub : null);
+      },
+    });
+    this.aedes = aedes;
+    aedes.on("clientError", (client, err) => log.debug({ client: client.id, err: err.message }, "client error"));
+    const tcp = net.createServer((socket) => aedes.handle(socket));
+    this.tcp = tcp;
+    await new Promise<void>((resolve, reject) => {
+      tcp.once("error", reject);
+      tcp.listen(this.opts.port, this.opts.host, () => resolve());
+    });
+    this.boundPort = (tcp.address() as net.AddressInfo).port;
+    log.info({ port: this.boundPort, host: this.opts.host }, "mqtt broker listening");
+    return this.boundPort;
+  }
+
+  /**
+   * Serve MQTT over WebSocket at `path` on the console's HTTP server. `identify` checks the upgrade request
+   * (session cookie, Origin) and returns who it is, or null to refuse with 401.
+   */
+  attachWebSocket(server: HttpServer, path: string, identify: (req: IncomingMessage) => Promise<BrowserIdentity | null>): void {
+    const aedes = this.requireAedes();
+    const wss = new WebSocketServer({ noServer: true, maxPayload: this.maxPayload + 1024 });
+    this.wss = wss;
+    server.on("upgrade", (req: IncomingMessage, socket: Duplex, head: Buffer) => {
+      const url = new URL(req.url ?? "/", "http://localhost");
+      if (url.pathname !== path) return; // another upgrade handler may want it
+      identify(req)
+        .then((who) => {
+          if (!who) {
+            socket.end("HTTP/1.1 401 Unauthorized\r\nConnection: close\r\nContent-Length: 0\r\n\r\n");
+            return;
+          }
+          wss.handleUpgrade(req, socket, head, (ws) => {
+            this.browsers.set(req, who);
+            const set = this.sockets.get(who.sessionId) ?? new Set<WebSocket>();
+            set.add(ws);
+            this.sockets.set(who.sessionId, set);
+            ws.on("close", () => set.delete(ws));
+            const stream = createWebSocketStream(ws);
+            stream.on("error", () => ws.terminate());
+            aedes.handle(stream, req);
+          });
+        })
+        .catch((err: unknown) => {
+          this.opts.logger.warn({ err: (err as Error).message }, "websocket upgrade failed");
+          socket.destroy();
+        });
+    });
+  }
+
+  /** Close every MQTT-over-WebSocket connection opened by one console session (at logout). */
+  closeSession(sessionId: string): number {
+    const set = this.sockets.get(sessionId);
+    if (!set) return 0;
+    for (const ws of set) ws.close(1008, "logged out");
+    this.sockets.delete(sessionId);
+    return set.size;
+  }
+
+  async stop(): Promise<void> {
+    for (const set of this.sockets.values()) for (const ws of set) ws.terminate();
+    this.sockets.clear();
+    this.wss?.close();
+    const tcp = this.tcp;
+    const aedes = this.aedes;
+    this.tcp = null;
+    this.aedes = null;
+    if (aedes) await new Promise<void>((resolve) => aedes.close(() => resolve()));
+    if (tcp) await new Promise<void>((resolve) => tcp.close(() => resolve()));
+  }
+
+  private authenticate(
+    client: Client,
+    username: string | undefined,
+    password: Buffer | undefined,
+    done: (error: (Error & { returnCode: number }) | null, success: boolean | null) => void,
+  ): void {
+    if (this.browserOf(client)) return done(null, true);
+    const ok =
+      username !== undefined &&
+      password !== undefined &&
+      this.opts.credentials.some((c) => c.username === username && safeEqual(c.password, password));
+    if (ok) return done(null, true);
+    this.opts.logger.warn({ client: client.id, username: username ?? null }, "refused an MQTT client");
+    const err = Object.assign(new Error("bad username or password"), {
+      returnCode: username === undefined ? NOT_AUTHORIZED : BAD_USERNAME_OR_PASSWORD,
+    });
+    done(err, null);
+  }
+
+  private browserOf(client: Client): BrowserIdentity | undefined {
+    const req = (client as unknown as { req?: IncomingMessage }).req;
+    return req ? this.browsers.get(req) : undefined;
+  }
+
+  private requireAedes(): Aedes {
+    if (!this.aedes) throw new Error("broker not started");
+    return this.aedes;
+  }
+}
+
+function safeEqual(expected: string, given: Buffer): boolean {
+  const a = Buffer.from(expected, "utf8");
+  return a.length === given.length && timingSafeEqual(a, given);
+}

@@ -1,0 +1,62 @@
+import type { Clock, Timer } from "../../shared/clock.js";
+import type { Logger } from "../../shared/logger.js";
+import { CtrlSchema, type Ctrl } from "../../shared/messages.js";
+import { topics } from "../../shared/topics.js";
+import type { MqttBus } from "../mqtt/MqttBus.js";
+
+export interface BlinkerOptions {
+  bus: MqttBus;
+  clock: Clock;
+  logger: Logger;
+  blinkMs: number;
+  /** hueLamp for the virtual robot (R-BlinkHue), robotLed for a physical one (R-BlinkLed) */
+  lamp: "hueLamp" | "robotLed";
+}
+
+/**
+ * The blinker actor of 2018 as its own component: ctrlMsg(blinker, on) starts ctrlEvent(lamp, on|off)
+ * alternating every blinkMs; ctrlMsg(blinker, off) stops it and leaves the lamp off.
+ */
+export class Blinker {
+  private timer: Timer | null = null;
+  private lit = false;
+
+  constructor(private readonly opts: BlinkerOptions) {}
+
+  async start(): Promise<void> {
+    await this.opts.bus.subscribe(topics.ctrl("blinker"), CtrlSchema, (msg) => {
+      if (msg.target !== "blinker") return;
+      if (msg.payload === "on") this.on();
+      else this.off();
+    });
+    this.emit("off");
+  }
+
+  stop(): void {
+    this.timer?.cancel();
+    this.timer = null;
+  }
+
+  get blinking(): boolean {
+    return this.timer !== null;
+  }
+
+  private on(): void {
+    if (this.timer) return;
+    this.opts.logger.info({ lamp: this.opts.lamp }, "blinking");
+    this.emit("on");
+    this.timer = this.opts.clock.interval(this.opts.blinkMs, () => this.emit(this.lit ? "off" : "on"));
+  }
+
+  private off(): void {
+    this.timer?.cancel();
+    this.timer = null;
+    this.emit("off");
+  }
+
+  private emit(payload: "on" | "off"): void {
+    this.lit = payload === "on";
+    const msg: Ctrl = { target: this.opts.lamp, payload };
+    this.opts.bus.send(topics.ctrl(this.opts.lamp), msg);
+  }
+}

@@ -1,0 +1,78 @@
+import { promises as fs } from "node:fs";
+import path from "node:path";
+import { z } from "zod";
+import type { Logger } from "../../shared/logger.js";
+import { describeZodError } from "../../shared/validation.js";
+import { writeFileAtomic } from "../atomicWrite.js";
+
+/** maps/{room}.json (ARCHITECTURE §5): obstacles only, `x`, everything else `0`. */
+export const SavedMapSchema = z
+  .object({
+    room: z.string().regex(/^[a-z0-9-]{1,40}$/),
+    cols: z.number().int().min(1),
+    rows: z.number().int().min(1),
+    cells: z.array(z.string().regex(/^[0x]+$/, "must hold only 0 and x")),
+  })
+  .strict()
+  .superRefine((m, ctx) => {
+    if (m.cells.length !== m.rows) ctx.addIssue({ code: "custom", path: ["cells"], message: `must have ${m.rows} rows` });
+    m.cells.forEach((row, i) => {
+      if (row.length !== m.cols) ctx.addIssue({ code: "custom", path: ["cells", i], message: `must have ${m.cols} columns` });
+    });
+  });
+export type SavedMap = z.infer<typeof SavedMapSchema>;
+
+/**
+ * Reads and writes room maps (R-Map). A save is atomic (temp file + rename), so a crash mid-save leaves the
+ * old map or the new one, never a truncated file. A corrupt file is reported in one log line, renamed
+ * `.corrupt` for a person to look at, and treated as no map.
+ */
+export class MapStore {
+  constructor(
+    private readonly dir: string,
+    private readonly logger: Logger,
+  ) {}
+
+  fileOf(room: string): string {
+    return path.join(this.dir, `${room}.json`);
+  }
+
+  async load(room: string, cols: number, rows: number): Promise<SavedMap | null> {
+    const file = this.fileOf(room);
+    let text: string;
+    try {
+      text = await fs.readFile(file, "utf8");
+    } catch (err) {
+      if ((err as NodeJS.ErrnoException).code === "ENOENT") return null;
+      throw err;
+    }
+    const problem = this.check(text, room, cols, rows);
+    if (typeof problem !== "string") return problem;
+    const corrupt = `${file}.corrupt`;
+    await fs.rename(file, corrupt);
+    this.logger.warn({ file, problem, movedTo: corrupt }, `map ${file} is corrupt (${problem}); starting from an empty map`);
+    return null;
+  }
+
+  async save(map: SavedMap): Promise<void> {
+    const parsed = SavedMapSchema.safeParse(map);
+    if (!parsed.success) throw new Error(`refusing to save an invalid map: ${describeZodError(parsed.error)}`);
+    await writeFileAtomic(this.fileOf(map.room), `${JSON.stringify(map, null, 2)}\n`);
+    this.logger.info({ room: map.room, file: this.fileOf(map.room) }, "map saved");
+  }
+
+  private check(text: string, room: string, cols: number, rows: number): SavedMap | string {
+    let data: unknown;
+    try {
+      data = JSON.parse(text);
+    } catch (err) {
+      return `not valid JSON: ${(err as Error).message}`;
+    }
+    const parsed = SavedMapSchema.safeParse(data);
+    if (!parsed.success) return describeZodError(parsed.error);
+    const m = parsed.data;
+    if (m.room !== room || m.cols !== cols || m.rows !== rows)
+      return `it is for ${m.room} ${m.cols}×${m.rows}, not ${room} ${cols}×${rows}`;
+    return m;
+  }
+}

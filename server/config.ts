@@ -1,0 +1,127 @@
+import { z } from "zod";
+import { ROBOT_ID_RE } from "../shared/topics.js";
+
+/**
+ * The whole configuration: one schema with defaults, overridden by environment variables, validated at boot.
+ * `loadConfig` takes the environment as an argument; only server/main.ts passes `process.env`.
+ */
+export const ROLES = ["broker", "console", "cleaner", "robot", "sim", "devices"] as const;
+export type Role = (typeof ROLES)[number];
+
+const port = z.coerce
+  .number({ error: "must be a port number" })
+  .int("must be a whole number")
+  .min(0, "must be 0-65535")
+  .max(65535, "must be 0-65535");
+const hhmm = z.string().regex(/^([01]\d|2[0-3]):[0-5]\d$/, 'must be a time of day "HH:MM"');
+const bool = z.enum(["true", "false", "1", "0"], { error: "must be true or false" }).transform((v) => v === "true" || v === "1");
+
+export const ConfigSchema = z.object({
+  port: port.default(3000),
+  host: z.string().min(1).default("0.0.0.0"),
+  mqttPort: port.default(1883),
+  mqttHost: z.string().min(1).default("127.0.0.1"),
+  mqttUrl: z.url({ protocol: /^(mqtts?|wss?|tcp)$/, error: "must be a URL like mqtt://host:1883" }).optional(),
+  mqttUsername: z.string().min(1).optional(),
+  mqttPassword: z.string().min(1).optional(),
+  simPort: port.default(8999),
+  simHost: z.string().min(1).default("127.0.0.1"),
+  hueMockPort: port.default(8000),
+  dataDir: z.string().min(1).default("./data"),
+  mapsDir: z.string().min(1).default("./maps"),
+  scene: z.string().min(1).default("sim/scenes/furnished-10x10.json"),
+  adminPassword: z.string().min(8, "must be at least 8 characters").optional(),
+  simSpeed: z.coerce.number({ error: "must be a number" }).gt(0, "must be > 0").max(1000, "must be <= 1000").default(1),
+  roles: z
+    .string()
+    .transform((s) => s.split(",").map((r) => r.trim()).filter(Boolean))
+    .pipe(z.array(z.enum(ROLES, { error: `each role must be one of ${ROLES.join(", ")}` })).min(1, "names no role"))
+    .default([...ROLES]),
+  robotId: z.string().regex(ROBOT_ID_RE, "must be 1-32 lowercase letters, digits or '-'").default("ddr"),
+  logLevel: z.enum(["trace", "debug", "info", "warn", "error", "fatal", "silent"]).default("info"),
+  /** the virtual clock's time of day at boot; unset: the real time of day */
+  clockStart: hhmm.optional(),
+  /** the virtual thermometer's first reading, °C */
+  temperature: z.coerce.number({ error: "must be a number" }).min(-60).max(100).default(21.5),
+  maxTemperature: z.coerce.number({ error: "must be a number" }).min(-60).max(100).default(25),
+  windowFrom: hhmm.default("06:00"),
+  windowTo: hhmm.default("23:00"),
+  startDistance: z.coerce.number({ error: "must be a number" }).gt(0, "must be > 0").default(1),
+  sensorTimeoutMs: z.coerce.number({ error: "must be a number" }).int().min(500, "must be >= 500").default(5000),
+  blinkMs: z.coerce.number({ error: "must be a number" }).int().min(100, "must be >= 100").default(500),
+  strategy: z.enum(["default", "seed"], { error: "must be default or seed" }).default("default"),
+  useMap: bool.default(true),
+});
+
+export type Config = z.output<typeof ConfigSchema>;
+export type ConfigInput = z.input<typeof ConfigSchema>;
+
+/** env var → config key. Every variable the product reads is here, and in the README's table. */
+export const ENV_VARS: Record<string, keyof Config> = {
+  PORT: "port",
+  HOST: "host",
+  MQTT_PORT: "mqttPort",
+  MQTT_HOST: "mqttHost",
+  MQTT_URL: "mqttUrl",
+  MQTT_USERNAME: "mqttUsername",
+  MQTT_PASSWORD: "mqttPassword",
+  SIM_PORT: "simPort",
+  SIM_HOST: "simHost",
+  HUE_MOCK_PORT: "hueMockPort",
+  DATA_DIR: "dataDir",
+  MAPS_DIR: "mapsDir",
+  SCENE: "scene",
+  ADMIN_PASSWORD: "adminPassword",
+  SIM_SPEED: "simSpeed",
+  ROLES: "roles",
+  ROBOT_ID: "robotId",
+  LOG_LEVEL: "logLevel",
+  CLOCK_START: "clockStart",
+  TEMPERATURE: "temperature",
+  MAX_TEMPERATURE: "maxTemperature",
+  WINDOW_FROM: "windowFrom",
+  WINDOW_TO: "windowTo",
+  START_DISTANCE: "startDistance",
+  SENSOR_TIMEOUT_MS: "sensorTimeoutMs",
+  BLINK_MS: "blinkMs",
+  STRATEGY: "strategy",
+  USE_MAP: "useMap",
+};
+
+export class ConfigError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = "ConfigError";
+  }
+}
+
+/**
+ * Build the config from environment variables (and programmatic overrides, which win).
+ * A bad value throws ConfigError with one line naming the variable and why: `PORT: must be 0-65535 (got "99999")`.
+ */
+export function loadConfig(env: Record<string, string | undefined>, overrides: Partial<Config> = {}): Config {
+  const raw: Record<string, unknown> = {};
+  const varOf = new Map<string, string>();
+  for (const [name, key] of Object.entries(ENV_VARS)) {
+    const value = env[name];
+    if (value !== undefined && value !== "") {
+      raw[key] = value;
+      varOf.set(key, name);
+    }
+  }
+  // Overrides are already typed values; validate them through the same schema for one source of truth.
+  for (const [key, value] of Object.entries(overrides)) {
+    if (value === undefined) continue;
+    raw[key] = Array.isArray(value) ? value.join(",") : typeof value === "boolean" ? String(value) : value;
+    varOf.delete(key);
+  }
+  const result = ConfigSchema.safeParse(raw);
+  if (!result.success) {
+    const issue = result.error.issues[0];
+    const key = String(issue?.path[0] ?? "");
+    const name = varOf.get(key) ?? key;
+    const got = raw[key] === undefined ? "" : ` (got ${JSON.stringify(raw[key])})`;
+    throw new ConfigError(`${name}: ${issue?.message ?? "is invalid"}${got}`);
+  }
+  return result.data;
+}

@@ -1,0 +1,44 @@
+import { Router } from "express";
+import { ClockBodySchema, ThermometerBodySchema } from "../../shared/api.js";
+import { topics } from "../../shared/topics.js";
+import type { MqttBus } from "../mqtt/MqttBus.js";
+import { HttpError, parseBody } from "./errors.js";
+import type { RobotDirectory } from "./RobotDirectory.js";
+
+export interface DeviceRoutesDeps {
+  bus: MqttBus;
+  directory: RobotDirectory;
+  confirmTimeoutMs: number;
+}
+
+/**
+ * PUT /api/devices/thermometer and /clock: set the simulated devices. The answer comes once the device has
+ * published a reading with the new value, so a START sent afterwards is judged on it.
+ */
+export function deviceRoutes(deps: DeviceRoutesDeps): Router {
+  const router = Router();
+
+  router.put("/thermometer", async (req, res) => {
+    const { value } = parseBody(ThermometerBodySchema, req.body);
+    const seen = deps.directory.awaitReading("thermometer", (v) => v === value, deps.confirmTimeoutMs);
+    await deps.bus.publish(topics.deviceSet("thermometer"), { value });
+    if (!(await seen)) throw new HttpError(504, "the thermometer did not confirm the new value");
+    res.json({ value });
+  });
+
+  router.put("/clock", async (req, res) => {
+    const { time } = parseBody(ClockBodySchema, req.body);
+    const full = time.length === 5 ? `${time}:00` : time;
+    // The clock runs on, so accept any reading within the minute that was set.
+    const seen = deps.directory.awaitReading(
+      "clock",
+      (v) => typeof v === "string" && v.slice(0, 5) === full.slice(0, 5),
+      deps.confirmTimeoutMs,
+    );
+    await deps.bus.publish(topics.deviceSet("clock"), { time: full });
+    if (!(await seen)) throw new HttpError(504, "the clock did not confirm the new time");
+    res.json({ time: full });
+  });
+
+  return router;
+}
