@@ -50,6 +50,11 @@ export class MqttBroker {
     this.maxPayload = opts.maxPayloadBytes ?? 64 * 1024;
   }
 
+  /** Called for every message the broker routes (tests use it to tell when the system has settled). */
+  onActivity(listener: () => void): void {
+    this.requireAedes().on("publish", () => listener());
+  }
+
   get port(): number {
     return this.boundPort;
   }

@@ -9,8 +9,8 @@ import type { PublicUser } from "../../shared/api.js";
 import type { Logger } from "../../shared/logger.js";
 import type { BrowserIdentity } from "../broker/MqttBroker.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
-import { authRoutes } from "./authRoutes.js";
-import { csrfProtection } from "./csrf.js";
+import { loginRoute, sessionRoutes } from "./authRoutes.js";
+import { csrfProtection, sameOrigin } from "./csrf.js";
 import { deviceRoutes } from "./deviceRoutes.js";
 import { errorHandler, HttpError, notFound } from "./errors.js";
 import type { LoginLimiter } from "./LoginLimiter.js";
@@ -69,11 +69,16 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   });
   const api = express.Router();
   api.use(sessionMiddleware, passport.initialize(), passport.session());
-  api.use(csrfProtection(["/login"]));
-  api.use(authRoutes({ passport, limiter: deps.limiter, logger: deps.logger, onLogout: deps.onLogout }));
+  const authDeps = { passport, limiter: deps.limiter, logger: deps.logger, onLogout: deps.onLogout };
+  // Order matters: login is open (Origin still checked); everything else answers 401 without a session
+  // before the CSRF check answers 403 without the token.
+  api.use(sameOrigin);
+  api.use(loginRoute(authDeps));
   const requireUser: RequestHandler = (req, _res, next) =>
     req.user ? next() : next(new HttpError(401, "log in first"));
   api.use(requireUser);
+  api.use(csrfProtection());
+  api.use(sessionRoutes(authDeps));
   api.use("/robots", robotRoutes({ bus: deps.bus, directory: deps.directory, replyTimeoutMs: deps.replyTimeoutMs ?? 5000 }));
   api.use("/devices", deviceRoutes({ bus: deps.bus, directory: deps.directory, confirmTimeoutMs: 3000 }));
   api.use(notFound);

@@ -32,8 +32,8 @@ function login(req: Request, user: PublicUser): Promise<void> {
   return new Promise((resolve, reject) => req.login(user, (err) => (err ? reject(err as Error) : resolve())));
 }
 
-/** POST /api/login, POST /api/logout, GET /api/session */
-export function authRoutes(deps: AuthRoutesDeps): Router {
+/** POST /api/login: the one route open to anonymous clients besides health */
+export function loginRoute(deps: AuthRoutesDeps): Router {
   const router = Router();
 
   router.post("/login", async (req, res) => {
@@ -57,6 +57,13 @@ export function authRoutes(deps: AuthRoutesDeps): Router {
     deps.logger.info({ user: user.name }, "logged in");
     res.json(info);
   });
+
+  return router;
+}
+
+/** GET /api/session, POST /api/logout: behind the login check */
+export function sessionRoutes(deps: AuthRoutesDeps): Router {
+  const router = Router();
 
   router.get("/session", (req, res) => {
     const user = req.user as PublicUser | undefined;

@@ -18,17 +18,19 @@ export function issueCsrfToken(req: Request): string {
   return token;
 }
 
-/**
- * State-changing requests must carry the session's token in `X-CSRF-Token` and, when the browser sends an
- * Origin, come from this very origin. `exempt` lists paths that have no session yet (login).
- */
-export function csrfProtection(exempt: readonly string[]): RequestHandler {
+/** A state-changing request whose browser sends an Origin must come from this very origin. */
+export const sameOrigin: RequestHandler = (req, _res, next) => {
+  if (SAFE_METHODS.has(req.method)) return next();
+  const origin = req.get("origin");
+  if (origin !== undefined && origin !== `${req.protocol}://${req.get("host") ?? ""}`)
+    return next(new HttpError(403, `cross-origin request from ${origin} refused`));
+  next();
+};
+
+/** State-changing requests must carry the session's token in `X-CSRF-Token`. */
+export function csrfProtection(): RequestHandler {
   return (req, _res, next) => {
     if (SAFE_METHODS.has(req.method)) return next();
-    const origin = req.get("origin");
-    if (origin !== undefined && origin !== `${req.protocol}://${req.get("host") ?? ""}`)
-      return next(new HttpError(403, `cross-origin request from ${origin} refused`));
-    if (exempt.includes(req.path)) return next();
     const expected = req.session?.csrfToken;
     const given = req.get("x-csrf-token");
     if (!expected || !given || !sameToken(expected, given))

@@ -1,0 +1,20 @@
+/**
+ * Typed access to the elements of index.html. A missing or wrongly typed element is a build mistake, so it
+ * throws at start-up instead of failing later on a null.
+ */
+export function byId<T extends HTMLElement>(id: string, type: new () => T, root: Document = document): T {
+  const el = root.getElementById(id);
+  if (!(el instanceof type)) throw new Error(`#${id} is missing or is not a ${type.name}`);
+  return el;
+}
+
+/** Show or hide an element. */
+export function show(el: HTMLElement, visible: boolean): void {
+  el.hidden = !visible;
+}
+
+/** Replace an element's text and keep it hidden while there is nothing to say. */
+export function say(el: HTMLElement, text: string | null): void {
+  el.textContent = text ?? "";
+  el.hidden = text === null || text === "";
+}

@@ -1,0 +1,114 @@
+import mqtt, { type MqttClient } from "mqtt";
+import { parseScene, type Scene } from "../../../shared/scene.js";
+import {
+  RobotStateSchema,
+  SimSnapshotSchema,
+  type RobotState,
+  type SimSnapshot,
+} from "../../../shared/state.js";
+import { topics } from "../../../shared/topics.js";
+import { parseWith, type Parsed } from "../../../shared/validation.js";
+
+export interface LiveHandlers {
+  onState(state: RobotState): void;
+  onScene(scene: Scene): void;
+  onSnapshot(snapshot: SimSnapshot): void;
+  /** true when the broker link is up, false when it dropped (mqtt.js keeps retrying) */
+  onConnection(up: boolean): void;
+}
+
+/** `ws://host/mqtt`, or `wss://` when the page came over https. */
+export function liveUrl(location: Location): string {
+  return `${location.protocol === "https:" ? "wss:" : "ws:"}//${location.host}/mqtt`;
+}
+
+/**
+ * The browser's read-only MQTT link (ARCHITECTURE.md §7): it subscribes to the robot's state, scene and sim
+ * topics and never publishes. The broker authenticates the WebSocket by the session cookie, so no username
+ * is sent. Every payload is validated against the shared schemas; a bad one is dropped and counted.
+ */
+export class LiveLink {
+  private client: MqttClient | null = null;
+  private droppedCount = 0;
+  private readonly decoder = new TextDecoder();
+
+  constructor(
+    private readonly url: string,
+    private readonly robot: string,
+    private readonly handlers: LiveHandlers,
+  ) {}
+
+  get dropped(): number {
+    return this.droppedCount;
+  }
+
+  start(): void {
+    if (this.client) return;
+    const client = mqtt.connect(this.url, {
+      protocolVersion: 4,
+      clean: true,
+      clientId: `ddr-web-${Math.random().toString(36).slice(2, 10)}`,
+      reconnectPeriod: 2000,
+      connectTimeout: 8000,
+      keepalive: 30,
+    });
+    const wanted = [topics.state(this.robot), topics.scene(this.robot), topics.sim(this.robot)];
+    // After stop() the old client may still emit a last "close": `current` keeps it from reaching the page.
+    const current = () => this.client === client;
+    const down = () => {
+      if (current()) this.handlers.onConnection(false);
+    };
+    client.on("connect", () => {
+      if (!current()) return;
+      this.handlers.onConnection(true);
+      client.subscribe(wanted, { qos: 0 });
+    });
+    client.on("close", down);
+    client.on("offline", down);
+    // mqtt.js reports connection errors here and keeps reconnecting; the banner says so already.
+    client.on("error", down);
+    client.on("message", (topic, payload) => {
+      if (current()) this.route(topic, payload);
+    });
+    this.client = client;
+  }
+
+  stop(): void {
+    const client = this.client;
+    this.client = null;
+    client?.end(true);
+  }
+
+  private route(topic: string, payload: Uint8Array): void {
+    let data: unknown;
+    try {
+      data = JSON.parse(this.decoder.decode(payload));
+    } catch {
+      this.droppedCount++;
+      return;
+    }
+    const h = this.handlers;
+    if (topic === topics.state(this.robot))
+      this.deliver(parseWith(RobotStateSchema, data), (s) => h.onState(s));
+    else if (topic === topics.sim(this.robot))
+      this.deliver(parseWith(SimSnapshotSchema, data), (s) => h.onSnapshot(s));
+    else if (topic === topics.scene(this.robot)) this.deliverScene(data);
+    else this.droppedCount++;
+  }
+
+  private deliver<T>(parsed: Parsed<T>, to: (value: T) => void): void {
+    if (parsed.ok) to(parsed.value);
+    else this.droppedCount++;
+  }
+
+  private deliverScene(data: unknown): void {
+    let scene: Scene;
+    try {
+      scene = parseScene(data, "scene");
+    } catch {
+      this.droppedCount++;
+      return;
+    }
+    this.handlers.onScene(scene);
+  }
+}

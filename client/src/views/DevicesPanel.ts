@@ -1,0 +1,57 @@
+import type { ApiClient, ApiResult } from "../ApiClient.js";
+import { byId, say } from "../dom.js";
+
+/**
+ * "Simulated devices": set the virtual thermometer and clock, to try the working conditions (R-TempKo,
+ * R-TimeKo) by hand. These talk to the device simulators only; nothing here moves the robot.
+ */
+export class DevicesPanel {
+  private readonly thermometerForm = byId("thermometer-form", HTMLFormElement);
+  private readonly thermometerValue = byId("thermometer-value", HTMLInputElement);
+  private readonly clockForm = byId("clock-form", HTMLFormElement);
+  private readonly clockValue = byId("clock-value", HTMLInputElement);
+  private readonly message = byId("devices-message", HTMLElement);
+  private readonly abort = new AbortController();
+
+  constructor(
+    private readonly api: ApiClient,
+    private readonly onUnauthorized: () => void,
+  ) {}
+
+  bind(): void {
+    const { signal } = this.abort;
+    this.thermometerForm.addEventListener("submit", (e) => this.onThermometer(e), { signal });
+    this.clockForm.addEventListener("submit", (e) => this.onClock(e), { signal });
+    say(this.message, null);
+  }
+
+  unbind(): void {
+    this.abort.abort();
+  }
+
+  private onThermometer(event: SubmitEvent): void {
+    event.preventDefault();
+    const value = this.thermometerValue.valueAsNumber;
+    if (!Number.isFinite(value)) return this.show("Enter a temperature in °C, for example 21.5.", "error");
+    void this.api.setThermometer(value).then((r) => this.report(r, `Thermometer set to ${value} °C.`));
+  }
+
+  private onClock(event: SubmitEvent): void {
+    event.preventDefault();
+    const time = this.clockValue.value;
+    if (!/^\d{2}:\d{2}(:\d{2})?$/.test(time))
+      return this.show("Enter a time as HH:MM, for example 10:00.", "error");
+    void this.api.setClock(time).then((r) => this.report(r, `Clock set to ${time}.`));
+  }
+
+  private report(result: ApiResult<unknown>, done: string): void {
+    if (!result.ok && result.status === 401) return this.onUnauthorized();
+    if (result.ok) this.show(done, "info");
+    else this.show(`Not set: ${result.error}`, "error");
+  }
+
+  private show(text: string, kind: "info" | "error"): void {
+    say(this.message, text);
+    this.message.dataset.kind = kind;
+  }
+}

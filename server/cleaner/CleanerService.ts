@@ -1,0 +1,156 @@
+import type { Clock, Timer } from "../../shared/clock.js";
+import type { Logger } from "../../shared/logger.js";
+import {
+  ClockReadingSchema,
+  CmdSchema,
+  CtrlSchema,
+  RobotEventSchema,
+  SonarReadingSchema,
+  ThermometerReadingSchema,
+  type Ctrl,
+} from "../../shared/messages.js";
+import { TILE_MS, TURN_MS } from "../../shared/robot.js";
+import type { RoomInfo } from "../../shared/scene.js";
+import { topics } from "../../shared/topics.js";
+import type { MqttBus } from "../mqtt/MqttBus.js";
+import type { MapStore } from "./MapStore.js";
+import {
+  createSession,
+  step,
+  toRobotState,
+  type CleanerSettings,
+  type Effect,
+  type Session,
+  type SessionEvent,
+} from "./session/index.js";
+
+export interface CleanerServiceOptions {
+  robotId: string;
+  room: RoomInfo;
+  settings: Omit<CleanerSettings, "tileMs" | "turnMs" | "moveTimeoutMs"> & Partial<CleanerSettings>;
+  bus: MqttBus;
+  clock: Clock;
+  logger: Logger;
+  maps: MapStore;
+  /** how often the session checks its timers (sensor timeout, move timeout), ms of clock time */
+  tickMs?: number;
+}
+
+/**
+ * The cleaner's imperative shell: it turns MQTT messages and clock ticks into session events, runs the pure
+ * `step`, and carries out the effects it returns (moves, replies, blinker, map saves, logs), then publishes
+ * the state retained. Events are handled one at a time in arrival order, also across the async map load.
+ */
+export class CleanerService {
+  private session: Session;
+  private queue: Promise<void> = Promise.resolve();
+  private ticker: Timer | null = null;
+  private lastPublished = "";
+  private readonly settings: CleanerSettings;
+
+  constructor(private readonly opts: CleanerServiceOptions) {
+    this.settings = { tileMs: TILE_MS, turnMs: TURN_MS, moveTimeoutMs: 5000, ...opts.settings };
+    this.session = createSession(opts.room, this.settings);
+  }
+
+  get state() {
+    return toRobotState(this.session, this.opts.robotId, this.opts.clock.now());
+  }
+
+  async start(): Promise<void> {
+    const { bus, robotId } = this.opts;
+    const now = () => this.opts.clock.now();
+    await bus.subscribe(topics.cmd(robotId), CmdSchema, (cmd) =>
+      this.enqueue(async () => {
+        const savedMap = cmd.cmd === "start" && this.settings.useMap ? await this.loadMap() : null;
+        return { type: "cmd", cmd, now: now(), savedMap };
+      }),
+    );
+    await bus.subscribe(topics.event(robotId), RobotEventSchema, (event) =>
+      this.enqueue(() => ({ type: "robot", event, now: now() })),
+    );
+    for (const sonar of ["sonar1", "sonar2"] as const)
+      await bus.subscribe(topics.sensor(sonar), SonarReadingSchema, (reading) =>
+        this.enqueue(() => ({ type: "sensor", reading, now: now() })),
+      );
+    await bus.subscribe(topics.sensor("thermometer"), ThermometerReadingSchema, (reading) =>
+      this.enqueue(() => ({ type: "sensor", reading, now: now() })),
+    );
+    await bus.subscribe(topics.sensor("clock"), ClockReadingSchema, (reading) =>
+      this.enqueue(() => ({ type: "sensor", reading, now: now() })),
+    );
+    await bus.subscribe(topics.ctrl("hueLamp"), CtrlSchema, (msg: Ctrl) =>
+      this.enqueue(() => ({ type: "lamp", payload: msg.payload, now: now() })),
+    );
+    this.ticker = this.opts.clock.interval(this.opts.tickMs ?? 250, () =>
+      this.enqueue(() => ({ type: "tick", now: now() })),
+    );
+    this.publishState();
+  }
+
+  async stop(): Promise<void> {
+    this.ticker?.cancel();
+    this.ticker = null;
+    await this.queue;
+  }
+
+  private enqueue(make: () => SessionEvent | Promise<SessionEvent>): void {
+    this.queue = this.queue
+      .then(async () => this.dispatch(await make()))
+      .catch((err: unknown) => this.opts.logger.error({ err: (err as Error).stack }, "cleaner event failed"));
+  }
+
+  private async dispatch(event: SessionEvent): Promise<void> {
+    const { session, effects } = step(this.session, event);
+    this.session = session;
+    for (const effect of effects) await this.run(effect);
+    this.publishState();
+  }
+
+  private async run(effect: Effect): Promise<void> {
+    const { bus, robotId, logger } = this.opts;
+    switch (effect.type) {
+      case "move":
+        bus.send(topics.move(robotId), effect.move);
+        return;
+      case "reply":
+        bus.send(topics.cmdReply(robotId), effect.reply);
+        return;
+      case "blinker":
+        bus.send(topics.ctrl("blinker"), { target: "blinker", payload: effect.payload } satisfies Ctrl);
+        return;
+      case "saveMap": {
+        const { room } = this.opts;
+        try {
+          await this.opts.maps.save({ room: room.name, cols: room.cols, rows: room.rows, cells: effect.rows });
+        } catch (err) {
+          logger.error({ err: (err as Error).message }, "could not save the map");
+        }
+        return;
+      }
+      case "log":
+        logger[effect.level]({ robot: robotId, ...effect.data }, effect.message);
+        return;
+    }
+  }
+
+  private async loadMap(): Promise<string[] | null> {
+    const { room } = this.opts;
+    try {
+      const map = await this.opts.maps.load(room.name, room.cols, room.rows);
+      return map ? map.cells : null;
+    } catch (err) {
+      this.opts.logger.error({ err: (err as Error).message }, "could not read the map; starting without it");
+      return null;
+    }
+  }
+
+  /** Retained, and only when something other than the timestamp changed. */
+  private publishState(): void {
+    const state = this.state;
+    const key = JSON.stringify({ ...state, ts: 0 });
+    if (key === this.lastPublished) return;
+    this.lastPublished = key;
+    this.opts.bus.send(topics.state(this.opts.robotId), state, { retain: true });
+  }
+}

@@ -1,0 +1,37 @@
+import type { MoveKind } from "../../../shared/messages.js";
+import type { Cell, Pose } from "../../../shared/tiles.js";
+
+/** The moves a plan is made of: forward one tile, turn 90° left, turn 90° right. */
+export type DriveMove = Extract<MoveKind, "w" | "a" | "d">;
+
+/** What one move costs the planner; both must be >= 0 and forward > 0. */
+export interface MoveCosts {
+  readonly forward: number;
+  readonly turn: number;
+}
+
+export const DEFAULT_COSTS: MoveCosts = { forward: 1, turn: 1 };
+
+/** A plan: the moves in order, the pose after each move, and the total cost. */
+export interface Path {
+  moves: DriveMove[];
+  poses: Pose[];
+  cost: number;
+}
+
+/** The tiles a path enters, in order (the pose's tile after each forward move). */
+export function pathCells(path: Path): Cell[] {
+  const cells: Cell[] = [];
+  path.moves.forEach((m, i) => {
+    const p = path.poses[i];
+    if (m === "w" && p) cells.push({ col: p.col, row: p.row });
+  });
+  return cells;
+}
+
+export function assertCosts(costs: MoveCosts): void {
+  if (!(costs.forward > 0) || !Number.isFinite(costs.forward))
+    throw new RangeError(`the cost of a forward move must be a finite number > 0, got ${costs.forward}`);
+  if (!(costs.turn >= 0) || !Number.isFinite(costs.turn))
+    throw new RangeError(`the cost of a turn must be a finite number >= 0, got ${costs.turn}`);
+}

@@ -1,0 +1,150 @@
+import { FACINGS, type Facing, type Pose } from "../../../shared/tiles.js";
+import { BinaryHeap } from "./BinaryHeap.js";
+import type { DriveMove, MoveCosts, Path } from "./Path.js";
+import { isWalkableCode, type TileMap } from "./TileMap.js";
+
+/** Facing index i is FACINGS[i] (n e s w): turning right is +1, left is +3 (mod 4). */
+const DC = [0, 1, 0, -1] as const;
+const DR = [-1, 0, 1, 0] as const;
+const VIA_FORWARD = 1;
+const VIA_LEFT = 2;
+const VIA_RIGHT = 3;
+const VIA_MOVE: readonly DriveMove[] = ["w", "w", "a", "d"];
+
+export function facingIndex(f: Facing): number {
+  return FACINGS.indexOf(f);
+}
+
+/** Admissible estimate of the cost left from tile `cell` facing `facing` (0..3), or null for none (Dijkstra). */
+export type Estimate = ((cell: number, facing: number) => number) | null;
+
+/**
+ * Best-first search over robot states (tile, facing): state = tile * 4 + facing. All bookkeeping lives in
+ * typed arrays owned by the search, never on the map (PathFinding.js's flaw), and is reused between
+ * searches: a generation stamp marks which entries belong to the current search, so starting a search
+ * costs nothing however big the room is.
+ */
+export class StateSearch {
+  private static shared: StateSearch | null = null;
+  private static sharedBusy = false;
+
+  private g = new Float64Array(0);
+  private parent = new Int32Array(0);
+  private via = new Uint8Array(0);
+  private seen = new Uint32Array(0);
+  private closed = new Uint32Array(0);
+  private gen = 0;
+  private readonly heap = new BinaryHeap();
+
+  /** Run `fn` with a search sized for `tiles` tiles, reusing one instance unless a search is already running. */
+  static with<T>(tiles: number, fn: (search: StateSearch) => T): T {
+    if (StateSearch.sharedBusy) return fn(new StateSearch().ensure(tiles));
+    StateSearch.shared ??= new StateSearch();
+    StateSearch.sharedBusy = true;
+    try {
+      return fn(StateSearch.shared.ensure(tiles));
+    } finally {
+      StateSearch.sharedBusy = false;
+    }
+  }
+
+  /**
+   * Search from `from` for tiles where `isGoal` holds. Returns the goal states reached at the optimal cost:
+   * the first one only, or with `allTies` every goal state of that same cost (Dijkstra, estimate null).
+   */
+  run(
+    map: TileMap,
+    from: Pose,
+    isGoal: (cell: number) => boolean,
+    estimate: Estimate,
+    costs: MoveCosts,
+    allTies = false,
+  ): number[] {
+    const { cols, rows, cells } = map;
+    const gen = this.nextGen();
+    const { g, parent, via, seen, closed, heap } = this;
+    const start = map.index(from) * 4 + facingIndex(from.facing);
+    heap.clear();
+    seen[start] = gen;
+    g[start] = 0;
+    parent[start] = -1;
+    heap.push(start, estimate ? estimate(start >> 2, start & 3) : 0, 0);
+    const found: number[] = [];
+    let best = Infinity;
+    const relax = (s: number, to: number, cost: number, how: number): void => {
+      if (seen[to] === gen && cost >= (g[to] as number)) return;
+      seen[to] = gen;
+      g[to] = cost;
+      parent[to] = s;
+      via[to] = how;
+      // ties on f go to the deeper state, which finds the goal with fewer expansions
+      heap.push(to, cost + (estimate ? estimate(to >> 2, to & 3) : 0), -cost);
+    };
+    while (heap.size > 0) {
+      if (heap.peekKey() > best + 1e-9) break;
+      const s = heap.pop();
+      if (closed[s] === gen) continue;
+      closed[s] = gen;
+      const cell = s >> 2;
+      const f = s & 3;
+      const gs = g[s] as number;
+      if (isGoal(cell)) {
+        best = Math.min(best, gs);
+        found.push(s);
+        if (!allTies) break;
+        continue;
+      }
+      const col = (cell % cols) + (DC[f] as number);
+      const row = ((cell / cols) | 0) + (DR[f] as number);
+      if (col >= 0 && row >= 0 && col < cols && row < rows) {
+        const ahead = row * cols + col;
+        if (isWalkableCode(cells.charCodeAt(ahead))) relax(s, ahead * 4 + f, gs + costs.forward, VIA_FORWARD);
+      }
+      relax(s, cell * 4 + ((f + 3) & 3), gs + costs.turn, VIA_LEFT);
+      relax(s, cell * 4 + ((f + 1) & 3), gs + costs.turn, VIA_RIGHT);
+    }
+    return found;
+  }
+
+  /** The path from the search's start to `state`, one of the states `run` just returned. */
+  path(map: TileMap, from: Pose, state: number): Path {
+    const moves: DriveMove[] = [];
+    for (let s = state; (this.parent[s] as number) >= 0; s = this.parent[s] as number)
+      moves.push(VIA_MOVE[this.via[s] as number] as DriveMove);
+    moves.reverse();
+    const poses: Pose[] = [];
+    let col = from.col;
+    let row = from.row;
+    let f = facingIndex(from.facing);
+    for (const m of moves) {
+      if (m === "w") {
+        col += DC[f] as number;
+        row += DR[f] as number;
+      } else f = (f + (m === "a" ? 3 : 1)) & 3;
+      poses.push({ col, row, facing: FACINGS[f] as Facing });
+    }
+    return { moves, poses, cost: this.g[state] as number };
+  }
+
+  private ensure(tiles: number): this {
+    const n = tiles * 4;
+    if (this.g.length < n) {
+      this.g = new Float64Array(n);
+      this.parent = new Int32Array(n);
+      this.via = new Uint8Array(n);
+      this.seen = new Uint32Array(n);
+      this.closed = new Uint32Array(n);
+      this.gen = 0;
+    }
+    return this;
+  }
+
+  private nextGen(): number {
+    if (this.gen >= 0xffffffff) {
+      this.seen.fill(0);
+      this.closed.fill(0);
+      this.gen = 0;
+    }
+    return ++this.gen;
+  }
+}

@@ -1,0 +1,57 @@
+import type { Cell, Pose } from "../../../shared/tiles.js";
+import { assertCosts, DEFAULT_COSTS, type MoveCosts, type Path } from "./Path.js";
+import { StateSearch, type Estimate } from "./StateSearch.js";
+import type { TileMap } from "./TileMap.js";
+
+/**
+ * The fewest turns needed before a robot facing `f` (0 n, 1 e, 2 s, 3 w) can close the offset (dc, dr):
+ * none when already facing the only direction needed, one more for each other direction, two to reverse.
+ * It changes by at most one per turn and never grows on a forward move toward the goal, so together with
+ * the Manhattan distance it is a consistent (hence admissible) heuristic.
+ */
+export function minTurns(f: number, dc: number, dr: number): number {
+  const needs = (dc !== 0 ? 1 : 0) + (dr !== 0 ? 1 : 0);
+  if (needs === 0) return 0;
+  const facingNeeded = f === 0 ? dr < 0 : f === 1 ? dc > 0 : f === 2 ? dr > 0 : dc < 0;
+  if (facingNeeded) return needs - 1;
+  if (needs === 2) return 2;
+  const reversed = f === 0 ? dr > 0 : f === 1 ? dc < 0 : f === 2 ? dr < 0 : dc > 0;
+  return reversed ? 2 : 1;
+}
+
+function towards(map: TileMap, goal: Cell, costs: MoveCosts): Estimate {
+  const { cols } = map;
+  return (cell, f) => {
+    const dc = goal.col - (cell % cols);
+    const dr = goal.row - ((cell / cols) | 0);
+    return (Math.abs(dc) + Math.abs(dr)) * costs.forward + minTurns(f, dc, dr) * costs.turn;
+  };
+}
+
+/**
+ * A* over (tile, facing) with the moves w (one tile forward, only onto a walkable tile of the room),
+ * a and d (90° turns in place). `goal` is a tile, or any tile a predicate accepts (then it is Dijkstra,
+ * nearest by path cost). Never mutates `map`. Returns the cheapest path, or null when there is none.
+ */
+export function plan(
+  map: TileMap,
+  from: Pose,
+  goal: Cell | ((c: Cell) => boolean),
+  costs: MoveCosts = DEFAULT_COSTS,
+): Path | null {
+  assertCosts(costs);
+  let isGoal: (cell: number) => boolean;
+  let estimate: Estimate = null;
+  if (typeof goal === "function") {
+    isGoal = (cell) => goal(map.cellAt(cell));
+  } else {
+    if (!map.contains(goal)) return null;
+    const target = map.index(goal);
+    isGoal = (cell) => cell === target;
+    estimate = towards(map, goal, costs);
+  }
+  return StateSearch.with(map.size, (search) => {
+    const [state] = search.run(map, from, isGoal, estimate, costs);
+    return state === undefined ? null : search.path(map, from, state);
+  });
+}

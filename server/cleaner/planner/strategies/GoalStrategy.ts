@@ -1,0 +1,45 @@
+import type { RoomInfo } from "../../../../shared/scene.js";
+import type { Cell, Pose } from "../../../../shared/tiles.js";
+import type { ObstacleLedger } from "../ObstacleLedger.js";
+import type { MoveCosts, Path } from "../Path.js";
+import type { TileMap } from "../TileMap.js";
+import type { RecheckPolicy } from "./RecheckPolicy.js";
+
+/** What a strategy carries from one decision to the next, besides the map. */
+export interface StrategyMemory {
+  readonly ledger: ObstacleLedger;
+  /** 2018's overrideCleanStatus: the remaining 0/p tiles were given up as inaccessible */
+  readonly gaveUp: boolean;
+}
+
+export interface StrategyInput {
+  readonly map: TileMap;
+  readonly pose: Pose;
+  readonly room: RoomInfo;
+  readonly memory: StrategyMemory;
+  /** the session's clock, for recheck back-off */
+  readonly now: number;
+}
+
+export type StrategyDecision =
+  /** drive `path` to `goal`; `recheck` when the goal is a suspected obstacle (p) being tried again */
+  | { kind: "goal"; goal: Cell; path: Path; recheck: boolean }
+  /** only back-off rechecks are left: try again at `until` */
+  | { kind: "wait"; until: number }
+  /** nothing reachable is left to clean: head for the end-point */
+  | { kind: "done" };
+
+/** A decision, with the map and memory it was taken on (a strategy may recheck tiles or give up). */
+export interface StrategyOutcome {
+  map: TileMap;
+  memory: StrategyMemory;
+  decision: StrategyDecision;
+}
+
+/** Chooses where the robot cleans next. Pure: called after every move with the current map and pose. */
+export interface GoalStrategy {
+  readonly name: "default" | "seed";
+  readonly costs: MoveCosts;
+  readonly rechecks: RecheckPolicy;
+  next(input: StrategyInput): StrategyOutcome;
+}

@@ -1,0 +1,37 @@
+/**
+ * The process entry: the only place that reads process.env. It validates the config (one line naming the
+ * variable on error), boots the roles through the composition root, and stops cleanly on SIGINT/SIGTERM.
+ */
+import { bootSystem } from "./system.js";
+import { ConfigError, loadConfig } from "./config.js";
+
+async function main(): Promise<void> {
+  let config;
+  try {
+    config = loadConfig(process.env);
+  } catch (err) {
+    if (err instanceof ConfigError) {
+      process.stderr.write(`ddr-cleaner: bad configuration: ${err.message}\n`);
+      process.exit(2);
+    }
+    throw err;
+  }
+  const system = await bootSystem(config, { announce: (line) => process.stdout.write(`\n  ${line}\n\n`) });
+  if (system.url) process.stdout.write(`DDR Cleaner console: http://localhost:${system.ports.http}\n`);
+  let stopping = false;
+  const shutdown = () => {
+    if (stopping) return;
+    stopping = true;
+    system.stop().then(
+      () => process.exit(0),
+      () => process.exit(1),
+    );
+  };
+  process.on("SIGINT", shutdown);
+  process.on("SIGTERM", shutdown);
+}
+
+main().catch((err: unknown) => {
+  process.stderr.write(`ddr-cleaner: ${(err as Error).message}\n`);
+  process.exit(1);
+});

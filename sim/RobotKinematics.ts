@@ -1,0 +1,194 @@
+import { FACING_DELTA, FACINGS, turnLeft, turnRight, type Facing } from "../shared/tiles.js";
+import type { CommandKind, SimEvent, TranslationKind, TurnKind, WorldCommand } from "./simTypes.js";
+
+/** Positions are kept in integer micro-tiles, so a move and the same move backward cancel exactly. */
+const MICRO = 1_000_000;
+
+interface Translation {
+  kind: TranslationKind;
+  id: number | undefined;
+  /** < 0: until a collision or a halt */
+  ms: number;
+  startAt: number;
+  fromX: number;
+  fromY: number;
+  dx: number;
+  dy: number;
+  /** elapsed time of the pose the robot is at: where a halt or a collision leaves it */
+  okElapsed: number;
+}
+
+interface Turn {
+  kind: TurnKind;
+  id: number | undefined;
+  ms: number;
+  startAt: number;
+  to: Facing;
+}
+
+/** Tells whether moving the centre from (x0, y0) to (x1, y1) at time t hits something, and what. */
+export type HitTest = (x0: number, y0: number, x1: number, y1: number, t: number) => string | null;
+
+/**
+ * The robot's body and its one running motion (a translation or a 90° turn, never both). A translation's
+ * pose is computed from its start and elapsed time, never accumulated, so a TILE_MS move at ROBOT_SPEED ends
+ * exactly one tile further; a turn ends on an exact heading.
+ */
+export class RobotKinematics {
+  private px: number;
+  private py: number;
+  private translation: Translation | null = null;
+  private turn: Turn | null = null;
+
+  constructor(
+    col: number,
+    row: number,
+    private facingNow: Facing,
+    private readonly speed: number,
+  ) {
+    this.px = (col + 0.5) * MICRO;
+    this.py = (row + 0.5) * MICRO;
+  }
+
+  get x(): number {
+    return this.px / MICRO;
+  }
+
+  get y(): number {
+    return this.py / MICRO;
+  }
+
+  /** During a turn, the facing it started from; it changes when the turn ends. */
+  get facing(): Facing {
+    return this.facingNow;
+  }
+
+  isMoving(): boolean {
+    return this.translation !== null || this.turn !== null;
+  }
+
+  /** When the running motion ends by itself, or null (nothing running, or a move until collision). */
+  endsAt(): number | null {
+    const m = this.translation ?? this.turn;
+    return m && m.ms >= 0 ? m.startAt + m.ms : null;
+  }
+
+  /** Degrees clockwise from north at sim time `now`, interpolated linearly during a turn. */
+  heading(now: number): number {
+    const base = FACINGS.indexOf(this.facingNow) * 90;
+    const turn = this.turn;
+    if (!turn) return base;
+    const f = turn.ms > 0 ? Math.min(1, Math.max(0, (now - turn.startAt) / turn.ms)) : 1;
+    const h = base + (turn.kind === "turnRight" ? 90 : -90) * f;
+    return ((h % 360) + 360) % 360;
+  }
+
+  /** Start, replace, refuse or halt a motion at time t; returns the events that this ends or refuses. */
+  apply(cmd: WorldCommand, t: number): SimEvent[] {
+    const tr = this.translation;
+    if (cmd.kind === "halt") {
+      // A halt never stops a turn (2018: rotations cannot be stopped).
+      const halted = done(t, "halt", cmd.id, 0);
+      if (!tr) return [halted];
+      this.translation = null;
+      const cut: SimEvent = {
+        type: "moveDone",
+        at: t,
+        ...idOf(tr.id),
+        kind: tr.kind,
+        elapsedMs: tr.okElapsed,
+      };
+      return [{ ...cut, interrupted: "halt" }, halted];
+    }
+    if (!Number.isFinite(cmd.ms)) throw new RangeError(`${cmd.kind}: ms must be a finite number`);
+    const ignored = (reason: string): SimEvent[] => [
+      { type: "ignored", at: t, ...idOf(cmd.id), kind: cmd.kind, reason },
+    ];
+    if (this.turn) return ignored(`a turn (${this.turn.kind}) is running`);
+    if (cmd.kind === "turnLeft" || cmd.kind === "turnRight") {
+      if (tr) return ignored(`the robot is moving (${tr.kind}); a turn needs it at rest`);
+      if (cmd.ms < 0) throw new RangeError(`${cmd.kind}: ms must be >= 0`);
+      const to = cmd.kind === "turnLeft" ? turnLeft(this.facingNow) : turnRight(this.facingNow);
+      this.turn = { kind: cmd.kind, id: cmd.id, ms: cmd.ms, startAt: t, to };
+      return [];
+    }
+    const sign = cmd.kind === "forward" ? 1 : -1;
+    const { dc, dr } = FACING_DELTA[this.facingNow];
+    const { px, py } = this;
+    this.translation = {
+      kind: cmd.kind,
+      id: cmd.id,
+      ms: cmd.ms,
+      startAt: t,
+      fromX: px,
+      fromY: py,
+      dx: dc * sign,
+      dy: dr * sign,
+      okElapsed: 0,
+    };
+    if (!tr) return [];
+    return [
+      {
+        type: "moveDone",
+        at: t,
+        ...idOf(tr.id),
+        kind: tr.kind,
+        elapsedMs: tr.okElapsed,
+        interrupted: "replaced",
+      },
+    ];
+  }
+
+  /**
+   * Bring the motion to sim time t. A translation that would make the robot overlap something stops at its
+   * last pose that did not (the previous check point) and reports the collision; finished motions report
+   * moveDone. Returns those terminal events.
+   */
+  advance(t: number, hitTest: HitTest): SimEvent[] {
+    const out: SimEvent[] = [];
+    const tr = this.translation;
+    if (tr) {
+      const atEnd = tr.ms >= 0 && t >= tr.startAt + tr.ms;
+      const elapsed = atEnd ? tr.ms : Math.round((t - tr.startAt) * 1000) / 1000;
+      const travel = Math.round(this.speed * elapsed * 1000); // tiles/s × ms → micro-tiles
+      const nx = tr.fromX + tr.dx * travel;
+      const ny = tr.fromY + tr.dy * travel;
+      const hit = hitTest(this.x, this.y, nx / MICRO, ny / MICRO, t);
+      if (hit !== null) {
+        this.translation = null;
+        out.push({
+          type: "collision",
+          at: t,
+          objectName: hit,
+          ...idOf(tr.id),
+          kind: tr.kind,
+          elapsedMs: tr.okElapsed,
+        });
+      } else {
+        this.px = nx;
+        this.py = ny;
+        tr.okElapsed = elapsed;
+        if (atEnd) {
+          this.translation = null;
+          out.push(done(t, tr.kind, tr.id, elapsed));
+        }
+      }
+    }
+    const turn = this.turn;
+    if (turn && t >= turn.startAt + turn.ms) {
+      this.turn = null;
+      this.facingNow = turn.to;
+      out.push(done(t, turn.kind, turn.id, turn.ms));
+    }
+    return out;
+  }
+}
+
+function done(at: number, kind: CommandKind, id: number | undefined, elapsedMs: number): SimEvent {
+  return { type: "moveDone", at, ...idOf(id), kind, elapsedMs };
+}
+
+/** `{ id }` only when there is one, so events never carry `id: undefined`. */
+function idOf(id: number | undefined): { id?: number } {
+  return id === undefined ? {} : { id };
+}

@@ -1,0 +1,144 @@
+import type { Clock, Timer } from "../shared/clock.js";
+import { silentLogger, type Logger } from "../shared/logger.js";
+import type { SimSnapshot } from "../shared/state.js";
+import type { SimEvent, WorldCommand } from "./simTypes.js";
+import type { World } from "./World.js";
+
+export interface SimRunnerOptions {
+  world: World;
+  clock: Clock;
+  /** ms of clock time between ticks; default 50 (20 snapshots a second while anything moves) */
+  tickMs?: number;
+  logger?: Logger;
+}
+
+type Listener<T> = (value: T) => void;
+
+/**
+ * Drives a World from a Clock: sim time is the clock time elapsed since `start()` (a sped-up clock makes a
+ * fast simulation; SIM_SPEED is the clock's business). Ticks every `tickMs`, plus one timeout at the exact
+ * end of each commanded motion, so a move-done is never a tick late. Snapshots go out every tick while
+ * anything moves (the robot, a moving obstacle, a static obstacle appearing or vanishing) and once more
+ * when it all comes to rest.
+ */
+export class SimRunner {
+  private readonly worldRef: World;
+  private readonly clock: Clock;
+  private readonly tickMs: number;
+  private readonly log: Logger;
+  private readonly eventListeners = new Set<Listener<SimEvent>>();
+  private readonly snapshotListeners = new Set<Listener<SimSnapshot>>();
+  private readonly timers = new Set<Timer>();
+  /** clock time that corresponds to sim time 0; null while stopped */
+  private origin: number | null = null;
+  private wasActive = false;
+  private lastStatics = "";
+  private readonly outbox: Array<{ event: SimEvent } | { snapshot: SimSnapshot }> = [];
+  private draining = false;
+
+  constructor(options: SimRunnerOptions) {
+    this.worldRef = options.world;
+    this.clock = options.clock;
+    this.tickMs = options.tickMs ?? 50;
+    this.log = options.logger ?? silentLogger;
+    if (!(this.tickMs > 0)) throw new RangeError(`tickMs must be > 0, got ${this.tickMs}`);
+  }
+
+  get world(): World {
+    return this.worldRef;
+  }
+
+  isRunning(): boolean {
+    return this.origin !== null;
+  }
+
+  /** Sim time now (ms); the world's time while stopped. */
+  simTime(): number {
+    if (this.origin === null) return this.worldRef.time();
+    return Math.max(this.worldRef.time(), this.clock.now() - this.origin);
+  }
+
+  /** Begin ticking. A restart continues the sim time where it stopped. */
+  start(): void {
+    if (this.origin !== null) return;
+    this.origin = this.clock.now() - this.worldRef.time();
+    this.lastStatics = this.worldRef.activeStatics().join("\n");
+    this.wasActive = true; // so the first tick reports the initial state even in a still room
+    const ticker = this.clock.interval(this.tickMs, () => this.tick());
+    this.timers.add(ticker);
+    this.log.debug({ tickMs: this.tickMs, t: this.worldRef.time() }, "sim runner started");
+  }
+
+  /** Cancel every timer; the world keeps its state. */
+  stop(): void {
+    for (const timer of this.timers) timer.cancel();
+    this.timers.clear();
+    this.origin = null;
+  }
+
+  /** Apply a command now; its immediate events (ignored, interrupted) are dispatched before this returns. */
+  command(cmd: WorldCommand): void {
+    if (this.origin === null) throw new Error("SimRunner.command: the runner is not started");
+    this.worldRef.command(cmd, this.simTime());
+    this.tick();
+    const end = this.worldRef.motionEndsAt();
+    if (end === null) return;
+    const timer = this.clock.timeout(end - this.simTime(), () => {
+      this.timers.delete(timer);
+      this.tick();
+    });
+    this.timers.add(timer);
+  }
+
+  /** Listen to every World event; returns the function that unsubscribes. */
+  onEvent(fn: Listener<SimEvent>): () => void {
+    this.eventListeners.add(fn);
+    return () => this.eventListeners.delete(fn);
+  }
+
+  /** Listen to snapshots for the 3D view; returns the function that unsubscribes. */
+  onSnapshot(fn: Listener<SimSnapshot>): () => void {
+    this.snapshotListeners.add(fn);
+    return () => this.snapshotListeners.delete(fn);
+  }
+
+  private tick(): void {
+    if (this.origin === null) return;
+    for (const e of this.worldRef.advanceTo(this.simTime())) this.outbox.push({ event: e });
+    const statics = this.worldRef.activeStatics().join("\n");
+    const active =
+      this.worldRef.isMoving() || this.worldRef.hasMovingObstacles() || statics !== this.lastStatics;
+    this.lastStatics = statics;
+    if (active || this.wasActive) this.outbox.push({ snapshot: this.worldRef.snapshot() });
+    this.wasActive = active;
+    this.drain();
+  }
+
+  /**
+   * Deliver in order. A listener that commands the runner (a test client, the adapter in one process) makes
+   * a nested tick; its output waits behind what is already queued instead of overtaking it.
+   */
+  private drain(): void {
+    if (this.draining) return;
+    this.draining = true;
+    try {
+      for (let item = this.outbox.shift(); item; item = this.outbox.shift()) {
+        if ("event" in item) this.emit(this.eventListeners, item.event);
+        else this.emit(this.snapshotListeners, item.snapshot);
+      }
+    } finally {
+      this.draining = false;
+    }
+  }
+
+  /** One listener's error is logged and does not keep the others from hearing the event. */
+  private emit<T>(listeners: Set<Listener<T>>, value: T): void {
+    for (const fn of listeners) {
+      try {
+        fn(value);
+      } catch (err) {
+        this.log.error({ err }, "sim listener failed");
+      }
+    }
+  }
+}

@@ -1,0 +1,137 @@
+import type { Scene } from "../shared/scene.js";
+import { ROBOT_SPEED } from "../shared/robot.js";
+import type { SimSnapshot } from "../shared/state.js";
+import { Colliders } from "./Colliders.js";
+import { RobotKinematics } from "./RobotKinematics.js";
+import type { SimEvent, SonarReadout, WorldCommand, WorldPose } from "./simTypes.js";
+import { SonarBank } from "./SonarBank.js";
+import { VisitedGrid } from "./VisitedGrid.js";
+
+export interface WorldOptions {
+  /** tiles per second; default ROBOT_SPEED */
+  robotSpeed?: number;
+  /** fixed physics step, ms of sim time; default 10 */
+  stepMs?: number;
+}
+
+/**
+ * The simulated room: robot kinematics, collisions and sonars as a pure function of the scene and the timed
+ * command sequence (no clock, no timers, no I/O). Sim time starts at 0 and moves only through `advanceTo`
+ * and `command`. While the robot moves, the world is evaluated at check points: every multiple of `stepMs`,
+ * each motion's exact end, each command time and each `advanceTo` target. At rest nothing can happen to the
+ * robot, so idle time is skipped in one jump. The event rules are in sim/README.md.
+ */
+export class World {
+  readonly scene: Scene;
+  private readonly stepMs: number;
+  private readonly robot: RobotKinematics;
+  private readonly colliders: Colliders;
+  private readonly sonars: SonarBank;
+  private readonly visited: VisitedGrid;
+  private readonly hitTest: (x0: number, y0: number, x1: number, y1: number, t: number) => string | null;
+  private now = 0;
+  private pending: SimEvent[] = [];
+
+  constructor(scene: Scene, options: WorldOptions = {}) {
+    const speed = options.robotSpeed ?? ROBOT_SPEED;
+    this.stepMs = options.stepMs ?? 10;
+    if (!(speed > 0 && Number.isFinite(speed))) throw new RangeError(`robotSpeed must be > 0, got ${speed}`);
+    if (!(this.stepMs > 0)) throw new RangeError(`stepMs must be > 0, got ${this.stepMs}`);
+    this.scene = scene;
+    this.robot = new RobotKinematics(scene.robot.col, scene.robot.row, scene.robot.facing, speed);
+    this.colliders = new Colliders(scene);
+    this.hitTest = (x0, y0, x1, y1, t) => this.colliders.hit(x0, y0, x1, y1, t);
+    this.sonars = new SonarBank(scene.sonars, this.robot.x, this.robot.y);
+    this.visited = new VisitedGrid(scene.room.cols, scene.room.rows);
+    this.visited.markPoint(this.robot.x, this.robot.y);
+  }
+
+  /** Give the robot a command at sim time `t` (>= time()); its events come with the next `advanceTo`. */
+  command(cmd: WorldCommand, t: number): void {
+    this.stepTo(t);
+    const wasMoving = this.robot.isMoving();
+    const events = this.robot.apply(cmd, t);
+    this.evaluate(t, wasMoving, events); // a zero-length motion ends right here
+  }
+
+  /** Run the physics up to sim time `t` and return every event since the last call, in order. */
+  advanceTo(t: number): SimEvent[] {
+    this.stepTo(t);
+    const out = this.pending;
+    this.pending = [];
+    return out;
+  }
+
+  time(): number {
+    return this.now;
+  }
+
+  isMoving(): boolean {
+    return this.robot.isMoving();
+  }
+
+  /** When the running motion ends by itself, or null (nothing running, or a move until collision). */
+  motionEndsAt(): number | null {
+    return this.robot.endsAt();
+  }
+
+  pose(): WorldPose {
+    const { x, y, facing } = this.robot;
+    return { x, y, heading: this.robot.heading(this.now), facing, col: Math.floor(x), row: Math.floor(y) };
+  }
+
+  sonarState(): SonarReadout[] {
+    return this.sonars.readouts();
+  }
+
+  visitedGrid(): string[] {
+    return this.visited.rowsAsStrings();
+  }
+
+  /** Names of the static obstacles that exist at the current sim time. */
+  activeStatics(): string[] {
+    return this.colliders.activeStatics(this.now);
+  }
+
+  hasMovingObstacles(): boolean {
+    return this.colliders.tracks.length > 0;
+  }
+
+  snapshot(): SimSnapshot {
+    const { x, y, heading } = this.pose();
+    return {
+      t: this.now,
+      robot: { x, y, heading, moving: this.isMoving() },
+      moving: this.colliders.movingBoxes(this.now),
+      activeStatics: this.activeStatics(),
+      sonars: this.sonars.readouts().map(({ name, distance }) => ({ name, distance })),
+      visited: this.visited.rowsAsStrings(),
+    };
+  }
+
+  private stepTo(t: number): void {
+    if (!Number.isFinite(t) || t < this.now)
+      throw new RangeError(`sim time must not go back: ${t} < ${this.now}`);
+    while (this.now < t && this.robot.isMoving()) {
+      let next = Math.min(t, (Math.floor(this.now / this.stepMs + 1e-9) + 1) * this.stepMs);
+      const end = this.robot.endsAt();
+      if (end !== null && end > this.now) next = Math.min(next, end);
+      this.evaluate(next);
+    }
+    this.now = t;
+  }
+
+  /** One check point at sim time t: move or collide, finish motions, mark tiles, read the sonars. */
+  private evaluate(t: number, wasMoving = this.robot.isMoving(), earlier: SimEvent[] = []): void {
+    const x0 = this.robot.x;
+    const y0 = this.robot.y;
+    const terminal = [...earlier, ...this.robot.advance(t, this.hitTest)];
+    const { x, y } = this.robot;
+    this.visited.markSegment(x0, y0, x, y);
+    // Sonar reports come before the moveDone / collision of the same instant, so a client that reacts to the
+    // end of a move already knows what the sonars see at the final pose.
+    const sonar = this.sonars.update(t, x, y, wasMoving && !this.robot.isMoving());
+    this.pending.push(...sonar, ...terminal);
+    this.now = t;
+  }
+}

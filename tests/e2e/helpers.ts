@@ -1,0 +1,105 @@
+import type { Page } from "@playwright/test";
+import { ADMIN, expect } from "./fixtures.js";
+
+export interface Point {
+  x: number;
+  y: number;
+}
+
+export interface CanvasStats {
+  width: number;
+  height: number;
+  /** colours seen, each channel quantised to 16 levels */
+  distinct: number;
+  /** share of the sampled pixels that have the most common colour, 0..1 */
+  dominantShare: number;
+}
+
+/** Open the page and log in through the form, as a person would. */
+export async function logIn(page: Page, user: { username: string; password: string } = ADMIN): Promise<void> {
+  await page.goto("/");
+  await page.getByLabel("Username").fill(user.username);
+  await page.getByLabel("Password").fill(user.password);
+  await page.getByRole("button", { name: "Log in" }).click();
+  await expect(page.locator("#dashboard")).toBeVisible();
+}
+
+/** Read the 3D view's pixels (the renderer keeps its drawing buffer for this) and summarise them. */
+export function canvasStats(page: Page): Promise<CanvasStats> {
+  return page.evaluate(() => {
+    const canvas = document.querySelector<HTMLCanvasElement>("#room canvas");
+    if (!canvas || canvas.width === 0 || canvas.height === 0)
+      return { width: 0, height: 0, distinct: 0, dominantShare: 1 };
+    const copy = document.createElement("canvas");
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const ctx = copy.getContext("2d");
+    if (!ctx) throw new Error("no 2D context to read the canvas with");
+    ctx.drawImage(canvas, 0, 0);
+    const data = ctx.getImageData(0, 0, copy.width, copy.height).data;
+    const counts = new Map<number, number>();
+    let sampled = 0;
+    for (let i = 0; i < data.length; i += 4 * 7) {
+      const key = (((data[i] ?? 0) >> 4) << 8) | (((data[i + 1] ?? 0) >> 4) << 4) | ((data[i + 2] ?? 0) >> 4);
+      counts.set(key, (counts.get(key) ?? 0) + 1);
+      sampled++;
+    }
+    const top = Math.max(...counts.values());
+    return {
+      width: canvas.width,
+      height: canvas.height,
+      distinct: counts.size,
+      dominantShare: top / sampled,
+    };
+  });
+}
+
+/** Expect the 3D room to be drawn: many colours, none covering nearly everything. */
+export async function expectRoomDrawn(page: Page): Promise<void> {
+  await expect
+    .poll(async () => (await canvasStats(page)).distinct, { message: "colours in the 3D view" })
+    .toBeGreaterThan(8);
+  const stats = await canvasStats(page);
+  expect(stats.dominantShare, "share of the most common colour").toBeLessThan(0.9);
+}
+
+/** Where the page draws the robot (window.__ddr test hook), in tile units. */
+export function drawnRobot(page: Page): Promise<Point> {
+  return page.evaluate(() => {
+    if (!window.__ddr) throw new Error("window.__ddr is not installed (is the dashboard open?)");
+    return window.__ddr.robot;
+  });
+}
+
+export function framesDrawn(page: Page): Promise<number> {
+  return page.evaluate(() => window.__ddr?.framesDrawn ?? 0);
+}
+
+export function latestSimRobot(page: Page): Promise<Point | null> {
+  return page.evaluate(() => {
+    const s = window.__ddr?.lastSnapshot;
+    return s ? { x: s.robot.x, y: s.robot.y } : null;
+  });
+}
+
+export function distance(a: Point, b: Point): number {
+  return Math.hypot(a.x - b.x, a.y - b.y);
+}
+
+/** Wait until the drawn robot has not moved for `quietMs`; returns where it rests. */
+export async function waitUntilStill(page: Page, quietMs = 800, timeoutMs = 20_000): Promise<Point> {
+  const deadline = Date.now() + timeoutMs;
+  let last = await drawnRobot(page);
+  let since = Date.now();
+  while (Date.now() < deadline) {
+    await page.waitForTimeout(100);
+    const now = await drawnRobot(page);
+    if (distance(now, last) > 0.001) {
+      last = now;
+      since = Date.now();
+    } else if (Date.now() - since >= quietMs) {
+      return now;
+    }
+  }
+  throw new Error(`the drawn robot kept moving for ${timeoutMs} ms`);
+}

@@ -1,0 +1,58 @@
+import { expect, test } from "./fixtures.js";
+import { distance, drawnRobot, expectRoomDrawn, latestSimRobot, logIn, waitUntilStill } from "./helpers.js";
+
+// A system of its own, so START finds the robot on its start-point.
+test.use({ systemLabel: "room-view" });
+
+test("the drawn robot follows the simulated one", async ({ page }) => {
+  await logIn(page);
+  await expectRoomDrawn(page);
+  const before = await drawnRobot(page);
+  await page.locator("#start").click();
+  await expect(page.locator("#cmd-message")).toHaveText("START accepted");
+  await expect
+    .poll(async () => distance(await drawnRobot(page), before), { message: "tiles moved", timeout: 20_000 })
+    .toBeGreaterThan(1);
+
+  // While it moves, the view runs a little behind the newest snapshot (it blends between two), never far.
+  for (let i = 0; i < 5; i++) {
+    const sim = await latestSimRobot(page);
+    expect(sim, "a snapshot has arrived").not.toBeNull();
+    if (sim) expect(distance(await drawnRobot(page), sim), "drawn vs simulated while moving").toBeLessThan(2);
+    await page.waitForTimeout(150);
+  }
+
+  await page.locator("#stop").click();
+  await expect(page.locator("#phase")).toHaveText("stopped");
+  const rest = await waitUntilStill(page);
+  const sim = await latestSimRobot(page);
+  expect(sim).not.toBeNull();
+  if (sim) expect(distance(rest, sim), "drawn vs simulated once settled").toBeLessThan(0.3);
+});
+
+test.describe("on a phone", () => {
+  test.use({ viewport: { width: 360, height: 640 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+
+  test("the dashboard fits a 360×640 screen with START in view and the room drawn", async ({
+    page,
+  }, testInfo) => {
+    await logIn(page);
+    await expect(page.locator("#start")).toBeInViewport();
+    await expect(page.locator("#stop")).toBeInViewport();
+    const canvas = await page.locator("#room canvas").boundingBox();
+    expect(canvas, "the 3D view has a canvas").not.toBeNull();
+    if (canvas) {
+      expect(canvas.width).toBeGreaterThan(250);
+      expect(canvas.width).toBeLessThanOrEqual(360);
+      expect(canvas.height).toBeGreaterThan(200);
+    }
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    expect(overflow, "no sideways scrolling").toBeLessThanOrEqual(0);
+    await page.locator("#room").scrollIntoViewIfNeeded();
+    await expectRoomDrawn(page);
+    await testInfo.attach("phone-dashboard.png", {
+      body: await page.screenshot({ fullPage: true }),
+      contentType: "image/png",
+    });
+  });
+});

@@ -1,0 +1,60 @@
+import { expect, test } from "./fixtures.js";
+import { distance, drawnRobot, expectRoomDrawn, framesDrawn, logIn, waitUntilStill } from "./helpers.js";
+
+// A system of its own: START needs the robot on its start-point, which a previous run may have left.
+test.use({ systemLabel: "start-stop" });
+
+test("a wrong password is refused with an error on the page", async ({ page }) => {
+  await page.goto("/");
+  await expect(page.locator("#login-form")).toBeVisible();
+  await page.getByLabel("Username").fill("admin");
+  await page.getByLabel("Password").fill("not-the-password");
+  await page.getByRole("button", { name: "Log in" }).click();
+  const error = page.locator("#login-error");
+  await expect(error).toBeVisible();
+  await expect(error).toHaveAttribute("role", "alert");
+  await expect(error).toContainText(/wrong username or password/i);
+  await expect(page.locator("#dashboard")).toBeHidden();
+});
+
+test("START cleans and moves the robot, STOP halts it with reason user", async ({ page }, testInfo) => {
+  await logIn(page);
+  await expect(page.locator("#phase")).toHaveText("idle");
+
+  await expectRoomDrawn(page);
+  await testInfo.attach("room-idle.png", {
+    body: await page.locator("#room canvas").screenshot(),
+    contentType: "image/png",
+  });
+
+  const before = await drawnRobot(page);
+  await page.locator("#start").click();
+  // On a refusal this shows the cleaner's sentence, which says why.
+  await expect(page.locator("#cmd-message")).toHaveText("START accepted");
+  await expect(page.locator("#phase")).toHaveText("cleaning");
+  await expect
+    .poll(async () => distance(await drawnRobot(page), before), {
+      message: "tiles the drawn robot has moved since START",
+      timeout: 20_000,
+    })
+    .toBeGreaterThan(0.5);
+
+  await page.locator("#stop").click();
+  await expect(page.locator("#cmd-message")).toHaveText("STOP accepted");
+  await expect(page.locator("#phase")).toHaveText("stopped");
+  await expect(page.locator("#reason")).toHaveAttribute("data-reason", "user");
+  await expect(page.locator("#reason")).not.toHaveText("—");
+
+  // Stopped means stopped: once at rest, it stays put while many more frames are drawn.
+  const rest = await waitUntilStill(page);
+  const frames = await framesDrawn(page);
+  await expect
+    .poll(() => framesDrawn(page), { message: "frames drawn after the robot came to rest" })
+    .toBeGreaterThan(frames + 30);
+  expect(distance(await drawnRobot(page), rest)).toBeLessThan(0.01);
+  await expect(page.locator("#phase")).toHaveText("stopped");
+  await testInfo.attach("room-stopped.png", {
+    body: await page.screenshot({ fullPage: true }),
+    contentType: "image/png",
+  });
+});

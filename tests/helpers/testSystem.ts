@@ -1,0 +1,111 @@
+import { mkdtemp, rm } from "node:fs/promises";
+import os from "node:os";
+import path from "node:path";
+import { VirtualClock } from "../../shared/clock.js";
+import type { RobotState } from "../../shared/state.js";
+import type { Config } from "../../server/config.js";
+import { startSystem, type System } from "../../server/system.js";
+import { ApiClient } from "./ApiClient.js";
+
+export const TEST_PASSWORD = "test-password-1";
+
+export interface TestSystem {
+  system: System;
+  clock: VirtualClock;
+  api: ApiClient;
+  dataDir: string;
+  mapsDir: string;
+  /** wait (real time, briefly) until no MQTT message or sim event has happened for a few event-loop turns */
+  settle(): Promise<void>;
+  /** advance virtual time timer by timer, settling in between, until `check` holds */
+  runUntil(check: () => boolean | Promise<boolean>, opts?: { maxSimMs?: number; what?: string }): Promise<void>;
+  /** advance virtual time by ms, settling at every timer on the way */
+  runFor(ms: number): Promise<void>;
+  state(robot?: string): Promise<RobotState>;
+  stop(): Promise<void>;
+}
+
+const turn = () => new Promise<void>((resolve) => setTimeout(resolve, 1));
+
+/**
+ * The whole system in-process on random ports with a virtual clock, logged in as admin. Virtual time moves
+ * only when the system is quiet, so a run is reproducible whatever the machine's load.
+ */
+export async function startTestSystem(overrides: Partial<Config> = {}): Promise<TestSystem> {
+  const root = await mkdtemp(path.join(os.tmpdir(), "ddr-test-"));
+  const dataDir = path.join(root, "data");
+  const mapsDir = path.join(root, "maps");
+  const clock = new VirtualClock(0);
+  const system = await startSystem(
+    {
+      port: 0,
+      host: "127.0.0.1",
+      mqttPort: 0,
+      simPort: 0,
+      hueMockPort: 0,
+      dataDir,
+      mapsDir,
+      adminPassword: TEST_PASSWORD,
+      clockStart: "10:00",
+      logLevel: "silent",
+      scene: "sim/scenes/empty-8x8.json",
+      ...overrides,
+    },
+    { clock },
+  );
+  const api = new ApiClient(system.url);
+
+  const settle = async () => {
+    let last = system.activity();
+    let quiet = 0;
+    while (quiet < 3) {
+      await turn();
+      const now = system.activity();
+      if (now === last) quiet++;
+      else {
+        quiet = 0;
+        last = now;
+      }
+    }
+  };
+
+  const runUntil: TestSystem["runUntil"] = async (check, opts = {}) => {
+    const deadline = clock.now() + (opts.maxSimMs ?? 120_000);
+    for (;;) {
+      await settle();
+      if (await check()) return;
+      const next = clock.nextAt();
+      if (next === null || clock.now() >= deadline)
+        throw new Error(`${opts.what ?? "condition"} not reached within ${opts.maxSimMs ?? 120_000} ms of sim time`);
+      clock.advanceTo(Math.min(next, deadline));
+    }
+  };
+
+  const runFor = async (ms: number) => {
+    const end = clock.now() + ms;
+    await runUntil(() => clock.now() >= end, { maxSimMs: ms, what: `${ms} ms` });
+  };
+
+  const state = async (robot = "ddr") => {
+    const res = await api.json<RobotState>("GET", `/api/robots/${robot}`);
+    if (res.status !== 200) throw new Error(`GET /api/robots/${robot} → ${res.status}`);
+    return res.body;
+  };
+
+  await settle();
+  return {
+    system,
+    clock,
+    api,
+    dataDir,
+    mapsDir,
+    settle,
+    runUntil,
+    runFor,
+    state,
+    stop: async () => {
+      await system.stop();
+      await rm(root, { recursive: true, force: true });
+    },
+  };
+}
