@@ -1,4 +1,5 @@
 import type { z } from "zod";
+import type { ClockBody, LoginBody, ThermometerBody } from "../../shared/api.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { DEFAULT_ROBOT_ID } from "../../shared/topics.js";
 import { parseWith } from "../../shared/validation.js";
@@ -32,7 +33,8 @@ export class ApiClient {
   }
 
   async login(username: string, password: string): Promise<ApiResult<Session>> {
-    const result = await this.call("POST", "/api/login", { username, password }, SessionSchema, [200]);
+    const body: LoginBody = { username, password };
+    const result = await this.call("POST", "/api/login", body, SessionSchema, [200]);
     return this.remember(result);
   }
 
@@ -58,13 +60,13 @@ export class ApiClient {
     );
   }
 
-  async setThermometer(value: number): Promise<ApiResult<unknown>> {
-    return this.call("PUT", "/api/devices/thermometer", { value }, null, [200, 202, 204]);
+  async setThermometer(body: ThermometerBody): Promise<ApiResult<unknown>> {
+    return this.call("PUT", "/api/devices/thermometer", body, null, [200, 202, 204]);
   }
 
   /** `time` is HH:MM or HH:MM:SS */
-  async setClock(time: string): Promise<ApiResult<unknown>> {
-    return this.call("PUT", "/api/devices/clock", { time }, null, [200, 202, 204]);
+  async setClock(body: ClockBody): Promise<ApiResult<unknown>> {
+    return this.call("PUT", "/api/devices/clock", body, null, [200, 202, 204]);
   }
 
   private remember(result: ApiResult<Session>): ApiResult<Session> {

@@ -1,3 +1,5 @@
+import { ClockBodySchema, ThermometerBodySchema } from "../../../shared/api.js";
+import { parseWith } from "../../../shared/validation.js";
 import type { ApiClient, ApiResult } from "../ApiClient.js";
 import { byId, say } from "../dom.js";
 
@@ -31,17 +33,19 @@ export class DevicesPanel {
 
   private onThermometer(event: SubmitEvent): void {
     event.preventDefault();
-    const value = this.thermometerValue.valueAsNumber;
-    if (!Number.isFinite(value)) return this.show("Enter a temperature in °C, for example 21.5.", "error");
-    void this.api.setThermometer(value).then((r) => this.report(r, `Thermometer set to ${value} °C.`));
+    // The same schema the server checks, so a bad value is explained before it is sent.
+    const body = parseWith(ThermometerBodySchema, { value: this.thermometerValue.valueAsNumber });
+    if (!body.ok) return this.show(`Enter a temperature in °C from -60 to 100 (${body.error}).`, "error");
+    const done = `Thermometer set to ${body.value.value} °C.`;
+    void this.api.setThermometer(body.value).then((r) => this.report(r, done));
   }
 
   private onClock(event: SubmitEvent): void {
     event.preventDefault();
-    const time = this.clockValue.value;
-    if (!/^\d{2}:\d{2}(:\d{2})?$/.test(time))
-      return this.show("Enter a time as HH:MM, for example 10:00.", "error");
-    void this.api.setClock(time).then((r) => this.report(r, `Clock set to ${time}.`));
+    const body = parseWith(ClockBodySchema, { time: this.clockValue.value });
+    if (!body.ok) return this.show("Enter a time as HH:MM, for example 10:00.", "error");
+    const done = `Clock set to ${body.value.time}.`;
+    void this.api.setClock(body.value).then((r) => this.report(r, done));
   }
 
   private report(result: ApiResult<unknown>, done: string): void {
