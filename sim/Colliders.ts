@@ -23,21 +23,25 @@ export class Colliders {
   }
 
   /**
-   * What the robot's own motion from centre (x0, y0) to (x1, y1) makes it overlap at sim time t, or null.
-   * An overlap the old position has as well is not a collision: the obstacle came to the robot (a ball
-   * rolling over a robot at rest, a box appearing on it), not the robot to the obstacle. This is what keeps
-   * away the 2018 flood of one collision per frame while a moving obstacle touches a still robot.
+   * What the robot, moving from centre (x0, y0) at the previous check point t0 to (x1, y1) at t1, has come
+   * to overlap, or null. Only a new overlap during the robot's own motion counts: what already overlapped it
+   * at t0 is no collision (a ball that rolled over the robot at rest, a box that appeared on it), and a
+   * robot at rest never collides, because only a motion is checked. This keeps away the 2018 flood of one
+   * collision per frame while a moving obstacle touches a still robot.
    */
-  hit(x0: number, y0: number, x1: number, y1: number, t: number): string | null {
+  hit(x0: number, y0: number, x1: number, y1: number, t0: number, t1: number): string | null {
     if (x0 === x1 && y0 === y1) return null;
     const before = robotBox(x0, y0);
     const after = robotBox(x1, y1);
     if (outsideFloor(after, this.cols, this.rows) && !outsideFloor(before, this.cols, this.rows)) {
       return FLOOR_BORDER;
     }
-    const fresh = (b: Box) => overlaps(after, b) && !overlaps(before, b);
-    for (const o of this.statics) if (isActive(o, t) && fresh(o)) return o.name;
-    for (const tr of this.tracks) if (fresh(tr.boxAt(t))) return tr.name;
+    for (const o of this.statics) {
+      if (isActive(o, t1) && overlaps(after, o) && !(isActive(o, t0) && overlaps(before, o))) return o.name;
+    }
+    for (const tr of this.tracks) {
+      if (overlaps(after, tr.boxAt(t1)) && !overlaps(before, tr.boxAt(t0))) return tr.name;
+    }
     return null;
   }
 

@@ -40,7 +40,8 @@ export class World {
     this.scene = scene;
     this.robot = new RobotKinematics(scene.robot.col, scene.robot.row, scene.robot.facing, speed);
     this.colliders = new Colliders(scene);
-    this.hitTest = (x0, y0, x1, y1, t) => this.colliders.hit(x0, y0, x1, y1, t);
+    // `now` is still the previous check point while a check point is being evaluated.
+    this.hitTest = (x0, y0, x1, y1, t) => this.colliders.hit(x0, y0, x1, y1, this.now, t);
     this.sonars = new SonarBank(scene.sonars, this.robot.x, this.robot.y);
     this.visited = new VisitedGrid(scene.room.cols, scene.room.rows);
     this.visited.markPoint(this.robot.x, this.robot.y);

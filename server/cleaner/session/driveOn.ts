@@ -1,0 +1,59 @@
+import { pathCells, type Path } from "../planner/Path.js";
+import type { StrategyInput } from "../planner/strategies/GoalStrategy.js";
+import { routeToEnd } from "../planner/strategies/routeToEnd.js";
+import { arrive } from "./arrive.js";
+import type { Effect } from "./Effect.js";
+import { sendMove } from "./sendMove.js";
+import type { Session, Transition } from "./Session.js";
+import { stopRun } from "./stopRun.js";
+
+function inputOf(session: Session, now: number): StrategyInput {
+  const { map, pose, room, memory } = session;
+  return { map, pose, room, memory, now };
+}
+
+/** Send the first move of a fresh plan; the rest is re-planned after it (the map may change meanwhile). */
+function follow(session: Session, path: Path, now: number, effects: Effect[]): Transition {
+  const move = path.moves[0];
+  if (move === undefined) throw new Error(`the ${session.strategy.name} strategy returned an empty path`);
+  const ms = move === "w" ? session.settings.tileMs : session.settings.turnMs;
+  const sent = sendMove({ ...session, plan: pathCells(path) }, move, ms, now);
+  return { session: sent.session, effects: [...effects, ...sent.effects] };
+}
+
+/**
+ * Decide and send the next move of a running session with no move in flight: the strategy's next goal while
+ * cleaning; once it reports the floor done, the way to the end-point (R-End), or a stop when obstacles cut
+ * the end-point off (R-Obstacle). Re-planned after every move, because every move can change the map.
+ */
+export function driveOn(start: Session, now: number): Transition {
+  let session: Session = { ...start, waitUntil: null };
+  const effects: Effect[] = [];
+  if (session.phase === "cleaning") {
+    const out = session.strategy.next(inputOf(session, now));
+    session = { ...session, map: out.map, memory: out.memory };
+    const d = out.decision;
+    if (d.kind === "goal") return follow(session, d.path, now, effects);
+    if (d.kind === "wait") return { session: { ...session, waitUntil: d.until, plan: [] }, effects };
+    session = { ...session, phase: "returning" };
+    const { col, row } = session.room.end;
+    effects.push({
+      type: "log",
+      level: "info",
+      message: `cleaning finished (${session.map.count("1")} tiles), heading for the end-point (${col},${row})`,
+    });
+  }
+  const { end } = session.room;
+  if (session.pose.col === end.col && session.pose.row === end.row) {
+    const arrived = arrive(session, now);
+    return { session: arrived.session, effects: [...effects, ...arrived.effects] };
+  }
+  const route = routeToEnd(session.strategy, inputOf(session, now));
+  session = { ...session, map: route.map };
+  const d = route.decision;
+  if (d.kind === "goal") return follow(session, d.path, now, effects);
+  if (d.kind === "wait") return { session: { ...session, waitUntil: d.until, plan: [] }, effects };
+  const message = `the end-point (${end.col},${end.row}) cannot be reached: obstacles block every way`;
+  const stopped = stopRun(session, "obstacle", message, now);
+  return { session: stopped.session, effects: [...effects, ...stopped.effects] };
+}
