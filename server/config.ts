@@ -37,6 +37,8 @@ export const ConfigSchema = z.object({
     .transform((s) => s.split(",").map((r) => r.trim()).filter(Boolean))
     .pipe(z.array(z.enum(ROLES, { error: `each role must be one of ${ROLES.join(", ")}` })).min(1, "names no role"))
     .default([...ROLES]),
+  /** virtual: the robot adapter drives the sim over TCP; physical: the robot speaks MQTT itself */
+  robot: z.enum(["virtual", "physical"], { error: "must be virtual or physical" }).default("virtual"),
   robotId: z.string().regex(ROBOT_ID_RE, "must be 1-32 lowercase letters, digits or '-'").default("ddr"),
   logLevel: z.enum(["trace", "debug", "info", "warn", "error", "fatal", "silent"]).default("info"),
   /** the virtual clock's time of day at boot; unset: the real time of day */
@@ -74,6 +76,7 @@ export const ENV_VARS: Record<string, keyof Config> = {
   ADMIN_PASSWORD: "adminPassword",
   SIM_SPEED: "simSpeed",
   ROLES: "roles",
+  ROBOT: "robot",
   ROBOT_ID: "robotId",
   LOG_LEVEL: "logLevel",
   CLOCK_START: "clockStart",

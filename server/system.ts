@@ -21,9 +21,7 @@ import { LoginLimiter } from "./console/LoginLimiter.js";
 import { RobotDirectory } from "./console/RobotDirectory.js";
 import { UserStore } from "./console/UserStore.js";
 import { loadOrCreateSecrets } from "./credentials.js";
-import { parseTimeOfDay } from "./devices/timeOfDay.js";
-import { VirtualClockSensor } from "./devices/VirtualClockSensor.js";
-import { VirtualThermometer } from "./devices/VirtualThermometer.js";
+import { startDevicesRole } from "./devices/DevicesRole.js";
 import { createLogger } from "./logger.js";
 import { MqttBus } from "./mqtt/MqttBus.js";
 import { VirtualRobotAdapter } from "./robot/VirtualRobotAdapter.js";
@@ -146,19 +144,14 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
     }
 
     if (has("devices")) {
-      const devBus = await bus("devices");
-      const thermometer = new VirtualThermometer({
-        bus: devBus,
+      const parts = await startDevicesRole({
+        config,
+        bus: await bus("devices"),
         clock,
-        logger: log.child({ component: "thermometer" }),
-        initial: config.temperature,
+        logger: log,
+        realTimeOfDayMs: realTimeOfDayMs(),
       });
-      const startMs = config.clockStart ? parseTimeOfDay(config.clockStart) : realTimeOfDayMs();
-      const clockSensor = new VirtualClockSensor({ bus: devBus, clock, logger: log.child({ component: "clock" }), startMs });
-      await thermometer.start();
-      running.push({ name: "thermometer", stop: () => thermometer.stop() });
-      await clockSensor.start();
-      running.push({ name: "clock", stop: () => clockSensor.stop() });
+      running.push(...parts);
     }
 
     if (has("cleaner")) {
@@ -168,7 +161,8 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         clock,
         logger: log.child({ component: "blinker" }),
         blinkMs: config.blinkMs,
-        lamp: "hueLamp",
+        // R-BlinkHue with the virtual robot, R-BlinkLed (the robot's own LED) with a physical one
+        lamp: config.robot === "physical" ? "robotLed" : "hueLamp",
       });
       await blinker.start();
       running.push({ name: "blinker", stop: () => blinker.stop() });
@@ -192,7 +186,8 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
       running.push({ name: "cleaner", stop: () => cleaner.stop() });
     }
 
-    if (has("robot")) {
+    // A physical robot implements ddr/{robot}/move and ddr/{robot}/event itself (docs/physical-robot.md).
+    if (has("robot") && config.robot === "virtual") {
       const robotBus = await bus("robot");
       const adapter = new VirtualRobotAdapter({
         robotId,

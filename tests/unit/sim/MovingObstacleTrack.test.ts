@@ -43,7 +43,13 @@ describe("MovingObstacleTrack", () => {
   });
 
   it("stays put when all its points coincide", () => {
-    const still = new MovingObstacleTrack({ ...spec, path: [{ x: 3, y: 3 }, { x: 3, y: 3 }] });
+    const still = new MovingObstacleTrack({
+      ...spec,
+      path: [
+        { x: 3, y: 3 },
+        { x: 3, y: 3 },
+      ],
+    });
     expect(still.boxAt(12_345)).toEqual({ x: 3, y: 3, w: 0.5, h: 0.5 });
   });
 });

@@ -11,7 +11,18 @@ const scene = parseScene({
     { name: "table", x: 3, y: 3, w: 2, h: 1 },
     { name: "bag", x: 0, y: 5, w: 1, h: 1, activeMs: [2000, 9000] },
   ],
-  movingObstacles: [{ name: "ball", w: 0.6, h: 0.6, speed: 0.7, path: [{ x: 1.2, y: 5.2 }, { x: 6.2, y: 1.2 }] }],
+  movingObstacles: [
+    {
+      name: "ball",
+      w: 0.6,
+      h: 0.6,
+      speed: 0.7,
+      path: [
+        { x: 1.2, y: 5.2 },
+        { x: 6.2, y: 1.2 },
+      ],
+    },
+  ],
 });
 
 const script: Array<[number, WorldCommand]> = [

@@ -26,7 +26,9 @@ describe("World sonars", () => {
   it("reports leaving a beam with distance null", () => {
     const w = worldOf({ robot: { col: 0, row: 0, facing: "e" } });
     const events = runScript(w, [[0, { kind: "forward", ms: 500 }]], 1000);
-    expect(only(events, "sonar")).toEqual([{ type: "sonar", at: 250, name: "sonar1", distance: null, axis: "y" }]);
+    expect(only(events, "sonar")).toEqual([
+      { type: "sonar", at: 250, name: "sonar1", distance: null, axis: "y" },
+    ]);
     expect(w.sonarState()[0]?.distance).toBeNull();
   });
 

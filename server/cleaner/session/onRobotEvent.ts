@@ -1,0 +1,99 @@
+import type { RobotEvent } from "../../../shared/messages.js";
+import { FACING_DELTA, turnLeft, turnRight } from "../../../shared/tiles.js";
+import { driveOn } from "./driveOn.js";
+import type { Effect } from "./Effect.js";
+import { sendMove } from "./sendMove.js";
+import { isRunning, type InFlight, type Session, type Transition } from "./Session.js";
+import { stopRun } from "./stopRun.js";
+
+/** Collisions while backing up before the robot counts as lost. */
+const MAX_BACKING_TRIES = 5;
+
+type Collision = Extract<RobotEvent, { type: "collision" }>;
+
+function unchanged(session: Session): Transition {
+  return { session, effects: [] };
+}
+
+/** The move finished: dead reckoning, clean the tile entered, plan on. */
+function moveDone(session: Session, done: InFlight, now: number): Transition {
+  const { pose } = session;
+  const idle = { ...session, inFlight: null };
+  switch (done.move) {
+    case "w": {
+      const { dc, dr } = FACING_DELTA[pose.facing];
+      const next = { ...pose, col: pose.col + dc, row: pose.row + dr };
+      return driveOn({ ...idle, pose: next, map: session.map.visit(next) }, now);
+    }
+    case "a":
+      return driveOn({ ...idle, pose: { ...pose, facing: turnLeft(pose.facing) } }, now);
+    case "d":
+      return driveOn({ ...idle, pose: { ...pose, facing: turnRight(pose.facing) } }, now);
+    case "s":
+    case "h":
+      // the backing is over (each try asks for all that is left): the robot is back on its tile
+      return driveOn({ ...idle, backing: null }, now);
+  }
+}
+
+/** The forward move hit something: mark the tile ahead, back up as far as it went, plan again. */
+function bumped(session: Session, hit: Collision, move: InFlight, now: number): Transition {
+  const { pose } = session;
+  const { dc, dr } = FACING_DELTA[pose.facing];
+  const ahead = { col: pose.col + dc, row: pose.row + dr };
+  let { map, memory } = session;
+  let log: Effect;
+  if (map.contains(ahead)) {
+    const marked = session.strategy.rechecks.bump(map, memory.ledger, ahead, now);
+    map = marked.map;
+    memory = { ...memory, ledger: marked.ledger };
+    const data = { object: hit.object, col: ahead.col, row: ahead.row, tile: map.get(ahead) };
+    log = { type: "log", level: "info", message: `bumped into ${hit.object} at (${ahead.col},${ahead.row})`, data };
+  } else {
+    // the room's edge: nothing outside the map to mark (a correct map never plans a move there)
+    const message = `bumped into ${hit.object} at the edge of the room, beyond (${pose.col},${pose.row})`;
+    log = { type: "log", level: "warn", message, data: { object: hit.object } };
+  }
+  const elapsed = hit.elapsedMs ?? Math.min(move.ms, Math.max(0, now - move.sentAt));
+  const backMs = Math.round(elapsed);
+  const next: Session = { ...session, map, memory, bumps: session.bumps + 1, inFlight: null };
+  const after =
+    backMs > 0
+      ? sendMove({ ...next, backing: { remainingMs: backMs, failures: 0, retry: false } }, "s", backMs, now)
+      : driveOn(next, now);
+  return { session: after.session, effects: [log, ...after.effects] };
+}
+
+/** Something is behind the robot while it backs up: retry the rest at the next tick, a few times. */
+function blockedBacking(session: Session, hit: Collision, move: InFlight, now: number): Transition {
+  const backing = session.backing ?? { remainingMs: move.ms, failures: 0, retry: false };
+  const elapsed = hit.elapsedMs ?? Math.max(0, now - move.sentAt);
+  const remainingMs = Math.max(0, Math.round(backing.remainingMs - elapsed));
+  const failures = backing.failures + 1;
+  if (failures >= MAX_BACKING_TRIES)
+    return stopRun(session, "robot-lost", `the robot cannot back away: ${hit.object} blocked it ${failures} times`, now);
+  const idle: Session = { ...session, inFlight: null };
+  if (remainingMs === 0) return driveOn({ ...idle, backing: null }, now);
+  const log: Effect = { type: "log", level: "warn", message: `bumped into ${hit.object} while backing up` };
+  return { session: { ...idle, backing: { remainingMs, failures, retry: true } }, effects: [log] };
+}
+
+/** moveDone, collision, connection from the robot adapter. Events about any move but the one in flight are ignored. */
+export function onRobotEvent(session: Session, event: RobotEvent, now: number): Transition {
+  if (event.type === "connection") {
+    const next = { ...session, robotConnected: event.connected };
+    return !event.connected && isRunning(session)
+      ? stopRun(next, "robot-lost", "the robot disconnected", now)
+      : unchanged(next);
+  }
+  const move = session.inFlight;
+  if (!move || event.seq !== move.seq) return unchanged(session);
+  if (event.type === "moveDone") return moveDone(session, move, now);
+  if (move.move === "w") return bumped(session, event, move, now);
+  if (move.move === "s") return blockedBacking(session, event, move, now);
+  // turns happen in place and are never interrupted (2018: rotations cannot be stopped): wait for moveDone
+  return {
+    session,
+    effects: [{ type: "log", level: "warn", message: `${event.object} touched the robot while it was turning` }],
+  };
+}
