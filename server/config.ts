@@ -53,6 +53,34 @@ export const ConfigSchema = z.object({
   blinkMs: z.coerce.number({ error: "must be a number" }).int().min(100, "must be >= 100").default(500),
   strategy: z.enum(["default", "seed"], { error: "must be default or seed" }).default("default"),
   useMap: bool.default(true),
+  /** the embedded mock Hue bridge's bind address (it runs when HUE_BRIDGE_URL is unset) */
+  hueMockHost: z.string().min(1).default("127.0.0.1"),
+  /** a real Hue bridge, e.g. http://192.168.1.20; unset: the embedded mock bridge on HUE_MOCK_PORT */
+  hueBridgeUrl: z.url({ protocol: /^https?$/, error: "must be a URL like http://192.168.1.20" }).optional(),
+  /** the whitelisted user `npm run hue:pair` printed; unset with the mock bridge: generated and whitelisted */
+  hueUsername: z
+    .string()
+    .regex(/^[A-Za-z0-9_-]{1,80}$/, "must be the username hue:pair printed (letters, digits, - and _)")
+    .optional(),
+  hueLight: z.string().regex(/^\d{1,4}$/, "must be a Hue light id like 1").default("1"),
+  /** the brightness the lamp is switched on with, 1-254 (Hue v1 bri) */
+  hueBrightness: z.coerce.number({ error: "must be a number" }).int("must be a whole number").min(1, "must be 1-254").max(254, "must be 1-254").default(254),
+  /** where the temperature comes from: the virtual thermometer's profile, or the weather of a place */
+  thermometer: z
+    .enum(["constant", "ramp", "csv", "weather"], { error: "must be constant, ramp, csv or weather" })
+    .default("constant"),
+  /** THERMOMETER=ramp: °C per minute of (simulated) time, from TEMPERATURE; may be negative */
+  thermometerRamp: z.coerce.number({ error: "must be a number" }).min(-10, "must be -10..10").max(10, "must be -10..10").default(0.5),
+  /** THERMOMETER=csv: a file of `seconds,celsius` lines, followed from boot (linear in between) */
+  thermometerCsv: z.string().min(1).optional(),
+  /** THERMOMETER=weather: the place whose current temperature is used (default: Bologna) */
+  weatherLatitude: z.coerce.number({ error: "must be a number" }).min(-90, "must be -90..90").max(90, "must be -90..90").default(44.4949),
+  weatherLongitude: z.coerce.number({ error: "must be a number" }).min(-180, "must be -180..180").max(180, "must be -180..180").default(11.3426),
+  weatherUrl: z
+    .url({ protocol: /^https?$/, error: "must be a URL like https://api.open-meteo.com/v1/forecast" })
+    .default("https://api.open-meteo.com/v1/forecast"),
+  /** how often the weather API is asked, ms (Open-Meteo updates its current values every 15 minutes) */
+  weatherPollMs: z.coerce.number({ error: "must be a number" }).int().min(1000, "must be >= 1000").default(600_000),
 });
 
 export type Config = z.output<typeof ConfigSchema>;
@@ -89,6 +117,18 @@ export const ENV_VARS: Record<string, keyof Config> = {
   BLINK_MS: "blinkMs",
   STRATEGY: "strategy",
   USE_MAP: "useMap",
+  HUE_MOCK_HOST: "hueMockHost",
+  HUE_BRIDGE_URL: "hueBridgeUrl",
+  HUE_USERNAME: "hueUsername",
+  HUE_LIGHT: "hueLight",
+  HUE_BRIGHTNESS: "hueBrightness",
+  THERMOMETER: "thermometer",
+  THERMOMETER_RAMP: "thermometerRamp",
+  THERMOMETER_CSV: "thermometerCsv",
+  WEATHER_LATITUDE: "weatherLatitude",
+  WEATHER_LONGITUDE: "weatherLongitude",
+  WEATHER_URL: "weatherUrl",
+  WEATHER_POLL_MS: "weatherPollMs",
 };
 
 export class ConfigError extends Error {

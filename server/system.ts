@@ -24,6 +24,7 @@ import { loadOrCreateSecrets } from "./credentials.js";
 import { startDevicesRole } from "./devices/DevicesRole.js";
 import { createLogger } from "./logger.js";
 import { MqttBus } from "./mqtt/MqttBus.js";
+import { Traffic } from "./mqtt/Traffic.js";
 import { VirtualRobotAdapter } from "./robot/VirtualRobotAdapter.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
@@ -41,10 +42,12 @@ export interface System {
   clock: Clock;
   /** http://127.0.0.1:PORT of the console, when this process runs it */
   url: string;
-  ports: { http: number; mqtt: number; sim: number };
-  /** MQTT messages and sim frames handled so far: tests wait for it to settle before moving virtual time */
-  activity(): number;
+  ports: { http: number; mqtt: number; sim: number; hueMock: number | null };
+  /** messages on their way between this process's components (tests move virtual time only at 0) */
+  traffic: Traffic;
   sim: SimRunner | null;
+  /** a new started MQTT connection with the services' account, closed by stop() (tools and tests) */
+  connectBus(component: string): Promise<MqttBus>;
   stop(): Promise<void>;
 }
 
@@ -69,8 +72,8 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
   const wallClock = new RealClock(1);
   const has = (role: Role) => config.roles.includes(role);
   const running: Stoppable[] = [];
-  const ports = { http: 0, mqtt: 0, sim: config.simPort };
-  let activity = 0;
+  const ports: System["ports"] = { http: 0, mqtt: 0, sim: config.simPort, hueMock: null };
+  const traffic = new Traffic();
 
   const stop = async () => {
     for (const part of running.reverse()) {
@@ -94,6 +97,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
     const scene = await loadSceneFile(sceneFile);
     const robotId = config.robotId;
 
+    const nonce = randomBytes(3).toString("hex");
     let broker: MqttBroker | null = null;
     if (has("broker") && !config.mqttUrl) {
       broker = new MqttBroker({
@@ -101,13 +105,12 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         port: config.mqttPort,
         logger: log.child({ component: "broker" }),
         credentials: [serviceAccount],
+        traffic: { traffic, tracked: (id) => id.endsWith(`-${nonce}`) },
       });
       ports.mqtt = await broker.start();
-      broker.onActivity(() => activity++);
       running.push({ name: "broker", stop: () => broker?.stop() });
     }
     const mqttUrl = config.mqttUrl ?? `mqtt://127.0.0.1:${ports.mqtt || config.mqttPort}`;
-    const nonce = randomBytes(3).toString("hex");
     const bus = async (component: string) => {
       const b = new MqttBus({
         url: mqttUrl,
@@ -115,6 +118,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         username: serviceAccount.username,
         password: serviceAccount.password,
         logger: log.child({ component, part: "mqtt" }),
+        traffic,
       });
       await b.start();
       running.push({ name: `${component}-mqtt`, stop: () => b.stop() });
@@ -128,12 +132,12 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
       const runner = new SimRunner({ world: new World(scene), clock });
       sim = runner;
       runner.onSnapshot((s) => viewer.publishSnapshot(s));
-      runner.onEvent(() => activity++);
       const server = new SimTcpServer({
         runner,
         host: config.simHost,
         port: config.simPort,
         logger: log.child({ component: "sim" }),
+        onFrame: (direction) => (direction === "in" ? traffic.simIn++ : traffic.simOut++),
       });
       runner.start();
       running.push({ name: "sim-runner", stop: () => runner.stop() });
@@ -144,14 +148,16 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
     }
 
     if (has("devices")) {
-      const parts = await startDevicesRole({
+      const devices = await startDevicesRole({
         config,
         bus: await bus("devices"),
         clock,
         logger: log,
         realTimeOfDayMs: realTimeOfDayMs(),
+        traffic,
       });
-      running.push(...parts);
+      running.push(...devices.components);
+      ports.hueMock = devices.hueMockPort;
     }
 
     if (has("cleaner")) {
@@ -182,6 +188,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         logger: log.child({ component: "cleaner" }),
         maps: new MapStore(path.resolve(config.mapsDir), log.child({ component: "maps" })),
       });
+      traffic.addProbe(() => cleaner.pending);
       await cleaner.start();
       running.push({ name: "cleaner", stop: () => cleaner.stop() });
     }
@@ -196,6 +203,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         bus: robotBus,
         clock,
         logger: log.child({ component: "robot" }),
+        traffic,
       });
       await adapter.start();
       running.push({ name: "robot", stop: () => adapter.stop() });
@@ -244,7 +252,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
       consoleLog.info({ url: `http://localhost:${ports.http}`, robot: topics.state(robotId) }, "console ready");
     }
 
-    return { config, clock, url, ports, activity: () => activity, sim, stop };
+    return { config, clock, url, ports, traffic, sim, connectBus: bus, stop };
   } catch (err) {
     await stop();
     throw err;

@@ -109,3 +109,42 @@ export const ClockSetSchema = z
   .object({ time: z.string().regex(/^([01]\d|2[0-3]):[0-5]\d(:[0-5]\d)?$/, 'must be a time of day "HH:MM" or "HH:MM:SS"') })
   .strict();
 export type ClockSet = z.infer<typeof ClockSetSchema>;
+
+/** Hue adapter → cleaner, console (retained on `ddr/devices/hueLamp/status`); the lamp never blocks cleaning */
+export const HueLampStatusSchema = z
+  .object({
+    /** false once the bridge has failed to answer for the lamp several times in a row */
+    reachable: z.boolean(),
+    /** the lamp's state as the bridge last confirmed it; null before the first answer */
+    on: z.boolean().nullable(),
+    /** a sentence for people about the last problem (unauthorized user, unknown light, no answer), or null */
+    error: z.string().max(300).nullable(),
+    ts,
+  })
+  .strict();
+export type HueLampStatus = z.infer<typeof HueLampStatusSchema>;
+
+/** embedded mock Hue bridge → console (retained on `ddr/devices/hueMock/lights`) */
+export const HueMockLightsSchema = z
+  .object({
+    lights: z.array(
+      z
+        .object({
+          id: z.string().max(8),
+          name: z.string().max(64),
+          on: z.boolean(),
+          bri: z.number().int().min(1).max(254),
+          reachable: z.boolean(),
+        })
+        .strict(),
+    ),
+    /** the link button was pressed less than 30 s ago: a POST /api now creates a user */
+    linkButton: z.boolean(),
+    ts,
+  })
+  .strict();
+export type HueMockLights = z.infer<typeof HueMockLightsSchema>;
+
+/** console → embedded mock Hue bridge: press the link button */
+export const HueLinkButtonSchema = z.object({ press: z.literal(true) }).strict();
+export type HueLinkButton = z.infer<typeof HueLinkButtonSchema>;

@@ -43,6 +43,12 @@ export const topics = {
   /** console → a virtual device: set its value (the simulated-devices panel) */
   deviceSet: (device: "thermometer" | "clock") => `ddr/devices/${device}/set`,
   ctrl: (target: CtrlTarget) => `ddr/ctrl/${target}`,
+  /** Hue adapter → cleaner, console (retained): whether the bridge answers for the lamp, its state, the last error */
+  hueLampStatus: () => "ddr/devices/hueLamp/status",
+  /** embedded mock Hue bridge → console (retained): its lights as the bridge holds them, the live lamp */
+  hueMockLights: () => "ddr/devices/hueMock/lights",
+  /** console → embedded mock Hue bridge: press its link button (pairing, `npm run hue:pair`) */
+  hueMockLinkButton: () => "ddr/devices/hueMock/linkbutton",
 } as const;
 
 /** Topic filters a logged-in browser may subscribe to (read-only, never publish). */

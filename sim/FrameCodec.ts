@@ -6,9 +6,13 @@ const SEPARATOR = ";";
 /** Default bound of a frame, and so of the decoder's buffer. */
 export const MAX_FRAME_CHARS = 64 * 1024;
 
-/** One frame as the server writes it: `;{json};\n` (the newline serves the line-reading Java clients). */
+/**
+ * One frame as the server writes it: `;{json};\n` (the newline serves the line-reading Java clients). A `;`
+ * can only occur inside a JSON string, where it is written as `\u003b`: the same value for any JSON parser,
+ * and no reader that splits on `;` (ours, the 2018 ones) ever sees a frame cut in two.
+ */
 export function encodeFrame(obj: unknown): string {
-  return `${SEPARATOR}${JSON.stringify(obj)}${SEPARATOR}\n`;
+  return `${SEPARATOR}${JSON.stringify(obj).replaceAll(SEPARATOR, "\\u003b")}${SEPARATOR}\n`;
 }
 
 /**

@@ -3,6 +3,7 @@ import type { Logger } from "../shared/logger.js";
 import { encodeFrame, FrameDecoder } from "./FrameCodec.js";
 import { eventToFrame, parseCommand, type SimFrame } from "./protocol.js";
 import type { SimRunner } from "./SimRunner.js";
+import type { WorldCommand } from "./simTypes.js";
 
 export interface SimTcpServerOptions {
   runner: SimRunner;
@@ -12,6 +13,8 @@ export interface SimTcpServerOptions {
   logger: Logger;
   /** a client that lets this much output pile up unread is dropped; default 1 MiB */
   maxBacklogBytes?: number;
+  /** told of every frame read and written (the composition root counts traffic with it) */
+  onFrame?: (direction: "in" | "out") => void;
 }
 
 /** Longest `reason` sent back for a refused input, so an echo of hostile input stays small. */
@@ -75,6 +78,7 @@ export class SimTcpServer {
     const decoder = new FrameDecoder();
     socket.on("data", (chunk: string) => {
       for (const frame of decoder.push(chunk)) {
+        this.opts.onFrame?.("in");
         if (!frame.ok) {
           this.reply(socket, frame.error);
           continue;
@@ -83,7 +87,7 @@ export class SimTcpServer {
         if (!cmd.ok) this.reply(socket, cmd.error, idIn(frame.value));
         else if (!this.opts.runner.isRunning())
           this.reply(socket, "the simulation is not running", cmd.value.id);
-        else this.opts.runner.command(cmd.value);
+        else this.command(socket, cmd.value);
       }
     });
     socket.on("error", (err) => this.log.debug({ peer, err: err.message }, "sim client socket error"));
@@ -100,6 +104,16 @@ export class SimTcpServer {
         socket,
         eventToFrame({ type: "sonar", at, name: s.name, distance: s.distance, axis: s.axis }),
       );
+    }
+  }
+
+  /** A command the World cannot take (it throws on what the protocol already refuses) is answered, not fatal. */
+  private command(socket: net.Socket, cmd: WorldCommand): void {
+    try {
+      this.opts.runner.command(cmd);
+    } catch (err) {
+      this.log.error({ err, cmd }, "sim command failed");
+      this.reply(socket, `command failed: ${(err as Error).message}`, cmd.id);
     }
   }
 
@@ -125,6 +139,7 @@ export class SimTcpServer {
       socket.destroy();
       return;
     }
+    this.opts.onFrame?.("out");
     socket.write(text);
   }
 }

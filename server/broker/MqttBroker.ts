@@ -7,6 +7,7 @@ import { WebSocketServer, createWebSocketStream, type WebSocket } from "ws";
 import type { Logger } from "../../shared/logger.js";
 import { BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
 import { topicMatches } from "../mqtt/MqttBus.js";
+import type { Traffic } from "../mqtt/Traffic.js";
 
 export interface Credential {
   username: string;
@@ -26,6 +27,8 @@ export interface MqttBrokerOptions {
   credentials: Credential[];
   /** largest PUBLISH payload accepted, bytes */
   maxPayloadBytes?: number;
+  /** counts routing to and from the clients for which `tracked(clientId)` holds (see Traffic) */
+  traffic?: { traffic: Traffic; tracked: (clientId: string) => boolean };
 }
 
 /** MQTT 3.1.1 §3.2.2.3 CONNACK return codes */
@@ -50,11 +53,6 @@ export class MqttBroker {
     this.maxPayload = opts.maxPayloadBytes ?? 64 * 1024;
   }
 
-  /** Called for every message the broker routes (tests use it to tell when the system has settled). */
-  onActivity(listener: () => void): void {
-    this.requireAedes().on("publish", () => listener());
-  }
-
   get port(): number {
     return this.boundPort;
   }
@@ -76,10 +74,22 @@ export class MqttBroker {
         // A null subscription makes aedes answer SUBACK 0x80 (failure) for this filter (§3.9.3).
         done(null, allowed ? sub : null);
       },
+      authorizeForward: (client, packet) => {
+        const t = this.opts.traffic;
+        if (t && t.tracked(client.id)) t.traffic.delivered++;
+        return packet;
+      },
+    });
+    const t = this.opts.traffic;
+    if (t) aedes.on("publish", (_packet, client) => {
+      if (client && t.tracked(client.id)) t.traffic.routed++;
     });
     this.aedes = aedes;
     aedes.on("clientError", (client, err) => log.debug({ client: client.id, err: err.message }, "client error"));
-    const tcp = net.createServer((socket) => aedes.handle(socket));
+    const tcp = net.createServer((socket) => {
+      socket.setNoDelay(true); // commands and events are small; never hold them back for Nagle
+      aedes.handle(socket);
+    });
     this.tcp = tcp;
     await new Promise<void>((resolve, reject) => {
       tcp.once("error", reject);

@@ -46,6 +46,7 @@ export class CleanerService {
   private queue: Promise<void> = Promise.resolve();
   private ticker: Timer | null = null;
   private lastPublished = "";
+  private queued = 0;
   private readonly settings: CleanerSettings;
 
   constructor(private readonly opts: CleanerServiceOptions) {
@@ -94,10 +95,17 @@ export class CleanerService {
     await this.queue;
   }
 
+  /** events waiting in the queue or being handled (the map load at START is asynchronous) */
+  get pending(): number {
+    return this.queued;
+  }
+
   private enqueue(make: () => SessionEvent | Promise<SessionEvent>): void {
+    this.queued++;
     this.queue = this.queue
       .then(async () => this.dispatch(await make()))
-      .catch((err: unknown) => this.opts.logger.error({ err: (err as Error).stack }, "cleaner event failed"));
+      .catch((err: unknown) => this.opts.logger.error({ err: (err as Error).stack }, "cleaner event failed"))
+      .finally(() => this.queued--);
   }
 
   private async dispatch(event: SessionEvent): Promise<void> {

@@ -6,7 +6,7 @@ import type { MqttBus } from "../mqtt/MqttBus.js";
 import { formatTimeOfDay, parseTimeOfDay } from "./timeOfDay.js";
 
 export interface VirtualClockSensorOptions {
-  bus: MqttBus;
+  bus: Pick<MqttBus, "subscribe" | "send">;
   clock: Clock;
   logger: Logger;
   /** time of day at start, ms since midnight */

@@ -3,23 +3,34 @@ import type { Logger } from "../../shared/logger.js";
 import { ThermometerSetSchema, type ThermometerReading } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
+import { constantProfile, MAX_CELSIUS, MIN_CELSIUS, type ThermometerProfile } from "./ThermometerProfile.js";
 
 export interface VirtualThermometerOptions {
-  bus: MqttBus;
+  bus: Pick<MqttBus, "subscribe" | "send">;
   clock: Clock;
   logger: Logger;
-  /** °C */
-  initial: number;
+  /** °C, the constant profile's value (ignored when `profile` is given) */
+  initial?: number;
+  /** how the temperature moves with time (constant, ramp, CSV); default constant at `initial` */
+  profile?: ThermometerProfile;
   periodMs?: number;
 }
 
-/** A simulated thermometer: publishes sensorEvent(thermometer, V) every second; settable over MQTT. */
+/**
+ * A simulated thermometer: publishes sensorEvent(thermometer, V) every second, following its profile on the
+ * injected clock. Setting a value (console, `ddr/devices/thermometer/set`) shifts the profile so it passes
+ * through that value now and goes on from there: a constant stays at it, a ramp keeps ramping from it.
+ */
 export class VirtualThermometer {
-  private value: number;
+  private readonly profile: ThermometerProfile;
+  private readonly startedAt: number;
+  /** the last set value and when, on the profile's time line (null: never set) */
+  private setPoint: { value: number; elapsed: number } | null = null;
   private timer: Timer | null = null;
 
   constructor(private readonly opts: VirtualThermometerOptions) {
-    this.value = opts.initial;
+    this.profile = opts.profile ?? constantProfile(opts.initial ?? 21.5);
+    this.startedAt = opts.clock.now();
   }
 
   async start(): Promise<void> {
@@ -33,20 +44,26 @@ export class VirtualThermometer {
     this.timer = null;
   }
 
+  /** °C now; right after a set, exactly the value set (the console waits for that reading) */
   get current(): number {
-    return this.value;
+    const elapsed = this.opts.clock.now() - this.startedAt;
+    const { profile, setPoint } = this;
+    const raw = setPoint
+      ? setPoint.value + (profile.valueAt(elapsed) - profile.valueAt(setPoint.elapsed))
+      : profile.valueAt(elapsed);
+    return Math.min(MAX_CELSIUS, Math.max(MIN_CELSIUS, raw));
   }
 
   set(value: number): void {
-    this.value = value;
-    this.opts.logger.info({ value }, "thermometer set");
+    this.setPoint = { value, elapsed: this.opts.clock.now() - this.startedAt };
+    this.opts.logger.info({ value, profile: this.profile.kind }, "thermometer set");
     this.publish();
   }
 
   private publish(): void {
     const reading: ThermometerReading = {
       origin: "thermometer",
-      value: this.value,
+      value: this.current,
       ts: Math.round(this.opts.clock.now()),
     };
     this.opts.bus.send(topics.sensor("thermometer"), reading, { retain: true });

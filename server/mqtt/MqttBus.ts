@@ -2,6 +2,7 @@ import mqtt, { type MqttClient } from "mqtt";
 import type { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
 import { parseJsonWith } from "../../shared/validation.js";
+import type { Traffic } from "./Traffic.js";
 
 export interface MqttBusOptions {
   url: string;
@@ -11,6 +12,8 @@ export interface MqttBusOptions {
   logger: Logger;
   /** retained message published by the broker if this client drops without saying goodbye */
   will?: { topic: string; payload: string; retain: boolean };
+  /** counts this client's messages (see Traffic) */
+  traffic?: Traffic;
 }
 
 type Handler = (topic: string, payload: Buffer) => void;
@@ -39,10 +42,15 @@ export class MqttBus {
       ...(will ? { will: { topic: will.topic, payload: Buffer.from(will.payload), retain: will.retain, qos: 1 } } : {}),
     });
     this.client = client;
-    client.on("message", (topic, payload) => this.dispatch(topic, payload));
+    client.on("message", (topic, payload) => {
+      if (this.opts.traffic) this.opts.traffic.received++;
+      this.dispatch(topic, payload);
+    });
     client.on("error", (err) => this.opts.logger.warn({ err: err.message }, "mqtt error"));
     // Re-subscribe after a broker restart; clean sessions forget subscriptions.
     client.on("connect", (ack) => {
+      // Small messages must not wait for Nagle's algorithm (up to 40 ms with delayed ACKs on Linux).
+      (client.stream as { setNoDelay?: (on: boolean) => void }).setNoDelay?.(true);
       if (!ack.sessionPresent && this.handlers.size > 0) void this.resubscribe();
     });
     await new Promise<void>((resolve, reject) => {
@@ -74,6 +82,7 @@ export class MqttBus {
   /** Publish a typed payload as JSON (QoS 1: commands and state must not be lost on a healthy link). */
   async publish(topic: string, payload: unknown, opts: { retain?: boolean; qos?: 0 | 1 } = {}): Promise<void> {
     const client = this.requireClient();
+    if (this.opts.traffic) this.opts.traffic.published++;
     await client.publishAsync(topic, JSON.stringify(payload), { qos: opts.qos ?? 1, retain: opts.retain ?? false });
   }
 

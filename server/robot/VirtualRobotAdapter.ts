@@ -6,6 +6,7 @@ import { topics } from "../../shared/topics.js";
 import { FrameDecoder } from "../../sim/FrameCodec.js";
 import { encodeCommand, moveToCommand, parseSimEvent, type SimFrame } from "../../sim/protocol.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
+import type { Traffic } from "../mqtt/Traffic.js";
 import type { RobotAdapter } from "./RobotAdapter.js";
 
 export interface VirtualRobotAdapterOptions {
@@ -18,6 +19,7 @@ export interface VirtualRobotAdapterOptions {
   /** first reconnect delay, doubled up to maxReconnectMs */
   reconnectMs?: number;
   maxReconnectMs?: number;
+  traffic?: Traffic;
 }
 
 /**
@@ -106,11 +108,13 @@ export class VirtualRobotAdapter implements RobotAdapter {
       this.opts.logger.warn({ seq: move.seq }, "move dropped: not connected to the sim");
       return;
     }
+    if (this.opts.traffic) this.opts.traffic.adapterOut++;
     socket.write(encodeCommand(moveToCommand(move)));
   }
 
   private receive(chunk: string): void {
     for (const frame of this.decoder.push(chunk)) {
+      if (this.opts.traffic) this.opts.traffic.adapterIn++;
       if (!frame.ok) {
         this.opts.logger.warn({ error: frame.error }, "bad frame from the sim");
         continue;

@@ -1,4 +1,4 @@
-import type { Page } from "@playwright/test";
+import type { Page, TestInfo } from "@playwright/test";
 import { ADMIN, expect } from "./fixtures.js";
 
 export interface Point {
@@ -75,10 +75,12 @@ export function framesDrawn(page: Page): Promise<number> {
   return page.evaluate(() => window.__ddr?.framesDrawn ?? 0);
 }
 
-export function latestSimRobot(page: Page): Promise<Point | null> {
+/** The drawn robot and the newest simulated one, read at the same instant. */
+export function drawnAndSimulated(page: Page): Promise<{ drawn: Point; sim: Point | null }> {
   return page.evaluate(() => {
-    const s = window.__ddr?.lastSnapshot;
-    return s ? { x: s.robot.x, y: s.robot.y } : null;
+    if (!window.__ddr) throw new Error("window.__ddr is not installed (is the dashboard open?)");
+    const s = window.__ddr.lastSnapshot;
+    return { drawn: window.__ddr.robot, sim: s ? { x: s.robot.x, y: s.robot.y } : null };
   });
 }
 
@@ -102,4 +104,15 @@ export async function waitUntilStill(page: Page, quietMs = 800, timeoutMs = 20_0
     }
   }
   throw new Error(`the drawn robot kept moving for ${timeoutMs} ms`);
+}
+
+/** Save a screenshot in this test's folder under test-results/ and attach it to the report. */
+export async function keepScreenshot(
+  testInfo: TestInfo,
+  name: string,
+  shoot: (path: string) => Promise<unknown>,
+): Promise<void> {
+  const path = testInfo.outputPath(name);
+  await shoot(path);
+  await testInfo.attach(name, { path, contentType: "image/png" });
 }

@@ -1,5 +1,13 @@
 import { expect, test } from "./fixtures.js";
-import { distance, drawnRobot, expectRoomDrawn, latestSimRobot, logIn, waitUntilStill } from "./helpers.js";
+import {
+  distance,
+  drawnAndSimulated,
+  drawnRobot,
+  expectRoomDrawn,
+  keepScreenshot,
+  logIn,
+  waitUntilStill,
+} from "./helpers.js";
 
 // A system of its own, so START finds the robot on its start-point.
 test.use({ systemLabel: "room-view" });
@@ -14,20 +22,20 @@ test("the drawn robot follows the simulated one", async ({ page }) => {
     .poll(async () => distance(await drawnRobot(page), before), { message: "tiles moved", timeout: 20_000 })
     .toBeGreaterThan(1);
 
-  // While it moves, the view runs a little behind the newest snapshot (it blends between two), never far.
+  // While it moves, the view runs a little behind the newest snapshot (it blends the last two), never far.
   for (let i = 0; i < 5; i++) {
-    const sim = await latestSimRobot(page);
+    const { drawn, sim } = await drawnAndSimulated(page);
     expect(sim, "a snapshot has arrived").not.toBeNull();
-    if (sim) expect(distance(await drawnRobot(page), sim), "drawn vs simulated while moving").toBeLessThan(2);
+    if (sim) expect(distance(drawn, sim), "tiles between drawn and simulated while moving").toBeLessThan(2);
     await page.waitForTimeout(150);
   }
 
   await page.locator("#stop").click();
   await expect(page.locator("#phase")).toHaveText("stopped");
-  const rest = await waitUntilStill(page);
-  const sim = await latestSimRobot(page);
-  expect(sim).not.toBeNull();
-  if (sim) expect(distance(rest, sim), "drawn vs simulated once settled").toBeLessThan(0.3);
+  await waitUntilStill(page);
+  const { drawn, sim } = await drawnAndSimulated(page);
+  expect(sim, "a snapshot has arrived").not.toBeNull();
+  if (sim) expect(distance(drawn, sim), "tiles between drawn and simulated once settled").toBeLessThan(0.3);
 });
 
 test.describe("on a phone", () => {
@@ -50,9 +58,8 @@ test.describe("on a phone", () => {
     expect(overflow, "no sideways scrolling").toBeLessThanOrEqual(0);
     await page.locator("#room").scrollIntoViewIfNeeded();
     await expectRoomDrawn(page);
-    await testInfo.attach("phone-dashboard.png", {
-      body: await page.screenshot({ fullPage: true }),
-      contentType: "image/png",
-    });
+    await keepScreenshot(testInfo, "phone-dashboard.png", (path) =>
+      page.screenshot({ path, fullPage: true }),
+    );
   });
 });

@@ -1,5 +1,13 @@
 import { expect, test } from "./fixtures.js";
-import { distance, drawnRobot, expectRoomDrawn, framesDrawn, logIn, waitUntilStill } from "./helpers.js";
+import {
+  distance,
+  drawnRobot,
+  expectRoomDrawn,
+  framesDrawn,
+  keepScreenshot,
+  logIn,
+  waitUntilStill,
+} from "./helpers.js";
 
 // A system of its own: START needs the robot on its start-point, which a previous run may have left.
 test.use({ systemLabel: "start-stop" });
@@ -22,10 +30,9 @@ test("START cleans and moves the robot, STOP halts it with reason user", async (
   await expect(page.locator("#phase")).toHaveText("idle");
 
   await expectRoomDrawn(page);
-  await testInfo.attach("room-idle.png", {
-    body: await page.locator("#room canvas").screenshot(),
-    contentType: "image/png",
-  });
+  await keepScreenshot(testInfo, "room-idle.png", (path) =>
+    page.locator("#room canvas").screenshot({ path }),
+  );
 
   const before = await drawnRobot(page);
   await page.locator("#start").click();
@@ -53,8 +60,5 @@ test("START cleans and moves the robot, STOP halts it with reason user", async (
     .toBeGreaterThan(frames + 30);
   expect(distance(await drawnRobot(page), rest)).toBeLessThan(0.01);
   await expect(page.locator("#phase")).toHaveText("stopped");
-  await testInfo.attach("room-stopped.png", {
-    body: await page.screenshot({ fullPage: true }),
-    contentType: "image/png",
-  });
+  await keepScreenshot(testInfo, "room-stopped.png", (path) => page.screenshot({ path, fullPage: true }));
 });

@@ -2,7 +2,7 @@ import { mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { VirtualClock } from "../../shared/clock.js";
-import type { RobotState } from "../../shared/state.js";
+import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import type { Config } from "../../server/config.js";
 import { startSystem, type System } from "../../server/system.js";
 import { ApiClient } from "./ApiClient.js";
@@ -15,17 +15,23 @@ export interface TestSystem {
   api: ApiClient;
   dataDir: string;
   mapsDir: string;
-  /** wait (real time, briefly) until no MQTT message or sim event has happened for a few event-loop turns */
+  /** wait (real time, briefly) until no message is on its way between the components */
   settle(): Promise<void>;
   /** advance virtual time timer by timer, settling in between, until `check` holds */
   runUntil(check: () => boolean | Promise<boolean>, opts?: { maxSimMs?: number; what?: string }): Promise<void>;
   /** advance virtual time by ms, settling at every timer on the way */
   runFor(ms: number): Promise<void>;
+  /** the robot's state over HTTP, as a console user sees it */
   state(robot?: string): Promise<RobotState>;
+  /** the robot's latest retained state over MQTT (cheap: for runUntil predicates) */
+  latest(robot?: string): RobotState;
   stop(): Promise<void>;
 }
 
-const turn = () => new Promise<void>((resolve) => setTimeout(resolve, 1));
+// One event-loop turn. The system counts every message on its way (Traffic); quiet means none in flight and
+// nothing new for a few turns (work that does not travel as a message, like a reply computed from one).
+const turn = () => new Promise<void>((resolve) => setImmediate(resolve));
+const QUIET_TURNS = 3;
 
 /**
  * The whole system in-process on random ports with a virtual clock, logged in as admin. Virtual time moves
@@ -54,14 +60,18 @@ export async function startTestSystem(overrides: Partial<Config> = {}): Promise<
     { clock },
   );
   const api = new ApiClient(system.url);
+  const states = new Map<string, RobotState>();
+  const watcher = await system.connectBus("test");
+  await watcher.subscribe("ddr/+/state", RobotStateSchema, (s) => states.set(s.robot, s));
 
   const settle = async () => {
-    let last = system.activity();
+    const traffic = system.traffic;
+    let last = traffic.total();
     let quiet = 0;
-    while (quiet < 3) {
+    while (quiet < QUIET_TURNS) {
       await turn();
-      const now = system.activity();
-      if (now === last) quiet++;
+      const now = traffic.total();
+      if (now === last && traffic.inFlight() === 0) quiet++;
       else {
         quiet = 0;
         last = now;
@@ -92,6 +102,12 @@ export async function startTestSystem(overrides: Partial<Config> = {}): Promise<
     return res.body;
   };
 
+  const latest = (robot = "ddr") => {
+    const s = states.get(robot);
+    if (!s) throw new Error(`no state of robot ${robot} yet`);
+    return s;
+  };
+
   await settle();
   return {
     system,
@@ -103,6 +119,7 @@ export async function startTestSystem(overrides: Partial<Config> = {}): Promise<
     runUntil,
     runFor,
     state,
+    latest,
     stop: async () => {
       await system.stop();
       await rm(root, { recursive: true, force: true });

@@ -50,7 +50,7 @@ describe("the whole system, in-process", () => {
   });
 
   it("starts idle at the start point, seen by sonar1", async () => {
-    await t.runUntil(async () => (await t.state()).conditions.sonar1 !== null, { what: "a sonar1 reading" });
+    await t.runUntil(() => t.latest().conditions.sonar1 !== null, { what: "a sonar1 reading" });
     const state = await t.state();
     expect(state.phase).toBe("idle");
     expect(state.pose).toEqual({ col: 0, row: 0, facing: "s" });
@@ -86,10 +86,10 @@ describe("the whole system, in-process", () => {
   it("STARTs, cleans (the simulated robot moves), and STOPs with reason user", async () => {
     const start = await t.api.json<{ accepted: boolean }>("POST", "/api/robots/ddr/start");
     expect(start).toEqual({ status: 202, body: { accepted: true } });
-    await t.runUntil(async () => (await t.state()).phase === "cleaning", { what: "phase cleaning" });
+    await t.runUntil(() => t.latest().phase === "cleaning", { what: "phase cleaning" });
     const sim = t.system.sim;
     if (!sim) throw new Error("no sim in this system");
-    await t.runUntil(async () => (await t.state()).moves >= 6, { what: "six moves" });
+    await t.runUntil(() => t.latest().moves >= 6, { what: "six moves" });
     const moved = sim.world.visitedGrid().join("").split("1").length - 1;
     expect(moved).toBeGreaterThan(1); // ground truth: the robot's centre entered more than its start tile
     const state: RobotState = await t.state();
@@ -98,7 +98,7 @@ describe("the whole system, in-process", () => {
 
     const stop = await t.api.json<{ accepted: boolean }>("POST", "/api/robots/ddr/stop");
     expect(stop.status).toBe(202);
-    await t.runUntil(async () => (await t.state()).phase === "stopped", { what: "phase stopped" });
+    await t.runUntil(() => t.latest().phase === "stopped", { what: "phase stopped" });
     const stopped = await t.state();
     expect(stopped.reason).toBe("user");
     await t.runFor(2000);

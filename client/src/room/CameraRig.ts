@@ -46,9 +46,9 @@ export class CameraRig {
   setMode(mode: CameraMode, robot: Vector3, headingRad: number): void {
     this.mode = mode;
     if (mode === "top") return this.topView();
-    const behind = new Vector3(0, 0, 2.6).applyAxisAngle(new Vector3(0, 1, 0), headingRad);
+    const behind = new Vector3(0, 0, 3.4).applyAxisAngle(new Vector3(0, 1, 0), headingRad);
     this.controls.target.copy(robot);
-    this.camera.position.copy(robot).add(behind).setY(2.4);
+    this.camera.position.copy(robot).add(behind).setY(3);
     this.followed.copy(robot);
     this.controls.update();
   }

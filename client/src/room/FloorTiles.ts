@@ -4,7 +4,7 @@ import {
   InstancedMesh,
   Matrix4,
   Mesh,
-  MeshStandardMaterial,
+  MeshBasicMaterial,
   PlaneGeometry,
   type Object3D,
 } from "three";
@@ -14,7 +14,8 @@ const TILE_GAP = 0.06;
 
 /**
  * The floor: one instanced quad per tile (a 400×400 room stays one draw call), coloured by the cleaner's map
- * (RobotState.map rows of 0/1/x/t/p), over a darker base that shows as the grout between tiles.
+ * (RobotState.map rows of 0/1/x/t/p), over a darker base that shows as the grout between tiles. Unlit, so a
+ * tile shows exactly its legend colour (and the floor, most of the picture, is cheap to draw).
  */
 export class FloorTiles {
   readonly object: Object3D;
@@ -28,14 +29,14 @@ export class FloorTiles {
   ) {
     const group = new Group();
     group.name = "floor";
-    const base = new Mesh(new PlaneGeometry(cols, rows), new MeshStandardMaterial({ color: "#5b5347" }));
+    const base = new Mesh(new PlaneGeometry(cols, rows), new MeshBasicMaterial({ color: "#5b5347" }));
     base.rotation.x = -Math.PI / 2;
     base.position.set(cols / 2, -0.002, rows / 2);
     group.add(base);
 
     const quad = new PlaneGeometry(1 - TILE_GAP, 1 - TILE_GAP);
     quad.rotateX(-Math.PI / 2);
-    this.tiles = new InstancedMesh(quad, new MeshStandardMaterial({ color: "#ffffff" }), cols * rows);
+    this.tiles = new InstancedMesh(quad, new MeshBasicMaterial({ color: "#ffffff" }), cols * rows);
     const place = new Matrix4();
     for (let row = 0; row < rows; row++) {
       for (let col = 0; col < cols; col++) {

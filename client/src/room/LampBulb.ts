@@ -2,7 +2,7 @@ import {
   CylinderGeometry,
   Group,
   Mesh,
-  MeshStandardMaterial,
+  MeshLambertMaterial,
   PointLight,
   SphereGeometry,
   type Object3D,
@@ -22,7 +22,7 @@ const LOOK: Record<LampState, { color: string; emissive: string; intensity: numb
  */
 export class LampBulb {
   readonly object: Object3D;
-  private readonly material = new MeshStandardMaterial({ roughness: 0.3 });
+  private readonly material = new MeshLambertMaterial({});
   private readonly light = new PointLight("#ffd84a", 0, 8, 1.5);
   private state: LampState | null = null;
 
@@ -32,7 +32,7 @@ export class LampBulb {
     group.position.set(cols + 0.7, 0, -0.7);
     const pole = new Mesh(
       new CylinderGeometry(0.04, 0.06, 1.2, 12),
-      new MeshStandardMaterial({ color: "#444" }),
+      new MeshLambertMaterial({ color: "#444" }),
     );
     pole.position.y = 0.6;
     group.add(pole);

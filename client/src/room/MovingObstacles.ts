@@ -1,4 +1,4 @@
-import { Group, Mesh, MeshStandardMaterial, SphereGeometry, type Object3D } from "three";
+import { Group, Mesh, MeshLambertMaterial, SphereGeometry, type Object3D } from "three";
 
 export interface MovingBox {
   name: string;
@@ -14,7 +14,7 @@ export class MovingObstacles {
   readonly object: Object3D;
   private readonly bodies = new Map<string, Mesh>();
   private readonly geometry = new SphereGeometry(0.5, 24, 16);
-  private readonly material = new MeshStandardMaterial({ color: "#e0457b", roughness: 0.5 });
+  private readonly material = new MeshLambertMaterial({ color: "#e0457b" });
 
   constructor() {
     this.object = new Group();

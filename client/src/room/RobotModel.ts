@@ -1,4 +1,4 @@
-import { ConeGeometry, CylinderGeometry, Group, Mesh, MeshStandardMaterial, type Object3D } from "three";
+import { ConeGeometry, CylinderGeometry, Group, Mesh, MeshLambertMaterial, type Object3D } from "three";
 import { headingToRotationY } from "./coords.js";
 
 const BODY_RADIUS = 0.4;
@@ -15,13 +15,13 @@ export class RobotModel {
     group.name = "robot";
     const body = new Mesh(
       new CylinderGeometry(BODY_RADIUS, BODY_RADIUS, BODY_HEIGHT, 40),
-      new MeshStandardMaterial({ color: "#e23b3b", metalness: 0.2, roughness: 0.5 }),
+      new MeshLambertMaterial({ color: "#e23b3b" }),
     );
     body.position.y = BODY_HEIGHT / 2 + 0.02;
     group.add(body);
 
     // Built facing -z (north); the group's rotation turns it to the heading.
-    const marker = new Mesh(new ConeGeometry(0.13, 0.34, 20), new MeshStandardMaterial({ color: "#ffd23f" }));
+    const marker = new Mesh(new ConeGeometry(0.13, 0.34, 20), new MeshLambertMaterial({ color: "#ffd23f" }));
     marker.rotation.x = -Math.PI / 2;
     marker.position.set(0, BODY_HEIGHT + 0.08, -BODY_RADIUS * 0.45);
     marker.name = "heading";

@@ -1,4 +1,12 @@
-import { BoxGeometry, Group, Mesh, MeshStandardMaterial, RingGeometry, type Object3D } from "three";
+import {
+  BoxGeometry,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  RingGeometry,
+  type Object3D,
+} from "three";
 import type { Scene } from "../../../shared/scene.js";
 
 const WALL_HEIGHT = 0.5;
@@ -12,7 +20,7 @@ export function buildRoomShell(scene: Scene): Object3D {
   const { cols, rows } = scene.room;
   const group = new Group();
   group.name = "room-shell";
-  const wallMaterial = new MeshStandardMaterial({ color: "#d9dde3" });
+  const wallMaterial = new MeshLambertMaterial({ color: "#d9dde3" });
   const t = WALL_THICKNESS;
   const walls: Array<[number, number, number, number]> = [
     // [centre x, centre z, length along x, length along z]
@@ -33,7 +41,7 @@ export function buildRoomShell(scene: Scene): Object3D {
 }
 
 function marker(cell: { col: number; row: number }, color: string, name: string): Object3D {
-  const ring = new Mesh(new RingGeometry(0.3, 0.42, 32), new MeshStandardMaterial({ color }));
+  const ring = new Mesh(new RingGeometry(0.3, 0.42, 32), new MeshBasicMaterial({ color }));
   ring.rotation.x = -Math.PI / 2;
   ring.position.set(cell.col + 0.5, 0.004, cell.row + 0.5);
   ring.name = name;

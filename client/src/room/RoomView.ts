@@ -70,8 +70,12 @@ export class RoomView {
   start(): boolean {
     if (this.renderer) return true;
     try {
-      // preserveDrawingBuffer lets tests (and screenshots) read the canvas pixels after a frame.
-      this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+      // preserveDrawingBuffer lets tests (and screenshots) read the canvas pixels after a frame. Multisampling
+      // is skipped on high-density screens, where it costs the most and shows the least.
+      this.renderer = new WebGLRenderer({
+        antialias: window.devicePixelRatio < 2,
+        preserveDrawingBuffer: true,
+      });
     } catch {
       return false;
     }

@@ -12,22 +12,34 @@ interface Entry {
 }
 
 /**
- * Smooth motion from snapshots that arrive ~20 times a second: the view is drawn `delayMs` in the past and
- * blends the two snapshots around that instant, so the robot glides at display rate instead of jumping
- * from one snapshot to the next. Pure: the caller passes the local time (performance.now()).
+ * Smooth motion from snapshots that arrive ~20 times a second (more when the simulation runs faster than
+ * real time): the view is drawn a little in the past and blends the two snapshots around that instant, so
+ * the robot glides at display rate instead of jumping from one snapshot to the next. The delay follows the
+ * arrival rate (about two intervals), so a fast stream lags less. Pure: the caller passes the local time
+ * (performance.now()).
  */
 export class SnapshotInterpolator {
   private entries: Entry[] = [];
+  private interval = 50; // ms between arrivals, smoothed
 
   constructor(
-    private readonly delayMs = 100,
+    private readonly minDelayMs = 30,
+    private readonly maxDelayMs = 200,
     private readonly capacity = 64,
   ) {}
+
+  /** How far in the past the view is drawn, ms. */
+  get delayMs(): number {
+    return Math.min(this.maxDelayMs, Math.max(this.minDelayMs, 2.2 * this.interval));
+  }
 
   push(snapshot: SimSnapshot, at: number): void {
     const last = this.entries[this.entries.length - 1];
     // Simulated time going backwards means the simulator restarted: forget the old run.
     if (last && snapshot.t < last.snapshot.t) this.entries = [];
+    // A pause (nothing moving, so nothing sent) says nothing about the rate.
+    const gap = last ? at - last.at : Infinity;
+    if (gap < 500) this.interval += (gap - this.interval) * 0.1;
     this.entries.push({ at, snapshot });
     if (this.entries.length > this.capacity) this.entries.splice(0, this.entries.length - this.capacity);
   }

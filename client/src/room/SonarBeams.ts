@@ -1,4 +1,4 @@
-import { BoxGeometry, Group, Mesh, MeshBasicMaterial, MeshStandardMaterial, type Object3D } from "three";
+import { BoxGeometry, Group, Mesh, MeshBasicMaterial, MeshLambertMaterial, type Object3D } from "three";
 import type { SonarSpec } from "../../../shared/scene.js";
 import { facingVector } from "./coords.js";
 
@@ -20,7 +20,7 @@ export class SonarBeams {
   constructor(sonars: readonly SonarSpec[], cols: number, rows: number) {
     const group = new Group();
     group.name = "sonars";
-    const bodyMaterial = new MeshStandardMaterial({ color: "#1f3b73" });
+    const bodyMaterial = new MeshLambertMaterial({ color: "#1f3b73" });
     for (const s of sonars) {
       const { dx, dy } = facingVector(s.facing);
       const body = new Mesh(new BoxGeometry(0.3, 0.3, 0.3), bodyMaterial);

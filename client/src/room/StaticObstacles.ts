@@ -1,4 +1,4 @@
-import { BoxGeometry, Group, Mesh, MeshStandardMaterial, type Object3D } from "three";
+import { BoxGeometry, Group, Mesh, MeshLambertMaterial, type Object3D } from "three";
 import type { StaticObstacle } from "../../../shared/scene.js";
 
 const HEIGHT = 0.7;
@@ -15,7 +15,7 @@ export class StaticObstacles {
   constructor(obstacles: readonly StaticObstacle[]) {
     const group = new Group();
     group.name = "static-obstacles";
-    const material = new MeshStandardMaterial({ color: "#8a5a34", roughness: 0.8 });
+    const material = new MeshLambertMaterial({ color: "#8a5a34" });
     for (const o of obstacles) {
       const box = new Mesh(new BoxGeometry(o.w, HEIGHT, o.h), material);
       box.position.set(o.x + o.w / 2, HEIGHT / 2, o.y + o.h / 2);

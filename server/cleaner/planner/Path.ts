@@ -4,10 +4,12 @@ import type { Cell, Pose } from "../../../shared/tiles.js";
 /** The moves a plan is made of: forward one tile, turn 90° left, turn 90° right. */
 export type DriveMove = Extract<MoveKind, "w" | "a" | "d">;
 
-/** What one move costs the planner; both must be >= 0 and forward > 0. */
+/** What one move costs the planner; all >= 0 and forward > 0. */
 export interface MoveCosts {
   readonly forward: number;
   readonly turn: number;
+  /** extra cost of driving onto a p tile (a suspected obstacle), so paths go round it unless it is the goal */
+  readonly suspect?: number;
 }
 
 export const DEFAULT_COSTS: MoveCosts = { forward: 1, turn: 1 };
@@ -34,4 +36,7 @@ export function assertCosts(costs: MoveCosts): void {
     throw new RangeError(`the cost of a forward move must be a finite number > 0, got ${costs.forward}`);
   if (!(costs.turn >= 0) || !Number.isFinite(costs.turn))
     throw new RangeError(`the cost of a turn must be a finite number >= 0, got ${costs.turn}`);
+  const suspect = costs.suspect ?? 0;
+  if (!(suspect >= 0) || !Number.isFinite(suspect))
+    throw new RangeError(`the extra cost of a suspected tile must be a finite number >= 0, got ${suspect}`);
 }

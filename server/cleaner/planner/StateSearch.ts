@@ -6,6 +6,7 @@ import { isWalkableCode, type TileMap } from "./TileMap.js";
 /** Facing index i is FACINGS[i] (n e s w): turning right is +1, left is +3 (mod 4). */
 const DC = [0, 1, 0, -1] as const;
 const DR = [-1, 0, 1, 0] as const;
+const SUSPECT = "p".charCodeAt(0);
 const VIA_FORWARD = 1;
 const VIA_LEFT = 2;
 const VIA_RIGHT = 3;
@@ -49,17 +50,18 @@ export class StateSearch {
   }
 
   /**
-   * Search from `from` for tiles where `isGoal` holds. Returns the goal states reached at the optimal cost:
-   * the first one only, or with `allTies` every goal state of that same cost (Dijkstra, estimate null).
+   * Search from `from` for the goal state with the lowest score. `score(tile, g)` is Infinity when the tile
+   * is no goal, else at least `g` (the path cost), so the search stops once no cheaper state is left:
+   * `g` itself gives the nearest goal, `g` plus a penalty lets a strategy rank goals. Returns -1 when no
+   * goal is reachable.
    */
   run(
     map: TileMap,
     from: Pose,
-    isGoal: (cell: number) => boolean,
+    score: (tile: number, g: number) => number,
     estimate: Estimate,
     costs: MoveCosts,
-    allTies = false,
-  ): number[] {
+  ): number {
     const { cols, rows, cells } = map;
     const gen = this.nextGen();
     const { g, parent, via, seen, closed, heap } = this;
@@ -69,8 +71,9 @@ export class StateSearch {
     g[start] = 0;
     parent[start] = -1;
     heap.push(start, estimate ? estimate(start >> 2, start & 3) : 0, 0);
-    const found: number[] = [];
-    let best = Infinity;
+    const suspect = costs.suspect ?? 0;
+    let best = -1;
+    let bestScore = Infinity;
     const relax = (s: number, to: number, cost: number, how: number): void => {
       if (seen[to] === gen && cost >= (g[to] as number)) return;
       seen[to] = gen;
@@ -80,30 +83,30 @@ export class StateSearch {
       // ties on f go to the deeper state, which finds the goal with fewer expansions
       heap.push(to, cost + (estimate ? estimate(to >> 2, to & 3) : 0), -cost);
     };
-    while (heap.size > 0) {
-      if (heap.peekKey() > best + 1e-9) break;
+    while (heap.size > 0 && heap.peekKey() < bestScore) {
       const s = heap.pop();
       if (closed[s] === gen) continue;
       closed[s] = gen;
       const cell = s >> 2;
       const f = s & 3;
       const gs = g[s] as number;
-      if (isGoal(cell)) {
-        best = Math.min(best, gs);
-        found.push(s);
-        if (!allTies) break;
-        continue;
+      const sc = score(cell, gs);
+      if (sc < bestScore) {
+        bestScore = sc;
+        best = s;
       }
       const col = (cell % cols) + (DC[f] as number);
       const row = ((cell / cols) | 0) + (DR[f] as number);
       if (col >= 0 && row >= 0 && col < cols && row < rows) {
         const ahead = row * cols + col;
-        if (isWalkableCode(cells.charCodeAt(ahead))) relax(s, ahead * 4 + f, gs + costs.forward, VIA_FORWARD);
+        const code = cells.charCodeAt(ahead);
+        if (isWalkableCode(code))
+          relax(s, ahead * 4 + f, gs + costs.forward + (code === SUSPECT ? suspect : 0), VIA_FORWARD);
       }
       relax(s, cell * 4 + ((f + 3) & 3), gs + costs.turn, VIA_LEFT);
       relax(s, cell * 4 + ((f + 1) & 3), gs + costs.turn, VIA_RIGHT);
     }
-    return found;
+    return best;
   }
 
   /** The path from the search's start to `state`, one of the states `run` just returned. */

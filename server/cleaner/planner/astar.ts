@@ -40,18 +40,18 @@ export function plan(
   costs: MoveCosts = DEFAULT_COSTS,
 ): Path | null {
   assertCosts(costs);
-  let isGoal: (cell: number) => boolean;
+  let score: (tile: number, g: number) => number;
   let estimate: Estimate = null;
   if (typeof goal === "function") {
-    isGoal = (cell) => goal(map.cellAt(cell));
+    score = (tile, g) => (goal(map.cellAt(tile)) ? g : Infinity);
   } else {
     if (!map.contains(goal)) return null;
     const target = map.index(goal);
-    isGoal = (cell) => cell === target;
+    score = (tile, g) => (tile === target ? g : Infinity);
     estimate = towards(map, goal, costs);
   }
   return StateSearch.with(map.size, (search) => {
-    const [state] = search.run(map, from, isGoal, estimate, costs);
-    return state === undefined ? null : search.path(map, from, state);
+    const state = search.run(map, from, score, estimate, costs);
+    return state < 0 ? null : search.path(map, from, state);
   });
 }

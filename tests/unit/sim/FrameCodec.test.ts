@@ -14,18 +14,28 @@ describe("FrameCodec", () => {
     expect(encodeFrame({ type: "webpage-ready", arg: {} })).toBe(';{"type":"webpage-ready","arg":{}};\n');
   });
 
+  it("escapes a ; inside a string, so the frame survives a reader that splits on ;", () => {
+    const value = { type: "error", arg: { reason: "a: bad; b: worse" } };
+    const text = encodeFrame(value);
+    expect(text.slice(1, -2)).not.toContain(";");
+    expect(values(new FrameDecoder().push(text))).toEqual([value]);
+    expect(JSON.parse(text.split(";")[1] ?? "")).toEqual(value); // the 2018 Java way: readLine().split(";")[1]
+  });
+
   it("decodes several frames in one chunk", () => {
     expect(values(new FrameDecoder().push(wire))).toEqual([a, b]);
   });
 
-  it.each(Array.from({ length: wire.length - 1 }, (_, i) => i + 1))(
-    "reassembles frames split at offset %i",
-    (cut) => {
+  it("reassembles frames split at every possible offset", () => {
+    for (let cut = 1; cut < wire.length; cut++) {
       const d = new FrameDecoder();
-      expect(values([...d.push(wire.slice(0, cut)), ...d.push(wire.slice(cut))])).toEqual([a, b]);
-      expect(d.pendingChars()).toBe(0);
-    },
-  );
+      expect(values([...d.push(wire.slice(0, cut)), ...d.push(wire.slice(cut))]), `cut at ${cut}`).toEqual([
+        a,
+        b,
+      ]);
+      expect(d.pendingChars()).toBe(1); // the trailing newline, trimmed away with the next frame
+    }
+  });
 
   it("reassembles frames fed byte by byte", () => {
     const d = new FrameDecoder();

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { measure, SONAR_MIN_INTERVAL_MS } from "../../../sim/SonarBank.js";
+import { measure } from "../../../sim/SonarBank.js";
 import { only, runScript, worldOf } from "./simTestScenes.js";
 
 describe("World sonars", () => {
@@ -38,10 +38,8 @@ describe("World sonars", () => {
     const atRest = sonar.at(-1);
     expect(atRest).toEqual({ type: "sonar", at: 2000, name: "sonar1", distance: 4.5, axis: "y" });
     const moving = sonar.slice(0, -1);
-    expect(moving.length).toBeGreaterThanOrEqual(15);
-    for (let i = 1; i < moving.length; i++) {
-      expect((moving[i]?.at ?? 0) - (moving[i - 1]?.at ?? 0)).toBeGreaterThanOrEqual(SONAR_MIN_INTERVAL_MS);
-    }
+    // the first change at the first check point, then every 100 ms: 10, 110, …, 1910
+    expect(moving.map((e) => e.at)).toEqual(Array.from({ length: 20 }, (_, i) => 10 + 100 * i));
     for (const e of moving) expect(e.distance).toBe(Math.round((0.5 + 0.002 * e.at) * 100) / 100);
   });
 

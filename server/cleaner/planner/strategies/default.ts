@@ -1,7 +1,8 @@
-import type { Pose } from "../../../../shared/tiles.js";
+import { FACING_DELTA, type Pose } from "../../../../shared/tiles.js";
+import { plan } from "../astar.js";
 import { nearest } from "../nearest.js";
-import type { ObstacleLedger } from "../ObstacleLedger.js";
 import { DEFAULT_COSTS, type MoveCosts, type Path } from "../Path.js";
+import { reachable } from "../reachable.js";
 import type { TileMap } from "../TileMap.js";
 import type { GoalStrategy, StrategyInput, StrategyOutcome } from "./GoalStrategy.js";
 import { Lanes } from "./Lanes.js";
@@ -9,54 +10,96 @@ import { RecheckPolicy } from "./RecheckPolicy.js";
 
 export interface DefaultStrategyOptions {
   costs?: MoveCosts;
-  /** failed rechecks a tile may have before it is x for good (default 3) */
   maxRechecks?: number;
-  /** back-off before a bumped tile is re-checked, doubled at each further bump (default 2000 ms) */
   recheckBackoffMs?: number;
+  lanePenalty?: number;
+  straight?: boolean;
+  alpha?: number;
+  recheckPenalty?: number;
+  inPlace?: boolean;
 }
 
 const ZERO = "0".charCodeAt(0);
 const SUSPECT = "p".charCodeAt(0);
 
-function goal(path: Path, pose: Pose, recheck: boolean): StrategyOutcome["decision"] {
+interface Tuning {
+  W: number;
+  alpha: number;
+  P0: number;
+  straight: boolean;
+  inPlace: boolean;
+}
+
+function decide(path: Path, pose: Pose, map: TileMap): StrategyOutcome["decision"] {
   const end = path.poses[path.poses.length - 1] ?? pose;
-  return { kind: "goal", goal: { col: end.col, row: end.row }, path, recheck };
+  return { kind: "goal", goal: { col: end.col, row: end.row }, path, recheck: map.get(end) === "p" };
 }
 
-/** The p tile to re-check: the fewest bumps first (a tile that keeps failing waits), then the nearest. */
-function nearestRecheck(map: TileMap, pose: Pose, ledger: ObstacleLedger, costs: MoveCosts): Path | null {
-  const levels = new Set<number>();
-  for (let i = map.cells.indexOf("p"); i >= 0; i = map.cells.indexOf("p", i + 1)) levels.add(ledger.bumps(i));
-  for (const level of [...levels].sort((a, b) => a - b)) {
-    const path = nearest(map, pose, (i) => map.cells.charCodeAt(i) === SUSPECT && ledger.bumps(i) === level, costs);
-    if (path) return path;
+function nextGoal(input: StrategyInput, map: TileMap, lanes: Lanes, rechecks: RecheckPolicy, costs: MoveCosts, t: Tuning): StrategyOutcome["decision"] | null {
+  const { pose, memory, now } = input;
+  const { cols, cells } = map;
+  const { dc, dr } = FACING_DELTA[pose.facing];
+  const ahead = { col: pose.col + dc, row: pose.row + dr };
+  const aheadState = map.contains(ahead) ? map.get(ahead) : null;
+  if (t.straight && lanes.runsAlong(pose.facing) && aheadState === "0") {
+    const path = plan(map, pose, ahead, costs);
+    if (path) return decide(path, pose, map);
   }
-  return null;
+  const mask = reachable(map, pose);
+  let first = Infinity;
+  let suspects = 0;
+  for (let i = 0; i < cells.length; i++) {
+    if (mask[i] !== 1) continue;
+    const code = cells.charCodeAt(i);
+    if (code === ZERO) first = Math.min(first, lanes.laneOf(i % cols, (i / cols) | 0));
+    else if (code === SUSPECT) suspects++;
+  }
+  if (first === Infinity && t.inPlace && aheadState === "t") {
+    const until = rechecks.dueAt(memory.ledger, map.index(ahead));
+    if (until > now) return { kind: "wait", until };
+  }
+  if (first === Infinity && suspects === 0) return null;
+  const path = nearest(
+    map,
+    pose,
+    (i, g) => {
+      const code = cells.charCodeAt(i);
+      if (code === SUSPECT) return g + t.P0;
+      if (code !== ZERO) return Infinity;
+      const c = i % cols;
+      let open = 0;
+      if (c > 0 && cells.charCodeAt(i - 1) === ZERO) open++;
+      if (c < cols - 1 && cells.charCodeAt(i + 1) === ZERO) open++;
+      if (cells.charCodeAt(i - cols) === ZERO) open++;
+      if (cells.charCodeAt(i + cols) === ZERO) open++;
+      return g + t.W * (lanes.laneOf(c, (i / cols) | 0) - first) + t.alpha * open;
+    },
+    costs,
+  );
+  return path ? decide(path, pose, map) : null;
 }
 
-/**
- * Our strategy. Lanes while the floor around the robot is open; else the nearest 0 by path cost (turns
- * count), only ever through walkable tiles, so a 0 the known map encloses is never a goal. No 0 reachable:
- * re-check suspected tiles (p first, fewest bumps first; then every t whose back-off is over becomes p).
- * Nothing left: done, and the session heads for the end-point.
- */
 export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrategy {
-  const costs = options.costs ?? DEFAULT_COSTS;
+  const costs = options.costs ?? { ...DEFAULT_COSTS, suspect: 2 };
   const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 2000);
+  const tuning: Tuning = {
+    W: options.lanePenalty ?? 0,
+    alpha: options.alpha ?? 0.5,
+    P0: options.recheckPenalty ?? 4,
+    straight: options.straight ?? true,
+    inPlace: options.inPlace ?? true,
+  };
   return {
     name: "default",
     costs,
     rechecks,
     next(input: StrategyInput): StrategyOutcome {
-      const { pose, memory, now } = input;
+      const { memory, now } = input;
       const lanes = Lanes.forRoom(input.room);
-      let map = input.map;
+      let map = rechecks.recheckDue(input.map, memory.ledger, now).map;
       for (;;) {
-        const cells = map.cells;
-        const clean = lanes.step(map, pose, costs) ?? nearest(map, pose, (i) => cells.charCodeAt(i) === ZERO, costs);
-        if (clean) return { map, memory, decision: goal(clean, pose, false) };
-        const recheck = nearestRecheck(map, pose, memory.ledger, costs);
-        if (recheck) return { map, memory, decision: goal(recheck, pose, true) };
+        const decision = nextGoal(input, map, lanes, rechecks, costs, tuning);
+        if (decision) return { map, memory, decision };
         const due = rechecks.recheckDue(map, memory.ledger, now);
         if (due.rechecked === 0)
           return { map, memory, decision: due.nextDue === null ? { kind: "done" } : { kind: "wait", until: due.nextDue } };

@@ -1,0 +1,114 @@
+/**
+ * `npm run robot:emulate`: a physical robot, emulated on top of the sim (docs/physical-robot.md). Run the
+ * system with ROBOT=physical, then this: it connects to the broker as the robot, to the sim as its body, and
+ * prints its LED as the blinker drives it. A process entry like server/main.ts: it reads the environment
+ * (the same variables as the system: MQTT_URL or MQTT_HOST/MQTT_PORT, MQTT_USERNAME/MQTT_PASSWORD or
+ * DATA_DIR's generated secrets, SIM_HOST, SIM_PORT, ROBOT_ID) and its flags, which win.
+ */
+import { existsSync } from "node:fs";
+import path from "node:path";
+import { parseArgs } from "node:util";
+import { RealClock } from "../../shared/clock.js";
+import { topics } from "../../shared/topics.js";
+import { ConfigError, loadConfig } from "../config.js";
+import { loadOrCreateSecrets } from "../credentials.js";
+import { createLogger } from "../logger.js";
+import { MqttBus } from "../mqtt/MqttBus.js";
+import { PhysicalRobotEmulator } from "../robot/PhysicalRobotEmulator.js";
+
+const USAGE = `usage: npm run robot:emulate -- [--robot ID] [--mqtt-url mqtt://HOST:PORT] [--sim-host HOST] [--sim-port PORT]
+
+Start the system with ROBOT=physical first (same DATA_DIR, or MQTT_USERNAME and MQTT_PASSWORD).
+`;
+
+async function main(): Promise<number> {
+  let flags;
+  try {
+    flags = parseArgs({
+      options: {
+        robot: { type: "string" },
+        "mqtt-url": { type: "string" },
+        "sim-host": { type: "string" },
+        "sim-port": { type: "string" },
+        help: { type: "boolean" },
+      },
+      strict: true,
+    }).values;
+  } catch (err) {
+    process.stderr.write(`robot:emulate: ${(err as Error).message}\n${USAGE}`);
+    return 2;
+  }
+  if (flags.help) {
+    process.stdout.write(USAGE);
+    return 0;
+  }
+  let config;
+  try {
+    config = loadConfig({
+      ...process.env,
+      ...(flags.robot ? { ROBOT_ID: flags.robot } : {}),
+      ...(flags["mqtt-url"] ? { MQTT_URL: flags["mqtt-url"] } : {}),
+      ...(flags["sim-host"] ? { SIM_HOST: flags["sim-host"] } : {}),
+      ...(flags["sim-port"] ? { SIM_PORT: flags["sim-port"] } : {}),
+    });
+  } catch (err) {
+    if (err instanceof ConfigError) {
+      process.stderr.write(`robot:emulate: bad configuration: ${err.message}\n`);
+      return 2;
+    }
+    throw err;
+  }
+  let account: { username: string; password: string };
+  if (config.mqttUsername && config.mqttPassword) account = { username: config.mqttUsername, password: config.mqttPassword };
+  else if (existsSync(path.join(config.dataDir, "secrets.json"))) account = (await loadOrCreateSecrets(config.dataDir)).mqtt;
+  else {
+    process.stderr.write(`robot:emulate: no MQTT account: set MQTT_USERNAME and MQTT_PASSWORD, or DATA_DIR to the system's\n`);
+    return 2;
+  }
+
+  const log = createLogger(config.logLevel).child({ component: "robot-emulator" });
+  const clock = new RealClock(config.simSpeed);
+  const robotId = config.robotId;
+  const mqttUrl = config.mqttUrl ?? `mqtt://${config.mqttHost === "0.0.0.0" ? "127.0.0.1" : config.mqttHost}:${config.mqttPort}`;
+  const bus = new MqttBus({
+    url: mqttUrl,
+    clientId: `ddr-robot-${robotId}-${process.pid}`,
+    ...account,
+    logger: log.child({ part: "mqtt" }),
+    // docs/physical-robot.md §2: the broker tells the cleaner when the robot vanishes without a goodbye.
+    will: { topic: topics.event(robotId), payload: JSON.stringify({ type: "connection", connected: false }), retain: false },
+  });
+  await bus.start();
+  const simHost = config.simHost === "0.0.0.0" ? "127.0.0.1" : config.simHost;
+  const emulator = new PhysicalRobotEmulator({
+    robotId,
+    simHost,
+    simPort: config.simPort,
+    bus,
+    clock,
+    logger: log,
+    onLed: (on) => process.stdout.write(`${new Date().toISOString()} LED ${on ? "on" : "off"}\n`),
+  });
+  await emulator.start();
+  process.stdout.write(`robot ${robotId} emulated: MQTT ${mqttUrl}, body = sim ${simHost}:${config.simPort}\n`);
+
+  await new Promise<void>((resolve) => {
+    process.once("SIGINT", resolve);
+    process.once("SIGTERM", resolve);
+  });
+  await emulator.stop();
+  await bus.stop();
+  const changes = emulator.ledHistory.length;
+  process.stdout.write(`LED: ${changes} change${changes === 1 ? "" : "s"}, last ${emulator.led === null ? "never set" : emulator.led ? "on" : "off"}\n`);
+  return 0;
+}
+
+main().then(
+  (code) => {
+    process.exitCode = code;
+  },
+  (err: unknown) => {
+    process.stderr.write(`robot:emulate: ${(err as Error).message}\n`);
+    process.exitCode = 1;
+  },
+);

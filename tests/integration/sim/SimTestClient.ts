@@ -1,0 +1,79 @@
+import net from "node:net";
+import { FrameDecoder } from "../../../sim/FrameCodec.js";
+import { parseSimEvent, type SimFrame } from "../../../sim/protocol.js";
+
+/** Resolve once `check` holds, polling on real time; fails after `ms` with `what` (I/O waits, not sleeps). */
+export async function eventually(check: () => boolean, what: string, ms = 3000): Promise<void> {
+  const deadline = Date.now() + ms;
+  while (!check()) {
+    if (Date.now() > deadline) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((resolve) => setTimeout(resolve, 2));
+  }
+}
+
+/** A raw TCP client of the sim that records every frame it receives, as a 2018 client would see them. */
+export class SimTestClient {
+  readonly frames: SimFrame[] = [];
+  readonly bad: string[] = [];
+  closed = false;
+  private readonly decoder = new FrameDecoder();
+
+  private constructor(readonly socket: net.Socket) {
+    socket.setEncoding("utf8");
+    socket.setNoDelay(true);
+    socket.on("data", (chunk: string) => {
+      for (const r of this.decoder.push(chunk)) {
+        const frame = r.ok ? parseSimEvent(r.value) : r;
+        if (frame.ok) this.frames.push(frame.value);
+        else this.bad.push(frame.error);
+      }
+    });
+    socket.on("close", () => {
+      this.closed = true;
+    });
+  }
+
+  static connect(port: number): Promise<SimTestClient> {
+    return new Promise((resolve, reject) => {
+      const socket = net.createConnection({ host: "127.0.0.1", port });
+      socket.once("error", reject);
+      socket.once("connect", () => {
+        socket.off("error", reject);
+        resolve(new SimTestClient(socket));
+      });
+    });
+  }
+
+  send(text: string): Promise<void> {
+    return new Promise((resolve, reject) =>
+      this.socket.write(text, (err) => (err ? reject(err) : resolve())),
+    );
+  }
+
+  /** One write per character, each flushed and followed by a turn of the event loop. */
+  async sendByteByByte(text: string): Promise<void> {
+    for (const ch of text) {
+      await this.send(ch);
+      await new Promise((resolve) => setImmediate(resolve));
+    }
+  }
+
+  /** The frames of one type received so far. */
+  of<T extends SimFrame["type"]>(type: T): Array<Extract<SimFrame, { type: T }>> {
+    return this.frames.filter((f): f is Extract<SimFrame, { type: T }> => f.type === type);
+  }
+
+  /** Wait until a frame of `type` matching `match` has arrived; returns it. */
+  async waitFor<T extends SimFrame["type"]>(
+    type: T,
+    match: (f: Extract<SimFrame, { type: T }>) => boolean = () => true,
+  ): Promise<Extract<SimFrame, { type: T }>> {
+    let found: Extract<SimFrame, { type: T }> | undefined;
+    await eventually(() => (found = this.of(type).find(match)) !== undefined, `a ${type} frame`);
+    return found as Extract<SimFrame, { type: T }>;
+  }
+
+  close(): void {
+    this.socket.destroy();
+  }
+}

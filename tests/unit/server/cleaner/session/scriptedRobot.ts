@@ -1,0 +1,139 @@
+import type { Cmd, Move, RobotEvent } from "../../../../../shared/messages.js";
+import type { RoomInfo } from "../../../../../shared/scene.js";
+import { FACING_DELTA, turnLeft, turnRight, type Cell, type Pose } from "../../../../../shared/tiles.js";
+import { DEFAULT_CLEANER_SETTINGS, type CleanerSettings } from "../../../../../server/cleaner/session/CleanerSettings.js";
+import type { GoalStrategy } from "../../../../../server/cleaner/planner/strategies/GoalStrategy.js";
+import type { Effect } from "../../../../../server/cleaner/session/Effect.js";
+import { createSession, type Session } from "../../../../../server/cleaner/session/Session.js";
+import type { SessionEvent } from "../../../../../server/cleaner/session/SessionEvent.js";
+import { step } from "../../../../../server/cleaner/session/step.js";
+
+/**
+ * A tiny scripted robot and room for session tests, pure and deterministic. The ground truth is an ASCII
+ * map (`.` or `0` free, any other character an obstacle named by `names`, default "table"); `mobile` adds
+ * obstacles that depend on time. Each forward move into an obstacle answers with a collision after
+ * `bumpElapsedMs`, every other move with moveDone after its duration; sonar2 sees the robot on the end tile.
+ * Time moves in virtual ms; ticks every 250 ms, thermometer and clock readings every second.
+ */
+export interface ScriptOptions {
+  room: RoomInfo;
+  world: string[];
+  names?: Record<string, string>;
+  mobile?: (cell: Cell, now: number) => string | null;
+  settings?: Partial<CleanerSettings>;
+  savedMap?: string[] | null;
+  /** replaces the strategy the settings name (to compare variants) */
+  strategy?: GoalStrategy;
+  bumpElapsedMs?: number;
+  /** give up after this many events (a runaway session fails the test instead of hanging it) */
+  maxEvents?: number;
+}
+
+export interface ScriptResult {
+  session: Session;
+  effects: Effect[];
+  moves: Move[];
+  logs: string[];
+  saved: string[] | null;
+  /** where the robot really is */
+  truth: Pose;
+}
+
+export const SETTINGS: CleanerSettings = { ...DEFAULT_CLEANER_SETTINGS };
+
+export function roomOf(cols: number, rows: number, facing: Pose["facing"] = "s"): RoomInfo {
+  return {
+    name: `room-${cols}x${rows}`,
+    cols,
+    rows,
+    start: { col: 0, row: 0 },
+    end: { col: cols - 1, row: rows - 1 },
+    robot: { col: 0, row: 0, facing },
+  };
+}
+
+export const START: Cmd = { cmd: "start", id: "c1", user: "alice" };
+
+export function runScripted(opts: ScriptOptions): ScriptResult {
+  const { room, world } = opts;
+  const settings = { ...SETTINGS, ...opts.settings };
+  const bumpMs = opts.bumpElapsedMs ?? settings.tileMs / 2;
+  let session = createSession(room, settings);
+  if (opts.strategy) session = { ...session, strategy: opts.strategy };
+  let now = 0;
+  let truth: Pose = { ...room.robot };
+  const effects: Effect[] = [];
+  const moves: Move[] = [];
+  let saved: string[] | null = null;
+  /** the robot's answer to the move in flight, when it comes */
+  const robotSide: { answer: { at: number; events: SessionEvent[] } | null } = { answer: null };
+  const blockedBy = (c: Cell, t: number): string | null => {
+    if (c.col < 0 || c.row < 0 || c.col >= room.cols || c.row >= room.rows) return "floor-border";
+    const ch = world[c.row]?.[c.col] ?? ".";
+    if (ch !== "." && ch !== "0") return opts.names?.[ch] ?? "table";
+    return opts.mobile?.(c, t) ?? null;
+  };
+  const robot = (event: RobotEvent, at: number): SessionEvent => ({ type: "robot", event, now: at });
+  const respond = (move: Move): void => {
+    const at = now + move.ms;
+    if (move.move === "h") return;
+    if (move.move === "a" || move.move === "d") {
+      truth = { ...truth, facing: move.move === "a" ? turnLeft(truth.facing) : turnRight(truth.facing) };
+    } else if (move.move === "w") {
+      const { dc, dr } = FACING_DELTA[truth.facing];
+      const ahead = { col: truth.col + dc, row: truth.row + dr };
+      const hit = blockedBy(ahead, now);
+      if (hit !== null) {
+        const event = { type: "collision", object: hit, seq: move.seq, elapsedMs: bumpMs } as const;
+        robotSide.answer = { at: now + bumpMs, events: [robot(event, now + bumpMs)] };
+        return;
+      }
+      truth = { ...truth, ...ahead };
+    }
+    const events: SessionEvent[] = [];
+    if (truth.col === room.end.col && truth.row === room.end.row)
+      events.push({ type: "sensor", reading: { origin: "sonar2", value: { distance: 0.5 }, ts: at }, now: at });
+    events.push(robot({ type: "moveDone", seq: move.seq }, at));
+    robotSide.answer = { at, events };
+  };
+  const feed = (event: SessionEvent): void => {
+    const out = step(session, event);
+    session = out.session;
+    for (const e of out.effects) {
+      effects.push(e);
+      if (e.type === "saveMap") saved = e.rows;
+      if (e.type === "move") {
+        moves.push(e.move);
+        respond(e.move);
+      }
+    }
+  };
+  const readings = (t: number): void => {
+    feed({ type: "sensor", reading: { origin: "thermometer", value: 20, ts: t }, now: t });
+    feed({ type: "sensor", reading: { origin: "clock", value: "10:00:00", ts: t }, now: t });
+  };
+  feed(robot({ type: "connection", connected: true }, 0));
+  feed({ type: "sensor", reading: { origin: "sonar1", value: { distance: 0.5 }, ts: 0 }, now: 0 });
+  readings(0);
+  feed({ type: "cmd", cmd: START, now: 0, savedMap: opts.savedMap ?? null });
+  let nextTick = 250;
+  let nextReading = 1000;
+  for (let n = 0; n < (opts.maxEvents ?? 100_000); n++) {
+    if (session.phase !== "cleaning" && session.phase !== "returning") break;
+    const pending = robotSide.answer;
+    const t = Math.min(pending?.at ?? Infinity, nextTick, nextReading);
+    now = t;
+    if (pending && pending.at === t) {
+      robotSide.answer = null;
+      for (const e of pending.events) feed(e);
+    } else if (nextReading === t) {
+      nextReading += 1000;
+      readings(t);
+    } else {
+      nextTick += 250;
+      feed({ type: "tick", now: t });
+    }
+  }
+  const logs = effects.flatMap((e) => (e.type === "log" ? [e.message] : []));
+  return { session, effects, moves, logs, saved, truth };
+}

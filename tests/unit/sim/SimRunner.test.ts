@@ -1,0 +1,150 @@
+import { describe, expect, it } from "vitest";
+import { VirtualClock } from "../../../shared/clock.js";
+import type { SimSnapshot } from "../../../shared/state.js";
+import { SimRunner } from "../../../sim/SimRunner.js";
+import type { SimEvent } from "../../../sim/simTypes.js";
+import { World } from "../../../sim/World.js";
+import { testScene } from "./simTestScenes.js";
+
+function setup(extra: Record<string, unknown> = {}, clockStart = 1_000_000) {
+  const clock = new VirtualClock(clockStart);
+  const runner = new SimRunner({ world: new World(testScene(extra)), clock });
+  const events: Array<SimEvent & { heardAt: number }> = [];
+  const snapshots: SimSnapshot[] = [];
+  runner.onEvent((e) => events.push({ ...e, heardAt: clock.now() - clockStart }));
+  runner.onSnapshot((s) => snapshots.push(s));
+  return { clock, runner, events, snapshots };
+}
+
+describe("SimRunner", () => {
+  it("counts sim time from start() on the injected clock", () => {
+    const { clock, runner } = setup();
+    clock.advance(5000);
+    runner.start();
+    expect(runner.simTime()).toBe(0);
+    clock.advance(1234);
+    expect(runner.simTime()).toBe(1234);
+    runner.stop();
+  });
+
+  it("delivers move-done at the exact end of the move, not at the next tick", () => {
+    const { clock, runner, events } = setup();
+    runner.start();
+    clock.advance(20);
+    runner.command({ kind: "forward", ms: 333, id: 1 });
+    clock.advance(1000);
+    const done = events.find((e) => e.type === "moveDone");
+    expect(done).toMatchObject({ at: 353, heardAt: 353, id: 1 });
+    expect(runner.world.pose().y).toBeCloseTo(0.5 + 0.666, 9);
+    runner.stop();
+  });
+
+  it("dispatches refusals before command() returns", () => {
+    const { runner, events } = setup();
+    runner.start();
+    runner.command({ kind: "turnLeft", ms: 300, id: 1 });
+    runner.command({ kind: "turnLeft", ms: 300, id: 2 });
+    expect(events.map((e) => [e.type, "id" in e ? e.id : undefined])).toEqual([["ignored", 2]]);
+    runner.stop();
+  });
+
+  it("snapshots every tick while the robot moves and once at rest, then stays quiet", () => {
+    const { clock, runner, snapshots } = setup();
+    runner.start();
+    clock.advance(100); // two ticks: the first reports the initial state, the second sees nothing new
+    expect(snapshots.map((s) => s.t)).toEqual([50]);
+    runner.command({ kind: "forward", ms: 500 }); // at 100
+    clock.advance(1000);
+    const times = snapshots.map((s) => s.t);
+    expect(times).toEqual([50, 100, 150, 200, 250, 300, 350, 400, 450, 500, 550, 600]);
+    expect(snapshots.at(-1)?.robot).toMatchObject({ y: 1.5, moving: false });
+    const atRest = snapshots.filter((s) => !s.robot.moving).map((s) => s.t);
+    expect(atRest).toEqual([50, 600]);
+    runner.stop();
+  });
+
+  it("snapshots every tick while a moving obstacle moves, with its position", () => {
+    const ball = {
+      name: "ball",
+      w: 1,
+      h: 1,
+      speed: 1,
+      path: [
+        { x: 2, y: 2 },
+        { x: 6, y: 2 },
+      ],
+    };
+    const { clock, runner, snapshots } = setup({ movingObstacles: [ball] });
+    runner.start();
+    clock.advance(1000);
+    expect(snapshots).toHaveLength(20);
+    expect(snapshots.at(-1)?.moving).toEqual([{ name: "ball", x: 3, y: 2, w: 1, h: 1 }]);
+    runner.stop();
+  });
+
+  it("snapshots when a static obstacle appears or vanishes", () => {
+    const bag = { name: "bag", x: 3, y: 3, w: 1, h: 1, activeMs: [500, 800] };
+    const { clock, runner, snapshots } = setup({ staticObstacles: [bag] });
+    runner.start();
+    clock.advance(2000);
+    expect(snapshots.map((s) => [s.t, s.activeStatics])).toEqual([
+      [50, []],
+      [500, ["bag"]],
+      [550, ["bag"]],
+      [800, []],
+      [850, []],
+    ]);
+    runner.stop();
+  });
+
+  it("stop() cancels every timer, the end-of-move one included, and a restart continues the sim time", () => {
+    const { clock, runner, events } = setup();
+    runner.start();
+    runner.command({ kind: "forward", ms: 5000, id: 1 });
+    expect(clock.pending()).toBe(2);
+    clock.advance(100);
+    runner.stop();
+    expect(clock.pending()).toBe(0);
+    expect(() => runner.command({ kind: "halt" })).toThrow(/not started/);
+    clock.advance(10_000);
+    expect(events.filter((e) => e.type === "moveDone")).toEqual([]);
+    runner.start();
+    expect(runner.simTime()).toBe(100);
+    runner.stop();
+  });
+
+  it("keeps one failing listener from silencing the others", () => {
+    const { clock, runner, events } = setup();
+    runner.onEvent(() => {
+      throw new Error("boom");
+    });
+    runner.start();
+    runner.command({ kind: "forward", ms: 100, id: 1 });
+    clock.advance(200);
+    expect(events.some((e) => e.type === "moveDone")).toBe(true);
+    runner.stop();
+  });
+
+  it("keeps the event order when a listener commands the runner from inside a callback", () => {
+    const { clock, runner, events } = setup({ robot: { col: 2, row: 0, facing: "w" } });
+    // The rest report at 1000 comes before moveDone#1 in the same batch; the refusal it provokes must not
+    // overtake that moveDone.
+    runner.onEvent((e) => {
+      if (e.type !== "sonar" || e.at !== 1000) return;
+      runner.command({ kind: "turnLeft", ms: 300, id: 9 });
+      runner.command({ kind: "turnLeft", ms: 300, id: 10 });
+    });
+    runner.start();
+    runner.command({ kind: "forward", ms: 1000, id: 1 });
+    clock.advance(2000);
+    expect(events.map((e) => e.type + ("id" in e && e.id !== undefined ? `#${e.id}` : ""))).toEqual([
+      "sonar",
+      "sonar",
+      "moveDone#1",
+      "ignored#10",
+      "sonar",
+      "moveDone#9",
+    ]);
+    runner.stop();
+  });
+});
