@@ -12,7 +12,12 @@ const name = z
   .string({ error: "must be a string" })
   .regex(/^[A-Za-z0-9 _.-]{1,40}$/, "must be 1-40 letters, digits, spaces, '_', '.' or '-'");
 
-const cell = z.object({ col: int.min(0, "must be >= 0"), row: int.min(0, "must be >= 0") }, { error: "must be an object" });
+const cell = z
+  .object(
+    { col: int.min(0, "must be >= 0"), row: int.min(0, "must be >= 0") },
+    { error: "must be an object" },
+  )
+  .strict();
 
 const point = z.object({ x: num, y: num });
 
@@ -42,26 +47,34 @@ const movingObstacle = z
   .strict();
 
 const sonar = z
-  .object({ name: z.enum(["sonar1", "sonar2"], { error: "must be sonar1 or sonar2" }), x: num, y: num, facing })
+  .object({
+    name: z.enum(["sonar1", "sonar2"], { error: "must be sonar1 or sonar2" }),
+    x: num,
+    y: num,
+    facing,
+  })
   .strict();
 
 export const SceneSchema = z
-  .object({
-    name: z.string().regex(/^[a-z0-9-]{1,40}$/, "must be 1-40 lowercase letters, digits or '-'"),
-    room: z
-      .object({
-        cols: int.min(2, "must be >= 2").max(400, "must be <= 400"),
-        rows: int.min(2, "must be >= 2").max(400, "must be <= 400"),
-        tileSize: num.refine((v) => v > 0, "must be > 0").default(0.3),
-      })
-      .strict(),
-    robot: z.object({ col: int.min(0, "must be >= 0"), row: int.min(0, "must be >= 0"), facing }).strict(),
-    start: cell.optional(),
-    end: cell.optional(),
-    sonars: z.array(sonar).optional(),
-    staticObstacles: z.array(staticObstacle).default([]),
-    movingObstacles: z.array(movingObstacle).default([]),
-  })
+  .object(
+    {
+      name: z.string().regex(/^[a-z0-9-]{1,40}$/, "must be 1-40 lowercase letters, digits or '-'"),
+      room: z
+        .object({
+          cols: int.min(2, "must be >= 2").max(400, "must be <= 400"),
+          rows: int.min(2, "must be >= 2").max(400, "must be <= 400"),
+          tileSize: num.refine((v) => v > 0, "must be > 0").default(0.3),
+        })
+        .strict(),
+      robot: z.object({ col: int.min(0, "must be >= 0"), row: int.min(0, "must be >= 0"), facing }).strict(),
+      start: cell.optional(),
+      end: cell.optional(),
+      sonars: z.array(sonar).optional(),
+      staticObstacles: z.array(staticObstacle).default([]),
+      movingObstacles: z.array(movingObstacle).default([]),
+    },
+    { error: (iss) => (iss.input === undefined ? "is required" : "a scene must be a JSON object") },
+  )
   .strict();
 
 export type SceneInput = z.input<typeof SceneSchema>;
@@ -136,7 +149,10 @@ export function parseScene(data: unknown, label = "scene"): Scene {
     if (o.x < 0 || o.y < 0 || o.x + o.w > cols || o.y + o.h > rows)
       fail(`staticObstacles[${i}]`, `must lie inside the ${cols}×${rows} room`);
     const coversRobot =
-      o.x < scene.robot.col + 1 && o.x + o.w > scene.robot.col && o.y < scene.robot.row + 1 && o.y + o.h > scene.robot.row;
+      o.x < scene.robot.col + 1 &&
+      o.x + o.w > scene.robot.col &&
+      o.y < scene.robot.row + 1 &&
+      o.y + o.h > scene.robot.row;
     if (coversRobot && !o.activeMs) fail(`staticObstacles[${i}]`, "must not cover the robot's starting tile");
   });
   scene.movingObstacles.forEach((o, i) =>
@@ -145,11 +161,31 @@ export function parseScene(data: unknown, label = "scene"): Scene {
         fail(`movingObstacles[${i}].path[${j}]`, `must keep the obstacle inside the ${cols}×${rows} room`);
     }),
   );
-  const names = new Set<string>();
-  scene.sonars.forEach((so, i) => {
-    if (names.has(so.name)) fail(`sonars[${i}].name`, `${so.name} is listed twice`);
-    names.add(so.name);
+  const r = scene.robot;
+  scene.movingObstacles.forEach((o, i) => {
+    const p = o.path[0] as { x: number; y: number };
+    if (p.x < r.col + 1 && p.x + o.w > r.col && p.y < r.row + 1 && p.y + o.h > r.row)
+      fail(`movingObstacles[${i}].path[0]`, "must not start on the robot's starting tile");
   });
+  const sonarNames = new Set<string>();
+  scene.sonars.forEach((so, i) => {
+    if (sonarNames.has(so.name)) fail(`sonars[${i}].name`, `${so.name} is listed twice`);
+    sonarNames.add(so.name);
+    if (so.x < 0 || so.x > cols || so.y < 0 || so.y > rows)
+      fail(`sonars[${i}]`, `must stand inside the ${cols}×${rows} room or on its edge`);
+  });
+  // Collisions name the object they hit, so every name must say which one it was.
+  const obstacleNames = new Map<string, string>();
+  const named = [
+    ...scene.staticObstacles.map((o, i) => [o.name, `staticObstacles[${i}].name`] as const),
+    ...scene.movingObstacles.map((o, i) => [o.name, `movingObstacles[${i}].name`] as const),
+  ];
+  for (const [n, field] of named) {
+    if (n === "floor-border") fail(field, '"floor-border" is reserved for the walls of the room');
+    const first = obstacleNames.get(n);
+    if (first) fail(field, `"${n}" is already the name of ${first.replace(/\.name$/, "")}`);
+    obstacleNames.set(n, field);
+  }
   return scene;
 }
 

@@ -10,12 +10,27 @@ export function formatPath(path: readonly PropertyKey[]): string {
   return out;
 }
 
-/** One line per problem, each naming the field and the reason: `room.cols: must be an integer`. */
+/** zod's default wording for a missing or mistyped field is technical; say it the way a person would. */
+function reasonOf(issue: z.core.$ZodIssue): string {
+  if (issue.code !== "invalid_type") return issue.message;
+  const m = /^Invalid input: expected (\w+), received (\w+)$/.exec(issue.message);
+  if (!m) return issue.message;
+  return m[2] === "undefined"
+    ? "is required"
+    : `must be ${/^[aeiou]/.test(m[1] ?? "") ? "an" : "a"} ${m[1]} (got ${m[2]})`;
+}
+
+/**
+ * One line per problem, each naming the field and the reason: `room.cols: must be an integer`,
+ * `robot: is required`, `staticObstacles[0].colour: is not a known field`.
+ */
 export function describeZodError(error: z.ZodError): string {
   return error.issues
-    .map((issue) => {
+    .flatMap((issue) => {
+      if (issue.code === "unrecognized_keys")
+        return issue.keys.map((key) => `${formatPath([...issue.path, key])}: is not a known field`);
       const where = formatPath(issue.path);
-      return where === "" ? issue.message : `${where}: ${issue.message}`;
+      return [where === "" ? reasonOf(issue) : `${where}: ${reasonOf(issue)}`];
     })
     .join("; ");
 }
@@ -25,7 +40,9 @@ export type Parsed<T> = { ok: true; value: T } | { ok: false; error: string };
 /** Validate untrusted data against a schema; never throws. */
 export function parseWith<T>(schema: z.ZodType<T>, data: unknown): Parsed<T> {
   const result = schema.safeParse(data);
-  return result.success ? { ok: true, value: result.data } : { ok: false, error: describeZodError(result.error) };
+  return result.success
+    ? { ok: true, value: result.data }
+    : { ok: false, error: describeZodError(result.error) };
 }
 
 /** Parse a JSON text then validate it; a syntax error is reported like a schema error. */

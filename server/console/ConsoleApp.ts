@@ -86,13 +86,16 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
 
   const index = path.join(deps.clientDir, "index.html");
   app.use(express.static(deps.clientDir, { index: false }));
-  app.get("/{*path}", (_req, res) => {
+  // Page routes of the one-page client get index.html; a missing asset (a path with an extension) is a 404.
+  app.get("/{*path}", (req, res, next) => {
+    if (path.extname(req.path) !== "") return next();
     if (!existsSync(index)) {
       res.status(503).type("text/plain").send("The client is not built: run `npm run build:client`.");
       return;
     }
     res.sendFile(index);
   });
+  app.use(notFound);
   app.use(errorHandler(deps.logger));
 
   const identifyUpgrade = (req: IncomingMessage): Promise<BrowserIdentity | null> =>

@@ -20,7 +20,7 @@ import { WeatherThermometer } from "./WeatherThermometer.js";
 export interface DevicesRoleDeps {
   config: Config;
   /** a started MQTT connection for the devices */
-  bus: MqttBus;
+  bus: Pick<MqttBus, "subscribe" | "send">;
   clock: Clock;
   logger: Logger;
   /** the real time of day at boot, ms since midnight, used when CLOCK_START is unset */

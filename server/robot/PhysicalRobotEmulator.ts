@@ -3,6 +3,7 @@ import type { Logger } from "../../shared/logger.js";
 import { CtrlSchema, type RobotEvent } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
+import type { Traffic } from "../mqtt/Traffic.js";
 import { VirtualRobotAdapter } from "./VirtualRobotAdapter.js";
 
 export interface PhysicalRobotEmulatorOptions {
@@ -18,6 +19,8 @@ export interface PhysicalRobotEmulatorOptions {
   announceMs?: number;
   /** told at every LED change */
   onLed?: (on: boolean, at: number) => void;
+  /** counts the frames to and from the sim (see Traffic), when it runs in a system's process */
+  traffic?: Traffic;
 }
 
 export interface LedChange {
@@ -47,6 +50,7 @@ export class PhysicalRobotEmulator {
       bus: opts.bus,
       clock: opts.clock,
       logger: opts.logger.child({ part: "body" }),
+      ...(opts.traffic ? { traffic: opts.traffic } : {}),
     });
   }
 

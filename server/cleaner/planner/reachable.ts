@@ -2,10 +2,15 @@ import type { Cell } from "../../../shared/tiles.js";
 import { isWalkableCode, type TileMap } from "./TileMap.js";
 
 /**
- * The tiles connected to `from` through walkable tiles (0, 1, p), 4-neighbour flood fill: 1 in the
- * returned mask where reachable. `from` itself always counts, whatever its state (the robot stands there).
+ * The tiles connected to `from` through walkable tiles (0, 1, p; or those `passable` accepts), by
+ * 4-neighbour flood fill: 1 in the returned mask where reachable. `from` itself always counts, whatever
+ * its state (the robot stands there).
  */
-export function reachable(map: TileMap, from: Cell): Uint8Array {
+export function reachable(
+  map: TileMap,
+  from: Cell,
+  passable: (code: number) => boolean = isWalkableCode,
+): Uint8Array {
   const { cols, rows, cells } = map;
   const mask = new Uint8Array(map.size);
   const queue = new Int32Array(map.size);
@@ -15,7 +20,7 @@ export function reachable(map: TileMap, from: Cell): Uint8Array {
   let head = 0;
   let tail = 1;
   const visit = (i: number): void => {
-    if (mask[i] === 0 && isWalkableCode(cells.charCodeAt(i))) {
+    if (mask[i] === 0 && passable(cells.charCodeAt(i))) {
       mask[i] = 1;
       queue[tail++] = i;
     }

@@ -96,7 +96,7 @@ export class HueLampAdapter {
         ? { on: true, bri: this.opts.brightness }
         : { on: true }
       : { on: false };
-    this.plainOnNext = false;
+    if (on) this.plainOnNext = false;
     void this.opts.client.setLightState(this.opts.light, body).then((r) => this.settled(on, body, r));
   }
 

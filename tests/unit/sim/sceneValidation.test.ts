@@ -16,12 +16,8 @@ const ball = {
 
 /** Scenes the loader must refuse, each with the exact message a user gets (file, field, reason). */
 const BAD: Array<[string, unknown, string]> = [
-  ["not an object", null, "Invalid input: expected object, received null"],
-  [
-    "missing room",
-    { name: "x", robot: base.robot },
-    "room: Invalid input: expected object, received undefined",
-  ],
+  ["not an object", null, "a scene must be a JSON object"],
+  ["missing room", { name: "x", robot: base.robot }, "room: is required"],
   ["bad name", { ...base, name: "Bad Name" }, "name: must be 1-40 lowercase letters, digits or '-'"],
   ["fractional cols", { ...base, room: { cols: 8.5, rows: 8 } }, "room.cols: must be an integer"],
   ["string cols", { ...base, room: { cols: "8", rows: 8 } }, "room.cols: must be a number"],
@@ -38,7 +34,39 @@ const BAD: Array<[string, unknown, string]> = [
     { ...base, robot: { col: 8, row: 0, facing: "s" } },
     "robot: must be inside the 8×8 room",
   ],
-  ["unknown key", { ...base, extra: 1 }, 'Unrecognized key: "extra"'],
+  ["unknown key", { ...base, extra: 1 }, "extra: is not a known field"],
+  ["unknown key in start", { ...base, start: { col: 0, row: 0, z: 1 } }, "start.z: is not a known field"],
+  [
+    "two obstacles with one name",
+    { ...base, staticObstacles: [box, { ...box, x: 3 }] },
+    'staticObstacles[1].name: "a" is already the name of staticObstacles[0]',
+  ],
+  [
+    "an obstacle named like the walls",
+    { ...base, staticObstacles: [{ ...box, name: "floor-border" }] },
+    'staticObstacles[0].name: "floor-border" is reserved for the walls of the room',
+  ],
+  [
+    "a ball starting on the robot",
+    {
+      ...base,
+      movingObstacles: [
+        {
+          ...ball,
+          path: [
+            { x: 0.2, y: 0 },
+            { x: 3, y: 0 },
+          ],
+        },
+      ],
+    },
+    "movingObstacles[0].path[0]: must not start on the robot's starting tile",
+  ],
+  [
+    "a sonar outside the room",
+    { ...base, sonars: [{ name: "sonar1", x: 9, y: 0, facing: "s" }] },
+    "sonars[0]: must stand inside the 8×8 room or on its edge",
+  ],
   ["start not an object", { ...base, start: "a" }, "start: must be an object"],
   ["end outside", { ...base, end: { col: 0, row: 9 } }, "end: must be inside the 8×8 room"],
   ["end negative", { ...base, end: { col: -1, row: 0 } }, "end.col: must be >= 0"],

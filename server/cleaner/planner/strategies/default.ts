@@ -21,6 +21,7 @@ export interface DefaultStrategyOptions {
 
 const ZERO = "0".charCodeAt(0);
 const SUSPECT = "p".charCodeAt(0);
+const CLEAN = "1".charCodeAt(0);
 
 interface Tuning {
   W: number;
@@ -45,15 +46,12 @@ function nextGoal(input: StrategyInput, map: TileMap, lanes: Lanes, rechecks: Re
     const path = plan(map, pose, ahead, costs);
     if (path) return decide(path, pose, map);
   }
-  const mask = reachable(map, pose);
+  // a 0 behind suspected tiles is not known to be reachable: re-check them first
+  const mask = reachable(map, pose, (code) => code === ZERO || code === CLEAN);
   let first = Infinity;
-  let suspects = 0;
-  for (let i = 0; i < cells.length; i++) {
-    if (mask[i] !== 1) continue;
-    const code = cells.charCodeAt(i);
-    if (code === ZERO) first = Math.min(first, lanes.laneOf(i % cols, (i / cols) | 0));
-    else if (code === SUSPECT) suspects++;
-  }
+  for (let i = 0; i < cells.length; i++)
+    if (mask[i] === 1 && cells.charCodeAt(i) === ZERO) first = Math.min(first, lanes.laneOf(i % cols, (i / cols) | 0));
+  const suspects = cells.includes("p") ? 1 : 0;
   if (first === Infinity && t.inPlace && aheadState === "t") {
     const until = rechecks.dueAt(memory.ledger, map.index(ahead));
     if (until > now) return { kind: "wait", until };
@@ -65,7 +63,7 @@ function nextGoal(input: StrategyInput, map: TileMap, lanes: Lanes, rechecks: Re
     (i, g) => {
       const code = cells.charCodeAt(i);
       if (code === SUSPECT) return g + t.P0;
-      if (code !== ZERO) return Infinity;
+      if (code !== ZERO || mask[i] !== 1) return Infinity;
       const c = i % cols;
       let open = 0;
       if (c > 0 && cells.charCodeAt(i - 1) === ZERO) open++;
