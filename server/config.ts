@@ -14,14 +14,18 @@ const port = z.coerce
   .min(0, "must be 0-65535")
   .max(65535, "must be 0-65535");
 const hhmm = z.string().regex(/^([01]\d|2[0-3]):[0-5]\d$/, 'must be a time of day "HH:MM"');
-const bool = z.enum(["true", "false", "1", "0"], { error: "must be true or false" }).transform((v) => v === "true" || v === "1");
+const bool = z
+  .enum(["true", "false", "1", "0"], { error: "must be true or false" })
+  .transform((v) => v === "true" || v === "1");
 
 export const ConfigSchema = z.object({
   port: port.default(3000),
   host: z.string().min(1).default("0.0.0.0"),
   mqttPort: port.default(1883),
   mqttHost: z.string().min(1).default("127.0.0.1"),
-  mqttUrl: z.url({ protocol: /^(mqtts?|wss?|tcp)$/, error: "must be a URL like mqtt://host:1883" }).optional(),
+  mqttUrl: z
+    .url({ protocol: /^(mqtts?|wss?|tcp)$/, error: "must be a URL like mqtt://host:1883" })
+    .optional(),
   mqttUsername: z.string().min(1).optional(),
   mqttPassword: z.string().min(1).optional(),
   simPort: port.default(8999),
@@ -31,11 +35,24 @@ export const ConfigSchema = z.object({
   mapsDir: z.string().min(1).default("./maps"),
   scene: z.string().min(1).default("sim/scenes/furnished-10x10.json"),
   adminPassword: z.string().min(8, "must be at least 8 characters").optional(),
-  simSpeed: z.coerce.number({ error: "must be a number" }).gt(0, "must be > 0").max(1000, "must be <= 1000").default(1),
+  simSpeed: z.coerce
+    .number({ error: "must be a number" })
+    .gt(0, "must be > 0")
+    .max(1000, "must be <= 1000")
+    .default(1),
   roles: z
     .string()
-    .transform((s) => s.split(",").map((r) => r.trim()).filter(Boolean))
-    .pipe(z.array(z.enum(ROLES, { error: `each role must be one of ${ROLES.join(", ")}` })).min(1, "names no role"))
+    .transform((s) =>
+      s
+        .split(",")
+        .map((r) => r.trim())
+        .filter(Boolean),
+    )
+    .pipe(
+      z
+        .array(z.enum(ROLES, { error: `each role must be one of ${ROLES.join(", ")}` }))
+        .min(1, "names no role"),
+    )
     .default([...ROLES]),
   /** virtual: the robot adapter drives the sim over TCP; physical: the robot speaks MQTT itself */
   robot: z.enum(["virtual", "physical"], { error: "must be virtual or physical" }).default("virtual"),
@@ -49,7 +66,11 @@ export const ConfigSchema = z.object({
   windowFrom: hhmm.default("06:00"),
   windowTo: hhmm.default("23:00"),
   startDistance: z.coerce.number({ error: "must be a number" }).gt(0, "must be > 0").default(1),
-  sensorTimeoutMs: z.coerce.number({ error: "must be a number" }).int().min(500, "must be >= 500").default(5000),
+  sensorTimeoutMs: z.coerce
+    .number({ error: "must be a number" })
+    .int()
+    .min(500, "must be >= 500")
+    .default(5000),
   blinkMs: z.coerce.number({ error: "must be a number" }).int().min(100, "must be >= 100").default(500),
   strategy: z.enum(["default", "seed"], { error: "must be default or seed" }).default("default"),
   useMap: bool.default(true),
@@ -62,25 +83,49 @@ export const ConfigSchema = z.object({
     .string()
     .regex(/^[A-Za-z0-9_-]{1,80}$/, "must be the username hue:pair printed (letters, digits, - and _)")
     .optional(),
-  hueLight: z.string().regex(/^\d{1,4}$/, "must be a Hue light id like 1").default("1"),
+  hueLight: z
+    .string()
+    .regex(/^\d{1,4}$/, "must be a Hue light id like 1")
+    .default("1"),
   /** the brightness the lamp is switched on with, 1-254 (Hue v1 bri) */
-  hueBrightness: z.coerce.number({ error: "must be a number" }).int("must be a whole number").min(1, "must be 1-254").max(254, "must be 1-254").default(254),
+  hueBrightness: z.coerce
+    .number({ error: "must be a number" })
+    .int("must be a whole number")
+    .min(1, "must be 1-254")
+    .max(254, "must be 1-254")
+    .default(254),
   /** where the temperature comes from: the virtual thermometer's profile, or the weather of a place */
   thermometer: z
     .enum(["constant", "ramp", "csv", "weather"], { error: "must be constant, ramp, csv or weather" })
     .default("constant"),
   /** THERMOMETER=ramp: °C per minute of (simulated) time, from TEMPERATURE; may be negative */
-  thermometerRamp: z.coerce.number({ error: "must be a number" }).min(-10, "must be -10..10").max(10, "must be -10..10").default(0.5),
+  thermometerRamp: z.coerce
+    .number({ error: "must be a number" })
+    .min(-10, "must be -10..10")
+    .max(10, "must be -10..10")
+    .default(0.5),
   /** THERMOMETER=csv: a file of `seconds,celsius` lines, followed from boot (linear in between) */
   thermometerCsv: z.string().min(1).optional(),
   /** THERMOMETER=weather: the place whose current temperature is used (default: Bologna) */
-  weatherLatitude: z.coerce.number({ error: "must be a number" }).min(-90, "must be -90..90").max(90, "must be -90..90").default(44.4949),
-  weatherLongitude: z.coerce.number({ error: "must be a number" }).min(-180, "must be -180..180").max(180, "must be -180..180").default(11.3426),
+  weatherLatitude: z.coerce
+    .number({ error: "must be a number" })
+    .min(-90, "must be -90..90")
+    .max(90, "must be -90..90")
+    .default(44.4949),
+  weatherLongitude: z.coerce
+    .number({ error: "must be a number" })
+    .min(-180, "must be -180..180")
+    .max(180, "must be -180..180")
+    .default(11.3426),
   weatherUrl: z
     .url({ protocol: /^https?$/, error: "must be a URL like https://api.open-meteo.com/v1/forecast" })
     .default("https://api.open-meteo.com/v1/forecast"),
   /** how often the weather API is asked, ms (Open-Meteo updates its current values every 15 minutes) */
-  weatherPollMs: z.coerce.number({ error: "must be a number" }).int().min(1000, "must be >= 1000").default(600_000),
+  weatherPollMs: z.coerce
+    .number({ error: "must be a number" })
+    .int()
+    .min(1000, "must be >= 1000")
+    .default(600_000),
 });
 
 export type Config = z.output<typeof ConfigSchema>;

@@ -61,7 +61,10 @@ interface Stoppable {
  * them, and starts them in dependency order (broker, sim, then the MQTT clients). `stop()` closes them in
  * reverse and leaves no timer or socket behind.
  */
-export async function startSystem(overrides: Partial<Config> = {}, options: SystemOptions = {}): Promise<System> {
+export async function startSystem(
+  overrides: Partial<Config> = {},
+  options: SystemOptions = {},
+): Promise<System> {
   const config = loadConfig({}, overrides);
   return bootSystem(config, options);
 }
@@ -230,7 +233,10 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         logger: consoleLog,
         sessionSecret: secrets.sessionSecret,
         clientDir: path.join(ROOT, "client", "dist"),
-        health: () => ({ roles: config.roles, robots: directory.list().map((s) => ({ robot: s.robot, phase: s.phase })) }),
+        health: () => ({
+          roles: config.roles,
+          robots: directory.list().map((s) => ({ robot: s.robot, phase: s.phase })),
+        }),
         onLogout: (sessionId) => broker?.closeSession(sessionId),
       });
       const server = http.createServer(app);
@@ -249,7 +255,10 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
             server.close(() => resolve());
           }),
       });
-      consoleLog.info({ url: `http://localhost:${ports.http}`, robot: topics.state(robotId) }, "console ready");
+      consoleLog.info(
+        { url: `http://localhost:${ports.http}`, robot: topics.state(robotId) },
+        "console ready",
+      );
     }
 
     return { config, clock, url, ports, traffic, sim, connectBus: bus, stop };

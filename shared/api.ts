@@ -3,14 +3,22 @@ import { z } from "zod";
 /** REST bodies of the console API (README "REST API"); the server validates, the client builds them. */
 export const LoginBodySchema = z
   .object({
-    username: z.string({ error: "must be a string" }).min(1, "must not be empty").max(64, "must be at most 64 characters"),
-    password: z.string({ error: "must be a string" }).min(1, "must not be empty").max(256, "must be at most 256 characters"),
+    username: z
+      .string({ error: "must be a string" })
+      .min(1, "must not be empty")
+      .max(64, "must be at most 64 characters"),
+    password: z
+      .string({ error: "must be a string" })
+      .min(1, "must not be empty")
+      .max(256, "must be at most 256 characters"),
   })
   .strict();
 export type LoginBody = z.infer<typeof LoginBodySchema>;
 
 export const ThermometerBodySchema = z
-  .object({ value: z.number({ error: "must be a number" }).min(-60, "must be >= -60").max(100, "must be <= 100") })
+  .object({
+    value: z.number({ error: "must be a number" }).min(-60, "must be >= -60").max(100, "must be <= 100"),
+  })
   .strict();
 export type ThermometerBody = z.infer<typeof ThermometerBodySchema>;
 

@@ -7,7 +7,14 @@ import { ROBOT_ID_RE } from "./topics.js";
  */
 
 const shortText = z.string().min(1).max(200);
-export const ReasonSchema = z.enum(["user", "temperature", "time", "obstacle", "sensor-timeout", "robot-lost"]);
+export const ReasonSchema = z.enum([
+  "user",
+  "temperature",
+  "time",
+  "obstacle",
+  "sensor-timeout",
+  "robot-lost",
+]);
 export type StopReason = z.infer<typeof ReasonSchema>;
 
 export const PhaseSchema = z.enum(["idle", "cleaning", "returning", "stopped", "done"]);
@@ -106,7 +113,11 @@ export type ThermometerSet = z.infer<typeof ThermometerSetSchema>;
 
 /** console → virtual clock: the new time of day; the clock then runs on from it */
 export const ClockSetSchema = z
-  .object({ time: z.string().regex(/^([01]\d|2[0-3]):[0-5]\d(:[0-5]\d)?$/, 'must be a time of day "HH:MM" or "HH:MM:SS"') })
+  .object({
+    time: z
+      .string()
+      .regex(/^([01]\d|2[0-3]):[0-5]\d(:[0-5]\d)?$/, 'must be a time of day "HH:MM" or "HH:MM:SS"'),
+  })
   .strict();
 export type ClockSet = z.infer<typeof ClockSetSchema>;
 

@@ -69,7 +69,9 @@ export class MqttBroker {
       },
       authorizeSubscribe: (client, sub, done) => {
         if (!this.browserOf(client)) return done(null, sub);
-        const allowed = BROWSER_SUBSCRIBE_FILTERS.some((f) => f === sub.topic || (!/[+#]/.test(sub.topic) && topicMatches(f, sub.topic)));
+        const allowed = BROWSER_SUBSCRIBE_FILTERS.some(
+          (f) => f === sub.topic || (!/[+#]/.test(sub.topic) && topicMatches(f, sub.topic)),
+        );
         if (!allowed) log.warn({ topic: sub.topic }, "refused a browser subscription");
         // A null subscription makes aedes answer SUBACK 0x80 (failure) for this filter (§3.9.3).
         done(null, allowed ? sub : null);
@@ -81,11 +83,14 @@ export class MqttBroker {
       },
     });
     const t = this.opts.traffic;
-    if (t) aedes.on("publish", (_packet, client) => {
-      if (client && t.tracked(client.id)) t.traffic.routed++;
-    });
+    if (t)
+      aedes.on("publish", (_packet, client) => {
+        if (client && t.tracked(client.id)) t.traffic.routed++;
+      });
     this.aedes = aedes;
-    aedes.on("clientError", (client, err) => log.debug({ client: client.id, err: err.message }, "client error"));
+    aedes.on("clientError", (client, err) =>
+      log.debug({ client: client.id, err: err.message }, "client error"),
+    );
     const tcp = net.createServer((socket) => {
       socket.setNoDelay(true); // commands and events are small; never hold them back for Nagle
       aedes.handle(socket);
@@ -104,7 +109,11 @@ export class MqttBroker {
    * Serve MQTT over WebSocket at `path` on the console's HTTP server. `identify` checks the upgrade request
    * (session cookie, Origin) and returns who it is, or null to refuse with 401.
    */
-  attachWebSocket(server: HttpServer, path: string, identify: (req: IncomingMessage) => Promise<BrowserIdentity | null>): void {
+  attachWebSocket(
+    server: HttpServer,
+    path: string,
+    identify: (req: IncomingMessage) => Promise<BrowserIdentity | null>,
+  ): void {
     const aedes = this.requireAedes();
     const wss = new WebSocketServer({ noServer: true, maxPayload: this.maxPayload + 1024 });
     this.wss = wss;

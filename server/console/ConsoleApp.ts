@@ -35,7 +35,7 @@ export interface ConsoleAppDeps {
 export interface ConsoleApp {
   app: Express;
   /** who the WebSocket upgrade request belongs to (session cookie + same Origin), or null */
-  identifyUpgrade(req: IncomingMessage): Promise<BrowserIdentity | null>;
+  identifyUpgrade: (req: IncomingMessage) => Promise<BrowserIdentity | null>;
 }
 
 /** Express 5 console: login (passport-local), sessions, CSRF, the REST API, and the built client. */
@@ -68,7 +68,7 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
     res.json({ ok: true, ...deps.health() });
   });
   const api = express.Router();
-  api.use(sessionMiddleware, passport.initialize(), passport.session());
+  api.use(sessionMiddleware, passport.initialize(), passport.session() as RequestHandler);
   const authDeps = { passport, limiter: deps.limiter, logger: deps.logger, onLogout: deps.onLogout };
   // Order matters: login is open (Origin still checked); everything else answers 401 without a session
   // before the CSRF check answers 403 without the token.
@@ -79,7 +79,10 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   api.use(requireUser);
   api.use(csrfProtection());
   api.use(sessionRoutes(authDeps));
-  api.use("/robots", robotRoutes({ bus: deps.bus, directory: deps.directory, replyTimeoutMs: deps.replyTimeoutMs ?? 5000 }));
+  api.use(
+    "/robots",
+    robotRoutes({ bus: deps.bus, directory: deps.directory, replyTimeoutMs: deps.replyTimeoutMs ?? 5000 }),
+  );
   api.use("/devices", deviceRoutes({ bus: deps.bus, directory: deps.directory, confirmTimeoutMs: 3000 }));
   api.use(notFound);
   app.use("/api", api);

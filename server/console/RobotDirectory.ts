@@ -71,7 +71,11 @@ export class RobotDirectory {
   }
 
   /** Resolves true once a reading from `origin` satisfies `accept`, false after `timeoutMs` . */
-  awaitReading(origin: "thermometer" | "clock", accept: (value: unknown) => boolean, timeoutMs: number): Promise<boolean> {
+  awaitReading(
+    origin: "thermometer" | "clock",
+    accept: (value: unknown) => boolean,
+    timeoutMs: number,
+  ): Promise<boolean> {
     return new Promise((resolve) => {
       const waiter = (o: string, value: unknown) => {
         if (o !== origin || !accept(value)) return;

@@ -8,7 +8,11 @@ import { writeFileAtomic } from "../atomicWrite.js";
 import { dummyHash, hashPassword, randomPassword, verifyPassword } from "./passwords.js";
 
 const UserFileSchema = z.array(
-  z.object({ name: z.string().min(1).max(64), role: z.enum(ROLE_NAMES), hash: z.string().startsWith("scrypt$") }),
+  z.object({
+    name: z.string().min(1).max(64),
+    role: z.enum(ROLE_NAMES),
+    hash: z.string().startsWith("scrypt$"),
+  }),
 );
 type StoredUser = z.infer<typeof UserFileSchema>[number];
 

@@ -17,13 +17,19 @@ export interface AuthRoutesDeps {
   onLogout: (sessionId: string) => void;
 }
 
+function toError(err: unknown): Error {
+  return err instanceof Error ? err : new Error(String(err));
+}
+
 /** Run passport-local on the request; resolves with the user or null for wrong credentials. */
 function authenticate(passport: Authenticator, req: Request, res: Response): Promise<PublicUser | null> {
   return new Promise((resolve, reject) => {
-    const handler = passport.authenticate("local", { session: false }, (err: unknown, user: PublicUser | false) =>
-      err ? reject(err as Error) : resolve(user || null),
+    const handler = passport.authenticate(
+      "local",
+      { session: false },
+      (err: unknown, user: PublicUser | false) => (err ? reject(toError(err)) : resolve(user || null)),
     ) as (req: Request, res: Response, next: (err?: unknown) => void) => void;
-    handler(req, res, (err) => reject(err as Error));
+    handler(req, res, (err) => reject(toError(err)));
   });
 }
 
@@ -76,7 +82,9 @@ export function sessionRoutes(deps: AuthRoutesDeps): Router {
   router.post("/logout", async (req, res) => {
     const sessionId = req.sessionID;
     const user = req.user as PublicUser | undefined;
-    await new Promise<void>((resolve, reject) => req.logout((err) => (err ? reject(err as Error) : resolve())));
+    await new Promise<void>((resolve, reject) =>
+      req.logout((err) => (err ? reject(err as Error) : resolve())),
+    );
     await new Promise<void>((resolve) => req.session.destroy(() => resolve()));
     deps.onLogout(sessionId);
     deps.logger.info({ user: user?.name ?? null }, "logged out");

@@ -46,7 +46,9 @@ export function robotRoutes(deps: RobotRoutesDeps): Router {
       await deps.bus.publish(topics.cmd(id), message);
       const answer = await reply;
       if (!answer) throw new HttpError(504, `the cleaner of ${id} did not answer`, { accepted: false });
-      const body: StartReply = answer.ok ? { accepted: true } : { accepted: false, reason: answer.reason ?? "refused" };
+      const body: StartReply = answer.ok
+        ? { accepted: true }
+        : { accepted: false, reason: answer.reason ?? "refused" };
       res.status(answer.ok ? 202 : 409).json(body);
     });
   }

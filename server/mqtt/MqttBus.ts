@@ -39,7 +39,9 @@ export class MqttBus {
       protocolVersion: 4, // aedes speaks MQTT 3.1.1
       reconnectPeriod: 1000,
       connectTimeout: 10_000,
-      ...(will ? { will: { topic: will.topic, payload: Buffer.from(will.payload), retain: will.retain, qos: 1 } } : {}),
+      ...(will
+        ? { will: { topic: will.topic, payload: Buffer.from(will.payload), retain: will.retain, qos: 1 } }
+        : {}),
     });
     this.client = client;
     client.on("message", (topic, payload) => {
@@ -80,10 +82,17 @@ export class MqttBus {
   }
 
   /** Publish a typed payload as JSON (QoS 1: commands and state must not be lost on a healthy link). */
-  async publish(topic: string, payload: unknown, opts: { retain?: boolean; qos?: 0 | 1 } = {}): Promise<void> {
+  async publish(
+    topic: string,
+    payload: unknown,
+    opts: { retain?: boolean; qos?: 0 | 1 } = {},
+  ): Promise<void> {
     const client = this.requireClient();
     if (this.opts.traffic) this.opts.traffic.published++;
-    await client.publishAsync(topic, JSON.stringify(payload), { qos: opts.qos ?? 1, retain: opts.retain ?? false });
+    await client.publishAsync(topic, JSON.stringify(payload), {
+      qos: opts.qos ?? 1,
+      retain: opts.retain ?? false,
+    });
   }
 
   /** Fire-and-forget publish; a failure is logged, never thrown (for effects from timers and handlers). */
@@ -94,7 +103,11 @@ export class MqttBus {
   }
 
   /** Subscribe with validation; `onMessage` only ever sees payloads that passed `schema`. */
-  async subscribe<T>(filter: string, schema: z.ZodType<T>, onMessage: (value: T, topic: string) => void): Promise<void> {
+  async subscribe<T>(
+    filter: string,
+    schema: z.ZodType<T>,
+    onMessage: (value: T, topic: string) => void,
+  ): Promise<void> {
     const handler: Handler = (topic, payload) => {
       const parsed = parseJsonWith(schema, payload.toString("utf8"));
       if (!parsed.ok) {

@@ -18,7 +18,10 @@ export interface TestSystem {
   /** wait (real time, briefly) until no message is on its way between the components */
   settle(): Promise<void>;
   /** advance virtual time timer by timer, settling in between, until `check` holds */
-  runUntil(check: () => boolean | Promise<boolean>, opts?: { maxSimMs?: number; what?: string }): Promise<void>;
+  runUntil(
+    check: () => boolean | Promise<boolean>,
+    opts?: { maxSimMs?: number; what?: string },
+  ): Promise<void>;
   /** advance virtual time by ms, settling at every timer on the way */
   runFor(ms: number): Promise<void>;
   /** the robot's state over HTTP, as a console user sees it */
@@ -86,7 +89,9 @@ export async function startTestSystem(overrides: Partial<Config> = {}): Promise<
       if (await check()) return;
       const next = clock.nextAt();
       if (next === null || clock.now() >= deadline)
-        throw new Error(`${opts.what ?? "condition"} not reached within ${opts.maxSimMs ?? 120_000} ms of sim time`);
+        throw new Error(
+          `${opts.what ?? "condition"} not reached within ${opts.maxSimMs ?? 120_000} ms of sim time`,
+        );
       clock.advanceTo(Math.min(next, deadline));
     }
   };

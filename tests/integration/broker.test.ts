@@ -29,7 +29,13 @@ describe("MqttBroker", () => {
   const clients: MqttClient[] = [];
 
   beforeAll(async () => {
-    broker = new MqttBroker({ host: "127.0.0.1", port: 0, logger: silentLogger, credentials: [account], maxPayloadBytes: 1024 });
+    broker = new MqttBroker({
+      host: "127.0.0.1",
+      port: 0,
+      logger: silentLogger,
+      credentials: [account],
+      maxPayloadBytes: 1024,
+    });
     tcpUrl = `mqtt://127.0.0.1:${await broker.start()}`;
     server = http.createServer();
     // Stand-in for the console's session check: the upgrade carries cookie "sid=good" or is refused.
@@ -49,14 +55,18 @@ describe("MqttBroker", () => {
 
   it("refuses anonymous and wrong-password clients over TCP", async () => {
     await expect(connect(tcpUrl)).rejects.toThrow(/Not authorized|Bad username/i);
-    await expect(connect(tcpUrl, { username: "svc", password: "wrong" })).rejects.toThrow(/Bad username or password/i);
+    await expect(connect(tcpUrl, { username: "svc", password: "wrong" })).rejects.toThrow(
+      /Bad username or password/i,
+    );
     const ok = await connect(tcpUrl, account);
     clients.push(ok);
     expect(ok.connected).toBe(true);
   });
 
   it("refuses a WebSocket without a session", async () => {
-    await expect(connect(wsUrl, { wsOptions: { headers: { cookie: "sid=bad" } } })).rejects.toThrow(/401|Unexpected server response|closed before CONNACK/);
+    await expect(connect(wsUrl, { wsOptions: { headers: { cookie: "sid=bad" } } })).rejects.toThrow(
+      /401|Unexpected server response|closed before CONNACK/,
+    );
   });
 
   it("lets a logged-in browser subscribe to state but never to # or to moves", async () => {
@@ -64,7 +74,10 @@ describe("MqttBroker", () => {
     clients.push(browser);
     for (const allowed of ["ddr/ddr/state", "ddr/+/state", "ddr/sensors/thermometer"]) {
       const granted = await browser.subscribeAsync(allowed);
-      expect(granted.map((g) => g.qos), allowed).toEqual([0]);
+      expect(
+        granted.map((g) => g.qos),
+        allowed,
+      ).toEqual([0]);
     }
     // SUBACK 0x80 (MQTT 3.1.1 §3.9.3): mqtt.js turns a refused filter into an error.
     for (const refused of ["#", "ddr/#", "ddr/ddr/move", "ddr/+/cmd", "$SYS/#"])

@@ -38,14 +38,19 @@ describe("a complete cleaning run", () => {
     if (!world) throw new Error("no sim");
     // Ground truth: every tile not covered by furniture was entered by the robot's centre.
     const visited = world.visitedGrid();
-    const saved = JSON.parse(await readFile(path.join(sys.mapsDir, `${room}.json`), "utf8")) as { cells: string[] };
+    const saved = JSON.parse(await readFile(path.join(sys.mapsDir, `${room}.json`), "utf8")) as {
+      cells: string[];
+    };
     expect(saved.cells).toHaveLength(visited.length);
     saved.cells.forEach((row, r) =>
       [...row].forEach((cell, c) => {
         if (cell === "0") expect(visited[r]?.[c], `tile (${c},${r})`).toBe("1");
       }),
     );
-    const freeTiles = saved.cells.join("").split("").filter((c) => c === "0").length;
+    const freeTiles = saved.cells
+      .join("")
+      .split("")
+      .filter((c) => c === "0").length;
     expect(freeTiles).toBeGreaterThan(40);
   });
 });

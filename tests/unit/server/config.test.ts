@@ -21,8 +21,20 @@ describe("config", () => {
   });
 
   it("reads the environment variables", () => {
-    const c = loadConfig({ PORT: "8080", SIM_SPEED: "10", ROLES: "cleaner, robot", MQTT_URL: "mqtt://broker:1883", USE_MAP: "false" });
-    expect(c).toMatchObject({ port: 8080, simSpeed: 10, roles: ["cleaner", "robot"], mqttUrl: "mqtt://broker:1883", useMap: false });
+    const c = loadConfig({
+      PORT: "8080",
+      SIM_SPEED: "10",
+      ROLES: "cleaner, robot",
+      MQTT_URL: "mqtt://broker:1883",
+      USE_MAP: "false",
+    });
+    expect(c).toMatchObject({
+      port: 8080,
+      simSpeed: 10,
+      roles: ["cleaner", "robot"],
+      mqttUrl: "mqtt://broker:1883",
+      useMap: false,
+    });
   });
 
   it.each([

@@ -18,19 +18,39 @@ type Row = [name: string, schema: z.ZodType, payload: unknown, ok: boolean | str
 const rows: Row[] = [
   ["cmd start", CmdSchema, { cmd: "start", id: "a1", user: "alice" }, true],
   ["cmd unknown verb", CmdSchema, { cmd: "go", id: "a1", user: "alice" }, "cmd: "],
-  ["cmd extra field (a move smuggled in)", CmdSchema, { cmd: "start", id: "a1", user: "a", move: "w" }, "move"],
-  ["reply refused", CmdReplySchema, { id: "a1", ok: false, reason: "temperature 27.0 °C is above 25.0 °C" }, true],
+  [
+    "cmd extra field (a move smuggled in)",
+    CmdSchema,
+    { cmd: "start", id: "a1", user: "a", move: "w" },
+    "move",
+  ],
+  [
+    "reply refused",
+    CmdReplySchema,
+    { id: "a1", ok: false, reason: "temperature 27.0 °C is above 25.0 °C" },
+    true,
+  ],
   ["move forward", MoveSchema, { move: "w", ms: 300, seq: 41 }, true],
   ["move until collision", MoveSchema, { move: "w", ms: -1, seq: 1 }, true],
   ["move bad kind", MoveSchema, { move: "x", ms: 300, seq: 41 }, "move: "],
   ["move negative seq", MoveSchema, { move: "w", ms: 300, seq: -1 }, "seq: "],
   ["collision", RobotEventSchema, { type: "collision", object: "table" }, true],
-  ["collision with seq", RobotEventSchema, { type: "collision", object: "table", seq: 3, elapsedMs: 20 }, true],
+  [
+    "collision with seq",
+    RobotEventSchema,
+    { type: "collision", object: "table", seq: 3, elapsedMs: 20 },
+    true,
+  ],
   ["moveDone", RobotEventSchema, { type: "moveDone", seq: 41 }, true],
   ["event unknown type", RobotEventSchema, { type: "teleport" }, "type: "],
   ["sonar1", SonarReadingSchema, { origin: "sonar1", value: { distance: 0.4 }, ts: 1 }, true],
   ["sonar empty beam", SonarReadingSchema, { origin: "sonar2", value: { distance: null }, ts: 1 }, true],
-  ["sonar negative", SonarReadingSchema, { origin: "sonar1", value: { distance: -1 }, ts: 1 }, "value.distance: "],
+  [
+    "sonar negative",
+    SonarReadingSchema,
+    { origin: "sonar1", value: { distance: -1 }, ts: 1 },
+    "value.distance: ",
+  ],
   ["thermometer", ThermometerReadingSchema, { origin: "thermometer", value: 21.5, ts: 5 }, true],
   ["thermometer string", ThermometerReadingSchema, { origin: "thermometer", value: "hot", ts: 5 }, "value: "],
   ["clock", ClockReadingSchema, { origin: "clock", value: "10:05:00", ts: 5 }, true],
@@ -50,6 +70,8 @@ describe("message schemas", () => {
   });
 
   it("reports invalid JSON as an error, not an exception", () => {
-    expect(parseJsonWith(CmdSchema, "{nope")).toMatchObject({ ok: false, error: expect.stringMatching(/^not valid JSON/) });
+    const result = parseJsonWith(CmdSchema, "{nope");
+    expect(result.ok).toBe(false);
+    if (!result.ok) expect(result.error).toMatch(/^not valid JSON/);
   });
 });
