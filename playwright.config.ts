@@ -33,7 +33,8 @@ export default defineConfig({
         "--disable-sync",
         "--no-first-run",
         "--no-sandbox",
-        // Headless Chromium has no GPU here; WebGL (the 3D room) runs on the SwiftShader software renderer.
+        // No GPU here: WebGL (the 3D room) runs on SwiftShader. Chromium deprecated falling back to it
+        // silently; this opts in explicitly, which is fine for our own trusted test pages.
         "--enable-unsafe-swiftshader",
       ],
     },

@@ -70,7 +70,9 @@ export class ApiClient {
   }
 
   private remember(result: ApiResult<Session>): ApiResult<Session> {
-    this.csrfToken = result.ok ? result.value.csrfToken : null;
+    // Only a definite answer changes the token: a network error says nothing about the session.
+    if (result.ok) this.csrfToken = result.value.csrfToken;
+    else if (result.status === 401) this.csrfToken = null;
     return result;
   }
 

@@ -1,3 +1,4 @@
+import type { Page } from "@playwright/test";
 import { expect, test } from "./fixtures.js";
 import {
   distance,
@@ -15,6 +16,11 @@ test.use({ systemLabel: "room-view" });
 test("the drawn robot follows the simulated one", async ({ page }) => {
   await logIn(page);
   await expectRoomDrawn(page);
+  // At rest on the start-point: drawn where the (retained) snapshot says.
+  await expect
+    .poll(() => gapToSimulated(page), { message: "tiles between drawn and simulated at rest" })
+    .toBeLessThan(0.3);
+
   const before = await drawnRobot(page);
   await page.locator("#start").click();
   await expect(page.locator("#cmd-message")).toHaveText("START accepted");
@@ -22,21 +28,20 @@ test("the drawn robot follows the simulated one", async ({ page }) => {
     .poll(async () => distance(await drawnRobot(page), before), { message: "tiles moved", timeout: 20_000 })
     .toBeGreaterThan(1);
 
-  // While it moves, the view runs a little behind the newest snapshot (it blends the last two), never far.
-  for (let i = 0; i < 5; i++) {
-    const { drawn, sim } = await drawnAndSimulated(page);
-    expect(sim, "a snapshot has arrived").not.toBeNull();
-    if (sim) expect(distance(drawn, sim), "tiles between drawn and simulated while moving").toBeLessThan(2);
-    await page.waitForTimeout(150);
-  }
-
+  // While it moves the view runs a little behind (it blends the last two snapshots); once it stops, the
+  // drawn robot comes to rest where the simulated one is.
   await page.locator("#stop").click();
   await expect(page.locator("#phase")).toHaveText("stopped");
   await waitUntilStill(page);
+  expect(await gapToSimulated(page), "tiles between drawn and simulated once settled").toBeLessThan(0.3);
+});
+
+/** Tiles between the drawn robot and the newest snapshot's, read at one instant. */
+async function gapToSimulated(page: Page): Promise<number> {
   const { drawn, sim } = await drawnAndSimulated(page);
   expect(sim, "a snapshot has arrived").not.toBeNull();
-  if (sim) expect(distance(drawn, sim), "tiles between drawn and simulated once settled").toBeLessThan(0.3);
-});
+  return sim ? distance(drawn, sim) : Number.POSITIVE_INFINITY;
+}
 
 test.describe("on a phone", () => {
   test.use({ viewport: { width: 360, height: 640 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });

@@ -11,7 +11,7 @@ const FOV = 50;
  * with it, keeping whatever angle the user orbits to.
  */
 export class CameraRig {
-  readonly camera = new PerspectiveCamera(FOV, 1, 0.05, 500);
+  readonly camera = new PerspectiveCamera(FOV, 1, 0.05, 2000);
   readonly controls: OrbitControls;
   private mode: CameraMode = "top";
   private cols = 8;

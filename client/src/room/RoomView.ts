@@ -1,12 +1,4 @@
-import {
-  AmbientLight,
-  Color,
-  DirectionalLight,
-  Group,
-  HemisphereLight,
-  Scene as World,
-  WebGLRenderer,
-} from "three";
+import { Group, Scene as World, WebGLRenderer } from "three";
 import type { Scene } from "../../../shared/scene.js";
 import type { RobotState, SimSnapshot } from "../../../shared/state.js";
 import { CameraRig, type CameraMode } from "./CameraRig.js";
@@ -14,6 +6,7 @@ import { FACING_HEADING } from "./coords.js";
 import { disposeTree } from "./dispose.js";
 import { FloorTiles } from "./FloorTiles.js";
 import { LampBulb } from "./LampBulb.js";
+import { lightRoom } from "./lighting.js";
 import { MovingObstacles } from "./MovingObstacles.js";
 import { PathLines } from "./PathLines.js";
 import { RobotModel } from "./RobotModel.js";
@@ -59,11 +52,8 @@ export class RoomView {
     private readonly container: HTMLElement,
     private readonly now: () => number = () => performance.now(),
   ) {
-    this.world.background = new Color("#1d2330");
-    this.world.add(new HemisphereLight("#ffffff", "#3a3f4a", 1.6), new AmbientLight("#ffffff", 0.4));
-    const sun = new DirectionalLight("#ffffff", 1.6);
-    sun.position.set(-4, 12, -6);
-    this.world.add(sun, this.layer, this.robot.object, this.moving.object, this.paths.object);
+    lightRoom(this.world);
+    this.world.add(this.layer, this.robot.object, this.moving.object, this.paths.object);
   }
 
   /** Returns false when the browser cannot draw WebGL; the rest of the dashboard still works. */
@@ -128,8 +118,7 @@ export class RoomView {
 
   pushSnapshot(snapshot: SimSnapshot): void {
     this.interpolator.push(snapshot, this.now());
-    this.statics?.setActive(snapshot.activeStatics);
-    this.sonars?.update(snapshot.sonars);
+    this.showSensed(snapshot);
   }
 
   toggleCamera(): CameraMode {
@@ -164,12 +153,18 @@ export class RoomView {
       this.lamp.object,
     );
     const latest = this.interpolator.latest();
-    if (latest) this.pushSnapshot(latest);
+    if (latest) this.showSensed(latest);
     if (this.state) {
       this.floor.update(this.state.map);
       this.lamp.set(this.state.lamp);
     }
     this.rig?.setRoom(cols, rows);
+  }
+
+  /** What a snapshot says that is not motion: which furniture exists now, which sonar sees the robot. */
+  private showSensed(snapshot: SimSnapshot): void {
+    this.statics?.setActive(snapshot.activeStatics);
+    this.sonars?.update(snapshot.sonars);
   }
 
   private draw(): void {

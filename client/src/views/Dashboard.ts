@@ -12,6 +12,8 @@ import { DevicesPanel } from "./DevicesPanel.js";
 import { renderLegend } from "./Legend.js";
 import { StatusPanel } from "./StatusPanel.js";
 
+const SESSION_ENDED = "Your session has ended; please log in again.";
+
 /**
  * The logged-in page: commands, status, the 3D room and the simulated devices, fed by the read-only MQTT
  * link (and one GET for the state at load). Built at login and torn down at logout.
@@ -27,6 +29,8 @@ export class Dashboard {
   private readonly logoutButton = byId("logout", HTMLButtonElement);
   private readonly abort = new AbortController();
   private state: RobotState | null = null;
+  private lastSessionCheck = 0;
+  private left = false;
 
   constructor(
     private readonly api: ApiClient,
@@ -34,15 +38,15 @@ export class Dashboard {
     /** called after logout, or when the server says the session is gone (with a message then) */
     private readonly onLeave: (message: string | null) => void,
   ) {
-    const expired = () => this.leave("Your session has ended; please log in again.");
+    const expired = () => this.leave(SESSION_ENDED);
     this.commands = new CommandBar(api, expired);
     this.devices = new DevicesPanel(api, expired);
     this.room = new RoomView(byId("room", HTMLElement));
     this.live = new LiveLink(liveUrl(window.location), DEFAULT_ROBOT_ID, {
-      onState: (s) => this.applyState(s),
+      onState: (s) => this.applyState(s, "live"),
       onScene: (s: Scene) => this.room.setScene(s),
       onSnapshot: (s: SimSnapshot) => this.room.pushSnapshot(s),
-      onConnection: (up) => show(this.banner, !up),
+      onConnection: (up) => this.onConnection(up),
     });
   }
 
@@ -73,18 +77,37 @@ export class Dashboard {
     removeTestHook();
     show(this.banner, false);
     show(this.logoutButton, false);
+    this.cameraToggle.setAttribute("aria-pressed", "false");
+    this.cameraToggle.textContent = "Follow robot";
     byId("user-name", HTMLElement).textContent = "";
+  }
+
+  /**
+   * The banner says the live link is down (mqtt.js keeps retrying). The broker also drops the link when the
+   * session ends (logout in another tab, expiry): then retrying is pointless, so check, at most every 5 s.
+   */
+  private onConnection(up: boolean): void {
+    show(this.banner, !up);
+    if (up || performance.now() - this.lastSessionCheck < 5000) return;
+    this.lastSessionCheck = performance.now();
+    void this.api.session().then((result) => {
+      if (!result.ok && result.status === 401) this.leave(SESSION_ENDED);
+    });
   }
 
   private async fetchState(): Promise<void> {
     const result = await this.api.robotState();
-    if (result.ok) this.applyState(result.value);
-    else if (result.status === 401) this.leave("Your session has ended; please log in again.");
+    if (result.ok) this.applyState(result.value, "fetch");
+    else if (result.status === 401) this.leave(SESSION_ENDED);
   }
 
-  /** The GET and the retained message may cross: the newer state (by ts) wins. */
-  private applyState(state: RobotState): void {
-    if (this.state && state.ts < this.state.ts) return;
+  /**
+   * The broker delivers states in order, so a live one always wins. The one GET at load may cross the
+   * retained message: it is used only when it is newer. (ts alone cannot order states across a server
+   * restart, when the cleaner's clock starts again.)
+   */
+  private applyState(state: RobotState, from: "live" | "fetch"): void {
+    if (from === "fetch" && this.state && state.ts <= this.state.ts) return;
     this.state = state;
     this.status.render(state);
     this.room.setState(state);
@@ -104,6 +127,8 @@ export class Dashboard {
   }
 
   private leave(message: string | null): void {
+    if (this.left) return;
+    this.left = true;
     this.stop();
     this.onLeave(message);
   }
