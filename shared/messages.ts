@@ -159,3 +159,14 @@ export type HueMockLights = z.infer<typeof HueMockLightsSchema>;
 /** console → embedded mock Hue bridge: press the link button */
 export const HueLinkButtonSchema = z.object({ press: z.literal(true) }).strict();
 export type HueLinkButton = z.infer<typeof HueLinkButtonSchema>;
+
+/** cleaner → console, browsers: one line of the robot's event log, for people */
+export const LogEntrySchema = z
+  .object({
+    ts: ts,
+    level: z.enum(["info", "warn"]),
+    message: z.string().min(1).max(300),
+    data: z.record(z.string(), z.unknown()).optional(),
+  })
+  .strict();
+export type LogEntry = z.infer<typeof LogEntrySchema>;

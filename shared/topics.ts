@@ -35,6 +35,10 @@ export const topics = {
   event: (robot: string) => `ddr/${assertRobotId(robot)}/event`,
   /** cleaner → everyone (retained): the robot's whole state */
   state: (robot: string) => `ddr/${assertRobotId(robot)}/state`,
+  /** console → cleaner, blinker (retained): the settings an admin changed (shared/settings.ts) */
+  settings: (robot: string) => `ddr/${assertRobotId(robot)}/settings`,
+  /** cleaner → console, browsers: the event log ("bumped into table at (3,2)") */
+  log: (robot: string) => `ddr/${assertRobotId(robot)}/log`,
   /** sim → browsers (retained): the scene being simulated, for drawing */
   scene: (robot: string) => `ddr/${assertRobotId(robot)}/scene`,
   /** sim → browsers: ground-truth snapshots for the 3D view, ~20 per second while anything moves */
@@ -54,6 +58,7 @@ export const topics = {
 /** Topic filters a logged-in browser may subscribe to (read-only, never publish). */
 export const BROWSER_SUBSCRIBE_FILTERS = [
   "ddr/+/state",
+  "ddr/+/log",
   "ddr/+/scene",
   "ddr/+/sim",
   "ddr/sensors/+",

@@ -8,6 +8,7 @@ import {
   SonarReadingSchema,
   ThermometerReadingSchema,
   type Ctrl,
+  type LogEntry,
 } from "../../shared/messages.js";
 import { TILE_MS, TURN_MS } from "../../shared/robot.js";
 import type { RoomInfo } from "../../shared/scene.js";
@@ -130,15 +131,28 @@ export class CleanerService {
       case "saveMap": {
         const { room } = this.opts;
         try {
-          await this.opts.maps.save({ room: room.name, cols: room.cols, rows: room.rows, cells: effect.rows });
+          await this.opts.maps.save({
+            room: room.name,
+            cols: room.cols,
+            rows: room.rows,
+            cells: effect.rows,
+          });
         } catch (err) {
           logger.error({ err: (err as Error).message }, "could not save the map");
         }
         return;
       }
-      case "log":
+      case "log": {
         logger[effect.level]({ robot: robotId, ...effect.data }, effect.message);
+        const entry: LogEntry = {
+          ts: Math.round(this.opts.clock.now()),
+          level: effect.level,
+          message: effect.message.slice(0, 300),
+          ...(effect.data ? { data: effect.data } : {}),
+        };
+        bus.send(topics.log(robotId), entry);
         return;
+      }
     }
   }
 
