@@ -170,6 +170,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         clock,
         logger: log.child({ component: "blinker" }),
         blinkMs: config.blinkMs,
+        robotId,
         // R-BlinkHue with the virtual robot, R-BlinkLed (the robot's own LED) with a physical one
         lamp: config.robot === "physical" ? "robotLed" : "hueLamp",
       });

@@ -1,6 +1,7 @@
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import { CtrlSchema, type Ctrl } from "../../shared/messages.js";
+import { RuntimeSettingsSchema } from "../../shared/settings.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 
@@ -9,6 +10,8 @@ export interface BlinkerOptions {
   clock: Clock;
   logger: Logger;
   blinkMs: number;
+  /** whose runtime settings (ddr/{robot}/settings) may change blinkMs */
+  robotId?: string;
   /** hueLamp for the virtual robot (R-BlinkHue), robotLed for a physical one (R-BlinkLed) */
   lamp: "hueLamp" | "robotLed";
 }
@@ -20,8 +23,11 @@ export interface BlinkerOptions {
 export class Blinker {
   private timer: Timer | null = null;
   private lit = false;
+  private blinkMs: number;
 
-  constructor(private readonly opts: BlinkerOptions) {}
+  constructor(private readonly opts: BlinkerOptions) {
+    this.blinkMs = opts.blinkMs;
+  }
 
   async start(): Promise<void> {
     await this.opts.bus.subscribe(topics.ctrl("blinker"), CtrlSchema, (msg) => {
@@ -29,6 +35,10 @@ export class Blinker {
       if (msg.payload === "on") this.on();
       else this.off();
     });
+    if (this.opts.robotId)
+      await this.opts.bus.subscribe(topics.settings(this.opts.robotId), RuntimeSettingsSchema, (settings) => {
+        this.blinkMs = settings.blinkMs; // from the next ctrlMsg(blinker, on)
+      });
     this.emit("off");
   }
 
@@ -45,7 +55,7 @@ export class Blinker {
     if (this.timer) return;
     this.opts.logger.info({ lamp: this.opts.lamp }, "blinking");
     this.emit("on");
-    this.timer = this.opts.clock.interval(this.opts.blinkMs, () => this.emit(this.lit ? "off" : "on"));
+    this.timer = this.opts.clock.interval(this.blinkMs, () => this.emit(this.lit ? "off" : "on"));
   }
 
   private off(): void {
