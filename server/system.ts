@@ -6,7 +6,7 @@ import { RealClock, type Clock } from "../shared/clock.js";
 import type { Logger } from "../shared/logger.js";
 import { roomInfo } from "../shared/scene.js";
 import { topics } from "../shared/topics.js";
-import { loadSceneFile } from "../sim/sceneLoader.js";
+import { loadSceneFileWithWarnings } from "../sim/sceneLoader.js";
 import { SimRunner } from "../sim/SimRunner.js";
 import { SimTcpServer } from "../sim/SimTcpServer.js";
 import { SimViewerPublisher } from "../sim/SimViewerPublisher.js";
@@ -97,7 +97,8 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         : secrets.mqtt;
 
     const sceneFile = path.resolve(ROOT, config.scene);
-    const scene = await loadSceneFile(sceneFile);
+    const { scene, warnings } = await loadSceneFileWithWarnings(sceneFile);
+    for (const warning of warnings) log.warn({ component: "sim", scene: sceneFile }, warning);
     const robotId = config.robotId;
 
     const nonce = randomBytes(3).toString("hex");
