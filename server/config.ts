@@ -74,6 +74,15 @@ export const ConfigSchema = z.object({
   blinkMs: z.coerce.number({ error: "must be a number" }).int().min(100, "must be >= 100").default(500),
   strategy: z.enum(["default", "seed"], { error: "must be default or seed" }).default("default"),
   useMap: bool.default(true),
+  /** the console's idle timeout: a session ends this many minutes after its last request */
+  sessionIdleMinutes: z.coerce
+    .number({ error: "must be a number" })
+    .int("must be a whole number")
+    .min(1, "must be 1-1440")
+    .max(1440, "must be 1-1440")
+    .default(30),
+  /** a reverse proxy on this host terminates TLS: trust its X-Forwarded-For/-Proto (Secure cookies, HSTS) */
+  trustProxy: bool.default(false),
   /** the embedded mock Hue bridge's bind address (it runs when HUE_BRIDGE_URL is unset) */
   hueMockHost: z.string().min(1).default("127.0.0.1"),
   /** a real Hue bridge, e.g. http://192.168.1.20; unset: the embedded mock bridge on HUE_MOCK_PORT */
@@ -162,6 +171,8 @@ export const ENV_VARS: Record<string, keyof Config> = {
   BLINK_MS: "blinkMs",
   STRATEGY: "strategy",
   USE_MAP: "useMap",
+  SESSION_IDLE_MINUTES: "sessionIdleMinutes",
+  TRUST_PROXY: "trustProxy",
   HUE_MOCK_HOST: "hueMockHost",
   HUE_BRIDGE_URL: "hueBridgeUrl",
   HUE_USERNAME: "hueUsername",

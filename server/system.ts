@@ -1,4 +1,3 @@
-import http from "node:http";
 import { randomBytes } from "node:crypto";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
@@ -13,13 +12,11 @@ import { SimViewerPublisher } from "../sim/SimViewerPublisher.js";
 import { World } from "../sim/World.js";
 import { MqttBroker, type Credential } from "./broker/MqttBroker.js";
 import { Blinker } from "./cleaner/Blinker.js";
-import { CleanerService } from "./cleaner/CleanerService.js";
+import { CleanerService, type CleanerServiceOptions } from "./cleaner/CleanerService.js";
 import { MapStore } from "./cleaner/MapStore.js";
 import { loadConfig, type Config, type Role } from "./config.js";
-import { createConsoleApp } from "./console/ConsoleApp.js";
-import { LoginLimiter } from "./console/LoginLimiter.js";
-import { RobotDirectory } from "./console/RobotDirectory.js";
-import { UserStore } from "./console/UserStore.js";
+import { roleOfComponent, SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "./broker/serviceAccounts.js";
+import { startConsoleRole } from "./console/ConsoleRole.js";
 import { loadOrCreateSecrets } from "./credentials.js";
 import { startDevicesRole } from "./devices/DevicesRole.js";
 import { createLogger } from "./logger.js";
@@ -35,6 +32,17 @@ export interface SystemOptions {
   logger?: Logger;
   /** where the first admin's generated password is told (default: the logger) */
   announce?: (line: string) => void;
+  /** the console's time for people (idle timeout, login limits, reply waits); default the real clock */
+  wallClock?: Clock;
+  /**
+   * ms of clock time between the sim's ticks: how often snapshots go out and collisions are noticed (motion
+   * ends are exact anyway); default SimRunner's 50. Fast simulations raise it.
+   */
+  simTickMs?: number;
+  /** ms of clock time between the cleaner's timer checks (sensor and move timeouts); default 250 */
+  cleanerTickMs?: number;
+  /** told how long each cleaner session step took (npm run simulate's planner timings) */
+  onCleanerStep?: CleanerServiceOptions["onStep"];
 }
 
 export interface System {
@@ -46,8 +54,11 @@ export interface System {
   /** messages on their way between this process's components (tests move virtual time only at 0) */
   traffic: Traffic;
   sim: SimRunner | null;
-  /** a new started MQTT connection with the services' account, closed by stop() (tools and tests) */
-  connectBus(component: string): Promise<MqttBus>;
+  /**
+   * A new started MQTT connection, closed by stop() (tools and tests): with `as`, that role's account (and
+   * its publish rights); without, an account of this process only (any topic; never written to disk).
+   */
+  connectBus(component: string, as?: ServiceRole): Promise<MqttBus>;
   stop(): Promise<void>;
 }
 
@@ -72,7 +83,7 @@ export async function startSystem(
 export async function bootSystem(config: Config, options: SystemOptions = {}): Promise<System> {
   const log = options.logger ?? createLogger(config.logLevel);
   const clock = options.clock ?? new RealClock(config.simSpeed);
-  const wallClock = new RealClock(1);
+  const wallClock = options.wallClock ?? new RealClock(1);
   const has = (role: Role) => config.roles.includes(role);
   const running: Stoppable[] = [];
   const ports: System["ports"] = { http: 0, mqtt: 0, sim: config.simPort, hueMock: null };
@@ -91,10 +102,19 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
 
   try {
     const secrets = await loadOrCreateSecrets(config.dataDir);
-    const serviceAccount: Credential =
+    // MQTT_USERNAME/MQTT_PASSWORD: one account for every role (an external broker's ACL is its own affair).
+    // Otherwise each role has its own, allowed to publish only its topics; tools and tests in this process
+    // get one more, which lives in memory only.
+    const single: Credential | null =
       config.mqttUsername && config.mqttPassword
         ? { username: config.mqttUsername, password: config.mqttPassword }
-        : secrets.mqtt;
+        : null;
+    const toolsAccount: Credential = {
+      username: `ddr-tools-${randomBytes(4).toString("hex")}`,
+      password: randomBytes(24).toString("base64url"),
+    };
+    const accountOf = (role: ServiceRole | null): Credential =>
+      single ?? (role ? secrets.services[role] : toolsAccount);
 
     const sceneFile = path.resolve(ROOT, config.scene);
     const { scene, warnings } = await loadSceneFileWithWarnings(sceneFile);
@@ -108,19 +128,24 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         host: config.mqttHost,
         port: config.mqttPort,
         logger: log.child({ component: "broker" }),
-        credentials: [serviceAccount],
+        credentials: [
+          ...(single ? [single] : []),
+          ...SERVICE_ROLES.map((role) => ({ ...secrets.services[role], publish: SERVICE_PUBLISH[role] })),
+          toolsAccount,
+        ],
         traffic: { traffic, tracked: (id) => id.endsWith(`-${nonce}`) },
       });
       ports.mqtt = await broker.start();
       running.push({ name: "broker", stop: () => broker?.stop() });
     }
     const mqttUrl = config.mqttUrl ?? `mqtt://127.0.0.1:${ports.mqtt || config.mqttPort}`;
-    const bus = async (component: string) => {
+    const connect = async (component: string, role: ServiceRole | null) => {
+      const account = accountOf(role);
       const b = new MqttBus({
         url: mqttUrl,
         clientId: `ddr-${component}-${nonce}`,
-        username: serviceAccount.username,
-        password: serviceAccount.password,
+        username: account.username,
+        password: account.password,
         logger: log.child({ component, part: "mqtt" }),
         traffic,
       });
@@ -128,12 +153,19 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
       running.push({ name: `${component}-mqtt`, stop: () => b.stop() });
       return b;
     };
+    // this process's components: each on its role's account
+    const bus = (component: string) => connect(component, roleOfComponent(component));
+    const connectBus = (component: string, as?: ServiceRole) => connect(component, as ?? null);
 
     let sim: SimRunner | null = null;
     if (has("sim")) {
       const simBus = await bus("sim");
       const viewer = new SimViewerPublisher(robotId, scene, simBus);
-      const runner = new SimRunner({ world: new World(scene), clock });
+      const runner = new SimRunner({
+        world: new World(scene),
+        clock,
+        ...(options.simTickMs !== undefined ? { tickMs: options.simTickMs } : {}),
+      });
       sim = runner;
       runner.onSnapshot((s) => viewer.publishSnapshot(s));
       const server = new SimTcpServer({
@@ -192,6 +224,8 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         clock,
         logger: log.child({ component: "cleaner" }),
         maps: new MapStore(path.resolve(config.mapsDir), log.child({ component: "maps" })),
+        ...(options.cleanerTickMs !== undefined ? { tickMs: options.cleanerTickMs } : {}),
+        ...(options.onCleanerStep ? { onStep: options.onCleanerStep } : {}),
       });
       traffic.addProbe(() => cleaner.pending);
       await cleaner.start();
@@ -217,53 +251,45 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
     let url = "";
     if (has("console")) {
       const consoleLog = log.child({ component: "console" });
-      const users = new UserStore(config.dataDir);
-      await users.load();
-      const created = await users.ensureAdmin(config.adminPassword);
-      if (created?.generated) {
-        const line = `first start: created user admin with password ${created.password} (shown once; change it later)`;
-        (options.announce ?? ((l: string) => consoleLog.warn(l)))(line);
-      }
-      const consoleBus = await bus("console");
-      const directory = new RobotDirectory(consoleBus, wallClock, consoleLog);
-      await directory.start();
-      const { app, identifyUpgrade } = createConsoleApp({
-        users,
-        directory,
-        bus: consoleBus,
-        limiter: new LoginLimiter({ clock: wallClock }),
-        logger: consoleLog,
+      const role = await startConsoleRole({
+        dataDir: config.dataDir,
+        host: config.host,
+        port: config.port,
+        robotId,
+        adminPassword: config.adminPassword,
+        announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
+        idleMinutes: config.sessionIdleMinutes,
+        trustProxy: config.trustProxy,
         sessionSecret: secrets.sessionSecret,
+        bus: await bus("console"),
+        broker,
+        wallClock,
+        logger: consoleLog,
+        defaults: {
+          maxTemperature: config.maxTemperature,
+          window: { from: config.windowFrom, to: config.windowTo },
+          startDistance: config.startDistance,
+          sensorTimeoutMs: config.sensorTimeoutMs,
+          blinkMs: config.blinkMs,
+          strategy: config.strategy,
+          useMap: config.useMap,
+        },
         clientDir: path.join(ROOT, "client", "dist"),
-        health: () => ({
+        health: (directory) => ({
           roles: config.roles,
           robots: directory.list().map((s) => ({ robot: s.robot, phase: s.phase })),
         }),
-        onLogout: (sessionId) => broker?.closeSession(sessionId),
       });
-      const server = http.createServer(app);
-      if (broker) broker.attachWebSocket(server, "/mqtt", identifyUpgrade);
-      await new Promise<void>((resolve, reject) => {
-        server.once("error", reject);
-        server.listen(config.port, config.host, () => resolve());
-      });
-      ports.http = (server.address() as import("node:net").AddressInfo).port;
-      url = `http://127.0.0.1:${ports.http}`;
-      running.push({
-        name: "http",
-        stop: () =>
-          new Promise<void>((resolve) => {
-            server.closeAllConnections();
-            server.close(() => resolve());
-          }),
-      });
+      running.push({ name: "console", stop: () => role.stop() });
+      ports.http = role.port;
+      url = role.url;
       consoleLog.info(
         { url: `http://localhost:${ports.http}`, robot: topics.state(robotId) },
         "console ready",
       );
     }
 
-    return { config, clock, url, ports, traffic, sim, connectBus: bus, stop };
+    return { config, clock, url, ports, traffic, sim, connectBus, stop };
   } catch (err) {
     await stop();
     throw err;

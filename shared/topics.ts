@@ -63,4 +63,5 @@ export const BROWSER_SUBSCRIBE_FILTERS = [
   "ddr/+/sim",
   "ddr/sensors/+",
   "ddr/ctrl/+",
+  "ddr/devices/hueLamp/status",
 ] as const;

@@ -1,41 +1,64 @@
-import type { z } from "zod";
-import type { ClockBody, LoginBody, ThermometerBody } from "../../shared/api.js";
+import { z } from "zod";
+import {
+  ErrorBodySchema,
+  HistoryReplySchema,
+  LogReplySchema,
+  SessionInfoSchema,
+  StartReplySchema,
+  UserRecordSchema,
+  type ClockBody,
+  type HistoryReply,
+  type LoginBody,
+  type LogReply,
+  type NewUserBody,
+  type SessionInfo,
+  type StartReply,
+  type ThermometerBody,
+  type UserRecord,
+  type UserUpdateBody,
+} from "../../shared/api.js";
+import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { DEFAULT_ROBOT_ID } from "../../shared/topics.js";
 import { parseWith } from "../../shared/validation.js";
-import {
-  CommandOutcomeSchema,
-  ErrorBodySchema,
-  SessionSchema,
-  type CommandOutcome,
-  type Session,
-} from "./apiSchemas.js";
 
 /** What a call to the console API gave: a validated body, or an error a person can read. */
 export type ApiResult<T> =
   | { ok: true; status: number; value: T }
   | { ok: false; status: number; error: string; retryAfterS: number | null };
 
+const RobotListSchema = z.array(RobotStateSchema);
+const UserListSchema = z.array(UserRecordSchema);
+
 /**
- * The browser's client of the console REST API. It keeps the session's CSRF token and sends it on every
- * state-changing request; it never throws: network failures and bad bodies come back as `ok: false`.
+ * The browser's client of the console REST API (shared/api.ts). It keeps the session's CSRF token and sends
+ * it on every state-changing request; it never throws: network failures and bad bodies come back as
+ * `ok: false`.
  */
 export class ApiClient {
   private csrfToken: string | null = null;
 
   constructor(
-    private readonly robot: string = DEFAULT_ROBOT_ID,
+    private robotId: string = DEFAULT_ROBOT_ID,
     private readonly fetchFn: typeof fetch = (input, init) => fetch(input, init),
   ) {}
 
-  async session(): Promise<ApiResult<Session>> {
-    return this.remember(await this.call("GET", "/api/session", undefined, SessionSchema, [200]));
+  get robot(): string {
+    return this.robotId;
   }
 
-  async login(username: string, password: string): Promise<ApiResult<Session>> {
+  /** The robot START, STOP and the state mean from now on (the dashboard's robot selector). */
+  setRobot(id: string): void {
+    this.robotId = id;
+  }
+
+  async session(): Promise<ApiResult<SessionInfo>> {
+    return this.remember(await this.call("GET", "/api/session", undefined, SessionInfoSchema, [200]));
+  }
+
+  async login(username: string, password: string): Promise<ApiResult<SessionInfo>> {
     const body: LoginBody = { username, password };
-    const result = await this.call("POST", "/api/login", body, SessionSchema, [200]);
-    return this.remember(result);
+    return this.remember(await this.call("POST", "/api/login", body, SessionInfoSchema, [200]));
   }
 
   async logout(): Promise<ApiResult<unknown>> {
@@ -45,19 +68,49 @@ export class ApiClient {
   }
 
   /** START or STOP: 202 accepted, 409 refused with a sentence saying why. */
-  async command(cmd: "start" | "stop"): Promise<ApiResult<CommandOutcome>> {
-    const path = `/api/robots/${encodeURIComponent(this.robot)}/${cmd}`;
-    return this.call("POST", path, undefined, CommandOutcomeSchema, [202, 409]);
+  async command(cmd: "start" | "stop"): Promise<ApiResult<StartReply>> {
+    return this.call("POST", `${this.robotPath()}/${cmd}`, undefined, StartReplySchema, [202, 409]);
+  }
+
+  async robots(): Promise<ApiResult<RobotState[]>> {
+    return this.call("GET", "/api/robots", undefined, RobotListSchema, [200]);
   }
 
   async robotState(): Promise<ApiResult<RobotState>> {
-    return this.call(
-      "GET",
-      `/api/robots/${encodeURIComponent(this.robot)}`,
-      undefined,
-      RobotStateSchema,
-      [200],
-    );
+    return this.call("GET", this.robotPath(), undefined, RobotStateSchema, [200]);
+  }
+
+  async robotLog(): Promise<ApiResult<LogReply>> {
+    return this.call("GET", `${this.robotPath()}/log`, undefined, LogReplySchema, [200]);
+  }
+
+  async history(limit = 50): Promise<ApiResult<HistoryReply>> {
+    const query = `?robot=${encodeURIComponent(this.robotId)}&limit=${limit}`;
+    return this.call("GET", `/api/history${query}`, undefined, HistoryReplySchema, [200]);
+  }
+
+  async settings(): Promise<ApiResult<RuntimeSettings>> {
+    return this.call("GET", this.settingsPath(), undefined, RuntimeSettingsSchema, [200]);
+  }
+
+  async saveSettings(body: RuntimeSettings): Promise<ApiResult<RuntimeSettings>> {
+    return this.call("PUT", this.settingsPath(), body, RuntimeSettingsSchema, [200]);
+  }
+
+  async users(): Promise<ApiResult<UserRecord[]>> {
+    return this.call("GET", "/api/users", undefined, UserListSchema, [200]);
+  }
+
+  async addUser(body: NewUserBody): Promise<ApiResult<UserRecord>> {
+    return this.call("POST", "/api/users", body, UserRecordSchema, [201]);
+  }
+
+  async updateUser(name: string, body: UserUpdateBody): Promise<ApiResult<UserRecord>> {
+    return this.call("PATCH", `/api/users/${encodeURIComponent(name)}`, body, UserRecordSchema, [200]);
+  }
+
+  async removeUser(name: string): Promise<ApiResult<unknown>> {
+    return this.call("DELETE", `/api/users/${encodeURIComponent(name)}`, undefined, null, [200]);
   }
 
   async setThermometer(body: ThermometerBody): Promise<ApiResult<unknown>> {
@@ -69,7 +122,15 @@ export class ApiClient {
     return this.call("PUT", "/api/devices/clock", body, null, [200, 202, 204]);
   }
 
-  private remember(result: ApiResult<Session>): ApiResult<Session> {
+  private robotPath(): string {
+    return `/api/robots/${encodeURIComponent(this.robotId)}`;
+  }
+
+  private settingsPath(): string {
+    return `/api/settings?robot=${encodeURIComponent(this.robotId)}`;
+  }
+
+  private remember(result: ApiResult<SessionInfo>): ApiResult<SessionInfo> {
     // Only a definite answer changes the token: a network error says nothing about the session.
     if (result.ok) this.csrfToken = result.value.csrfToken;
     else if (result.status === 401) this.csrfToken = null;
@@ -111,8 +172,9 @@ export class ApiClient {
 
 function failure<T>(response: Response, data: unknown): ApiResult<T> {
   const parsed = ErrorBodySchema.safeParse(data);
-  const said = parsed.success ? (parsed.data.error ?? parsed.data.reason) : undefined;
-  const error = said ?? `${response.status} ${response.statusText || "error"}`.trim();
+  const error = parsed.success
+    ? parsed.data.error
+    : `${response.status} ${response.statusText || "error"}`.trim();
   const retry = Number.parseInt(response.headers.get("Retry-After") ?? "", 10);
   return { ok: false, status: response.status, error, retryAfterS: Number.isFinite(retry) ? retry : null };
 }

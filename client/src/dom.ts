@@ -18,3 +18,20 @@ export function say(el: HTMLElement, text: string | null): void {
   el.textContent = text ?? "";
   el.hidden = text === null || text === "";
 }
+
+type Child = Node | string | null | undefined | false;
+
+/** Build an element: `h("button", { type: "button", class: "x" }, "Save")`. Attributes are set as attributes. */
+export function h<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  attrs: Record<string, string | number | boolean | undefined> = {},
+  ...children: Child[]
+): HTMLElementTagNameMap[K] {
+  const el = document.createElement(tag);
+  for (const [name, value] of Object.entries(attrs)) {
+    if (value === undefined || value === false) continue;
+    el.setAttribute(name, value === true ? "" : String(value));
+  }
+  for (const child of children) if (child !== null && child !== undefined && child !== false) el.append(child);
+  return el;
+}

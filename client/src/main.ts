@@ -1,43 +1,46 @@
+import { z } from "zod";
+import type { SessionInfo } from "../../shared/api.js";
 import { ApiClient } from "./ApiClient.js";
-import type { Session } from "./apiSchemas.js";
 import { byId, say, show } from "./dom.js";
-import { Dashboard } from "./views/Dashboard.js";
+import { pageOf, Shell } from "./Shell.js";
 import { LoginView } from "./views/LoginView.js";
+
+// The console's CSP has no 'unsafe-eval': tell zod not to try compiling its parsers with new Function.
+z.config({ jitless: true });
 
 /**
  * The page's entry: ask the server whether this browser already has a session (GET /api/session), then
- * show the dashboard (200) or the login form (401), and switch between the two at login and logout.
+ * show the console (200) or the login form (401), and switch between the two at login and logout.
  */
 const api = new ApiClient();
 const views = {
   boot: byId("boot", HTMLElement),
   login: byId("login-view", HTMLElement),
-  dashboard: byId("dashboard", HTMLElement),
 };
-let dashboard: Dashboard | null = null;
-const login = new LoginView(api, openDashboard);
+let shell: Shell | null = null;
+const login = new LoginView(api, openConsole);
 
-function showOnly(name: keyof typeof views): void {
+function showOnly(name: keyof typeof views | null): void {
   for (const [key, el] of Object.entries(views)) show(el, key === name);
 }
 
-function openDashboard(session: Session): void {
-  dashboard?.stop();
-  showOnly("dashboard");
-  dashboard = new Dashboard(api, session, openLogin);
-  dashboard.start();
-  byId("start", HTMLButtonElement).focus();
+function openConsole(session: SessionInfo): void {
+  shell?.stop();
+  showOnly(null);
+  shell = new Shell(api, session, openLogin);
+  shell.start(pageOf(window.location.pathname));
+  if (pageOf(window.location.pathname) === "dashboard") byId("start", HTMLButtonElement).focus();
 }
 
 function openLogin(message: string | null): void {
-  dashboard = null;
+  shell = null;
   showOnly("login");
   login.open(message);
 }
 
 async function boot(): Promise<void> {
   const result = await api.session();
-  if (result.ok) return openDashboard(result.value);
+  if (result.ok) return openConsole(result.value);
   if (result.status === 401) return openLogin(null);
   say(
     byId("boot-status", HTMLElement),

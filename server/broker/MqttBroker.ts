@@ -12,6 +12,11 @@ import type { Traffic } from "../mqtt/Traffic.js";
 export interface Credential {
   username: string;
   password: string;
+  /**
+   * Topic filters this account may publish to (MQTT syntax); absent: any topic (the single account of
+   * MQTT_USERNAME/MQTT_PASSWORD, tools in the same process). See serviceAccounts.ts.
+   */
+  publish?: readonly string[];
 }
 
 export interface BrowserIdentity {
@@ -25,8 +30,10 @@ export interface MqttBrokerOptions {
   logger: Logger;
   /** accounts of services and devices (TCP clients); anonymous clients are refused */
   credentials: Credential[];
-  /** largest PUBLISH payload accepted, bytes */
+  /** largest PUBLISH payload accepted, bytes (default 64 KiB) */
   maxPayloadBytes?: number;
+  /** most levels a topic or filter may have (default 8; ours have at most 4) */
+  maxTopicLevels?: number;
   /** counts routing to and from the clients for which `tracked(clientId)` holds (see Traffic) */
   traffic?: { traffic: Traffic; tracked: (clientId: string) => boolean };
 }
@@ -46,6 +53,8 @@ export class MqttBroker {
   private wss: WebSocketServer | null = null;
   private readonly browsers = new WeakMap<IncomingMessage, BrowserIdentity>();
   private readonly sockets = new Map<string, Set<WebSocket>>();
+  /** the account each service client logged in with */
+  private readonly accounts = new WeakMap<Client, Credential>();
   private readonly maxPayload: number;
   private boundPort = 0;
 
@@ -61,10 +70,20 @@ export class MqttBroker {
     const log = this.opts.logger;
     const aedes = await Aedes.createBroker({
       authenticate: (client, username, password, done) => this.authenticate(client, username, password, done),
+      maxTopicLevels: this.opts.maxTopicLevels ?? 8,
+      // A refused publish makes aedes drop the message and close the client (MQTT 3.1.1 §3.3.5).
       authorizePublish: (client, packet, done) => {
-        if (client && this.browserOf(client)) return done(new Error("browsers may not publish"));
+        const refuse = (why: string) => {
+          log.warn({ client: client?.id ?? null, topic: packet.topic.slice(0, 100) }, why);
+          done(new Error(why));
+        };
+        if (client && this.browserOf(client)) return refuse("browsers may not publish");
         if (packet.payload.length > this.maxPayload)
-          return done(new Error(`payload of ${packet.payload.length} bytes exceeds ${this.maxPayload}`));
+          return refuse(`payload of ${packet.payload.length} bytes exceeds ${this.maxPayload}`);
+        if (packet.topic.startsWith("$")) return refuse("$-topics are the broker's");
+        const allowed = client ? this.accounts.get(client)?.publish : undefined;
+        if (client && allowed && !allowed.some((f) => topicMatches(f, packet.topic)))
+          return refuse("this account may not publish on this topic");
         done(null);
       },
       authorizeSubscribe: (client, sub, done) => {
@@ -131,7 +150,10 @@ export class MqttBroker {
             const set = this.sockets.get(who.sessionId) ?? new Set<WebSocket>();
             set.add(ws);
             this.sockets.set(who.sessionId, set);
-            ws.on("close", () => set.delete(ws));
+            ws.on("close", () => {
+              set.delete(ws);
+              if (set.size === 0 && this.sockets.get(who.sessionId) === set) this.sockets.delete(who.sessionId);
+            });
             const stream = createWebSocketStream(ws);
             stream.on("error", () => ws.terminate());
             aedes.handle(stream, req);
@@ -142,6 +164,11 @@ export class MqttBroker {
           socket.destroy();
         });
     });
+  }
+
+  /** the console sessions that have MQTT-over-WebSocket connections open */
+  sessionIds(): string[] {
+    return [...this.sockets.keys()];
   }
 
   /** Close every MQTT-over-WebSocket connection opened by one console session (at logout). */
@@ -172,11 +199,14 @@ export class MqttBroker {
     done: (error: (Error & { returnCode: number }) | null, success: boolean | null) => void,
   ): void {
     if (this.browserOf(client)) return done(null, true);
-    const ok =
-      username !== undefined &&
-      password !== undefined &&
-      this.opts.credentials.some((c) => c.username === username && safeEqual(c.password, password));
-    if (ok) return done(null, true);
+    const account =
+      username !== undefined && password !== undefined
+        ? this.opts.credentials.find((c) => c.username === username && safeEqual(c.password, password))
+        : undefined;
+    if (account) {
+      this.accounts.set(client, account);
+      return done(null, true);
+    }
     this.opts.logger.warn({ client: client.id, username: username ?? null }, "refused an MQTT client");
     const err = Object.assign(new Error("bad username or password"), {
       returnCode: username === undefined ? NOT_AUTHORIZED : BAD_USERNAME_OR_PASSWORD,

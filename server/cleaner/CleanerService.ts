@@ -35,6 +35,11 @@ export interface CleanerServiceOptions {
   maps: MapStore;
   /** how often the session checks its timers (sensor timeout, move timeout), ms of clock time */
   tickMs?: number;
+  /**
+   * Told, after each session step, the event, its effects and how long the step took in real ms (the
+   * planner runs inside steps): for benchmarks. The session itself is never timed when this is unset.
+   */
+  onStep?: (step: { event: SessionEvent; effects: readonly Effect[]; ms: number }) => void;
 }
 
 /**
@@ -110,7 +115,10 @@ export class CleanerService {
   }
 
   private async dispatch(event: SessionEvent): Promise<void> {
+    const { onStep } = this.opts;
+    const began = onStep ? performance.now() : 0;
     const { session, effects } = step(this.session, event);
+    if (onStep) onStep({ event, effects, ms: performance.now() - began });
     this.session = session;
     for (const effect of effects) await this.run(effect);
     this.publishState();

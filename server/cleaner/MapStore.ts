@@ -15,9 +15,11 @@ export const SavedMapSchema = z
   })
   .strict()
   .superRefine((m, ctx) => {
-    if (m.cells.length !== m.rows) ctx.addIssue({ code: "custom", path: ["cells"], message: `must have ${m.rows} rows` });
+    if (m.cells.length !== m.rows)
+      ctx.addIssue({ code: "custom", path: ["cells"], message: `must have ${m.rows} rows` });
     m.cells.forEach((row, i) => {
-      if (row.length !== m.cols) ctx.addIssue({ code: "custom", path: ["cells", i], message: `must have ${m.cols} columns` });
+      if (row.length !== m.cols)
+        ctx.addIssue({ code: "custom", path: ["cells", i], message: `must have ${m.cols} columns` });
     });
   });
 export type SavedMap = z.infer<typeof SavedMapSchema>;
@@ -50,13 +52,17 @@ export class MapStore {
     if (typeof problem !== "string") return problem;
     const corrupt = `${file}.corrupt`;
     await fs.rename(file, corrupt);
-    this.logger.warn({ file, problem, movedTo: corrupt }, `map ${file} is corrupt (${problem}); starting from an empty map`);
+    this.logger.warn(
+      { file, problem, movedTo: corrupt },
+      `map ${file} is corrupt (${problem}); starting from an empty map`,
+    );
     return null;
   }
 
   async save(map: SavedMap): Promise<void> {
     const parsed = SavedMapSchema.safeParse(map);
-    if (!parsed.success) throw new Error(`refusing to save an invalid map: ${describeZodError(parsed.error)}`);
+    if (!parsed.success)
+      throw new Error(`refusing to save an invalid map: ${describeZodError(parsed.error)}`);
     await writeFileAtomic(this.fileOf(map.room), `${JSON.stringify(map, null, 2)}\n`);
     this.logger.info({ room: map.room, file: this.fileOf(map.room) }, "map saved");
   }

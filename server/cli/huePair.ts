@@ -20,7 +20,11 @@ async function main(): Promise<number> {
   let args;
   try {
     args = parseArgs({
-      options: { bridge: { type: "string" }, timeout: { type: "string", default: "30" }, help: { type: "boolean" } },
+      options: {
+        bridge: { type: "string" },
+        timeout: { type: "string", default: "30" },
+        help: { type: "boolean" },
+      },
       strict: true,
     }).values;
   } catch (err) {
@@ -34,7 +38,9 @@ async function main(): Promise<number> {
   const bridge = parseBridgeUrl(args.bridge);
   const seconds = Number(args.timeout);
   if (!bridge || !(seconds > 0 && seconds <= 300)) {
-    process.stderr.write(`hue:pair: ${bridge ? "--timeout must be 1-300 seconds" : "--bridge must be a URL like http://192.168.1.20"}\n${USAGE}`);
+    process.stderr.write(
+      `hue:pair: ${bridge ? "--timeout must be 1-300 seconds" : "--bridge must be a URL like http://192.168.1.20"}\n${USAGE}`,
+    );
     return 2;
   }
   const clock = new RealClock(1);
@@ -48,14 +54,18 @@ async function main(): Promise<number> {
     onWait: () => {
       if (told) return;
       told = true;
-      process.stdout.write(`Press the link button on the bridge at ${bridge} (waiting up to ${seconds} s)...\n`);
+      process.stdout.write(
+        `Press the link button on the bridge at ${bridge} (waiting up to ${seconds} s)...\n`,
+      );
     },
   });
   if (!result.ok) {
     process.stderr.write(`hue:pair: ${result.error}\n`);
     return 1;
   }
-  process.stdout.write(`Paired. Put this in the configuration:\n  HUE_BRIDGE_URL=${bridge}\n  HUE_USERNAME=${result.username}\n`);
+  process.stdout.write(
+    `Paired. Put this in the configuration:\n  HUE_BRIDGE_URL=${bridge}\n  HUE_USERNAME=${result.username}\n`,
+  );
   return 0;
 }
 

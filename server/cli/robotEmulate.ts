@@ -59,24 +59,34 @@ async function main(): Promise<number> {
     throw err;
   }
   let account: { username: string; password: string };
-  if (config.mqttUsername && config.mqttPassword) account = { username: config.mqttUsername, password: config.mqttPassword };
-  else if (existsSync(path.join(config.dataDir, "secrets.json"))) account = (await loadOrCreateSecrets(config.dataDir)).mqtt;
+  if (config.mqttUsername && config.mqttPassword)
+    account = { username: config.mqttUsername, password: config.mqttPassword };
+  else if (existsSync(path.join(config.dataDir, "secrets.json")))
+    account = (await loadOrCreateSecrets(config.dataDir)).mqtt;
   else {
-    process.stderr.write(`robot:emulate: no MQTT account: set MQTT_USERNAME and MQTT_PASSWORD, or DATA_DIR to the system's\n`);
+    process.stderr.write(
+      `robot:emulate: no MQTT account: set MQTT_USERNAME and MQTT_PASSWORD, or DATA_DIR to the system's\n`,
+    );
     return 2;
   }
 
   const log = createLogger(config.logLevel).child({ component: "robot-emulator" });
   const clock = new RealClock(config.simSpeed);
   const robotId = config.robotId;
-  const mqttUrl = config.mqttUrl ?? `mqtt://${config.mqttHost === "0.0.0.0" ? "127.0.0.1" : config.mqttHost}:${config.mqttPort}`;
+  const mqttUrl =
+    config.mqttUrl ??
+    `mqtt://${config.mqttHost === "0.0.0.0" ? "127.0.0.1" : config.mqttHost}:${config.mqttPort}`;
   const bus = new MqttBus({
     url: mqttUrl,
     clientId: `ddr-robot-${robotId}-${process.pid}`,
     ...account,
     logger: log.child({ part: "mqtt" }),
     // docs/physical-robot.md §2: the broker tells the cleaner when the robot vanishes without a goodbye.
-    will: { topic: topics.event(robotId), payload: JSON.stringify({ type: "connection", connected: false }), retain: false },
+    will: {
+      topic: topics.event(robotId),
+      payload: JSON.stringify({ type: "connection", connected: false }),
+      retain: false,
+    },
   });
   await bus.start();
   const simHost = config.simHost === "0.0.0.0" ? "127.0.0.1" : config.simHost;
@@ -90,7 +100,9 @@ async function main(): Promise<number> {
     onLed: (on) => process.stdout.write(`${new Date().toISOString()} LED ${on ? "on" : "off"}\n`),
   });
   await emulator.start();
-  process.stdout.write(`robot ${robotId} emulated: MQTT ${mqttUrl}, body = sim ${simHost}:${config.simPort}\n`);
+  process.stdout.write(
+    `robot ${robotId} emulated: MQTT ${mqttUrl}, body = sim ${simHost}:${config.simPort}\n`,
+  );
 
   await new Promise<void>((resolve) => {
     process.once("SIGINT", resolve);
@@ -99,7 +111,9 @@ async function main(): Promise<number> {
   await emulator.stop();
   await bus.stop();
   const changes = emulator.ledHistory.length;
-  process.stdout.write(`LED: ${changes} change${changes === 1 ? "" : "s"}, last ${emulator.led === null ? "never set" : emulator.led ? "on" : "off"}\n`);
+  process.stdout.write(
+    `LED: ${changes} change${changes === 1 ? "" : "s"}, last ${emulator.led === null ? "never set" : emulator.led ? "on" : "off"}\n`,
+  );
   return 0;
 }
 

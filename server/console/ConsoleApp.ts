@@ -1,44 +1,78 @@
 import type { IncomingMessage, ServerResponse } from "node:http";
 import { existsSync } from "node:fs";
 import path from "node:path";
-import express, { type Express, type RequestHandler } from "express";
+import express, { Router, type Express, type RequestHandler } from "express";
 import session from "express-session";
 import passportPkg from "passport";
 import { Strategy as LocalStrategy } from "passport-local";
+import { z } from "zod";
 import type { PublicUser } from "../../shared/api.js";
+import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import type { BrowserIdentity } from "../broker/MqttBroker.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
-import { loginRoute, sessionRoutes } from "./authRoutes.js";
+import { DOCS_STYLE_HASH, renderDocsPage } from "./apiDocsPage.js";
+import { ApiRegistry, type Access } from "./ApiRegistry.js";
+import { authRoutes } from "./authRoutes.js";
 import { csrfProtection, sameOrigin } from "./csrf.js";
 import { deviceRoutes } from "./deviceRoutes.js";
 import { errorHandler, HttpError, notFound } from "./errors.js";
-import type { LoginLimiter } from "./LoginLimiter.js";
+import { historyRoutes } from "./historyRoutes.js";
+import { loginRateLimit } from "./loginRateLimit.js";
+import { buildOpenApi } from "./openapi.js";
 import type { RobotDirectory } from "./RobotDirectory.js";
 import { robotRoutes } from "./robotRoutes.js";
+import type { RunHistory } from "./RunHistory.js";
+import { docsPagePolicy, securityHeaders } from "./securityHeaders.js";
+import type { SettingsStore } from "./SettingsStore.js";
+import { settingsRoutes } from "./settingsRoutes.js";
+import type { SqliteSessionStore } from "./SqliteSessionStore.js";
+import { userRoutes } from "./userRoutes.js";
 import type { UserStore } from "./UserStore.js";
 
 export interface ConsoleAppDeps {
   users: UserStore;
+  sessions: SqliteSessionStore;
   directory: RobotDirectory;
-  bus: MqttBus;
-  limiter: LoginLimiter;
+  history: RunHistory;
+  settings: SettingsStore;
+  bus: Pick<MqttBus, "publish">;
   logger: Logger;
+  /** the wall clock: login rate-limit windows and reply waits run on it */
+  wallClock: Clock;
   sessionSecret: string;
+  /** idle timeout: a session ends this long after its last request */
+  idleMs: number;
+  /** the robot the settings routes mean when no ?robot= is given */
+  robotId: string;
   /** the built client (client/dist) */
   clientDir: string;
+  /** trust X-Forwarded-* from a reverse proxy on this host (TLS terminated there) */
+  trustProxy: boolean;
+  version: string;
   health: () => Record<string, unknown>;
+  /** a session ended at logout: close its MQTT connections */
   onLogout: (sessionId: string) => void;
   replyTimeoutMs?: number;
+  /** login limits (defaults: 5 failures per username, 20 per address, in 15 minutes) */
+  loginLimits?: { perUser?: number; perIp?: number; windowMs?: number };
 }
 
 export interface ConsoleApp {
   app: Express;
+  /** the /api router, every REST route on it (tests compare it with the OpenAPI document) */
+  apiRouter: Router;
+  openApi: Record<string, unknown>;
   /** who the WebSocket upgrade request belongs to (session cookie + same Origin), or null */
   identifyUpgrade: (req: IncomingMessage) => Promise<BrowserIdentity | null>;
 }
 
-/** Express 5 console: login (passport-local), sessions, CSRF, the REST API, and the built client. */
+const HealthSchema = z.object({ ok: z.literal(true) }).loose();
+
+/**
+ * Express 5 console: helmet, login (passport-local), SQLite sessions, CSRF, the REST API with its OpenAPI
+ * document, and the built client.
+ */
 export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   const passport = new passportPkg.Passport();
   passport.use(
@@ -50,48 +84,110 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
     }),
   );
   passport.serializeUser((user, done) => done(null, (user as PublicUser).name));
+  // Read on every request, so a removed user or a changed role takes effect at once.
   passport.deserializeUser((name: string, done) => done(null, deps.users.find(name) ?? false));
 
   const sessionMiddleware = session({
     name: "ddr.sid",
     secret: deps.sessionSecret,
+    store: deps.sessions,
     resave: false,
     saveUninitialized: false,
-    rolling: true,
-    cookie: { httpOnly: true, sameSite: "strict", secure: "auto", maxAge: 8 * 3600 * 1000 },
+    rolling: true, // the idle timeout restarts at every request
+    unset: "destroy",
+    cookie: { httpOnly: true, sameSite: "strict", secure: "auto", maxAge: deps.idleMs, path: "/" },
   });
 
   const app = express();
   app.disable("x-powered-by");
+  if (deps.trustProxy) app.set("trust proxy", "loopback");
+  app.use(securityHeaders());
   app.use(express.json({ limit: "16kb" }));
-  app.get("/api/health", (_req, res) => {
-    res.json({ ok: true, ...deps.health() });
-  });
-  const api = express.Router();
-  api.use(sessionMiddleware, passport.initialize(), passport.session() as RequestHandler);
-  const authDeps = { passport, limiter: deps.limiter, logger: deps.logger, onLogout: deps.onLogout };
-  // Order matters: login is open (Origin still checked); everything else answers 401 without a session
-  // before the CSRF check answers 403 without the token.
-  api.use(sameOrigin);
-  api.use(loginRoute(authDeps));
+
+  const apiRouter = Router();
+  apiRouter.use(sessionMiddleware, passport.initialize(), passport.session() as RequestHandler);
+  apiRouter.use(sameOrigin);
   const requireUser: RequestHandler = (req, _res, next) =>
     req.user ? next() : next(new HttpError(401, "log in first"));
-  api.use(requireUser);
-  api.use(csrfProtection());
-  api.use(sessionRoutes(authDeps));
-  api.use(
-    "/robots",
-    robotRoutes({ bus: deps.bus, directory: deps.directory, replyTimeoutMs: deps.replyTimeoutMs ?? 5000 }),
+  const requireAdmin: RequestHandler = (req, _res, next) =>
+    (req.user as PublicUser | undefined)?.role === "admin"
+      ? next()
+      : next(new HttpError(403, "this needs the admin role"));
+  // 401 without a session comes before 403 without the CSRF token, which comes before the role check.
+  const guards: Record<Access, RequestHandler[]> = {
+    public: [],
+    user: [requireUser, csrfProtection()],
+    admin: [requireUser, csrfProtection(), requireAdmin],
+  };
+  const api = new ApiRegistry(apiRouter, guards);
+
+  api.route(
+    {
+      method: "get",
+      path: "/health",
+      tag: "system",
+      summary: "Whether the console runs, its roles and the robots' phases",
+      access: "public",
+      responses: { 200: { description: "running", schema: HealthSchema } },
+    },
+    (_req, res) => {
+      res.json({ ok: true, ...deps.health() });
+    },
   );
-  api.use("/devices", deviceRoutes({ bus: deps.bus, directory: deps.directory, confirmTimeoutMs: 3000 }));
-  api.use(notFound);
-  app.use("/api", api);
+  const limiters = loginRateLimit({ clock: deps.wallClock, logger: deps.logger, ...deps.loginLimits });
+  authRoutes(api, { passport, limiters, logger: deps.logger, onLogout: deps.onLogout });
+  const replyTimeoutMs = deps.replyTimeoutMs ?? 5000;
+  robotRoutes(api, { bus: deps.bus, directory: deps.directory, replyTimeoutMs });
+  historyRoutes(api, { history: deps.history });
+  settingsRoutes(api, { settings: deps.settings, robotId: deps.robotId });
+  userRoutes(api, {
+    users: deps.users,
+    endSessionsOf: (name, except) => deps.sessions.endSessionsOf(name, except),
+    logger: deps.logger,
+  });
+  deviceRoutes(api, { bus: deps.bus, directory: deps.directory, confirmTimeoutMs: 3000 });
+
+  // The document describes itself too: it is built after these two are registered.
+  let openApi: Record<string, unknown> = {};
+  let docsPage = "";
+  api.route(
+    {
+      method: "get",
+      path: "/openapi.json",
+      tag: "system",
+      summary: "This API as an OpenAPI 3.1 document",
+      access: "public",
+      responses: { 200: { description: "the document", schema: z.object({ openapi: z.string() }).loose() } },
+    },
+    (_req, res) => {
+      res.json(openApi);
+    },
+  );
+  api.route(
+    {
+      method: "get",
+      path: "/docs",
+      tag: "system",
+      summary: "This API as a page to read",
+      access: "public",
+      responses: { 200: { description: "the page", contentType: "text/html" } },
+    },
+    (_req, res) => {
+      res.setHeader("Content-Security-Policy", docsPagePolicy(DOCS_STYLE_HASH));
+      res.type("html").send(docsPage);
+    },
+  );
+  openApi = buildOpenApi(api.routes, deps.version);
+  docsPage = renderDocsPage(openApi);
+
+  apiRouter.use(requireUser, notFound); // an unknown route: 401 without a session, 404 with one
+  app.use("/api", apiRouter);
 
   const index = path.join(deps.clientDir, "index.html");
   app.use(express.static(deps.clientDir, { index: false }));
   // Page routes of the one-page client get index.html; a missing asset (a path with an extension) is a 404.
   app.get("/{*path}", (req, res, next) => {
-    if (path.extname(req.path) !== "") return next();
+    if (path.extname(req.path) !== "" || req.path === "/mqtt") return next();
     if (!existsSync(index)) {
       res.status(503).type("text/plain").send("The client is not built: run `npm run build:client`.");
       return;
@@ -103,11 +199,10 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
 
   const identifyUpgrade = (req: IncomingMessage): Promise<BrowserIdentity | null> =>
     new Promise((resolve) => {
-      const origin = req.headers.origin;
-      const host = req.headers.host;
-      if (origin !== undefined && new URL(origin).host !== host) return resolve(null);
+      if (!sameOriginUpgrade(req)) return resolve(null);
       const res = {} as ServerResponse;
-      sessionMiddleware(req as express.Request, res as express.Response, () => {
+      sessionMiddleware(req as express.Request, res as express.Response, (err?: unknown) => {
+        if (err) return resolve(null);
         const r = req as express.Request;
         const name = (r.session as { passport?: { user?: string } } | undefined)?.passport?.user;
         const user = name ? deps.users.find(name) : null;
@@ -115,5 +210,16 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
       });
     });
 
-  return { app, identifyUpgrade };
+  return { app, apiRouter, openApi, identifyUpgrade };
+}
+
+/** A browser's WebSocket handshake carries Origin: it must be this very host (no cross-site hijacking). */
+function sameOriginUpgrade(req: IncomingMessage): boolean {
+  const origin = req.headers.origin;
+  if (origin === undefined) return true; // not a browser; the session cookie still has to be valid
+  try {
+    return new URL(origin).host === req.headers.host;
+  } catch {
+    return false;
+  }
 }

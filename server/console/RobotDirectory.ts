@@ -3,23 +3,30 @@ import type { Logger } from "../../shared/logger.js";
 import {
   ClockReadingSchema,
   CmdReplySchema,
+  LogEntrySchema,
   ThermometerReadingSchema,
   type CmdReply,
+  type LogEntry,
 } from "../../shared/messages.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
-import { topics } from "../../shared/topics.js";
+import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 
 type Waiter = (reply: CmdReply) => void;
 
+/** How many lines of each robot's event log the console keeps for a page that opens later. */
+const LOG_LINES = 200;
+
 /**
- * The console's view of the robots: the latest retained state of each, the latest sensor readings, and the
- * replies to the commands it sent, matched by command id.
+ * The console's view of the robots: the latest retained state of each, the recent lines of their event
+ * logs, the latest sensor readings, and the replies to the commands it sent, matched by command id.
  */
 export class RobotDirectory {
   private readonly states = new Map<string, RobotState>();
+  private readonly logs = new Map<string, LogEntry[]>();
   private readonly waiters = new Map<string, Waiter>();
   private readonly sensorWaiters = new Set<(origin: string, value: unknown) => void>();
+  private readonly stateListeners = new Set<(state: RobotState) => void>();
   temperature: number | null = null;
   clock: string | null = null;
 
@@ -31,7 +38,19 @@ export class RobotDirectory {
   ) {}
 
   async start(): Promise<void> {
-    await this.bus.subscribe("ddr/+/state", RobotStateSchema, (state) => this.states.set(state.robot, state));
+    await this.bus.subscribe("ddr/+/state", RobotStateSchema, (state, topic) => {
+      if (robotOf(topic) !== state.robot) return this.logger.warn({ topic }, "a state for another robot");
+      this.states.set(state.robot, state);
+      for (const listener of this.stateListeners) listener(state);
+    });
+    await this.bus.subscribe("ddr/+/log", LogEntrySchema, (entry, topic) => {
+      const robot = robotOf(topic);
+      if (!robot) return;
+      const lines = this.logs.get(robot) ?? [];
+      lines.push(entry);
+      if (lines.length > LOG_LINES) lines.splice(0, lines.length - LOG_LINES);
+      this.logs.set(robot, lines);
+    });
     await this.bus.subscribe("ddr/+/cmd/reply", CmdReplySchema, (reply) => {
       const waiter = this.waiters.get(reply.id);
       if (!waiter) return this.logger.debug({ id: reply.id }, "reply to an unknown command");
@@ -48,12 +67,23 @@ export class RobotDirectory {
     });
   }
 
+  /** Hear every state as it arrives (the run history listens here). Returns the unsubscribe function. */
+  onState(listener: (state: RobotState) => void): () => void {
+    this.stateListeners.add(listener);
+    return () => this.stateListeners.delete(listener);
+  }
+
   list(): RobotState[] {
     return [...this.states.values()].sort((a, b) => a.robot.localeCompare(b.robot));
   }
 
   get(robot: string): RobotState | undefined {
     return this.states.get(robot);
+  }
+
+  /** the robot's recent event log, oldest first */
+  log(robot: string): LogEntry[] {
+    return [...(this.logs.get(robot) ?? [])];
   }
 
   /** Resolves with the reply to command `id`, or null after `timeoutMs` . */
@@ -90,4 +120,10 @@ export class RobotDirectory {
       this.sensorWaiters.add(waiter);
     });
   }
+}
+
+/** `ddr/{robot}/…` → the robot id, or null when the level is not a valid id */
+function robotOf(topic: string): string | null {
+  const id = topic.split("/")[1] ?? "";
+  return ROBOT_ID_RE.test(id) ? id : null;
 }

@@ -1,48 +1,61 @@
-import { promises as fs } from "node:fs";
-import path from "node:path";
+import { existsSync, readFileSync, renameSync } from "node:fs";
 import { z } from "zod";
-import type { PublicUser, RoleName } from "../../shared/api.js";
-import { ROLE_NAMES } from "../../shared/api.js";
-import { describeZodError } from "../../shared/validation.js";
-import { writeFileAtomic } from "../atomicWrite.js";
+import type { PublicUser, RoleName, UserRecord } from "../../shared/api.js";
+import { ROLE_NAMES, USER_NAME_RE } from "../../shared/api.js";
+import type { Db } from "./ConsoleDatabase.js";
 import { dummyHash, hashPassword, randomPassword, verifyPassword } from "./passwords.js";
 
-const UserFileSchema = z.array(
-  z.object({
-    name: z.string().min(1).max(64),
-    role: z.enum(ROLE_NAMES),
-    hash: z.string().startsWith("scrypt$"),
-  }),
+/** A refusal a person caused (unknown user, the last admin): the CLI prints it, the API answers 409/404. */
+export class UserError extends Error {
+  constructor(
+    message: string,
+    readonly kind: "exists" | "unknown" | "last-admin" | "invalid",
+  ) {
+    super(message);
+    this.name = "UserError";
+  }
+}
+
+interface Row {
+  name: string;
+  role: RoleName;
+  hash: string;
+  created_at: number;
+}
+
+/** The JSON file of the first console (before SQLite), imported once. */
+const LegacyFileSchema = z.array(
+  z.object({ name: z.string().min(1).max(64), role: z.enum(ROLE_NAMES), hash: z.string() }),
 );
-type StoredUser = z.infer<typeof UserFileSchema>[number];
 
 /**
- * Console users in DATA_DIR/users.json: names, roles and scrypt hashes only, never a password.
- * Written atomically (temp file + rename) so a crash cannot leave a half-written file.
+ * Console users in SQLite: names, roles and scrypt hashes only, never a password. Every read goes to the
+ * database, so a change made with `npm run user` while the server runs applies at the next request.
+ * Names are compared without case ("Admin" is "admin").
  */
 export class UserStore {
-  private users: StoredUser[] = [];
-  private readonly file: string;
-
-  constructor(dataDir: string) {
-    this.file = path.join(dataDir, "users.json");
-  }
-
-  async load(): Promise<void> {
-    let text: string;
-    try {
-      text = await fs.readFile(this.file, "utf8");
-    } catch (err) {
-      if ((err as NodeJS.ErrnoException).code === "ENOENT") return;
-      throw err;
-    }
-    const parsed = UserFileSchema.safeParse(JSON.parse(text));
-    if (!parsed.success) throw new Error(`${this.file}: ${describeZodError(parsed.error)}`);
-    this.users = parsed.data;
-  }
+  constructor(
+    private readonly db: Db,
+    private readonly now: () => number,
+  ) {}
 
   get size(): number {
-    return this.users.length;
+    return (this.db.prepare("SELECT count(*) AS n FROM users").get() as { n: number }).n;
+  }
+
+  /** users.json of the earlier console: import it when the table is still empty, then set it aside. */
+  importLegacyFile(file: string): number {
+    if (!existsSync(file) || this.size > 0) return 0;
+    const parsed = LegacyFileSchema.safeParse(JSON.parse(readFileSync(file, "utf8")));
+    if (!parsed.success) throw new Error(`${file}: not a users file; move it away to start without it`);
+    const insert = this.db.prepare(
+      "INSERT OR IGNORE INTO users (name, role, hash, created_at) VALUES (?, ?, ?, ?)",
+    );
+    this.db.transaction(() => {
+      for (const u of parsed.data) insert.run(u.name, u.role, u.hash, this.now());
+    })();
+    renameSync(file, `${file}.imported`);
+    return parsed.data.length;
   }
 
   /**
@@ -50,31 +63,75 @@ export class UserStore {
    * so it can be printed once. Returns null when users already exist.
    */
   async ensureAdmin(password: string | undefined): Promise<{ password: string; generated: boolean } | null> {
-    if (this.users.length > 0) return null;
+    if (this.size > 0) return null;
     const pw = password ?? randomPassword();
     await this.add("admin", pw, "admin");
     return { password: pw, generated: password === undefined };
   }
 
   async add(name: string, password: string, role: RoleName): Promise<void> {
-    if (this.users.some((u) => u.name === name)) throw new Error(`user ${name} already exists`);
-    this.users.push({ name, role, hash: await hashPassword(password) });
-    await this.save();
+    if (!USER_NAME_RE.test(name))
+      throw new UserError(`user name must be 1-64 letters, digits, '.', '_' or '-'`, "invalid");
+    if (this.row(name)) throw new UserError(`user ${name} already exists`, "exists");
+    const hash = await hashPassword(password);
+    const result = this.db
+      .prepare("INSERT OR IGNORE INTO users (name, role, hash, created_at) VALUES (?, ?, ?, ?)")
+      .run(name, role, hash, this.now());
+    if (result.changes === 0) throw new UserError(`user ${name} already exists`, "exists");
+  }
+
+  async setPassword(name: string, password: string): Promise<void> {
+    this.require(name);
+    const hash = await hashPassword(password);
+    this.db.prepare("UPDATE users SET hash = ? WHERE name = ?").run(hash, name);
+  }
+
+  setRole(name: string, role: RoleName): void {
+    const user = this.require(name);
+    if (user.role === "admin" && role !== "admin") this.keepAnAdmin(name);
+    this.db.prepare("UPDATE users SET role = ? WHERE name = ?").run(role, name);
+  }
+
+  remove(name: string): void {
+    const user = this.require(name);
+    if (user.role === "admin") this.keepAnAdmin(name);
+    this.db.prepare("DELETE FROM users WHERE name = ?").run(name);
   }
 
   /** The user when the password is right, else null; unknown names cost the same time as known ones. */
   async verify(name: string, password: string): Promise<PublicUser | null> {
-    const user = this.users.find((u) => u.name === name);
+    const user = this.row(name);
     const ok = await verifyPassword(password, user?.hash ?? (await dummyHash()));
     return user && ok ? { name: user.name, role: user.role } : null;
   }
 
   find(name: string): PublicUser | null {
-    const user = this.users.find((u) => u.name === name);
+    const user = this.row(name);
     return user ? { name: user.name, role: user.role } : null;
   }
 
-  private async save(): Promise<void> {
-    await writeFileAtomic(this.file, JSON.stringify(this.users, null, 2), 0o600);
+  list(): UserRecord[] {
+    const rows = this.db.prepare("SELECT name, role, created_at FROM users ORDER BY name").all() as Row[];
+    return rows.map((r) => ({ name: r.name, role: r.role, createdAt: r.created_at }));
+  }
+
+  private row(name: string): Row | undefined {
+    return this.db.prepare("SELECT name, role, hash, created_at FROM users WHERE name = ?").get(name) as
+      | Row
+      | undefined;
+  }
+
+  private require(name: string): Row {
+    const user = this.row(name);
+    if (!user) throw new UserError(`no user ${name}`, "unknown");
+    return user;
+  }
+
+  /** Somebody must always be able to change settings and users. */
+  private keepAnAdmin(leaving: string): void {
+    const others = this.db
+      .prepare("SELECT count(*) AS n FROM users WHERE role = 'admin' AND name <> ?")
+      .get(leaving) as { n: number };
+    if (others.n === 0) throw new UserError(`${leaving} is the last admin`, "last-admin");
   }
 }

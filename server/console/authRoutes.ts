@@ -1,17 +1,24 @@
-import { Router, type Request, type Response } from "express";
+import type { Request, RequestHandler, Response } from "express";
 import type passportPkg from "passport";
-
-type Authenticator = InstanceType<typeof passportPkg.Passport>;
-import { LoginBodySchema, type PublicUser, type SessionInfo } from "../../shared/api.js";
+import { z } from "zod";
+import {
+  LoginBodySchema,
+  SessionInfoSchema,
+  type PublicUser,
+  type SessionInfo,
+} from "../../shared/api.js";
 import type { Logger } from "../../shared/logger.js";
+import type { ApiRegistry } from "./ApiRegistry.js";
 import { issueCsrfToken } from "./csrf.js";
 import { HttpError, parseBody } from "./errors.js";
-import type { LoginLimiter } from "./LoginLimiter.js";
+
+type Authenticator = InstanceType<typeof passportPkg.Passport>;
 
 export interface AuthRoutesDeps {
   /** with the "local" strategy (passport-local) registered */
   passport: Authenticator;
-  limiter: LoginLimiter;
+  /** the login rate limiters (per address, per username), ahead of the password check */
+  limiters: RequestHandler[];
   logger: Logger;
   /** called with the old session id at logout, to close that session's MQTT connections */
   onLogout: (sessionId: string) => void;
@@ -34,62 +41,83 @@ function authenticate(passport: Authenticator, req: Request, res: Response): Pro
 }
 
 function login(req: Request, user: PublicUser): Promise<void> {
-  // passport ≥ 0.6 regenerates the session inside req.login, so a pre-login session id is never reused.
+  // passport ≥ 0.6 regenerates the session inside req.login: a pre-login session id is never reused.
   return new Promise((resolve, reject) => req.login(user, (err) => (err ? reject(err as Error) : resolve())));
 }
 
-/** POST /api/login: the one route open to anonymous clients besides health */
-export function loginRoute(deps: AuthRoutesDeps): Router {
-  const router = Router();
+const ok = z.object({ ok: z.literal(true) }).strict();
 
-  router.post("/login", async (req, res) => {
-    const body = parseBody(LoginBodySchema, req.body);
-    const ip = req.ip ?? "unknown";
-    const wait = deps.limiter.retryAfterMs(ip, body.username);
-    if (wait > 0) {
-      const seconds = Math.ceil(wait / 1000);
-      res.set("Retry-After", String(seconds));
-      throw new HttpError(429, `too many failed logins; retry in ${seconds} s`);
-    }
-    const user = await authenticate(deps.passport, req, res);
-    if (!user) {
-      deps.limiter.fail(ip, body.username);
-      deps.logger.warn({ ip }, "failed login");
-      throw new HttpError(401, "wrong username or password");
-    }
-    deps.limiter.succeed(ip, body.username);
-    await login(req, user);
-    const info: SessionInfo = { user, csrfToken: issueCsrfToken(req) };
-    deps.logger.info({ user: user.name }, "logged in");
-    res.json(info);
-  });
+/** POST /api/login (open, rate limited), GET /api/session, POST /api/logout */
+export function authRoutes(api: ApiRegistry, deps: AuthRoutesDeps): void {
+  api.route(
+    {
+      method: "post",
+      path: "/login",
+      tag: "session",
+      summary: "Log in; sets the session cookie and gives a fresh CSRF token",
+      description:
+        "Failed attempts are limited per client address and per username; past the limit every attempt " +
+        "answers 429 with Retry-After, whether the name exists or not.",
+      access: "public",
+      body: LoginBodySchema,
+      responses: {
+        200: { description: "logged in", schema: SessionInfoSchema },
+        401: { description: "wrong username or password", schema: z.object({ error: z.string() }) },
+        403: { description: "a request from another origin", schema: z.object({ error: z.string() }) },
+        429: { description: "too many failed logins; see Retry-After", schema: z.object({ error: z.string() }) },
+      },
+    },
+    async (req, res) => {
+      parseBody(LoginBodySchema, req.body);
+      const user = await authenticate(deps.passport, req, res);
+      if (!user) {
+        deps.logger.warn({ ip: req.ip }, "failed login");
+        throw new HttpError(401, "wrong username or password");
+      }
+      await login(req, user);
+      const info: SessionInfo = { user, csrfToken: issueCsrfToken(req) };
+      deps.logger.info({ user: user.name }, "logged in");
+      res.json(info);
+    },
+    deps.limiters,
+  );
 
-  return router;
-}
+  api.route(
+    {
+      method: "get",
+      path: "/session",
+      tag: "session",
+      summary: "Who is logged in, and the session's CSRF token",
+      access: "user",
+      responses: { 200: { description: "the session", schema: SessionInfoSchema } },
+    },
+    (req, res) => {
+      const user = req.user as PublicUser;
+      const token = req.session.csrfToken ?? issueCsrfToken(req);
+      const info: SessionInfo = { user, csrfToken: token };
+      res.json(info);
+    },
+  );
 
-/** GET /api/session, POST /api/logout: behind the login check */
-export function sessionRoutes(deps: AuthRoutesDeps): Router {
-  const router = Router();
-
-  router.get("/session", (req, res) => {
-    const user = req.user as PublicUser | undefined;
-    if (!user) throw new HttpError(401, "not logged in");
-    const token = req.session.csrfToken ?? issueCsrfToken(req);
-    const info: SessionInfo = { user, csrfToken: token };
-    res.json(info);
-  });
-
-  router.post("/logout", async (req, res) => {
-    const sessionId = req.sessionID;
-    const user = req.user as PublicUser | undefined;
-    await new Promise<void>((resolve, reject) =>
-      req.logout((err) => (err ? reject(err as Error) : resolve())),
-    );
-    await new Promise<void>((resolve) => req.session.destroy(() => resolve()));
-    deps.onLogout(sessionId);
-    deps.logger.info({ user: user?.name ?? null }, "logged out");
-    res.clearCookie("ddr.sid").json({ ok: true });
-  });
-
-  return router;
+  api.route(
+    {
+      method: "post",
+      path: "/logout",
+      tag: "session",
+      summary: "Log out: the session and its MQTT connections end",
+      access: "user",
+      responses: { 200: { description: "logged out", schema: ok } },
+    },
+    async (req, res) => {
+      const sessionId = req.sessionID;
+      const user = req.user as PublicUser | undefined;
+      await new Promise<void>((resolve, reject) =>
+        req.logout((err) => (err ? reject(err as Error) : resolve())),
+      );
+      await new Promise<void>((resolve) => req.session.destroy(() => resolve()));
+      deps.onLogout(sessionId);
+      deps.logger.info({ user: user?.name ?? null }, "logged out");
+      res.clearCookie("ddr.sid", { httpOnly: true, sameSite: "strict", path: "/" }).json({ ok: true });
+    },
+  );
 }

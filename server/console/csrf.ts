@@ -18,12 +18,18 @@ export function issueCsrfToken(req: Request): string {
   return token;
 }
 
-/** A state-changing request whose browser sends an Origin must come from this very origin. */
+/**
+ * A state-changing request whose browser says where it comes from (Origin; Sec-Fetch-Site in current
+ * browsers) must come from this very origin. Checked before the session and the CSRF token, also at login.
+ */
 export const sameOrigin: RequestHandler = (req, _res, next) => {
   if (SAFE_METHODS.has(req.method)) return next();
   const origin = req.get("origin");
   if (origin !== undefined && origin !== `${req.protocol}://${req.get("host") ?? ""}`)
-    return next(new HttpError(403, `cross-origin request from ${origin} refused`));
+    return next(new HttpError(403, `cross-origin request from ${origin.slice(0, 100)} refused`));
+  const site = req.get("sec-fetch-site");
+  if (site !== undefined && site !== "same-origin" && site !== "none")
+    return next(new HttpError(403, `a ${site} request refused`));
   next();
 };
 

@@ -22,6 +22,11 @@ export function parseBody<T>(schema: z.ZodType<T>, body: unknown): T {
   return result.data;
 }
 
+/** Validate a query string the same way (`limit: must be at most 500`). */
+export function parseQuery<T>(schema: z.ZodType<T>, query: unknown): T {
+  return parseBody(schema, query);
+}
+
 export const notFound: RequestHandler = (req, _res, next) => {
   next(new HttpError(404, `no route ${req.method} ${req.path}`));
 };

@@ -3,7 +3,7 @@ import { readFile } from "node:fs/promises";
 import path from "node:path";
 import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { HueLinkButtonSchema, type HueLampStatus } from "../../shared/messages.js";
+import { HueLinkButtonSchema, type HueLampStatus, type LogEntry } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import { ConfigError, type Config } from "../config.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -11,7 +11,13 @@ import type { Traffic } from "../mqtt/Traffic.js";
 import { HueLampAdapter } from "./hue/HueLampAdapter.js";
 import { HueRestClient } from "./hue/HueRestClient.js";
 import { MockHueBridge } from "./hue-mock/MockHueBridge.js";
-import { constantProfile, csvProfile, parseTemperatureCsv, rampProfile, type ThermometerProfile } from "./ThermometerProfile.js";
+import {
+  constantProfile,
+  csvProfile,
+  parseTemperatureCsv,
+  rampProfile,
+  type ThermometerProfile,
+} from "./ThermometerProfile.js";
 import { parseTimeOfDay } from "./timeOfDay.js";
 import { VirtualClockSensor } from "./VirtualClockSensor.js";
 import { VirtualThermometer } from "./VirtualThermometer.js";
@@ -62,58 +68,96 @@ export async function startDevicesRole(deps: DevicesRoleDeps): Promise<DevicesRo
     components.push({ name: "thermometer", stop: () => thermometer.stop() });
 
     const startMs = config.clockStart ? parseTimeOfDay(config.clockStart) : deps.realTimeOfDayMs;
-    const clockSensor = new VirtualClockSensor({ bus, clock, logger: logger.child({ component: "clock" }), startMs });
+    const clockSensor = new VirtualClockSensor({
+      bus,
+      clock,
+      logger: logger.child({ component: "clock" }),
+      startMs,
+    });
     await clockSensor.start();
     components.push({ name: "clock", stop: () => clockSensor.stop() });
 
-    let bridgeUrl = config.hueBridgeUrl;
-    let username = config.hueUsername;
-    let hueMockPort: number | null = null;
-    if (!bridgeUrl) {
-      username ??= randomBytes(20).toString("hex");
-      const mock = new MockHueBridge({
-        host: config.hueMockHost,
-        port: config.hueMockPort,
-        clock,
-        linkWindowMs: real(30_000),
-        whitelist: [username],
-        logger: logger.child({ component: "hue-mock" }),
-      });
-      const publishLights = () => bus.send(topics.hueMockLights(), mock.snapshot(clock.now()), { retain: true });
-      mock.model.onChange(publishLights);
-      await bus.subscribe(topics.hueMockLinkButton(), HueLinkButtonSchema, () => mock.model.pressLinkButton());
-      hueMockPort = await mock.start();
-      components.push({ name: "hue-mock", stop: () => mock.stop() });
-      publishLights();
-      bridgeUrl = mock.url;
-    }
-    if (!username) {
-      const error = "HUE_USERNAME is not set: pair with `npm run hue:pair -- --bridge URL` and set it";
-      logger.child({ component: "hue" }).error({ bridge: bridgeUrl }, error);
-      const status: HueLampStatus = { reachable: false, on: null, error, ts: Math.round(clock.now()) };
-      bus.send(topics.hueLampStatus(), status, { retain: true });
-    } else {
-      const client = new HueRestClient({ bridgeUrl, username, clock, timeoutMs: real(HUE_TIMEOUT_MS) });
-      const lamp = new HueLampAdapter({
-        bus,
-        client,
-        light: config.hueLight,
-        brightness: config.hueBrightness,
-        clock,
-        logger: logger.child({ component: "hue" }),
-        minIntervalMs: real(HUE_MIN_INTERVAL_MS),
-        retryMs: real(250),
-        maxRetryMs: real(5000),
-      });
-      deps.traffic?.addProbe(() => client.pending);
-      await lamp.start();
-      components.push({ name: "hue", stop: () => lamp.stop() });
-    }
+    const hueMockPort = await startLamp(deps, real, components);
     return { components, hueMockPort };
   } catch (err) {
     for (const c of components.reverse()) await c.stop();
     throw err;
   }
+}
+
+/**
+ * The lamp side: the mock bridge (unless HUE_BRIDGE_URL is set) and the Hue adapter. Nothing here may keep
+ * the system from cleaning: a mock that cannot listen or a missing username leaves the lamp out, reported on
+ * the lamp's status topic and in the log. Returns the mock's port, or null.
+ */
+async function startLamp(
+  deps: DevicesRoleDeps,
+  real: (ms: number) => number,
+  components: Component[],
+): Promise<number | null> {
+  const { config, bus, clock } = deps;
+  const log = deps.logger.child({ component: "hue" });
+  // The lamp's news go to the robot's event log too, where the console shows them (ARCHITECTURE §3).
+  const report = (level: "info" | "warn", message: string) => {
+    const entry: LogEntry = { ts: Math.round(clock.now()), level, message: message.slice(0, 300) };
+    bus.send(topics.log(config.robotId), entry);
+  };
+  const unusable = (error: string, data: Record<string, unknown>) => {
+    log.error(data, error);
+    report("warn", `Hue lamp: ${error}`);
+    const status: HueLampStatus = { reachable: false, on: null, error, ts: Math.round(clock.now()) };
+    bus.send(topics.hueLampStatus(), status, { retain: true });
+    return null;
+  };
+  let bridgeUrl = config.hueBridgeUrl;
+  let username = config.hueUsername;
+  let hueMockPort: number | null = null;
+  if (!bridgeUrl) {
+    username ??= randomBytes(20).toString("hex");
+    const mock = new MockHueBridge({
+      host: config.hueMockHost,
+      port: config.hueMockPort,
+      clock,
+      linkWindowMs: real(30_000),
+      whitelist: [username],
+      logger: deps.logger.child({ component: "hue-mock" }),
+    });
+    try {
+      hueMockPort = await mock.start();
+    } catch (err) {
+      const code = (err as NodeJS.ErrnoException).code ?? (err as Error).message;
+      const where = `${config.hueMockHost}:${config.hueMockPort}`;
+      return unusable(`the mock Hue bridge cannot listen on ${where} (${code}): set HUE_MOCK_PORT`, {});
+    }
+    components.push({ name: "hue-mock", stop: () => mock.stop() });
+    const publishLights = () =>
+      bus.send(topics.hueMockLights(), mock.snapshot(clock.now()), { retain: true });
+    mock.model.onChange(publishLights);
+    await bus.subscribe(topics.hueMockLinkButton(), HueLinkButtonSchema, () => mock.model.pressLinkButton());
+    publishLights();
+    bridgeUrl = mock.url;
+  }
+  if (!username)
+    return unusable("HUE_USERNAME is not set: pair with `npm run hue:pair -- --bridge URL` and set it", {
+      bridge: bridgeUrl,
+    });
+  const client = new HueRestClient({ bridgeUrl, username, clock, timeoutMs: real(HUE_TIMEOUT_MS) });
+  const lamp = new HueLampAdapter({
+    bus,
+    client,
+    light: config.hueLight,
+    brightness: config.hueBrightness,
+    clock,
+    logger: log,
+    minIntervalMs: real(HUE_MIN_INTERVAL_MS),
+    retryMs: real(250),
+    maxRetryMs: real(5000),
+    report,
+  });
+  deps.traffic?.addProbe(() => client.pending);
+  await lamp.start();
+  components.push({ name: "hue", stop: () => lamp.stop() });
+  return hueMockPort;
 }
 
 interface Thermometer {
@@ -149,7 +193,9 @@ async function profileOf(config: Config): Promise<ThermometerProfile> {
       try {
         text = await readFile(file, "utf8");
       } catch (err) {
-        throw new ConfigError(`THERMOMETER_CSV: cannot read ${file} (${(err as NodeJS.ErrnoException).code ?? "error"})`);
+        throw new ConfigError(
+          `THERMOMETER_CSV: cannot read ${file} (${(err as NodeJS.ErrnoException).code ?? "error"})`,
+        );
       }
       try {
         return csvProfile(parseTemperatureCsv(text, config.thermometerCsv));
@@ -157,7 +203,8 @@ async function profileOf(config: Config): Promise<ThermometerProfile> {
         throw new ConfigError(`THERMOMETER_CSV: ${(err as Error).message}`);
       }
     }
-    default:
+    case "constant":
+    case "weather": // not a profile: makeThermometer builds the WeatherThermometer instead
       return constantProfile(config.temperature);
   }
 }

@@ -67,15 +67,22 @@ export function parseTemperatureCsv(text: string, file = "CSV"): CsvPoint[] {
     if (line === "" || line.startsWith("#")) continue;
     const where = `${file}:${i + 1}`;
     const cells = line.split(/\s*[,;]\s*/);
-    if (cells.length !== 2) throw new TemperatureCsvError(`${where}: must be "seconds,celsius" (got ${JSON.stringify(line.slice(0, 40))})`);
+    if (cells.length !== 2)
+      throw new TemperatureCsvError(
+        `${where}: must be "seconds,celsius" (got ${JSON.stringify(line.slice(0, 40))})`,
+      );
     const [secText, celText] = cells as [string, string];
     const seconds = Number(secText);
     const celsius = Number(celText);
     if (points.length === 0 && secText !== "" && Number.isNaN(seconds) && Number.isNaN(celsius)) continue; // header
     if (secText === "" || !Number.isFinite(seconds) || seconds < 0)
-      throw new TemperatureCsvError(`${where}: seconds: must be a number >= 0 (got ${JSON.stringify(secText)})`);
+      throw new TemperatureCsvError(
+        `${where}: seconds: must be a number >= 0 (got ${JSON.stringify(secText)})`,
+      );
     if (celText === "" || !Number.isFinite(celsius) || celsius < MIN_CELSIUS || celsius > MAX_CELSIUS)
-      throw new TemperatureCsvError(`${where}: celsius: must be ${MIN_CELSIUS}..${MAX_CELSIUS} (got ${JSON.stringify(celText)})`);
+      throw new TemperatureCsvError(
+        `${where}: celsius: must be ${MIN_CELSIUS}..${MAX_CELSIUS} (got ${JSON.stringify(celText)})`,
+      );
     const last = points[points.length - 1];
     if (last && seconds * 1000 <= last.at)
       throw new TemperatureCsvError(`${where}: seconds: must be after the previous line's ${last.at / 1000}`);

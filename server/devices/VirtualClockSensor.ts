@@ -52,7 +52,11 @@ export class VirtualClockSensor {
   }
 
   private publish(): void {
-    const reading: ClockReading = { origin: "clock", value: this.current, ts: Math.round(this.opts.clock.now()) };
+    const reading: ClockReading = {
+      origin: "clock",
+      value: this.current,
+      ts: Math.round(this.opts.clock.now()),
+    };
     this.opts.bus.send(topics.sensor("clock"), reading, { retain: true });
   }
 }

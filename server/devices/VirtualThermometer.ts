@@ -34,7 +34,9 @@ export class VirtualThermometer {
   }
 
   async start(): Promise<void> {
-    await this.opts.bus.subscribe(topics.deviceSet("thermometer"), ThermometerSetSchema, (msg) => this.set(msg.value));
+    await this.opts.bus.subscribe(topics.deviceSet("thermometer"), ThermometerSetSchema, (msg) =>
+      this.set(msg.value),
+    );
     this.timer = this.opts.clock.interval(this.opts.periodMs ?? 1000, () => this.publish());
     this.publish();
   }

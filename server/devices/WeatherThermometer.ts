@@ -89,7 +89,12 @@ export class WeatherThermometer {
       const res = await this.http.get<string>(url, { signal: controller.signal });
       result = parseOpenMeteo(res.status, String(res.data ?? ""));
     } catch (err) {
-      result = { ok: false as const, error: axios.isCancel(err) ? "no answer in time" : ((err as { code?: string }).code ?? "request failed") };
+      result = {
+        ok: false as const,
+        error: axios.isCancel(err)
+          ? "no answer in time"
+          : ((err as { code?: string }).code ?? "request failed"),
+      };
     } finally {
       timer.cancel();
       this.controller = null;

@@ -40,7 +40,10 @@ export function parseOpenMeteo(status: number, body: string): Parsed<WeatherNow>
   }
   if (status !== 200) {
     const reason = (data as { reason?: unknown } | null)?.reason;
-    return { ok: false, error: `HTTP ${status}${typeof reason === "string" ? `: ${reason.slice(0, 200)}` : ""}` };
+    return {
+      ok: false,
+      error: `HTTP ${status}${typeof reason === "string" ? `: ${reason.slice(0, 200)}` : ""}`,
+    };
   }
   const parsed = CurrentSchema.safeParse(data);
   if (!parsed.success) return { ok: false, error: `unexpected answer: ${describeZodError(parsed.error)}` };

@@ -4,10 +4,14 @@ import path from "node:path";
 import { VirtualClock } from "../../shared/clock.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import type { Config } from "../../server/config.js";
-import { startSystem, type System } from "../../server/system.js";
+import { startSystem, type System, type SystemOptions } from "../../server/system.js";
+import { VirtualTimeDriver } from "../../server/tools/VirtualTimeDriver.js";
 import { ApiClient } from "./ApiClient.js";
 
 export const TEST_PASSWORD = "test-password-1";
+
+/** Timing of the system under test (see SystemOptions): raise the ticks for fast whole runs. */
+export type TestSystemOptions = Pick<SystemOptions, "simTickMs" | "cleanerTickMs" | "onCleanerStep">;
 
 export interface TestSystem {
   system: System;
@@ -31,16 +35,14 @@ export interface TestSystem {
   stop(): Promise<void>;
 }
 
-// One event-loop turn. The system counts every message on its way (Traffic); quiet means none in flight and
-// nothing new for a few turns (work that does not travel as a message, like a reply computed from one).
-const turn = () => new Promise<void>((resolve) => setImmediate(resolve));
-const QUIET_TURNS = 3;
-
 /**
  * The whole system in-process on random ports with a virtual clock, logged in as admin. Virtual time moves
  * only when the system is quiet, so a run is reproducible whatever the machine's load.
  */
-export async function startTestSystem(overrides: Partial<Config> = {}): Promise<TestSystem> {
+export async function startTestSystem(
+  overrides: Partial<Config> = {},
+  options: TestSystemOptions = {},
+): Promise<TestSystem> {
   const root = await mkdtemp(path.join(os.tmpdir(), "ddr-test-"));
   const dataDir = path.join(root, "data");
   const mapsDir = path.join(root, "maps");
@@ -60,46 +62,17 @@ export async function startTestSystem(overrides: Partial<Config> = {}): Promise<
       scene: "sim/scenes/empty-8x8.json",
       ...overrides,
     },
-    { clock },
+    { clock, ...options },
   );
   const api = new ApiClient(system.url);
   const states = new Map<string, RobotState>();
   const watcher = await system.connectBus("test");
   await watcher.subscribe("ddr/+/state", RobotStateSchema, (s) => states.set(s.robot, s));
 
-  const settle = async () => {
-    const traffic = system.traffic;
-    let last = traffic.total();
-    let quiet = 0;
-    while (quiet < QUIET_TURNS) {
-      await turn();
-      const now = traffic.total();
-      if (now === last && traffic.inFlight() === 0) quiet++;
-      else {
-        quiet = 0;
-        last = now;
-      }
-    }
-  };
-
-  const runUntil: TestSystem["runUntil"] = async (check, opts = {}) => {
-    const deadline = clock.now() + (opts.maxSimMs ?? 120_000);
-    for (;;) {
-      await settle();
-      if (await check()) return;
-      const next = clock.nextAt();
-      if (next === null || clock.now() >= deadline)
-        throw new Error(
-          `${opts.what ?? "condition"} not reached within ${opts.maxSimMs ?? 120_000} ms of sim time`,
-        );
-      clock.advanceTo(Math.min(next, deadline));
-    }
-  };
-
-  const runFor = async (ms: number) => {
-    const end = clock.now() + ms;
-    await runUntil(() => clock.now() >= end, { maxSimMs: ms, what: `${ms} ms` });
-  };
+  const driver = new VirtualTimeDriver({ clock, traffic: system.traffic });
+  const settle = () => driver.settle();
+  const runUntil: TestSystem["runUntil"] = (check, opts) => driver.runUntil(check, opts);
+  const runFor = (ms: number) => driver.runFor(ms);
 
   const state = async (robot = "ddr") => {
     const res = await api.json<RobotState>("GET", `/api/robots/${robot}`);

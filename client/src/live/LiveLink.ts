@@ -1,4 +1,10 @@
 import mqtt, { type MqttClient } from "mqtt";
+import {
+  HueLampStatusSchema,
+  LogEntrySchema,
+  type HueLampStatus,
+  type LogEntry,
+} from "../../../shared/messages.js";
 import { parseScene, type Scene } from "../../../shared/scene.js";
 import {
   RobotStateSchema,
@@ -13,6 +19,10 @@ export interface LiveHandlers {
   onState(state: RobotState): void;
   onScene(scene: Scene): void;
   onSnapshot(snapshot: SimSnapshot): void;
+  /** one new line of the robot's event log */
+  onLog(entry: LogEntry): void;
+  /** what the Hue bridge says about the lamp (the lamp the blinker drives) */
+  onHueStatus(status: HueLampStatus): void;
   /** true when the broker link is up, false when it dropped (mqtt.js keeps retrying) */
   onConnection(up: boolean): void;
 }
@@ -23,8 +33,8 @@ export function liveUrl(location: Location): string {
 }
 
 /**
- * The browser's read-only MQTT link (ARCHITECTURE.md §7): it subscribes to the robot's state, scene and sim
- * topics and never publishes. The broker authenticates the WebSocket by the session cookie, so no username
+ * The browser's read-only MQTT link (ARCHITECTURE.md §7): it subscribes to the robot's state, event log,
+ * scene and sim topics and the Hue lamp's status, and never publishes. The broker authenticates the WebSocket by the session cookie, so no username
  * is sent. Every payload is validated against the shared schemas; a bad one is dropped and counted.
  */
 export class LiveLink {
@@ -52,7 +62,13 @@ export class LiveLink {
       connectTimeout: 8000,
       keepalive: 30,
     });
-    const wanted = [topics.state(this.robot), topics.scene(this.robot), topics.sim(this.robot)];
+    const wanted = [
+      topics.state(this.robot),
+      topics.log(this.robot),
+      topics.scene(this.robot),
+      topics.sim(this.robot),
+      topics.hueLampStatus(),
+    ];
     // After stop() the old client may still emit a last "close": `current` keeps it from reaching the page.
     const current = () => this.client === client;
     const down = () => {
@@ -92,6 +108,10 @@ export class LiveLink {
       this.deliver(parseWith(RobotStateSchema, data), (s) => h.onState(s));
     else if (topic === topics.sim(this.robot))
       this.deliver(parseWith(SimSnapshotSchema, data), (s) => h.onSnapshot(s));
+    else if (topic === topics.log(this.robot))
+      this.deliver(parseWith(LogEntrySchema, data), (e) => h.onLog(e));
+    else if (topic === topics.hueLampStatus())
+      this.deliver(parseWith(HueLampStatusSchema, data), (st) => h.onHueStatus(st));
     else if (topic === topics.scene(this.robot)) this.deliverScene(data);
     else this.droppedCount++;
   }

@@ -1,104 +1,149 @@
+import type { SessionInfo } from "../../../shared/api.js";
+import type { HueLampStatus, LogEntry } from "../../../shared/messages.js";
 import type { Scene } from "../../../shared/scene.js";
 import type { RobotState, SimSnapshot } from "../../../shared/state.js";
-import { DEFAULT_ROBOT_ID } from "../../../shared/topics.js";
 import type { ApiClient } from "../ApiClient.js";
-import type { Session } from "../apiSchemas.js";
 import { byId, say, show } from "../dom.js";
 import { LiveLink, liveUrl } from "../live/LiveLink.js";
 import { RoomView } from "../room/RoomView.js";
 import { installTestHook, removeTestHook } from "../testHook.js";
 import { CommandBar } from "./CommandBar.js";
 import { DevicesPanel } from "./DevicesPanel.js";
+import { EventLog } from "./EventLog.js";
 import { renderLegend } from "./Legend.js";
 import { StatusPanel } from "./StatusPanel.js";
+import { TileMap2D } from "./TileMap2D.js";
 
-const SESSION_ENDED = "Your session has ended; please log in again.";
+export interface DashboardEvents {
+  /** the session is gone (logout elsewhere, expiry, a removed user): back to the login form */
+  expired(): void;
+  /** every state of the watched robot (the history page refreshes when a run ends) */
+  state(state: RobotState): void;
+  /** the live link came up or went down */
+  connection(up: boolean): void;
+}
 
 /**
- * The logged-in page: commands, status, the 3D room and the simulated devices, fed by the read-only MQTT
- * link (and one GET for the state at load). Built at login and torn down at logout.
+ * The logged-in page: robot selector, commands, status, the 3D room and the 2D map, the event log and (for
+ * admins) the simulated devices, fed by the read-only MQTT link and one GET of state and log at load.
+ * Built at login and torn down at logout.
  */
 export class Dashboard {
   private readonly status = new StatusPanel();
+  private readonly log = new EventLog();
   private readonly commands: CommandBar;
   private readonly devices: DevicesPanel;
   private readonly room: RoomView;
-  private readonly live: LiveLink;
-  private readonly banner = byId("conn-banner", HTMLElement);
+  private readonly map = new TileMap2D(byId("tile-map", HTMLCanvasElement));
+  private live: LiveLink | null = null;
+  private readonly robotSelect = byId("robot-select", HTMLSelectElement);
   private readonly cameraToggle = byId("camera-toggle", HTMLButtonElement);
-  private readonly logoutButton = byId("logout", HTMLButtonElement);
   private readonly abort = new AbortController();
   private state: RobotState | null = null;
-  private lastSessionCheck = 0;
-  private left = false;
+  private wasDown = false;
 
   constructor(
     private readonly api: ApiClient,
-    private readonly session: Session,
-    /** called after logout, or when the server says the session is gone (with a message then) */
-    private readonly onLeave: (message: string | null) => void,
+    private readonly session: SessionInfo,
+    private readonly events: DashboardEvents,
   ) {
-    const expired = () => this.leave(SESSION_ENDED);
-    this.commands = new CommandBar(api, expired);
-    this.devices = new DevicesPanel(api, expired);
+    this.commands = new CommandBar(api, () => events.expired());
+    this.devices = new DevicesPanel(api, () => events.expired());
     this.room = new RoomView(byId("room", HTMLElement));
-    this.live = new LiveLink(liveUrl(window.location), DEFAULT_ROBOT_ID, {
-      onState: (s) => this.applyState(s, "live"),
-      onScene: (s: Scene) => this.room.setScene(s),
-      onSnapshot: (s: SimSnapshot) => this.room.pushSnapshot(s),
-      onConnection: (up) => this.onConnection(up),
-    });
   }
 
   start(): void {
-    byId("user-name", HTMLElement).textContent = `${this.session.user.name} (${this.session.user.role})`;
-    show(this.logoutButton, true);
     renderLegend(byId("legend", HTMLElement));
     this.commands.bind();
-    this.devices.bind();
+    const admin = this.session.user.role === "admin";
+    show(byId("devices", HTMLElement), admin);
+    if (admin) this.devices.bind();
     const { signal } = this.abort;
-    this.logoutButton.addEventListener("click", () => void this.logout(), { signal });
     this.cameraToggle.addEventListener("click", () => this.toggleCamera(), { signal });
+    this.robotSelect.addEventListener("change", () => this.watch(this.robotSelect.value), { signal });
     say(
       byId("room-fallback", HTMLElement),
       this.room.start() ? null : "The 3D view needs WebGL, which is off.",
     );
-    this.live.start();
-    installTestHook(() => ({ ...this.room.figures, droppedMessages: this.live.dropped }));
-    void this.fetchState();
+    this.map.start();
+    installTestHook(() => ({ ...this.room.figures, droppedMessages: this.live?.dropped ?? 0 }));
+    this.watch(this.api.robot);
+    void this.listRobots();
   }
 
   stop(): void {
     this.abort.abort();
     this.commands.unbind();
     this.devices.unbind();
-    this.live.stop();
+    this.live?.stop();
+    this.live = null;
     this.room.stop();
+    this.map.stop();
+    this.log.clear();
     removeTestHook();
-    show(this.banner, false);
-    show(this.logoutButton, false);
     this.cameraToggle.setAttribute("aria-pressed", "false");
     this.cameraToggle.textContent = "Follow robot";
-    byId("user-name", HTMLElement).textContent = "";
   }
 
-  /**
-   * The banner says the live link is down (mqtt.js keeps retrying). The broker also drops the link when the
-   * session ends (logout in another tab, expiry): then retrying is pointless, so check, at most every 5 s.
-   */
-  private onConnection(up: boolean): void {
-    show(this.banner, !up);
-    if (up || performance.now() - this.lastSessionCheck < 5000) return;
-    this.lastSessionCheck = performance.now();
-    void this.api.session().then((result) => {
-      if (!result.ok && result.status === 401) this.leave(SESSION_ENDED);
+  /** Follow one robot: its live topics, its state and log; START and STOP go to it. */
+  private watch(robot: string): void {
+    this.api.setRobot(robot);
+    this.state = null;
+    this.log.clear();
+    this.live?.stop();
+    this.live = new LiveLink(liveUrl(window.location), robot, {
+      onState: (s) => this.applyState(s, "live"),
+      onScene: (s: Scene) => this.room.setScene(s),
+      onSnapshot: (s: SimSnapshot) => this.room.pushSnapshot(s),
+      onLog: (e: LogEntry) => this.log.add(e),
+      onHueStatus: (st: HueLampStatus) => this.status.renderHue(st),
+      onConnection: (up) => this.onConnection(up),
     });
+    this.live.start();
+    void this.fetchState();
+    void this.fetchLog();
+  }
+
+  /** The robot selector lists every robot that has reported (ready for several robots). */
+  private async listRobots(): Promise<void> {
+    const result = await this.api.robots();
+    if (!result.ok) return;
+    const ids = [...new Set([this.api.robot, ...result.value.map((s) => s.robot)])].sort();
+    this.robotSelect.replaceChildren(
+      ...ids.map((id) => {
+        const option = document.createElement("option");
+        option.value = id;
+        option.textContent = id;
+        option.selected = id === this.api.robot;
+        return option;
+      }),
+    );
+    this.robotSelect.disabled = ids.length < 2;
+  }
+
+  private onConnection(up: boolean): void {
+    this.events.connection(up);
+    if (!up) {
+      this.wasDown = true;
+      return;
+    }
+    // Lines published while the link was down are not retained: fetch the recent ones again.
+    if (this.wasDown) void this.fetchLog();
+    this.wasDown = false;
   }
 
   private async fetchState(): Promise<void> {
+    const robot = this.api.robot;
     const result = await this.api.robotState();
+    if (robot !== this.api.robot) return;
     if (result.ok) this.applyState(result.value, "fetch");
-    else if (result.status === 401) this.leave(SESSION_ENDED);
+    else if (result.status === 401) this.events.expired();
+  }
+
+  private async fetchLog(): Promise<void> {
+    const robot = this.api.robot;
+    const result = await this.api.robotLog();
+    if (robot === this.api.robot && result.ok) this.log.load(result.value.entries);
   }
 
   /**
@@ -111,25 +156,13 @@ export class Dashboard {
     this.state = state;
     this.status.render(state);
     this.room.setState(state);
+    this.map.render(state);
+    this.events.state(state);
   }
 
   private toggleCamera(): void {
     const mode = this.room.toggleCamera();
     this.cameraToggle.setAttribute("aria-pressed", String(mode === "follow"));
     this.cameraToggle.textContent = mode === "follow" ? "Top view" : "Follow robot";
-  }
-
-  private async logout(): Promise<void> {
-    this.logoutButton.disabled = true;
-    await this.api.logout();
-    this.logoutButton.disabled = false;
-    this.leave(null);
-  }
-
-  private leave(message: string | null): void {
-    if (this.left) return;
-    this.left = true;
-    this.stop();
-    this.onLeave(message);
   }
 }

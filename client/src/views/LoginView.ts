@@ -1,4 +1,4 @@
-import type { Session } from "../apiSchemas.js";
+import type { SessionInfo } from "../../../shared/api.js";
 import type { ApiClient } from "../ApiClient.js";
 import { byId, say } from "../dom.js";
 
@@ -16,7 +16,7 @@ export class LoginView {
 
   constructor(
     private readonly api: ApiClient,
-    private readonly onLoggedIn: (session: Session) => void,
+    private readonly onLoggedIn: (session: SessionInfo) => void,
   ) {
     this.form.addEventListener("submit", (event) => {
       event.preventDefault();

@@ -1,6 +1,7 @@
-import type { StopReason } from "../../../shared/messages.js";
+import type { HueLampStatus, StopReason } from "../../../shared/messages.js";
 import type { RobotState } from "../../../shared/state.js";
-import { byId } from "../dom.js";
+import { byId, say } from "../dom.js";
+import { formatDuration, runTimes } from "../format.js";
 
 /** Words for a stop reason, for when the cleaner sent no sentence of its own. */
 const REASON_TEXT: Record<StopReason, string> = {
@@ -14,7 +15,8 @@ const REASON_TEXT: Record<StopReason, string> = {
 
 /**
  * The dashboard's read-outs of one RobotState: phase and why, the two working conditions against their
- * limits (green ok, red not, and said in words too), the lamp, and how far the run has got.
+ * limits (green ok, red not, and said in words too), the lamp as the Hue bridge reports it, and how far the
+ * run has got: the progress bar, the time it has taken and an estimate of the time left.
  */
 export class StatusPanel {
   private readonly phase = byId("phase", HTMLElement);
@@ -27,8 +29,21 @@ export class StatusPanel {
   private readonly bumps = byId("bumps", HTMLElement);
   private readonly progress = byId("progress", HTMLElement);
   private readonly progressBar = byId("progress-bar", HTMLProgressElement);
+  private readonly elapsed = byId("elapsed", HTMLElement);
+  private readonly timeLeft = byId("time-left", HTMLElement);
+  private readonly lampNote = byId("lamp-note", HTMLElement);
+  private readonly stopBanner = byId("stop-reason", HTMLElement);
+  private hue: HueLampStatus | null = null;
+  private state: RobotState | null = null;
+
+  /** The bridge's word on the lamp: when it answers, the bulb shows what the lamp really is. */
+  renderHue(status: HueLampStatus): void {
+    this.hue = status;
+    if (this.state) this.renderLamp(this.state);
+  }
 
   render(state: RobotState): void {
+    this.state = state;
     setText(this.phase, state.phase);
     this.phase.dataset.phase = state.phase;
     this.reason.dataset.reason = state.reason ?? "";
@@ -41,8 +56,7 @@ export class StatusPanel {
     const window = `window ${c.window.from}–${c.window.to}`;
     condition(this.clock, `${c.clock ?? "no reading"} (${window})`, c.timeOk, "outside the window");
 
-    setText(this.lamp, state.lamp);
-    this.lamp.dataset.lamp = state.lamp;
+    this.renderLamp(state);
     setText(this.robotLink, state.robotConnected ? "connected" : "not connected");
     this.robotLink.dataset.ok = String(state.robotConnected);
     setText(this.moves, String(state.moves));
@@ -51,6 +65,37 @@ export class StatusPanel {
     setText(this.progress, `${percent} %`);
     this.progressBar.value = state.progress;
     this.progressBar.setAttribute("aria-valuetext", `${percent} percent cleaned`);
+
+    const times = runTimes(state.phase, state.progress, state.startedAt, state.endedAt, state.ts);
+    setText(this.elapsed, times.elapsedMs === null ? "—" : formatDuration(times.elapsedMs));
+    const active = state.phase === "cleaning" || state.phase === "returning";
+    setText(
+      this.timeLeft,
+      !active
+        ? "—"
+        : state.phase === "returning"
+          ? "heading for the end-point"
+          : times.leftMs === null
+            ? "estimating…"
+            : `about ${formatDuration(times.leftMs)}`,
+    );
+    // A stop is said in a sentence where the eye is, the cleaner's own when it gave one.
+    const why = state.message ?? (state.reason ? REASON_TEXT[state.reason] : null);
+    say(this.stopBanner, state.phase === "stopped" && why ? `Stopped: ${why}` : null);
+  }
+
+  private renderLamp(state: RobotState): void {
+    const hue = this.hue;
+    const confirmed = hue && hue.reachable && hue.on !== null ? (hue.on ? "on" : "off") : null;
+    const lamp = confirmed ?? state.lamp;
+    setText(this.lamp, lamp);
+    this.lamp.dataset.lamp = lamp;
+    say(
+      this.lampNote,
+      hue && !hue.reachable
+        ? `the Hue bridge does not answer${hue.error ? `: ${hue.error}` : ""}`
+        : (hue?.error ?? null),
+    );
   }
 }
 

@@ -76,7 +76,12 @@ export class BinaryHeap {
   }
 
   private before(a: number, b: number): boolean {
-    return lessThan(this.keys[a] as number, this.ties[a] as number, this.keys[b] as number, this.ties[b] as number);
+    return lessThan(
+      this.keys[a] as number,
+      this.ties[a] as number,
+      this.keys[b] as number,
+      this.ties[b] as number,
+    );
   }
 
   private move(from: number, to: number): void {

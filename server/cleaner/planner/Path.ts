@@ -8,7 +8,7 @@ export type DriveMove = Extract<MoveKind, "w" | "a" | "d">;
 export interface MoveCosts {
   readonly forward: number;
   readonly turn: number;
-  /** extra cost of driving onto a p tile (a suspected obstacle), so paths go round it unless it is the goal */
+  /** extra cost of driving onto a p tile (a suspected obstacle): paths go round it unless it is the goal */
   readonly suspect?: number;
 }
 

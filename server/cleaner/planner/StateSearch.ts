@@ -1,5 +1,6 @@
 import { FACINGS, type Facing, type Pose } from "../../../shared/tiles.js";
 import { BinaryHeap } from "./BinaryHeap.js";
+import { BucketQueue } from "./BucketQueue.js";
 import type { DriveMove, MoveCosts, Path } from "./Path.js";
 import { isWalkableCode, type TileMap } from "./TileMap.js";
 
@@ -16,7 +17,15 @@ export function facingIndex(f: Facing): number {
   return FACINGS.indexOf(f);
 }
 
-/** Admissible estimate of the cost left from tile `cell` facing `facing` (0..3), or null for none (Dijkstra). */
+interface Queue {
+  readonly size: number;
+  clear(): void;
+  push(value: number, key: number, tie: number): void;
+  peekKey(): number;
+  pop(): number;
+}
+
+/** Admissible estimate of the cost left from tile `cell` facing `facing` (0..3); null: none (Dijkstra). */
 export type Estimate = ((cell: number, facing: number) => number) | null;
 
 /**
@@ -36,8 +45,9 @@ export class StateSearch {
   private closed = new Uint32Array(0);
   private gen = 0;
   private readonly heap = new BinaryHeap();
+  private readonly buckets = new Map<number, BucketQueue>();
 
-  /** Run `fn` with a search sized for `tiles` tiles, reusing one instance unless a search is already running. */
+  /** Run `fn` with a search sized for `tiles` tiles: one shared instance, a fresh one when it is busy. */
   static with<T>(tiles: number, fn: (search: StateSearch) => T): T {
     if (StateSearch.sharedBusy) return fn(new StateSearch().ensure(tiles));
     StateSearch.shared ??= new StateSearch();
@@ -64,7 +74,8 @@ export class StateSearch {
   ): number {
     const { cols, rows, cells } = map;
     const gen = this.nextGen();
-    const { g, parent, via, seen, closed, heap } = this;
+    const { g, parent, via, seen, closed } = this;
+    const heap = this.queueFor(costs, estimate);
     const start = map.index(from) * 4 + facingIndex(from.facing);
     heap.clear();
     seen[start] = gen;
@@ -127,6 +138,23 @@ export class StateSearch {
       poses.push({ col, row, facing: FACINGS[f] as Facing });
     }
     return { moves, poses, cost: this.g[state] as number };
+  }
+
+  /**
+   * Dijkstra over integer costs (the strategies' many-goal searches, the usual case) gets a bucket queue: a
+   * key grows by one move's cost at most. A* keeps the heap, whose ties prefer the deeper state.
+   */
+  private queueFor(costs: MoveCosts, estimate: Estimate): Queue {
+    const suspect = costs.suspect ?? 0;
+    const integral = [costs.forward, costs.turn, suspect].every(Number.isInteger);
+    if (estimate || !integral) return this.heap;
+    const span = Math.max(costs.forward + suspect, costs.turn, 1);
+    let queue = this.buckets.get(span);
+    if (!queue) {
+      queue = new BucketQueue(span);
+      this.buckets.set(span, queue);
+    }
+    return queue;
   }
 
   private ensure(tiles: number): this {

@@ -117,9 +117,23 @@ export class TileMap {
     return this.get(cell) === "t" ? this.with(cell, "p") : this;
   }
 
+  /** recheck/1 on every t tile whose index `due` accepts, in one pass over the map. */
+  recheckWhere(due: (index: number) => boolean): TileMap {
+    let cells = "";
+    let from = 0;
+    for (let i = this.cells.indexOf("t"); i >= 0; i = this.cells.indexOf("t", i + 1)) {
+      if (!due(i)) continue;
+      cells += this.cells.slice(from, i) + "p";
+      from = i + 1;
+    }
+    return from === 0 ? this : new TileMap(this.cols, this.rows, cells + this.cells.slice(from));
+  }
+
   /** Every t becomes p (report §2.2.1: no 0 left to clean, re-check every suspected obstacle). */
   recheckAll(): TileMap {
-    return this.cells.includes("t") ? new TileMap(this.cols, this.rows, this.cells.replaceAll("t", "p")) : this;
+    return this.cells.includes("t")
+      ? new TileMap(this.cols, this.rows, this.cells.replaceAll("t", "p"))
+      : this;
   }
 
   toRows(): string[] {

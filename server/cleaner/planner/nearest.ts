@@ -14,7 +14,12 @@ export type GoalScore = (tile: number, g: number) => number;
  * default the nearest by path cost, turns included). Tiles are only reached through walkable ones, so a
  * goal the known map encloses is never returned. Null when no goal can be reached.
  */
-export function nearest(map: TileMap, from: Pose, score: GoalScore, costs: MoveCosts = DEFAULT_COSTS): Path | null {
+export function nearest(
+  map: TileMap,
+  from: Pose,
+  score: GoalScore,
+  costs: MoveCosts = DEFAULT_COSTS,
+): Path | null {
   assertCosts(costs);
   return StateSearch.with(map.size, (search) => {
     const state = search.run(map, from, score, null, costs);

@@ -89,8 +89,10 @@ function checkSettings(s: CleanerSettings): void {
   secondsOfDay(s.window.to);
   const { startDistance, sensorTimeoutMs, tileMs, turnMs, moveTimeoutMs } = s;
   for (const [name, v] of Object.entries({ startDistance, sensorTimeoutMs, tileMs, turnMs, moveTimeoutMs }))
-    if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`cleaner setting ${name} must be > 0, got ${v}`);
-  if (!Number.isFinite(s.maxTemperature)) throw new RangeError("cleaner setting maxTemperature must be a number");
+    if (!(v > 0) || !Number.isFinite(v))
+      throw new RangeError(`cleaner setting ${name} must be > 0, got ${v}`);
+  if (!Number.isFinite(s.maxTemperature))
+    throw new RangeError("cleaner setting maxTemperature must be a number");
 }
 
 function strategyFor(settings: CleanerSettings): GoalStrategy {

@@ -16,7 +16,9 @@ export function arrive(session: Session, now: number): Transition {
     const first = session.arrivedAt === null;
     return {
       session: { ...session, arrivedAt: session.arrivedAt ?? now, plan: [] },
-      effects: first ? [{ type: "log", level: "info", message: "at the end-point, waiting for sonar2 to see the robot" }] : [],
+      effects: first
+        ? [{ type: "log", level: "info", message: "at the end-point, waiting for sonar2 to see the robot" }]
+        : [],
     };
   }
   const cleaned = map.count("1");

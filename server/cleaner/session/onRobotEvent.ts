@@ -48,7 +48,12 @@ function bumped(session: Session, hit: Collision, move: InFlight, now: number): 
     map = marked.map;
     memory = { ...memory, ledger: marked.ledger };
     const data = { object: hit.object, col: ahead.col, row: ahead.row, tile: map.get(ahead) };
-    log = { type: "log", level: "info", message: `bumped into ${hit.object} at (${ahead.col},${ahead.row})`, data };
+    log = {
+      type: "log",
+      level: "info",
+      message: `bumped into ${hit.object} at (${ahead.col},${ahead.row})`,
+      data,
+    };
   } else {
     // the room's edge: nothing outside the map to mark (a correct map never plans a move there)
     const message = `bumped into ${hit.object} at the edge of the room, beyond (${pose.col},${pose.row})`;
@@ -71,14 +76,22 @@ function blockedBacking(session: Session, hit: Collision, move: InFlight, now: n
   const remainingMs = Math.max(0, Math.round(backing.remainingMs - elapsed));
   const failures = backing.failures + 1;
   if (failures >= MAX_BACKING_TRIES)
-    return stopRun(session, "robot-lost", `the robot cannot back away: ${hit.object} blocked it ${failures} times`, now);
+    return stopRun(
+      session,
+      "robot-lost",
+      `the robot cannot back away: ${hit.object} blocked it ${failures} times`,
+      now,
+    );
   const idle: Session = { ...session, inFlight: null };
   if (remainingMs === 0) return driveOn({ ...idle, backing: null }, now);
   const log: Effect = { type: "log", level: "warn", message: `bumped into ${hit.object} while backing up` };
   return { session: { ...idle, backing: { remainingMs, failures, retry: true } }, effects: [log] };
 }
 
-/** moveDone, collision, connection from the robot adapter. Events about any move but the one in flight are ignored. */
+/**
+ * moveDone, collision and connection events from the robot adapter. An event about any move but the one
+ * in flight (a late answer, another run's move, a collision naming no move) changes nothing.
+ */
 export function onRobotEvent(session: Session, event: RobotEvent, now: number): Transition {
   if (event.type === "connection") {
     const next = { ...session, robotConnected: event.connected };
@@ -94,6 +107,8 @@ export function onRobotEvent(session: Session, event: RobotEvent, now: number): 
   // turns happen in place and are never interrupted (2018: rotations cannot be stopped): wait for moveDone
   return {
     session,
-    effects: [{ type: "log", level: "warn", message: `${event.object} touched the robot while it was turning` }],
+    effects: [
+      { type: "log", level: "warn", message: `${event.object} touched the robot while it was turning` },
+    ],
   };
 }

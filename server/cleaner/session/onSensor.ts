@@ -4,7 +4,11 @@ import { insideWindow } from "./insideWindow.js";
 import { isRunning, type Readings, type Session, type Transition } from "./Session.js";
 import { stopRun } from "./stopRun.js";
 
-function record(readings: Readings, r: SonarReading | ThermometerReading | ClockReading, at: number): Readings {
+function record(
+  readings: Readings,
+  r: SonarReading | ThermometerReading | ClockReading,
+  at: number,
+): Readings {
   switch (r.origin) {
     case "thermometer":
       return { ...readings, temperature: { value: r.value, at } };
@@ -35,7 +39,13 @@ export function onSensor(
     return stopRun(next, "temperature", message, now);
   }
   if (reading.origin === "clock" && !insideWindow(reading.value, window))
-    return stopRun(next, "time", `the time ${reading.value} left the ${window.from}–${window.to} window`, now);
-  if (reading.origin === "sonar2" && next.arrivedAt !== null && next.inFlight === null) return arrive(next, now);
+    return stopRun(
+      next,
+      "time",
+      `the time ${reading.value} left the ${window.from}–${window.to} window`,
+      now,
+    );
+  if (reading.origin === "sonar2" && next.arrivedAt !== null && next.inFlight === null)
+    return arrive(next, now);
   return { session: next, effects: [] };
 }

@@ -11,7 +11,8 @@ export function staleReading(session: Session, now: number): string | null {
     ["thermometer", temperature],
     ["clock", clock],
   ] as const) {
-    if (r && now - r.at > limit) return `no reading from the ${name} for ${((now - r.at) / 1000).toFixed(1)} s`;
+    if (r && now - r.at > limit)
+      return `no reading from the ${name} for ${((now - r.at) / 1000).toFixed(1)} s`;
   }
   return null;
 }

@@ -25,7 +25,8 @@ export function startRefusal(session: Session, now: number): string | null {
   const clock = readings.clock;
   if (!clock) return "no reading from the clock yet";
   const { from, to } = settings.window;
-  if (!insideWindow(clock.value, settings.window)) return `the time ${clock.value} is outside the ${from}–${to} window`;
+  if (!insideWindow(clock.value, settings.window))
+    return `the time ${clock.value} is outside the ${from}–${to} window`;
   const stale = staleReading(session, now);
   if (stale) return stale;
   if (!robotConnected) return "the robot is not connected";

@@ -64,7 +64,11 @@ export function startRun(session: Session, cmd: Cmd, savedMap: string[] | null, 
   const effects: Effect[] = [
     { type: "reply", reply: { id: cmd.id, ok: true } },
     { type: "blinker", payload: "on" },
-    { type: "log", level: "info", message: `cleaning started by ${cmd.user} (${session.strategy.name} strategy)` },
+    {
+      type: "log",
+      level: "info",
+      message: `cleaning started by ${cmd.user} (${session.strategy.name} strategy)`,
+    },
   ];
   if (log) effects.push(log);
   const first = driveOn(run, now);

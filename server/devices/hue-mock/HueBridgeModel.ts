@@ -63,7 +63,18 @@ export class HueBridgeModel {
       this.lights.set(id, {
         id,
         name,
-        state: { on: false, bri: 254, hue: 8418, sat: 140, ct: 366, xy: [0.4573, 0.41], alert: "none", effect: "none", colormode: "ct", reachable: true },
+        state: {
+          on: false,
+          bri: 254,
+          hue: 8418,
+          sat: 140,
+          ct: 366,
+          xy: [0.4573, 0.41],
+          alert: "none",
+          effect: "none",
+          colormode: "ct",
+          reachable: true,
+        },
       });
   }
 
@@ -104,21 +115,26 @@ export class HueBridgeModel {
       return {
         status: statusFault.status,
         body: { error: `HTTP ${statusFault.status}` },
-        headers: statusFault.retryAfterS === undefined ? {} : { "retry-after": String(statusFault.retryAfterS) },
+        headers:
+          statusFault.retryAfterS === undefined ? {} : { "retry-after": String(statusFault.retryAfterS) },
       };
     const parts = path.replace(/\/+$/, "").split("/").slice(2).map(decodeURIComponent);
     const [user, ...rest] = parts;
-    if (user === undefined) return method === "POST" ? this.createUser(body) : list(hueError.methodNotAvailable(method, "/"));
+    if (user === undefined)
+      return method === "POST" ? this.createUser(body) : list(hueError.methodNotAvailable(method, "/"));
     const address = `/${rest.join("/")}`;
     if (!this.users.has(user)) return list(hueError.unauthorizedUser(address));
     const [collection, id, sub, ...more] = rest;
-    if (collection === undefined) return method === "GET" ? ok(this.fullState()) : list(hueError.methodNotAvailable(method, "/"));
+    if (collection === undefined)
+      return method === "GET" ? ok(this.fullState()) : list(hueError.methodNotAvailable(method, "/"));
     if (collection === "config" && id === undefined) return this.config(method, body);
     if (collection !== "lights" || more.length > 0) return list(hueError.resourceNotAvailable(address));
-    if (id === undefined) return method === "GET" ? ok(this.allLights()) : list(hueError.methodNotAvailable(method, address));
+    if (id === undefined)
+      return method === "GET" ? ok(this.allLights()) : list(hueError.methodNotAvailable(method, address));
     const light = this.lights.get(id);
     if (!light) return list(hueError.resourceNotAvailable(`/lights/${id}`));
-    if (sub === undefined) return method === "GET" ? ok(lightJson(light)) : list(hueError.methodNotAvailable(method, address));
+    if (sub === undefined)
+      return method === "GET" ? ok(lightJson(light)) : list(hueError.methodNotAvailable(method, address));
     if (sub !== "state") return list(hueError.resourceNotAvailable(address));
     if (method !== "PUT") return list(hueError.methodNotAvailable(method, address));
     return this.putState(light, body);
@@ -127,7 +143,11 @@ export class HueBridgeModel {
   private putState(light: MockLight, body: string | undefined): BridgeReply {
     const address = `/lights/${light.id}/state`;
     if (this.opts.strictRateLimit && this.overLimit(light.id))
-      return { status: 429, body: { error: "too many commands for this light" }, headers: { "retry-after": "1" } };
+      return {
+        status: 429,
+        body: { error: "too many commands for this light" },
+        headers: { "retry-after": "1" },
+      };
     const parsed = parseJson(body);
     if (!parsed.ok) return list(hueError.invalidJson(address));
     const hueFault = this.faults[0]?.kind === "hueError" ? this.faults.shift() : undefined;
@@ -169,7 +189,12 @@ export class HueBridgeModel {
     const parsed = parseJson(body);
     if (!parsed.ok) return list(hueError.invalidJson("/config"));
     const value = parsed.value;
-    if (typeof value !== "object" || value === null || Array.isArray(value) || Object.keys(value).length === 0)
+    if (
+      typeof value !== "object" ||
+      value === null ||
+      Array.isArray(value) ||
+      Object.keys(value).length === 0
+    )
       return list(hueError.missingParameters("/config"));
     const items: HueResultItem[] = [];
     for (const [key, v] of Object.entries(value)) {

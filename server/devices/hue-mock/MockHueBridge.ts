@@ -119,7 +119,10 @@ export class MockHueBridge {
         return;
       }
       const reply = this.model.handle(req.method, req.path, body);
-      res.status(reply.status).set(reply.headers ?? {}).json(reply.body);
+      res
+        .status(reply.status)
+        .set(reply.headers ?? {})
+        .json(reply.body);
     });
     app.use((err: Error & { status?: number }, _req: Request, res: Response, _next: NextFunction) => {
       res.status(err.status ?? 500).json({ error: err.status ? err.message : "internal error" });

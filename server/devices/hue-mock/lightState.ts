@@ -13,7 +13,8 @@ export interface MockLightState {
   reachable: boolean;
 }
 
-const int = (min: number, max: number) => (v: unknown) => Number.isInteger(v) && (v as number) >= min && (v as number) <= max;
+const int = (min: number, max: number) => (v: unknown) =>
+  Number.isInteger(v) && (v as number) >= min && (v as number) <= max;
 const unit = (v: unknown) => typeof v === "number" && v >= 0 && v <= 1;
 
 /** Hue v1 "Set light state": each parameter's valid values. */

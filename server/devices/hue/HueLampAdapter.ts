@@ -22,6 +22,8 @@ export interface HueLampAdapterOptions {
   maxRetryMs?: number;
   /** consecutive failed attempts before the lamp is reported unreachable */
   unreachableAfter?: number;
+  /** a sentence for the event log at every change people should know of (unreachable, back, unusable) */
+  report?: (level: "info" | "warn", message: string) => void;
 }
 
 /**
@@ -114,7 +116,10 @@ export class HueLampAdapter {
         this.failed(on, `cannot reach the bridge (${r.reason})`, true);
         break;
       case "http": {
-        const why = r.status === 429 ? "the bridge asks to slow down (HTTP 429)" : `the bridge answered HTTP ${r.status}`;
+        const why =
+          r.status === 429
+            ? "the bridge asks to slow down (HTTP 429)"
+            : `the bridge answered HTTP ${r.status}`;
         this.failed(on, why, r.status === 429 || r.status >= 500, r.retryAfterMs);
         break;
       }
@@ -129,12 +134,20 @@ export class HueLampAdapter {
   }
 
   /** Hue judges each parameter on its own: `on` may succeed while `bri` fails (7, 201). */
-  private judge(on: boolean, body: HueLightStateBody, successes: Map<string, unknown>, errors: HueError[]): void {
+  private judge(
+    on: boolean,
+    body: HueLightStateBody,
+    successes: Map<string, unknown>,
+    errors: HueError[],
+  ): void {
     const onBri = (e: HueError) => e.address.endsWith("/state/bri");
     for (const e of errors) {
       if (e.type === HUE_ERROR.invalidValue && onBri(e) && this.sendBrightness) {
         this.sendBrightness = false;
-        this.opts.logger.warn({ error: e.description }, "the bridge refuses our brightness; sending on/off only");
+        this.opts.logger.warn(
+          { error: e.description },
+          "the bridge refuses our brightness; sending on/off only",
+        );
       }
       if (e.type === HUE_ERROR.deviceIsOff && onBri(e)) this.plainOnNext = true;
     }
@@ -148,7 +161,9 @@ export class HueLampAdapter {
     const briOnly =
       body.bri !== undefined &&
       errors.length > 0 &&
-      errors.every((e) => onBri(e) && (e.type === HUE_ERROR.invalidValue || e.type === HUE_ERROR.deviceIsOff));
+      errors.every(
+        (e) => onBri(e) && (e.type === HUE_ERROR.invalidValue || e.type === HUE_ERROR.deviceIsOff),
+      );
     // 7 or 201 on bri and nothing about on: the next attempt (at the next rate slot) sends on alone.
     if (briOnly) {
       if (this.pending === null) this.pending = on;
@@ -159,7 +174,10 @@ export class HueLampAdapter {
   }
 
   private succeeded(on: boolean): void {
-    if (!this.status.reachable) this.opts.logger.info({ light: this.opts.light }, "Hue lamp reachable again");
+    if (!this.status.reachable) {
+      this.opts.logger.info({ light: this.opts.light }, "Hue lamp reachable again");
+      this.opts.report?.("info", "Hue lamp reachable again");
+    }
     this.failures = 0;
     this.setStatus({ reachable: true, on, error: null });
   }
@@ -172,13 +190,24 @@ export class HueLampAdapter {
   private failed(on: boolean, error: string, transport: boolean, retryAfterMs: number | null = null): void {
     this.failures++;
     if (this.pending === null) this.pending = on;
-    const backoff = Math.min((this.opts.retryMs ?? 250) * 2 ** (this.failures - 1), this.opts.maxRetryMs ?? 5000);
+    const backoff = Math.min(
+      (this.opts.retryMs ?? 250) * 2 ** (this.failures - 1),
+      this.opts.maxRetryMs ?? 5000,
+    );
     this.nextAllowedAt = this.opts.clock.now() + Math.max(backoff, retryAfterMs ?? 0);
     const unreachable = transport && this.failures >= (this.opts.unreachableAfter ?? 3);
-    if (unreachable && this.status.reachable)
-      this.opts.logger.warn({ light: this.opts.light, error }, "Hue lamp unreachable; cleaning goes on without it");
-    else if (error !== this.status.error) this.opts.logger.warn({ light: this.opts.light, error }, "Hue lamp command failed");
-    this.setStatus({ reachable: this.status.reachable && !unreachable, error });
+    if (unreachable && this.status.reachable) {
+      this.opts.logger.warn(
+        { light: this.opts.light, error },
+        "Hue lamp unreachable; cleaning goes on without it",
+      );
+      this.opts.report?.("warn", `Hue lamp unreachable (${error}); cleaning goes on without it`);
+    } else if (error !== this.status.error) {
+      this.opts.logger.warn({ light: this.opts.light, error }, "Hue lamp command failed");
+      if (!transport) this.opts.report?.("warn", `Hue lamp: ${error}`);
+    }
+    // A bridge that answers, even with a Hue error, is reachable.
+    this.setStatus({ reachable: transport ? this.status.reachable && !unreachable : true, error });
   }
 
   private probed(r: HueCall): void {
@@ -186,7 +215,8 @@ export class HueLampAdapter {
     if (r.kind === "resource") {
       const light = HueLightSchema.safeParse(r.value);
       if (!light.success) return this.setStatus({ error: "the bridge's light is not a Hue v1 light" });
-      const error = light.data.state.reachable === false ? `the bridge cannot reach light ${this.opts.light}` : null;
+      const error =
+        light.data.state.reachable === false ? `the bridge cannot reach light ${this.opts.light}` : null;
       if (error) this.opts.logger.warn({ light: this.opts.light }, error);
       // A command already confirmed knows better than this (older) answer.
       return this.setStatus({ on: this.status.on ?? light.data.state.on, error });
@@ -194,6 +224,7 @@ export class HueLampAdapter {
     if (r.kind === "results" && r.errors[0]) {
       const error = describeHueError(r.errors[0], this.opts.light);
       this.opts.logger.warn({ light: this.opts.light, error }, "Hue lamp not usable");
+      this.opts.report?.("warn", `Hue lamp: ${error}`);
       return this.setStatus({ error });
     }
     if (r.kind === "network" || r.kind === "timeout") {

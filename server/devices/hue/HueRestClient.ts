@@ -15,10 +15,11 @@ export interface HueRestClientOptions {
 }
 
 /** A bridge answer, or why there was none. Never thrown: the adapter decides what a failure means. */
-export type HueCall = HueAnswer | { kind: "timeout" } | { kind: "network"; reason: string } | { kind: "aborted" };
+export type HueCall =
+  HueAnswer | { kind: "timeout" } | { kind: "network"; reason: string } | { kind: "aborted" };
 
 /**
- * The Hue v1 REST API over axios: one method per call this system makes. It never throws; every outcome,
+ * The Hue v1 REST API over axios: one method per call this system makes. I/O never throws: every outcome,
  * including a bridge that is down or silent, comes back as a value. `abortAll()` ends what is in flight.
  */
 export class HueRestClient {
@@ -64,6 +65,7 @@ export class HueRestClient {
   }
 
   private userPath(): string {
+    // A programming error, not an I/O outcome: only pairing runs without a username, and it needs none.
     if (!this.opts.username) throw new Error("no Hue username configured");
     return `/api/${encodeURIComponent(this.opts.username)}`;
   }
@@ -84,7 +86,11 @@ export class HueRestClient {
         signal: controller.signal,
       });
       const retryAfter = res.headers["retry-after"] as unknown;
-      return parseHueResponse(res.status, String(res.data ?? ""), typeof retryAfter === "string" ? retryAfter : null);
+      return parseHueResponse(
+        res.status,
+        String(res.data ?? ""),
+        typeof retryAfter === "string" ? retryAfter : null,
+      );
     } catch (err) {
       if (timedOut) return { kind: "timeout" };
       if (axios.isCancel(err)) return { kind: "aborted" };

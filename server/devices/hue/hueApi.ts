@@ -33,7 +33,11 @@ export type HueResultItem = { success: Record<string, unknown> } | { error: HueE
 /** The error items a bridge answers with, worded as a bridge words them. */
 export const hueError = {
   unauthorizedUser: (address: string): HueError => ({ type: 1, address, description: "unauthorized user" }),
-  invalidJson: (address: string): HueError => ({ type: 2, address, description: "body contains invalid json" }),
+  invalidJson: (address: string): HueError => ({
+    type: 2,
+    address,
+    description: "body contains invalid json",
+  }),
   resourceNotAvailable: (address: string): HueError => ({
     type: 3,
     address,

@@ -39,7 +39,10 @@ export async function pairBridge(opts: PairOptions): Promise<PairResult> {
       if (error.type !== HUE_ERROR.linkButtonNotPressed)
         return { ok: false, error: `the bridge refused: Hue error ${error.type}, ${error.description}` };
     } else if (r.kind === "network" || r.kind === "timeout") {
-      return { ok: false, error: `cannot reach the bridge (${r.kind === "network" ? r.reason : "no answer"})` };
+      return {
+        ok: false,
+        error: `cannot reach the bridge (${r.kind === "network" ? r.reason : "no answer"})`,
+      };
     } else if (r.kind === "http") {
       return { ok: false, error: `the bridge answered HTTP ${r.status}; is this a Hue bridge?` };
     } else {
@@ -47,7 +50,10 @@ export async function pairBridge(opts: PairOptions): Promise<PairResult> {
     }
     const left = deadline - opts.clock.now();
     if (left <= 0)
-      return { ok: false, error: `the link button was not pressed within ${Math.round(timeoutMs / 1000)} s (Hue error 101)` };
+      return {
+        ok: false,
+        error: `the link button was not pressed within ${Math.round(timeoutMs / 1000)} s (Hue error 101)`,
+      };
     const wait = Math.min(retryMs, left);
     opts.onWait?.(wait, attempt);
     await new Promise<void>((resolve) => opts.clock.timeout(wait, resolve));

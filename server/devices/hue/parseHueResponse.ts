@@ -34,7 +34,8 @@ export function parseHueResponse(status: number, body: string, retryAfter?: stri
     }
     return { kind: "results", successes, errors };
   }
-  if (typeof data === "object" && data !== null) return { kind: "resource", value: data as Record<string, unknown> };
+  if (typeof data === "object" && data !== null)
+    return { kind: "resource", value: data as Record<string, unknown> };
   return { kind: "bad", reason: `unexpected JSON ${JSON.stringify(data)?.slice(0, 60)}` };
 }
 

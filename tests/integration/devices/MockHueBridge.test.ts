@@ -22,7 +22,12 @@ const e = (type: number, address: string, description: string) => [{ error: { ty
  * errors with HTTP 200 and a list; each row is one request on a fresh bridge whose light 1 is off.
  */
 const TABLE: Row[] = [
-  { name: "GET /api", method: "GET", path: "/api", response: e(4, "/", "method, GET, not available for resource, /") },
+  {
+    name: "GET /api",
+    method: "GET",
+    path: "/api",
+    response: e(4, "/", "method, GET, not available for resource, /"),
+  },
   {
     name: "POST /api before the link button",
     method: "POST",
@@ -30,7 +35,13 @@ const TABLE: Row[] = [
     body: '{"devicetype":"ddr-cleaner#lab"}',
     response: e(101, "", "link button not pressed"),
   },
-  { name: "POST /api without devicetype", method: "POST", path: "/api", body: "{}", response: e(5, "", "invalid/missing parameters in body") },
+  {
+    name: "POST /api without devicetype",
+    method: "POST",
+    path: "/api",
+    body: "{}",
+    response: e(5, "", "invalid/missing parameters in body"),
+  },
   {
     name: "POST /api with a devicetype over 40 characters",
     method: "POST",
@@ -38,8 +49,19 @@ const TABLE: Row[] = [
     body: JSON.stringify({ devicetype: "x".repeat(41) }),
     response: e(7, "/devicetype", `invalid value, ${"x".repeat(41)}, for parameter, devicetype`),
   },
-  { name: "POST /api with broken JSON", method: "POST", path: "/api", body: "{devicetype", response: e(2, "", "body contains invalid json") },
-  { name: "an unknown user", method: "GET", path: "/api/nobody/lights", response: e(1, "/lights", "unauthorized user") },
+  {
+    name: "POST /api with broken JSON",
+    method: "POST",
+    path: "/api",
+    body: "{devicetype",
+    response: e(2, "", "body contains invalid json"),
+  },
+  {
+    name: "an unknown user",
+    method: "GET",
+    path: "/api/nobody/lights",
+    response: e(1, "/lights", "unauthorized user"),
+  },
   {
     name: "an unknown user's PUT",
     method: "PUT",
@@ -47,7 +69,12 @@ const TABLE: Row[] = [
     body: '{"on":true}',
     response: e(1, "/lights/1/state", "unauthorized user"),
   },
-  { name: "an unknown light", method: "GET", path: `/api/${USER}/lights/99`, response: e(3, "/lights/99", "resource, /lights/99, not available") },
+  {
+    name: "an unknown light",
+    method: "GET",
+    path: `/api/${USER}/lights/99`,
+    response: e(3, "/lights/99", "resource, /lights/99, not available"),
+  },
   {
     name: "PUT to an unknown light",
     method: "PUT",
@@ -55,7 +82,12 @@ const TABLE: Row[] = [
     body: '{"on":true}',
     response: e(3, "/lights/99", "resource, /lights/99, not available"),
   },
-  { name: "an unknown resource", method: "GET", path: `/api/${USER}/sensors`, response: e(3, "/sensors", "resource, /sensors, not available") },
+  {
+    name: "an unknown resource",
+    method: "GET",
+    path: `/api/${USER}/sensors`,
+    response: e(3, "/sensors", "resource, /sensors, not available"),
+  },
   {
     name: "POST to a light",
     method: "POST",
@@ -76,7 +108,13 @@ const TABLE: Row[] = [
     body: '{"on":true,"bri":167}',
     response: [{ success: { "/lights/1/state/on": true } }, { success: { "/lights/1/state/bri": 167 } }],
   },
-  { name: "off", method: "PUT", path: `/api/${USER}/lights/1/state`, body: '{"on":false}', response: [{ success: { "/lights/1/state/on": false } }] },
+  {
+    name: "off",
+    method: "PUT",
+    path: `/api/${USER}/lights/1/state`,
+    body: '{"on":false}',
+    response: [{ success: { "/lights/1/state/on": false } }],
+  },
   {
     name: "bri out of range",
     method: "PUT",
@@ -84,7 +122,13 @@ const TABLE: Row[] = [
     body: '{"on":true,"bri":300}',
     response: [
       { success: { "/lights/1/state/on": true } },
-      { error: { type: 7, address: "/lights/1/state/bri", description: "invalid value, 300, for parameter, bri" } },
+      {
+        error: {
+          type: 7,
+          address: "/lights/1/state/bri",
+          description: "invalid value, 300, for parameter, bri",
+        },
+      },
     ],
   },
   {
@@ -115,10 +159,34 @@ const TABLE: Row[] = [
     body: '{"on":true,"hue":70000,"sat":-1,"ct":600,"alert":"on"}',
     response: [
       { success: { "/lights/1/state/on": true } },
-      { error: { type: 7, address: "/lights/1/state/hue", description: "invalid value, 70000, for parameter, hue" } },
-      { error: { type: 7, address: "/lights/1/state/sat", description: "invalid value, -1, for parameter, sat" } },
-      { error: { type: 7, address: "/lights/1/state/ct", description: "invalid value, 600, for parameter, ct" } },
-      { error: { type: 7, address: "/lights/1/state/alert", description: "invalid value, on, for parameter, alert" } },
+      {
+        error: {
+          type: 7,
+          address: "/lights/1/state/hue",
+          description: "invalid value, 70000, for parameter, hue",
+        },
+      },
+      {
+        error: {
+          type: 7,
+          address: "/lights/1/state/sat",
+          description: "invalid value, -1, for parameter, sat",
+        },
+      },
+      {
+        error: {
+          type: 7,
+          address: "/lights/1/state/ct",
+          description: "invalid value, 600, for parameter, ct",
+        },
+      },
+      {
+        error: {
+          type: 7,
+          address: "/lights/1/state/alert",
+          description: "invalid value, on, for parameter, alert",
+        },
+      },
     ],
   },
   {
@@ -128,8 +196,20 @@ const TABLE: Row[] = [
     body: '{"disco":true}',
     response: e(6, "/lights/1/state/disco", "parameter, disco, not available"),
   },
-  { name: "broken JSON to a light", method: "PUT", path: `/api/${USER}/lights/1/state`, body: "{on:", response: e(2, "/lights/1/state", "body contains invalid json") },
-  { name: "an empty state", method: "PUT", path: `/api/${USER}/lights/1/state`, body: "{}", response: e(5, "/lights/1/state", "invalid/missing parameters in body") },
+  {
+    name: "broken JSON to a light",
+    method: "PUT",
+    path: `/api/${USER}/lights/1/state`,
+    body: "{on:",
+    response: e(2, "/lights/1/state", "body contains invalid json"),
+  },
+  {
+    name: "an empty state",
+    method: "PUT",
+    path: `/api/${USER}/lights/1/state`,
+    body: "{}",
+    response: e(5, "/lights/1/state", "invalid/missing parameters in body"),
+  },
   {
     name: "a config parameter the mock has not",
     method: "PUT",
@@ -146,7 +226,13 @@ describe("MockHueBridge conformance (Hue v1 over HTTP)", () => {
 
   beforeAll(async () => {
     clock = new VirtualClock(0);
-    bridge = new MockHueBridge({ host: "127.0.0.1", port: 0, clock, logger: silentLogger, whitelist: [USER] });
+    bridge = new MockHueBridge({
+      host: "127.0.0.1",
+      port: 0,
+      clock,
+      logger: silentLogger,
+      whitelist: [USER],
+    });
     await bridge.start();
     fresh = JSON.stringify([...bridge.model.lights.values()].map((l) => l.state));
   });
@@ -167,7 +253,10 @@ describe("MockHueBridge conformance (Hue v1 over HTTP)", () => {
 
   it("lists the lights and shows one, as GET /lights and /lights/{id} do", async () => {
     await fetch(`${bridge.url}/api/${USER}/lights/1/state`, { method: "PUT", body: '{"on":true,"bri":100}' });
-    const all = (await (await fetch(`${bridge.url}/api/${USER}/lights`)).json()) as Record<string, { name: string }>;
+    const all = (await (await fetch(`${bridge.url}/api/${USER}/lights`)).json()) as Record<
+      string,
+      { name: string }
+    >;
     expect(Object.keys(all)).toEqual(["1", "2", "3"]);
     const one = (await (await fetch(`${bridge.url}/api/${USER}/lights/1`)).json()) as Record<string, unknown>;
     expect(one).toMatchObject({
@@ -190,7 +279,9 @@ describe("MockHueBridge conformance (Hue v1 over HTTP)", () => {
     expect(item?.success.clientkey).toMatch(/^[0-9A-F]{32}$/);
     const lights = await fetch(`${bridge.url}/api/${item?.success.username}/lights`);
     expect(Object.keys((await lights.json()) as object)).toEqual(["1", "2", "3"]);
-    const config = (await (await fetch(`${bridge.url}/api/${USER}/config`)).json()) as { whitelist: Record<string, { name: string }> };
+    const config = (await (await fetch(`${bridge.url}/api/${USER}/config`)).json()) as {
+      whitelist: Record<string, { name: string }>;
+    };
     expect(config.whitelist[item?.success.username ?? ""]).toEqual({ name: "ddr-cleaner#lab" });
     clock.advance(30_001);
   });
@@ -202,7 +293,10 @@ describe("MockHueBridge conformance (Hue v1 over HTTP)", () => {
       body: '{"on":true}',
     });
     expect(await res.json()).toEqual([{ success: { "/lights/2/state/on": true } }]);
-    const big = await fetch(`${bridge.url}/api/${USER}/lights/2/state`, { method: "PUT", body: `{"on":true,"x":"${"a".repeat(20_000)}"}` });
+    const big = await fetch(`${bridge.url}/api/${USER}/lights/2/state`, {
+      method: "PUT",
+      body: `{"on":true,"x":"${"a".repeat(20_000)}"}`,
+    });
     expect(big.status).toBe(413);
   });
 

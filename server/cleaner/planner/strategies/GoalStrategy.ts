@@ -22,8 +22,8 @@ export interface StrategyInput {
 }
 
 export type StrategyDecision =
-  /** drive `path` to `goal`; `recheck` when the goal is a suspected obstacle (p) being tried again */
-  | { kind: "goal"; goal: Cell; path: Path; recheck: boolean }
+  /** drive `path` to `goal` (a 0 to clean, or a p to re-check) */
+  | { kind: "goal"; goal: Cell; path: Path }
   /** only back-off rechecks are left: try again at `until` */
   | { kind: "wait"; until: number }
   /** nothing reachable is left to clean: head for the end-point */

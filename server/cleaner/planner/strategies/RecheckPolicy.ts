@@ -21,7 +21,12 @@ export class RecheckPolicy {
   }
 
   /** The robot bumped into `cell` (the tile ahead of a forward move). */
-  bump(map: TileMap, ledger: ObstacleLedger, cell: Cell, now: number): { map: TileMap; ledger: ObstacleLedger } {
+  bump(
+    map: TileMap,
+    ledger: ObstacleLedger,
+    cell: Cell,
+    now: number,
+  ): { map: TileMap; ledger: ObstacleLedger } {
     const index = map.index(cell);
     const wasRecheck = map.get(cell) === "p";
     const next = ledger.record(index, wasRecheck, now);
@@ -45,16 +50,14 @@ export class RecheckPolicy {
     ledger: ObstacleLedger,
     now: number,
   ): { map: TileMap; rechecked: number; nextDue: number | null } {
-    let out = map;
     let rechecked = 0;
     let nextDue: number | null = null;
-    for (let i = map.cells.indexOf("t"); i >= 0; i = map.cells.indexOf("t", i + 1)) {
+    const out = map.recheckWhere((i) => {
       const due = this.dueAt(ledger, i);
-      if (due <= now) {
-        out = out.recheck(map.cellAt(i));
-        rechecked++;
-      } else nextDue = nextDue === null ? due : Math.min(nextDue, due);
-    }
+      if (due <= now) rechecked++;
+      else nextDue = nextDue === null ? due : Math.min(nextDue, due);
+      return due <= now;
+    });
     return { map: out, rechecked, nextDue };
   }
 }

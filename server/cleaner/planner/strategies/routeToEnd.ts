@@ -14,7 +14,10 @@ export type EndDecision =
  * The way to the end-point once cleaning is over. When the known map cuts it off, suspected tiles (t) are
  * re-checked under the strategy's policy first: only when none is left is the end-point unreachable.
  */
-export function routeToEnd(strategy: GoalStrategy, input: StrategyInput): { map: TileMap; decision: EndDecision } {
+export function routeToEnd(
+  strategy: GoalStrategy,
+  input: StrategyInput,
+): { map: TileMap; decision: EndDecision } {
   const { pose, memory, now, room } = input;
   let map = input.map;
   for (;;) {
@@ -22,7 +25,10 @@ export function routeToEnd(strategy: GoalStrategy, input: StrategyInput): { map:
     if (path) return { map, decision: { kind: "goal", goal: room.end, path } };
     const due = strategy.rechecks.recheckDue(map, memory.ledger, now);
     if (due.rechecked === 0)
-      return { map, decision: due.nextDue === null ? { kind: "blocked" } : { kind: "wait", until: due.nextDue } };
+      return {
+        map,
+        decision: due.nextDue === null ? { kind: "blocked" } : { kind: "wait", until: due.nextDue },
+      };
     map = due.map;
   }
 }

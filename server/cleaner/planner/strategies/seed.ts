@@ -41,6 +41,6 @@ export const seedStrategy: GoalStrategy = {
       path = plan(map, pose, goal, this.costs);
     }
     if (path === null) return { map, memory: { ...memory, gaveUp: true }, decision: { kind: "done" } };
-    return { map, memory, decision: { kind: "goal", goal, path, recheck: map.get(goal) === "p" } };
+    return { map, memory, decision: { kind: "goal", goal, path } };
   },
 };

@@ -22,19 +22,19 @@ test("bench", () => {
   const variants: Record<string, () => any> = {
     seed: () => seedStrategy,
   };
-  const mr = Number(process.env.MR ?? 3);
-  for (const W of [0, 1, 3]) for (const alpha of [0, 0.5]) for (const P0 of [1, 2, 4]) for (const B of [500, 2000]) for (const straight of [true, false]) for (const su of [0, 2])
-    variants[`W${W} a${alpha} P${P0} B${B} ${straight ? "S" : "-"} su${su}`] = () => defaultStrategy({ maxRechecks: mr, lanePenalty: W, alpha, recheckBackoffMs: B, recheckPenalty: P0, straight, inPlace: true, costs: { forward: 1, turn: 1, suspect: su } });
+  
+  for (const mr of [1, 3])
+    variants[`mr${mr}`] = () => defaultStrategy({ maxRechecks: mr });
   const rows: string[] = [];
   for (const [vn, mk] of Object.entries(variants)) {
-    let tot = 0; const parts: string[] = [];
+    let tot = 0; let time = 0; const parts: string[] = [];
     for (const [wn, world] of Object.entries(worlds)) {
       const room = roomOf(world[0]!.length, world.length);
       const r = runScripted({ room, world, names, bumpElapsedMs: EL, strategy: mk() });
       const ok = r.session.phase === "done";
-      tot += r.moves.length; (globalThis as any).T = ((globalThis as any).T ?? 0); parts.push(`${wn}:${r.moves.length}/${r.session.map.count("1")}${ok ? "" : "!" + r.session.phase}`);
+      tot += r.moves.length; time += (r.session.endedAt ?? 0) - (r.session.startedAt ?? 0); (globalThis as any).T = ((globalThis as any).T ?? 0); parts.push(`${wn}:${r.moves.length}/${r.session.map.count("1")}${ok ? "" : "!" + r.session.phase}`);
     }
-    rows.push(`${vn.padEnd(24)} total ${tot}  ${parts.slice(0, 4).join(" ")}`);
+    rows.push(`${vn.padEnd(24)} total ${tot} time ${Math.round(time / 1000)}  ${parts.slice(0, 4).join(" ")}`);
   }
   console.log(rows.join("\n"));
 });

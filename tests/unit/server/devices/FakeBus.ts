@@ -16,7 +16,11 @@ export class FakeBus {
   readonly sent: Sent[] = [];
   private readonly subs: Array<{ filter: string; handle: (payload: unknown, topic: string) => void }> = [];
 
-  subscribe<T>(filter: string, schema: z.ZodType<T>, onMessage: (value: T, topic: string) => void): Promise<void> {
+  subscribe<T>(
+    filter: string,
+    schema: z.ZodType<T>,
+    onMessage: (value: T, topic: string) => void,
+  ): Promise<void> {
     this.subs.push({
       filter,
       handle: (payload, topic) => {
@@ -28,7 +32,11 @@ export class FakeBus {
   }
 
   send(topic: string, payload: unknown, opts: { retain?: boolean } = {}): void {
-    this.sent.push({ topic, payload: JSON.parse(JSON.stringify(payload)) as unknown, retain: opts.retain ?? false });
+    this.sent.push({
+      topic,
+      payload: JSON.parse(JSON.stringify(payload)) as unknown,
+      retain: opts.retain ?? false,
+    });
   }
 
   deliver(topic: string, payload: unknown): void {

@@ -1,7 +1,10 @@
 import type { Cmd, Move, RobotEvent } from "../../../../../shared/messages.js";
 import type { RoomInfo } from "../../../../../shared/scene.js";
 import { FACING_DELTA, turnLeft, turnRight, type Cell, type Pose } from "../../../../../shared/tiles.js";
-import { DEFAULT_CLEANER_SETTINGS, type CleanerSettings } from "../../../../../server/cleaner/session/CleanerSettings.js";
+import {
+  DEFAULT_CLEANER_SETTINGS,
+  type CleanerSettings,
+} from "../../../../../server/cleaner/session/CleanerSettings.js";
 import type { GoalStrategy } from "../../../../../server/cleaner/planner/strategies/GoalStrategy.js";
 import type { Effect } from "../../../../../server/cleaner/session/Effect.js";
 import { createSession, type Session } from "../../../../../server/cleaner/session/Session.js";
@@ -92,7 +95,11 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
     }
     const events: SessionEvent[] = [];
     if (truth.col === room.end.col && truth.row === room.end.row)
-      events.push({ type: "sensor", reading: { origin: "sonar2", value: { distance: 0.5 }, ts: at }, now: at });
+      events.push({
+        type: "sensor",
+        reading: { origin: "sonar2", value: { distance: 0.5 }, ts: at },
+        now: at,
+      });
     events.push(robot({ type: "moveDone", seq: move.seq }, at));
     robotSide.answer = { at, events };
   };

@@ -7,7 +7,12 @@ const USER = "whitelisted-user";
 function bridge(opts: Partial<ConstructorParameters<typeof HueBridgeModel>[0]> = {}) {
   const clock = new VirtualClock(0);
   let n = 0;
-  const model = new HueBridgeModel({ clock, whitelist: [USER], randomHex: (b) => String(++n).padStart(b * 2, "0"), ...opts });
+  const model = new HueBridgeModel({
+    clock,
+    whitelist: [USER],
+    randomHex: (b) => String(++n).padStart(b * 2, "0"),
+    ...opts,
+  });
   return { clock, model };
 }
 
@@ -18,7 +23,9 @@ describe("HueBridgeModel", () => {
   it("creates users only within 30 s of a link-button press", () => {
     const { clock, model } = bridge();
     const ask = () => model.handle("POST", "/api", JSON.stringify({ devicetype: "ddr-cleaner#lab" }));
-    expect(ask().body).toEqual([{ error: { type: 101, address: "", description: "link button not pressed" } }]);
+    expect(ask().body).toEqual([
+      { error: { type: 101, address: "", description: "link button not pressed" } },
+    ]);
     model.pressLinkButton();
     clock.advance(30_000);
     const created = ask().body as Array<{ success: { username: string } }>;
@@ -26,7 +33,9 @@ describe("HueBridgeModel", () => {
     expect(username).toHaveLength(40);
     expect(model.isWhitelisted(username)).toBe(true);
     clock.advance(1);
-    expect(ask().body).toEqual([{ error: { type: 101, address: "", description: "link button not pressed" } }]);
+    expect(ask().body).toEqual([
+      { error: { type: 101, address: "", description: "link button not pressed" } },
+    ]);
   });
 
   it("presses the link button through PUT /config {linkbutton:true}, as v1 allows a whitelisted user", () => {
@@ -71,11 +80,24 @@ describe("HueBridgeModel", () => {
 
   it("meets injected faults in order, one request each", () => {
     const { model } = bridge();
-    model.inject({ kind: "status", status: 429, retryAfterS: 2 }, { kind: "hueError", type: 201, param: "bri" });
-    expect(put(model, { on: true, bri: 10 })).toEqual({ status: 429, body: { error: "HTTP 429" }, headers: { "retry-after": "2" } });
+    model.inject(
+      { kind: "status", status: 429, retryAfterS: 2 },
+      { kind: "hueError", type: 201, param: "bri" },
+    );
+    expect(put(model, { on: true, bri: 10 })).toEqual({
+      status: 429,
+      body: { error: "HTTP 429" },
+      headers: { "retry-after": "2" },
+    });
     expect(put(model, { on: true, bri: 10 }).body).toEqual([
       { success: { "/lights/1/state/on": true } },
-      { error: { type: 201, address: "/lights/1/state/bri", description: "parameter, bri, is not modifiable. Device is set to off." } },
+      {
+        error: {
+          type: 201,
+          address: "/lights/1/state/bri",
+          description: "parameter, bri, is not modifiable. Device is set to off.",
+        },
+      },
     ]);
     expect(put(model, { bri: 10 }).body).toEqual([{ success: { "/lights/1/state/bri": 10 } }]);
   });
@@ -84,6 +106,8 @@ describe("HueBridgeModel", () => {
     const { model } = bridge();
     model.setReachable("1", false);
     expect(put(model, { on: true }).body).toEqual([{ success: { "/lights/1/state/on": true } }]);
-    expect(model.handle("GET", `/api/${USER}/lights/1`, undefined).body).toMatchObject({ state: { on: true, reachable: false } });
+    expect(model.handle("GET", `/api/${USER}/lights/1`, undefined).body).toMatchObject({
+      state: { on: true, reachable: false },
+    });
   });
 });

@@ -1,0 +1,48 @@
+/** Words and numbers as the console shows them. */
+
+/** 65_000 → "1 min 05 s", 3_725_000 → "1 h 02 min", 4_200 → "4 s" */
+export function formatDuration(ms: number): string {
+  const s = Math.max(0, Math.round(ms / 1000));
+  if (s < 60) return `${s} s`;
+  const m = Math.floor(s / 60);
+  if (m < 60) return `${m} min ${String(s % 60).padStart(2, "0")} s`;
+  return `${Math.floor(m / 60)} h ${String(m % 60).padStart(2, "0")} min`;
+}
+
+/** A wall-clock time (epoch ms) as local "2026-12-12 13:05" */
+export function formatDateTime(ms: number): string {
+  const d = new Date(ms);
+  const two = (n: number) => String(n).padStart(2, "0");
+  return `${d.getFullYear()}-${two(d.getMonth() + 1)}-${two(d.getDate())} ${two(d.getHours())}:${two(d.getMinutes())}`;
+}
+
+/** A time on the robot's clock: epoch ms as local HH:MM:SS, a virtual clock's ms since boot as +m:ss */
+export function formatClockTime(ms: number): string {
+  if (ms > 1e12) return new Date(ms).toLocaleTimeString([], { hour12: false });
+  const s = Math.floor(ms / 1000);
+  return `+${Math.floor(s / 60)}:${String(s % 60).padStart(2, "0")}`;
+}
+
+export function percent(share: number): string {
+  return `${Math.round(share * 100)} %`;
+}
+
+/**
+ * How long the run has gone on, and an estimate of the time left from the pace so far (progress is the share
+ * of the known reachable tiles cleaned). null where there is nothing to say yet.
+ */
+export function runTimes(
+  phase: string,
+  progress: number,
+  startedAt: number | null,
+  endedAt: number | null,
+  now: number,
+): { elapsedMs: number | null; leftMs: number | null } {
+  if (startedAt === null) return { elapsedMs: null, leftMs: null };
+  const active = phase === "cleaning" || phase === "returning";
+  const end = active ? now : (endedAt ?? now);
+  const elapsedMs = Math.max(0, end - startedAt);
+  if (!active) return { elapsedMs, leftMs: null };
+  const leftMs = progress >= 0.05 && progress < 1 ? (elapsedMs * (1 - progress)) / progress : null;
+  return { elapsedMs, leftMs };
+}

@@ -1,0 +1,128 @@
+/**
+ * `npm run simulate -- --scene FILE [--strategy default|seed] [--map FILE|--no-map] [--json]`: one whole
+ * cleaning run of the real system (broker, devices, sim, robot adapter, cleaner, blinker) in this process on
+ * a virtual clock, as fast as the machine allows (server/tools/runSimulation.ts). With --json, exactly one
+ * JSON object on stdout (issue 4's shape); else a short summary. Bad arguments: a message naming the flag
+ * on stderr, exit code 2.
+ */
+import { parseArgs } from "node:util";
+import {
+  runSimulation,
+  SimulationInputError,
+  type SimulationOptions,
+  type SimulationResult,
+} from "../tools/runSimulation.js";
+
+const USAGE = `usage: npm run simulate -- --scene FILE [--strategy default|seed] [--map FILE | --no-map] [--json]
+                             [--max-sim-ms N]
+
+  --scene FILE     the room: a scene file (sim/scenes/*.json) or a 2018 sceneConfig.js
+  --strategy S     the cleaner's goal strategy: default (ours) or seed (the 2018 rule); default: default
+  --map FILE       start from this saved map (maps/{room}.json format); default: a fresh empty MAPS_DIR
+  --no-map         no map at all: none loaded, none saved (USE_MAP=false)
+  --json           print one JSON object instead of the summary
+  --max-sim-ms N   give up after N ms of sim time from START (default: 5 s per tile, 30 min to 12 h)
+`;
+
+class UsageError extends Error {}
+
+/** The flags as SimulationOptions plus the output format; a UsageError names the flag that is wrong. */
+function parseSimulateArgs(argv: string[]): { options: SimulationOptions; json: boolean } | "help" {
+  let values;
+  try {
+    values = parseArgs({
+      args: argv,
+      options: {
+        scene: { type: "string" },
+        strategy: { type: "string" },
+        map: { type: "string" },
+        "no-map": { type: "boolean" },
+        json: { type: "boolean" },
+        "max-sim-ms": { type: "string" },
+        help: { type: "boolean", short: "h" },
+      },
+      strict: true,
+      allowPositionals: false,
+    }).values;
+  } catch (err) {
+    throw new UsageError((err as Error).message);
+  }
+  if (values.help) return "help";
+  if (!values.scene) throw new UsageError("--scene FILE is required");
+  const strategy = values.strategy ?? "default";
+  if (strategy !== "default" && strategy !== "seed")
+    throw new UsageError(`--strategy must be default or seed (got ${JSON.stringify(strategy)})`);
+  if (values.map !== undefined && values["no-map"])
+    throw new UsageError("--map and --no-map cannot be used together");
+  const options: SimulationOptions = {
+    scene: values.scene,
+    strategy,
+    map: values["no-map"]
+      ? { kind: "none" }
+      : values.map !== undefined
+        ? { kind: "file", file: values.map }
+        : { kind: "fresh" },
+  };
+  const cap = values["max-sim-ms"];
+  if (cap !== undefined) {
+    const ms = Number(cap);
+    if (!/^\d+$/.test(cap) || !(ms > 0))
+      throw new UsageError(`--max-sim-ms must be a whole number of ms > 0 (got ${JSON.stringify(cap)})`);
+    options.maxSimMs = ms;
+  }
+  return { options, json: values.json ?? false };
+}
+
+const seconds = (ms: number) => `${(ms / 1000).toFixed(1)} s`;
+
+/** A few lines for a person. */
+function summary(r: SimulationResult): string {
+  const m = r.moves;
+  const how = r.outcome === "done" ? "done" : `${r.outcome} (${r.reason ?? "no reason"})`;
+  const p = r.planner;
+  return [
+    `${r.scene} (${r.strategy} strategy): ${how}`,
+    `  ${m.total} moves (${m.forward} forward, ${m.backward} backward, ${m.turnLeft + m.turnRight} turns), ${r.bumps} bumps`,
+    `  cleaned ${r.cells.cleaned} of ${r.cells.reachable} reachable tiles; map ${r.mapSaved ? "saved" : "not saved"}`,
+    `  sim time ${seconds(r.simTimeMs)}, wall time ${seconds(r.wallTimeMs)}`,
+    `  planner: ${p.calls} calls, mean ${p.meanMs} ms, p99 ${p.p99Ms} ms, max ${p.maxMs} ms`,
+    `  visited (ground truth):`,
+    ...r.visitedGrid.map((row) => `    ${row}`),
+    "",
+  ].join("\n");
+}
+
+async function main(): Promise<number> {
+  let parsed;
+  try {
+    parsed = parseSimulateArgs(process.argv.slice(2));
+  } catch (err) {
+    if (!(err instanceof UsageError)) throw err;
+    process.stderr.write(`simulate: ${err.message}\n${USAGE}`);
+    return 2;
+  }
+  if (parsed === "help") {
+    process.stdout.write(USAGE);
+    return 0;
+  }
+  let result: SimulationResult;
+  try {
+    result = await runSimulation(parsed.options);
+  } catch (err) {
+    if (!(err instanceof SimulationInputError)) throw err;
+    process.stderr.write(`simulate: ${err.flag}: ${err.message}\n`);
+    return 2;
+  }
+  process.stdout.write(parsed.json ? `${JSON.stringify(result)}\n` : summary(result));
+  return result.outcome === "unfinished" ? 1 : 0;
+}
+
+main().then(
+  (code) => {
+    process.exitCode = code;
+  },
+  (err: unknown) => {
+    process.stderr.write(`simulate: ${(err as Error).stack ?? String(err)}\n`);
+    process.exitCode = 1;
+  },
+);

@@ -1,0 +1,131 @@
+import type { RunOutcome, RunRecord } from "../../shared/api.js";
+import type { Logger } from "../../shared/logger.js";
+import type { StopReason } from "../../shared/messages.js";
+import type { RobotState } from "../../shared/state.js";
+import type { Db } from "./ConsoleDatabase.js";
+import { runStep, type OpenRun } from "./runSteps.js";
+
+interface Row {
+  id: number;
+  robot: string;
+  room: string;
+  user: string | null;
+  run_started: number;
+  started_at: number;
+  ended_at: number | null;
+  outcome: RunOutcome;
+  reason: StopReason | null;
+  message: string | null;
+  coverage: number;
+  duration_ms: number | null;
+  moves: number;
+  bumps: number;
+}
+
+/**
+ * The run history in SQLite, recorded from the state stream the console receives anyway (see runStep).
+ * A run's row is written when it begins and when it ends; in between only the memory copy follows its
+ * progress, so an interrupted run keeps the last figures the console saw.
+ */
+export class RunHistory {
+  private readonly open = new Map<string, OpenRun & { last: RobotState | null }>();
+
+  constructor(
+    private readonly db: Db,
+    /** wall-clock ms (epoch): when people see a run begin and end */
+    private readonly now: () => number,
+    private readonly logger: Logger,
+  ) {
+    const rows = db.prepare("SELECT id, robot, run_started FROM runs WHERE outcome = 'running'").all() as Row[];
+    for (const r of rows) this.open.set(r.robot, { id: r.id, runStarted: r.run_started, last: null });
+  }
+
+  observe(state: RobotState): void {
+    const open = this.open.get(state.robot) ?? null;
+    const step = runStep(open, state);
+    switch (step.type) {
+      case "none":
+        return;
+      case "progress":
+        this.open.set(state.robot, { ...step.run, last: state });
+        return;
+      case "begin": {
+        if (step.interrupted) this.close(state.robot, "interrupted", null);
+        const id = this.insert(state);
+        this.open.set(state.robot, { id, runStarted: state.startedAt ?? 0, last: state });
+        this.logger.info({ robot: state.robot, run: id, user: state.user }, "run began");
+        return;
+      }
+      case "end":
+        this.close(state.robot, step.outcome, step.outcome === "interrupted" ? null : state);
+        return;
+    }
+  }
+
+  /** newest first */
+  list(opts: { robot?: string; limit?: number } = {}): RunRecord[] {
+    const limit = Math.min(Math.max(opts.limit ?? 50, 1), 500);
+    const rows = (
+      opts.robot
+        ? this.db.prepare("SELECT * FROM runs WHERE robot = ? ORDER BY id DESC LIMIT ?").all(opts.robot, limit)
+        : this.db.prepare("SELECT * FROM runs ORDER BY id DESC LIMIT ?").all(limit)
+    ) as Row[];
+    return rows.map(toRecord);
+  }
+
+  private insert(s: RobotState): number {
+    const result = this.db
+      .prepare(
+        `INSERT INTO runs (robot, room, user, run_started, started_at, outcome, coverage, moves, bumps)
+         VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?)`,
+      )
+      .run(s.robot, s.room, s.user, s.startedAt ?? 0, this.now(), s.progress, s.moves, s.bumps);
+    return Number(result.lastInsertRowid);
+  }
+
+  /** `final` is the state that ended the run; null when its end was not seen (the last one seen is used) */
+  private close(robot: string, outcome: Exclude<RunOutcome, "running">, final: RobotState | null): void {
+    const run = this.open.get(robot);
+    if (!run) return;
+    this.open.delete(robot);
+    const s = final ?? run.last;
+    const end = final ? final.endedAt : (s?.ts ?? null);
+    const duration = s && s.startedAt !== null && end !== null ? Math.max(0, end - s.startedAt) : null;
+    this.db
+      .prepare(
+        `UPDATE runs SET ended_at = ?, outcome = ?, reason = ?, message = ?, duration_ms = ?,
+           coverage = coalesce(?, coverage), moves = coalesce(?, moves), bumps = coalesce(?, bumps)
+         WHERE id = ?`,
+      )
+      .run(
+        this.now(),
+        outcome,
+        final?.reason ?? null,
+        final?.message ?? null,
+        duration,
+        s?.progress ?? null,
+        s?.moves ?? null,
+        s?.bumps ?? null,
+        run.id,
+      );
+    this.logger.info({ robot, run: run.id, outcome }, "run ended");
+  }
+}
+
+function toRecord(r: Row): RunRecord {
+  return {
+    id: r.id,
+    robot: r.robot,
+    room: r.room,
+    user: r.user,
+    startedAt: r.started_at,
+    endedAt: r.ended_at,
+    outcome: r.outcome,
+    reason: r.reason,
+    message: r.message,
+    coverage: r.coverage,
+    durationMs: r.duration_ms,
+    moves: r.moves,
+    bumps: r.bumps,
+  };
+}

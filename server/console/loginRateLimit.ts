@@ -1,0 +1,61 @@
+import type { Request, RequestHandler } from "express";
+import { rateLimit, type AugmentedRequest } from "express-rate-limit";
+import type { Clock } from "../../shared/clock.js";
+import type { Logger } from "../../shared/logger.js";
+import { ClockRateLimitStore } from "./ClockRateLimitStore.js";
+import { HttpError } from "./errors.js";
+
+export interface LoginRateLimitOptions {
+  /** the wall clock (RealClock(1) in the product; a VirtualClock in tests) */
+  clock: Clock;
+  logger: Logger;
+  /** failed logins allowed per username inside the window (default 5) */
+  perUser?: number;
+  /** failed logins allowed per client address inside the window (default 20) */
+  perIp?: number;
+  windowMs?: number;
+}
+
+/** `alice` and `Alice` are one account (user names compare without case), so one counter. */
+function userKey(req: Request): string {
+  const name = (req.body as { username?: unknown } | undefined)?.username;
+  return `user:${typeof name === "string" ? name.trim().toLowerCase().slice(0, 64) : ""}`;
+}
+
+/**
+ * Login rate limiting (express-rate-limit), one limiter per client address and one per username; only
+ * failed attempts count (`skipSuccessfulRequests`). Past the limit every attempt gets 429 with Retry-After,
+ * whether the username exists or not and whether the password is right or not, so the answer tells an
+ * attacker nothing. Usernames are limited across addresses (guessing one account from many hosts), addresses
+ * across usernames (one host trying many accounts).
+ */
+export function loginRateLimit(opts: LoginRateLimitOptions): RequestHandler[] {
+  const windowMs = opts.windowMs ?? 15 * 60 * 1000;
+  const make = (prefix: string, limit: number, key?: (req: Request) => string): RequestHandler => {
+    const property = `loginLimit_${prefix}`;
+    const store = new ClockRateLimitStore(opts.clock, windowMs, prefix);
+    return rateLimit({
+      windowMs,
+      limit,
+      store,
+      requestPropertyName: property,
+      skipSuccessfulRequests: true,
+      standardHeaders: false, // the counts would tell a guesser how many tries are left
+      legacyHeaders: false,
+      // without keyGenerator: the client address, IPv6 grouped by /56 (the library's default)
+      ...(key ? { keyGenerator: key } : {}),
+      handler: (req, res, next) => {
+        const key = (req as AugmentedRequest)[property]?.key ?? "";
+        const seconds = Math.max(1, Math.ceil(store.msLeft(key) / 1000));
+        res.set("Retry-After", String(seconds));
+        opts.logger.warn({ ip: req.ip, limiter: prefix }, "login rate limit reached");
+        next(new HttpError(429, `too many failed logins; retry in ${seconds} s`));
+      },
+      logger: {
+        warn: (err, message) => opts.logger.warn({ err: String(err) }, message ?? "rate limiter"),
+        error: (err, message) => opts.logger.error({ err: String(err) }, message ?? "rate limiter"),
+      },
+    });
+  };
+  return [make("ip", opts.perIp ?? 20), make("user", opts.perUser ?? 5, userKey)];
+}

@@ -1,0 +1,288 @@
+import { randomBytes } from "node:crypto";
+import { mkdir, mkdtemp, readFile, rm, stat, writeFile } from "node:fs/promises";
+import os from "node:os";
+import path from "node:path";
+import { VirtualClock } from "../../shared/clock.js";
+import {
+  CmdReplySchema,
+  CmdSchema,
+  MoveSchema,
+  RobotEventSchema,
+  type CmdReply,
+  type StopReason,
+} from "../../shared/messages.js";
+import type { Scene } from "../../shared/scene.js";
+import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import { describeZodError } from "../../shared/validation.js";
+import { topics } from "../../shared/topics.js";
+import { loadSceneFile } from "../../sim/sceneLoader.js";
+import { SavedMapSchema, type SavedMap } from "../cleaner/MapStore.js";
+import type { Config } from "../config.js";
+import { startSystem } from "../system.js";
+import { countCleaned, reachableTiles } from "./groundTruth.js";
+import { VirtualTimeDriver } from "./VirtualTimeDriver.js";
+
+export type MapChoice =
+  /** a fresh, empty MAPS_DIR: the run may save its map there */
+  | { kind: "fresh" }
+  /** USE_MAP=false: no map loaded, none saved */
+  | { kind: "none" }
+  /** preload this map file (copied into the fresh MAPS_DIR as {room}.json) */
+  | { kind: "file"; file: string };
+
+export interface SimulationOptions {
+  /** a scene file (ours, or a 2018 sceneConfig.js) */
+  scene: string;
+  strategy?: "default" | "seed";
+  map?: MapChoice;
+  /** give up after this much sim time from START; default: 5 s per tile of the room, 30 min to 12 h */
+  maxSimMs?: number;
+  /** the sim's tick (snapshots, collision reports), ms of sim time; default 500 */
+  simTickMs?: number;
+  /** the cleaner's timer check, ms of sim time; default 250 */
+  cleanerTickMs?: number;
+  /** more configuration (BLINK_MS, TEMPERATURE, …); the simulation's own keys win */
+  config?: Partial<Config>;
+}
+
+export interface MoveCounts {
+  forward: number;
+  backward: number;
+  turnLeft: number;
+  turnRight: number;
+  /** the four above; the halt a stop sends is not a move */
+  total: number;
+}
+
+export interface PlannerTimings {
+  /** session steps that sent a move: the planner ran in them (a bump's back-up, a stop's halt too) */
+  calls: number;
+  meanMs: number;
+  p99Ms: number;
+  maxMs: number;
+}
+
+/** What `npm run simulate -- --json` prints: the exact shape of issue 4. */
+export interface SimulationResult {
+  scene: string;
+  strategy: "default" | "seed";
+  /** refused: START was refused (reason: why); unfinished: the sim-time cap came first */
+  outcome: "done" | "stopped" | "refused" | "unfinished";
+  reason: StopReason | string | null;
+  moves: MoveCounts;
+  /** collisions the robot reported */
+  bumps: number;
+  /** ground truth: free tiles reachable from the start in the real scene, and how many the robot entered */
+  cells: { reachable: number; cleaned: number };
+  /** ground truth: `1` where the robot's centre entered the tile */
+  visitedGrid: string[];
+  /** what the cleaner believed at the end (0, 1, x, t, p) */
+  map: string[];
+  /** this run wrote MAPS_DIR/{room}.json */
+  mapSaved: boolean;
+  /** sim time from START to the end of the run */
+  simTimeMs: number;
+  /** real time of the whole simulation, boot included */
+  wallTimeMs: number;
+  planner: PlannerTimings;
+}
+
+/** A bad option of the caller (not of the run): the CLI maps it to exit code 2. */
+export class SimulationInputError extends Error {
+  constructor(
+    readonly flag: string,
+    message: string,
+  ) {
+    super(message);
+    this.name = "SimulationInputError";
+  }
+}
+
+const HOUR = 3_600_000;
+
+export function percentile(sorted: readonly number[], p: number): number {
+  if (sorted.length === 0) return 0;
+  const rank = Math.min(sorted.length - 1, Math.max(0, Math.ceil(p * sorted.length) - 1));
+  return sorted[rank] ?? 0;
+}
+
+function timings(samples: number[]): PlannerTimings {
+  const sorted = [...samples].sort((a, b) => a - b);
+  const round = (v: number) => Math.round(v * 1000) / 1000;
+  const sum = sorted.reduce((s, v) => s + v, 0);
+  return {
+    calls: sorted.length,
+    meanMs: round(sorted.length ? sum / sorted.length : 0),
+    p99Ms: round(percentile(sorted, 0.99)),
+    maxMs: round(sorted[sorted.length - 1] ?? 0),
+  };
+}
+
+async function fileIdentity(file: string): Promise<string | null> {
+  try {
+    const s = await stat(file);
+    return `${s.ino}:${s.mtimeMs}:${s.size}`;
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * Check a map file the way the cleaner will read it and put it where the run's MAPS_DIR has it: a wrong
+ * file is the caller's mistake, not a silently ignored "corrupt map" in the run.
+ */
+async function preloadMap(file: string, scene: Scene, target: string): Promise<void> {
+  const fail = (why: string): never => {
+    throw new SimulationInputError("--map", `${file}: ${why}`);
+  };
+  let text = "";
+  try {
+    text = await readFile(path.resolve(file), "utf8");
+  } catch (err) {
+    fail(`cannot be read (${(err as NodeJS.ErrnoException).code ?? (err as Error).message})`);
+  }
+  let data: unknown;
+  try {
+    data = JSON.parse(text);
+  } catch (err) {
+    fail(`not valid JSON (${(err as Error).message})`);
+  }
+  const parsed = SavedMapSchema.safeParse(data);
+  if (!parsed.success) fail(describeZodError(parsed.error).slice(0, 200));
+  const map = parsed.data as SavedMap;
+  const { cols, rows } = scene.room;
+  if (map.room !== scene.name || map.cols !== cols || map.rows !== rows)
+    fail(`is a map of ${map.room} ${map.cols}×${map.rows}, the scene is ${scene.name} ${cols}×${rows}`);
+  await writeFile(target, text);
+}
+
+/**
+ * One whole cleaning run of the real system (broker, devices, sim, robot adapter, cleaner, blinker; no
+ * console) in this process on a virtual clock, as fast as the machine allows: START is published on
+ * ddr/{robot}/cmd as the console would, once the cleaner sees the robot and both sensors, and the run
+ * goes on to its end (done or stopped) or to the sim-time cap. Deterministic: the same options give the
+ * same moves and grids.
+ */
+export async function runSimulation(options: SimulationOptions): Promise<SimulationResult> {
+  const began = performance.now();
+  const strategy = options.strategy ?? "default";
+  const sceneFile = path.resolve(options.scene);
+  const scene = await loadSceneFile(sceneFile).catch((err: unknown) => {
+    throw new SimulationInputError("--scene", (err as Error).message);
+  });
+  const tiles = scene.room.cols * scene.room.rows;
+  const maxSimMs = options.maxSimMs ?? Math.min(12 * HOUR, Math.max(HOUR / 2, tiles * 5000));
+  const root = await mkdtemp(path.join(os.tmpdir(), "ddr-simulate-"));
+  const mapsDir = path.join(root, "maps");
+  const mapFile = path.join(mapsDir, `${scene.name}.json`);
+  const choice = options.map ?? { kind: "fresh" };
+  try {
+    await mkdir(mapsDir, { recursive: true });
+    if (choice.kind === "file") await preloadMap(choice.file, scene, mapFile);
+    const before = await fileIdentity(mapFile);
+    const clock = new VirtualClock(0);
+    const overrides: Partial<Config> = {
+      ...options.config,
+      roles: ["broker", "sim", "devices", "cleaner", "robot"],
+      mqttPort: 0,
+      simPort: 0,
+      hueMockPort: 0,
+      dataDir: path.join(root, "data"),
+      mapsDir,
+      scene: sceneFile,
+      clockStart: "10:00",
+      logLevel: "silent",
+      strategy,
+      useMap: choice.kind !== "none",
+    };
+    const samples: number[] = [];
+    const system = await startSystem(overrides, {
+      clock,
+      simTickMs: options.simTickMs ?? 500,
+      ...(options.cleanerTickMs !== undefined ? { cleanerTickMs: options.cleanerTickMs } : {}),
+      onCleanerStep: ({ effects, ms }) => {
+        if (effects.some((e) => e.type === "move")) samples.push(ms);
+      },
+    });
+    try {
+      const robot = system.config.robotId;
+      const bus = await system.connectBus("simulate");
+      const moves: MoveCounts = { forward: 0, backward: 0, turnLeft: 0, turnRight: 0, total: 0 };
+      let bumps = 0;
+      let state: RobotState | null = null;
+      let reply: CmdReply | null = null;
+      const id = `simulate-${randomBytes(4).toString("hex")}`;
+      await bus.subscribe(topics.state(robot), RobotStateSchema, (s) => (state = s));
+      await bus.subscribe(topics.cmdReply(robot), CmdReplySchema, (r) => {
+        if (r.id === id) reply = r;
+      });
+      await bus.subscribe(topics.event(robot), RobotEventSchema, (e) => {
+        if (e.type === "collision") bumps++;
+      });
+      await bus.subscribe(topics.move(robot), MoveSchema, (m) => {
+        const key = ({ w: "forward", s: "backward", a: "turnLeft", d: "turnRight", h: null } as const)[m.move];
+        if (key === null) return;
+        moves[key]++;
+        moves.total++;
+      });
+      const driver = new VirtualTimeDriver({ clock, traffic: system.traffic });
+      const current = (): RobotState | null => state;
+      await driver.runUntil(
+        () => {
+          const s = current();
+          const c = s?.conditions;
+          return !!s && s.robotConnected && c?.sonar1 != null && c.temperature !== null && c.clock !== null;
+        },
+        { maxSimMs: 60_000, what: "the robot at the start point, the thermometer and the clock" },
+      );
+      await bus.publish(topics.cmd(robot), CmdSchema.parse({ cmd: "start", id, user: "simulate" }));
+      const startAt = clock.now();
+      const answered = (): CmdReply | null => reply;
+      await driver.runUntil(() => answered() !== null, { maxSimMs: 60_000, what: "the reply to START" });
+      let outcome: SimulationResult["outcome"];
+      let reason: SimulationResult["reason"];
+      const refusal = answered();
+      if (refusal && !refusal.ok) {
+        outcome = "refused";
+        reason = refusal.reason ?? "refused";
+      } else {
+        const ended = () => ["done", "stopped"].includes(current()?.phase ?? "");
+        try {
+          await driver.runUntil(ended, { maxSimMs, what: "the end of the run" });
+        } catch (err) {
+          if (ended()) throw err;
+        }
+        const s = current();
+        outcome = s?.phase === "done" ? "done" : s?.phase === "stopped" ? "stopped" : "unfinished";
+        reason = outcome === "unfinished" ? `no end within ${maxSimMs} ms of sim time` : (s?.reason ?? null);
+      }
+      await driver.settle();
+      const world = system.sim?.world;
+      if (!world) throw new Error("the system runs no sim");
+      const visitedGrid = world.visitedGrid();
+      const reachable = reachableTiles(scene);
+      const s = current();
+      const endedAt = s?.endedAt ?? clock.now();
+      const after = await fileIdentity(mapFile);
+      return {
+        scene: scene.name,
+        strategy,
+        outcome,
+        reason,
+        moves,
+        bumps,
+        cells: { reachable: reachable.count, cleaned: countCleaned(reachable.rows, visitedGrid) },
+        visitedGrid,
+        map: s?.map ?? [],
+        mapSaved: choice.kind !== "none" && after !== null && after !== before,
+        simTimeMs: Math.round((s?.startedAt !== null && s ? endedAt - (s.startedAt ?? startAt) : 0)),
+        wallTimeMs: Math.round(performance.now() - began),
+        planner: timings(samples),
+      };
+    } finally {
+      await system.stop();
+    }
+  } finally {
+    await rm(root, { recursive: true, force: true });
+  }
+}

@@ -1,0 +1,117 @@
+import { spawn, type ChildProcess } from "node:child_process";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { MqttBroker } from "../../../server/broker/MqttBroker.js";
+import { MqttBus } from "../../../server/mqtt/MqttBus.js";
+import { VirtualClock } from "../../../shared/clock.js";
+import { silentLogger } from "../../../shared/logger.js";
+import { RobotEventSchema, type RobotEvent } from "../../../shared/messages.js";
+import { loadSceneFile } from "../../../sim/sceneLoader.js";
+import { SimRunner } from "../../../sim/SimRunner.js";
+import { SimTcpServer } from "../../../sim/SimTcpServer.js";
+import { World } from "../../../sim/World.js";
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
+const account = { username: "svc", password: "a-long-service-password" };
+
+/**
+ * `npm run robot:emulate` as its own process: a broker and a sim here (the sim on virtual time), the emulator
+ * as a child connecting to both, and this test speaking the physical-robot MQTT contract to it.
+ */
+describe("npm run robot:emulate", () => {
+  let broker: MqttBroker;
+  let runner: SimRunner;
+  let sim: SimTcpServer;
+  let bus: MqttBus;
+  let child: ChildProcess;
+  let stdout = "";
+  const clock = new VirtualClock(0);
+  const events: RobotEvent[] = [];
+
+  const until = async (check: () => boolean, what: string, stepMs = 0) => {
+    for (let i = 0; i < 1500; i++) {
+      if (check()) return;
+      if (stepMs) clock.advance(stepMs);
+      await new Promise((r) => setTimeout(r, 10));
+    }
+    throw new Error(`${what} did not happen; emulator said: ${stdout}`);
+  };
+
+  beforeAll(async () => {
+    broker = new MqttBroker({ host: "127.0.0.1", port: 0, logger: silentLogger, credentials: [account] });
+    const mqttPort = await broker.start();
+    runner = new SimRunner({
+      world: new World(await loadSceneFile(path.join(ROOT, "sim/scenes/empty-8x8.json"))),
+      clock,
+    });
+    runner.start();
+    sim = new SimTcpServer({ runner, host: "127.0.0.1", port: 0, logger: silentLogger });
+    const simPort = await sim.start();
+    bus = new MqttBus({
+      url: `mqtt://127.0.0.1:${mqttPort}`,
+      clientId: "test",
+      ...account,
+      logger: silentLogger,
+    });
+    await bus.start();
+    await bus.subscribe("ddr/ddr/event", RobotEventSchema, (e) => events.push(e));
+    child = spawn(
+      process.execPath,
+      [
+        path.join(ROOT, "node_modules/tsx/dist/cli.mjs"),
+        "server/cli/robotEmulate.ts",
+        "--sim-port",
+        String(simPort),
+      ],
+      {
+        cwd: ROOT,
+        env: {
+          ...process.env,
+          MQTT_URL: `mqtt://127.0.0.1:${mqttPort}`,
+          MQTT_USERNAME: account.username,
+          MQTT_PASSWORD: account.password,
+          SIM_HOST: "127.0.0.1",
+          LOG_LEVEL: "silent",
+        },
+      },
+    );
+    child.stdout?.on("data", (c: Buffer) => (stdout += c.toString()));
+    child.stderr?.on("data", (c: Buffer) => (stdout += c.toString()));
+  }, 30_000);
+
+  afterAll(async () => {
+    if (child.exitCode === null) child.kill("SIGKILL");
+    await bus.stop();
+    await sim.stop();
+    runner.stop();
+    await broker.stop();
+  });
+
+  it("connects to the broker as the robot and to the sim as its body, and says so", async () => {
+    await until(() => stdout.includes("robot ddr emulated"), "the emulator's start line");
+    await until(
+      () => events.some((e) => e.type === "connection" && e.connected),
+      "connection: true on ddr/ddr/event",
+    );
+  }, 30_000);
+
+  it("takes ddr/{robot}/move and answers moveDone on ddr/{robot}/event", async () => {
+    await bus.publish("ddr/ddr/move", { move: "w", ms: 500, seq: 7 });
+    await until(() => events.some((e) => e.type === "moveDone" && e.seq === 7), "moveDone 7", 50);
+    expect(runner.world.pose()).toMatchObject({ col: 0, row: 1 });
+  }, 30_000);
+
+  it("prints its LED from ctrlEvent(robotLed), and its summary and a goodbye when stopped", async () => {
+    await bus.publish("ddr/ctrl/robotLed", { target: "robotLed", payload: "on" });
+    await until(() => /LED on\n/.test(stdout), "LED on");
+    await bus.publish("ddr/ctrl/hueLamp", { target: "hueLamp", payload: "off" }); // not its LED
+    await bus.publish("ddr/ctrl/robotLed", { target: "robotLed", payload: "off" });
+    await until(() => /LED off\n/.test(stdout), "LED off");
+    const exited = new Promise<number | null>((resolve) => child.once("exit", resolve));
+    child.kill("SIGTERM");
+    expect(await exited).toBe(0);
+    expect(stdout).toMatch(/LED: 2 changes, last off\n$/);
+    await until(() => events.some((e) => e.type === "connection" && !e.connected), "connection: false");
+  }, 30_000);
+});

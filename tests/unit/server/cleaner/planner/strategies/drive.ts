@@ -1,0 +1,53 @@
+import type { RoomInfo } from "../../../../../../shared/scene.js";
+import { FACING_DELTA, turnLeft, turnRight, type Cell, type Pose } from "../../../../../../shared/tiles.js";
+import { ObstacleLedger } from "../../../../../../server/cleaner/planner/ObstacleLedger.js";
+import type {
+  GoalStrategy,
+  StrategyInput,
+} from "../../../../../../server/cleaner/planner/strategies/GoalStrategy.js";
+import type { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+
+export function roomFor(map: TileMap, robot: Pose): RoomInfo {
+  return {
+    name: "t",
+    cols: map.cols,
+    rows: map.rows,
+    start: { col: 0, row: 0 },
+    end: { col: map.cols - 1, row: map.rows - 1 },
+    robot,
+  };
+}
+
+export function inputFor(map: TileMap, pose: Pose, now = 0): StrategyInput {
+  return {
+    map,
+    pose,
+    room: roomFor(map, pose),
+    memory: { ledger: ObstacleLedger.empty(map.size), gaveUp: false },
+    now,
+  };
+}
+
+/**
+ * Follow a strategy on a map with no hidden obstacles: drive each chosen path to its end, cleaning the
+ * tiles on the way, and list the goals in the order they were chosen.
+ */
+export function goalsInOrder(strategy: GoalStrategy, start: StrategyInput, limit = 200): Cell[] {
+  let { map, pose } = start;
+  let memory = start.memory;
+  const goals: Cell[] = [];
+  for (let k = 0; k < limit; k++) {
+    const out = strategy.next({ ...start, map, pose, memory });
+    ({ map, memory } = out);
+    if (out.decision.kind !== "goal") return goals;
+    goals.push(out.decision.goal);
+    for (const m of out.decision.path.moves) {
+      if (m === "w") {
+        const { dc, dr } = FACING_DELTA[pose.facing];
+        pose = { ...pose, col: pose.col + dc, row: pose.row + dr };
+        map = map.visit(pose);
+      } else pose = { ...pose, facing: m === "a" ? turnLeft(pose.facing) : turnRight(pose.facing) };
+    }
+  }
+  throw new Error(`no end after ${limit} goals`);
+}

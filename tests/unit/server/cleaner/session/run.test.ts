@@ -1,0 +1,162 @@
+import { describe, expect, it } from "vitest";
+import type { Cell } from "../../../../../shared/tiles.js";
+import { createSession, type Session } from "../../../../../server/cleaner/session/Session.js";
+import { step } from "../../../../../server/cleaner/session/step.js";
+import { ev, feed, movesOf, typesOf } from "./fixtures.js";
+import { roomOf, runScripted, SETTINGS } from "./scriptedRobot.js";
+
+const cellsOf = (rows: string[], ch: string): Cell[] =>
+  rows.flatMap((r, row) => [...r].flatMap((c, col) => (c === ch ? [{ col, row }] : [])));
+
+describe("a whole run with a scripted robot", () => {
+  const world = ["....", ".x..", "...."];
+
+  it.each(["default", "seed"] as const)(
+    "%s: ends done, every free tile cleaned, the map saved",
+    (strategy) => {
+      const r = runScripted({ room: roomOf(4, 3), world, settings: { strategy } });
+      expect(r.session.phase).toBe("done");
+      expect(r.session.map.toRows()).toEqual(["1111", "1x11", "1111"]);
+      expect(r.saved).toEqual(["0000", "0x00", "0000"]);
+      expect(r.truth).toMatchObject({ col: 3, row: 2 });
+      expect(r.session.pose).toEqual(r.truth);
+      const blinks = r.effects.filter((e) => e.type === "blinker");
+      expect(blinks).toEqual([
+        { type: "blinker", payload: "on" },
+        { type: "blinker", payload: "off" },
+      ]);
+      expect(r.logs).toContain("bumped into table at (1,1)");
+      expect(r.session.bumps).toBe(strategy === "seed" ? 2 : 4);
+      expect(r.session.moves).toBe(r.moves.length);
+      expect(r.session.message).toBe(
+        `the room is clean: 11 tiles in ${r.moves.length} moves, ${r.session.bumps} bumps`,
+      );
+    },
+  );
+
+  it("backs up as far as the bumped move went, then plans again", () => {
+    const r = runScripted({ room: roomOf(4, 3), world, bumpElapsedMs: 180 });
+    const i = r.moves.findIndex((m) => m.move === "s");
+    expect(r.moves[i]).toMatchObject({ move: "s", ms: 180 });
+    expect(r.moves[i - 1]!.move).toBe("w");
+    const none = runScripted({ room: roomOf(4, 3), world, bumpElapsedMs: 0 });
+    expect(none.moves.some((m) => m.move === "s")).toBe(false);
+    expect(none.session.phase).toBe("done");
+  });
+
+  it("stops with R-Obstacle when the end-point is walled in, and saves no map", () => {
+    // unreachable-end-6x6: two thin walls fence in the corner tile
+    const r = runScripted({
+      room: roomOf(6, 6),
+      world: ["......", "......", "......", "......", "....ww", "....w."],
+      names: { w: "wall-a" },
+    });
+    expect([r.session.phase, r.session.reason]).toEqual(["stopped", "obstacle"]);
+    expect(r.session.message).toBe("the end-point (5,5) cannot be reached: obstacles block every way");
+    expect(r.saved).toBeNull();
+    expect(r.effects.filter((e) => e.type === "blinker").at(-1)).toEqual({ type: "blinker", payload: "off" });
+    expect(cellsOf(r.session.map.toRows(), "0")).toEqual([{ col: 5, row: 5 }]);
+    expect(cellsOf(r.session.map.toRows(), "x")).toHaveLength(3);
+  });
+
+  it("cleans a tile a cat blocked twice once the cat has left (default); 2018 would give it up", () => {
+    const cat = { col: 2, row: 1 };
+    const make = () => {
+      let attempts = 0;
+      return (c: Cell) => (c.col === cat.col && c.row === cat.row && ++attempts <= 2 ? "cat" : null);
+    };
+    const ours = runScripted({ room: roomOf(4, 3), world: ["....", "....", "...."], mobile: make() });
+    expect(ours.session.phase).toBe("done");
+    expect(ours.logs.filter((l) => l === "bumped into cat at (2,1)")).toHaveLength(2);
+    expect(ours.session.map.get(cat)).toBe("1");
+    expect(ours.saved).toEqual(["0000", "0000", "0000"]);
+    const seed = runScripted({
+      room: roomOf(4, 3),
+      world: ["....", "....", "...."],
+      mobile: make(),
+      settings: { strategy: "seed" },
+    });
+    expect(seed.session.phase).toBe("done");
+    expect(seed.session.map.get(cat)).toBe("x");
+  });
+
+  it("avoids the obstacles of the saved map from the first move", () => {
+    const first = runScripted({ room: roomOf(4, 3), world });
+    const again = runScripted({ room: roomOf(4, 3), world, savedMap: first.saved });
+    expect(again.session.phase).toBe("done");
+    expect(again.session.bumps).toBe(0);
+    expect(again.moves.length).toBeLessThan(first.moves.length);
+  });
+});
+
+describe("the end of a run", () => {
+  /** a session on a 2×1 room that has just driven onto the end tile */
+  function atTheEnd(): Session {
+    const room = { ...roomOf(2, 1, "e"), end: { col: 1, row: 0 } };
+    const s = feed(createSession(room, SETTINGS), [
+      ev.connected(true, 0),
+      ev.sonar("sonar1", 0.5, 0),
+      ev.temperature(20, 0),
+      ev.clock("10:00:00", 0),
+      ev.start(100),
+      ev.done(0, 600),
+    ]);
+    expect(s.session.phase).toBe("returning");
+    expect(s.session.arrivedAt).toBe(600);
+    return s.session;
+  }
+
+  it("waits for sonar2, and a reading within startDistance completes it (R-End)", () => {
+    const s = atTheEnd();
+    const far = step(s, ev.sonar("sonar2", 1.5, 800));
+    expect(far).toEqual({
+      session: { ...s, readings: { ...s.readings, sonar2: { value: 1.5, at: 800 } } },
+      effects: [],
+    });
+    const out = step(far.session, ev.sonar("sonar2", 0.5, 900));
+    expect(out.session.phase).toBe("done");
+    expect(typesOf(out.effects)).toEqual(["blinker", "saveMap", "log"]);
+    expect(out.session.endedAt).toBe(900);
+  });
+
+  it("gives up when sonar2 never sees the robot", () => {
+    const s = feed(atTheEnd(), [ev.temperature(20, 5000), ev.clock("10:00:05", 5000)]).session;
+    expect(step(s, ev.tick(5600)).session.phase).toBe("returning");
+    const out = step(s, ev.tick(5601));
+    expect([out.session.phase, out.session.reason, out.session.message]).toEqual([
+      "stopped",
+      "robot-lost",
+      "sonar2 does not see the robot at the end-point",
+    ]);
+    expect(out.effects.some((e) => e.type === "saveMap")).toBe(false);
+  });
+
+  it("ignores a sonar2 reading from before the run", () => {
+    const room = { ...roomOf(2, 1, "e"), end: { col: 1, row: 0 } };
+    const s = feed(createSession(room, SETTINGS), [
+      ev.connected(true, 0),
+      ev.sonar("sonar2", 0.5, 0),
+      ev.sonar("sonar1", 0.5, 0),
+      ev.temperature(20, 0),
+      ev.clock("10:00:00", 0),
+      ev.start(100),
+      ev.done(0, 600),
+    ]);
+    expect(s.session.phase).toBe("returning");
+  });
+
+  it("starts the next run from where the last one ended", () => {
+    const r = runScripted({ room: roomOf(3, 2), world: ["...", "..."] });
+    expect(r.session.phase).toBe("done");
+    const next = feed(r.session, [
+      ev.sonar("sonar1", 0.5, 90_000),
+      ev.temperature(20, 90_000),
+      ev.clock("11:00:00", 90_000),
+      ev.start(90_000, null, "again"),
+    ]);
+    expect(next.session.phase).toBe("cleaning");
+    expect(next.session.pose).toMatchObject({ col: 2, row: 1 });
+    expect([next.session.moves, next.session.bumps, next.session.user]).toEqual([1, 0, "alice"]);
+    expect(movesOf(next.effects)[0]!.seq).toBeGreaterThan(r.moves.at(-1)!.seq);
+  });
+});
