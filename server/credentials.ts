@@ -42,7 +42,8 @@ export async function loadOrCreateSecrets(dataDir: string): Promise<Secrets> {
   let stored: z.infer<typeof SecretsFileSchema> | null = null;
   try {
     const parsed = SecretsFileSchema.safeParse(JSON.parse(await fs.readFile(file, "utf8")));
-    if (!parsed.success) throw new Error(`${file} is not a valid secrets file; delete it to generate new secrets`);
+    if (!parsed.success)
+      throw new Error(`${file} is not a valid secrets file; delete it to generate new secrets`);
     stored = parsed.data;
   } catch (err) {
     if ((err as NodeJS.ErrnoException).code !== "ENOENT") throw err;

@@ -15,7 +15,12 @@ import { Blinker } from "./cleaner/Blinker.js";
 import { CleanerService, type CleanerServiceOptions } from "./cleaner/CleanerService.js";
 import { MapStore } from "./cleaner/MapStore.js";
 import { loadConfig, type Config, type Role } from "./config.js";
-import { roleOfComponent, SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "./broker/serviceAccounts.js";
+import {
+  roleOfComponent,
+  SERVICE_PUBLISH,
+  SERVICE_ROLES,
+  type ServiceRole,
+} from "./broker/serviceAccounts.js";
 import { startConsoleRole } from "./console/ConsoleRole.js";
 import { loadOrCreateSecrets } from "./credentials.js";
 import { startDevicesRole } from "./devices/DevicesRole.js";
@@ -224,6 +229,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         clock,
         logger: log.child({ component: "cleaner" }),
         maps: new MapStore(path.resolve(config.mapsDir), log.child({ component: "maps" })),
+        lamp: config.robot === "physical" ? "robotLed" : "hueLamp",
         ...(options.cleanerTickMs !== undefined ? { tickMs: options.cleanerTickMs } : {}),
         ...(options.onCleanerStep ? { onStep: options.onCleanerStep } : {}),
       });

@@ -35,6 +35,8 @@ export const RobotStateSchema = z.object({
     sonar2: z.number().nullable(),
   }),
   lamp: z.enum(["on", "off", "unknown"]),
+  /** the Hue lamp's health as its adapter reports it; null when no adapter has reported (e.g. physical robot) */
+  lampStatus: z.object({ reachable: z.boolean(), error: z.string().nullable() }).nullable().optional(),
   robotConnected: z.boolean(),
   moves: z.number().int(),
   bumps: z.number().int(),

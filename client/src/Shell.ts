@@ -105,7 +105,8 @@ export class Shell {
     const previous = this.page;
     this.page = page;
     if (push && window.location.pathname !== PATHS[page]) window.history.pushState({}, "", PATHS[page]);
-    else if (!push && window.location.pathname !== PATHS[page]) window.history.replaceState({}, "", PATHS[page]);
+    else if (!push && window.location.pathname !== PATHS[page])
+      window.history.replaceState({}, "", PATHS[page]);
     for (const [name, el] of Object.entries(this.sections)) show(el, name === page);
     for (const link of this.nav.querySelectorAll<HTMLAnchorElement>("a[data-page]"))
       if (link.dataset.page === page) link.setAttribute("aria-current", "page");

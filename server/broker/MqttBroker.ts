@@ -152,7 +152,8 @@ export class MqttBroker {
             this.sockets.set(who.sessionId, set);
             ws.on("close", () => {
               set.delete(ws);
-              if (set.size === 0 && this.sockets.get(who.sessionId) === set) this.sockets.delete(who.sessionId);
+              if (set.size === 0 && this.sockets.get(who.sessionId) === set)
+                this.sockets.delete(who.sessionId);
             });
             const stream = createWebSocketStream(ws);
             stream.on("error", () => ws.terminate());

@@ -7,10 +7,13 @@ import {
   RobotEventSchema,
   SonarReadingSchema,
   ThermometerReadingSchema,
+  HueLampStatusSchema,
   type Ctrl,
+  type HueLampStatus,
   type LogEntry,
 } from "../../shared/messages.js";
 import { TILE_MS, TURN_MS } from "../../shared/robot.js";
+import type { RobotState } from "../../shared/state.js";
 import type { RoomInfo } from "../../shared/scene.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -33,6 +36,8 @@ export interface CleanerServiceOptions {
   clock: Clock;
   logger: Logger;
   maps: MapStore;
+  /** the lamp the blinker drives: its ctrlEvents are mirrored in the state (default hueLamp) */
+  lamp?: "hueLamp" | "robotLed";
   /** how often the session checks its timers (sensor timeout, move timeout), ms of clock time */
   tickMs?: number;
   /**
@@ -53,6 +58,7 @@ export class CleanerService {
   private ticker: Timer | null = null;
   private lastPublished = "";
   private queued = 0;
+  private lampStatus: { reachable: boolean; error: string | null } | null = null;
   private readonly settings: CleanerSettings;
 
   constructor(private readonly opts: CleanerServiceOptions) {
@@ -60,8 +66,9 @@ export class CleanerService {
     this.session = createSession(opts.room, this.settings);
   }
 
-  get state() {
-    return toRobotState(this.session, this.opts.robotId, this.opts.clock.now());
+  get state(): RobotState {
+    const state = toRobotState(this.session, this.opts.robotId, this.opts.clock.now());
+    return { ...state, lampStatus: this.lampStatus };
   }
 
   async start(): Promise<void> {
@@ -86,9 +93,11 @@ export class CleanerService {
     await bus.subscribe(topics.sensor("clock"), ClockReadingSchema, (reading) =>
       this.enqueue(() => ({ type: "sensor", reading, now: now() })),
     );
-    await bus.subscribe(topics.ctrl("hueLamp"), CtrlSchema, (msg: Ctrl) =>
+    await bus.subscribe(topics.ctrl(this.opts.lamp ?? "hueLamp"), CtrlSchema, (msg: Ctrl) =>
       this.enqueue(() => ({ type: "lamp", payload: msg.payload, now: now() })),
     );
+    // The lamp's health never affects cleaning (R-BlinkHue is best effort); it is shown and logged.
+    await bus.subscribe(topics.hueLampStatus(), HueLampStatusSchema, (status) => this.onLampStatus(status));
     this.ticker = this.opts.clock.interval(this.opts.tickMs ?? 250, () =>
       this.enqueue(() => ({ type: "tick", now: now() })),
     );
@@ -162,6 +171,20 @@ export class CleanerService {
         return;
       }
     }
+  }
+
+  private onLampStatus(status: HueLampStatus): void {
+    const before = this.lampStatus;
+    this.lampStatus = { reachable: status.reachable, error: status.error };
+    if (before && before.reachable !== status.reachable)
+      void this.run({
+        type: "log",
+        level: status.reachable ? "info" : "warn",
+        message: status.reachable
+          ? "the Hue lamp is reachable again"
+          : `the Hue lamp is unreachable${status.error ? `: ${status.error}` : ""}; cleaning goes on`,
+      });
+    this.publishState();
   }
 
   private async loadMap(): Promise<string[] | null> {

@@ -133,7 +133,8 @@ async function main(argv: string[]): Promise<number> {
       case "add": {
         const user = needName();
         const role = (values.role ?? "operator") as RoleName;
-        if (!ROLE_NAMES.includes(role)) throw new UsageError(`--role must be one of ${ROLE_NAMES.join(", ")}`);
+        if (!ROLE_NAMES.includes(role))
+          throw new UsageError(`--role must be one of ${ROLE_NAMES.join(", ")}`);
         if (users.find(user)) throw new UserError(`user ${user} already exists`, "exists");
         await users.add(user, await askPassword(user), role);
         out(`added ${user} (${role})\n`);

@@ -36,7 +36,9 @@ export class RunHistory {
     private readonly now: () => number,
     private readonly logger: Logger,
   ) {
-    const rows = db.prepare("SELECT id, robot, run_started FROM runs WHERE outcome = 'running'").all() as Row[];
+    const rows = db
+      .prepare("SELECT id, robot, run_started FROM runs WHERE outcome = 'running'")
+      .all() as Row[];
     for (const r of rows) this.open.set(r.robot, { id: r.id, runStarted: r.run_started, last: null });
   }
 
@@ -67,7 +69,9 @@ export class RunHistory {
     const limit = Math.min(Math.max(opts.limit ?? 50, 1), 500);
     const rows = (
       opts.robot
-        ? this.db.prepare("SELECT * FROM runs WHERE robot = ? ORDER BY id DESC LIMIT ?").all(opts.robot, limit)
+        ? this.db
+            .prepare("SELECT * FROM runs WHERE robot = ? ORDER BY id DESC LIMIT ?")
+            .all(opts.robot, limit)
         : this.db.prepare("SELECT * FROM runs ORDER BY id DESC LIMIT ?").all(limit)
     ) as Row[];
     return rows.map(toRecord);

@@ -36,8 +36,7 @@ export class SettingsStore {
 
   get(robot: string): RuntimeSettings {
     const row = this.db.prepare("SELECT json FROM settings WHERE robot = ?").get(robot) as
-      | { json: string }
-      | undefined;
+      { json: string } | undefined;
     if (!row) return structuredClone(this.defaults);
     const parsed = RuntimeSettingsSchema.safeParse(JSON.parse(row.json));
     return parsed.success ? parsed.data : structuredClone(this.defaults);

@@ -58,7 +58,9 @@ export class SqliteSessionStore extends session.Store {
 
   override length(callback: (err: unknown, length?: number) => void): void {
     try {
-      const row = this.db.prepare("SELECT count(*) AS n FROM sessions WHERE expires > ?").get(this.clock.now());
+      const row = this.db
+        .prepare("SELECT count(*) AS n FROM sessions WHERE expires > ?")
+        .get(this.clock.now());
       callback(null, (row as { n: number }).n);
     } catch (err) {
       callback(err);
@@ -101,8 +103,7 @@ export class SqliteSessionStore extends session.Store {
 
   private read(sid: string): SessionData | null {
     const row = this.db.prepare("SELECT data, expires FROM sessions WHERE sid = ?").get(sid) as
-      | Row
-      | undefined;
+      Row | undefined;
     if (!row) return null;
     if (row.expires <= this.clock.now()) {
       this.db.prepare("DELETE FROM sessions WHERE sid = ?").run(sid);

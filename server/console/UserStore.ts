@@ -117,8 +117,7 @@ export class UserStore {
 
   private row(name: string): Row | undefined {
     return this.db.prepare("SELECT name, role, hash, created_at FROM users WHERE name = ?").get(name) as
-      | Row
-      | undefined;
+      Row | undefined;
   }
 
   private require(name: string): Row {

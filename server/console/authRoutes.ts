@@ -1,12 +1,7 @@
 import type { Request, RequestHandler, Response } from "express";
 import type passportPkg from "passport";
 import { z } from "zod";
-import {
-  LoginBodySchema,
-  SessionInfoSchema,
-  type PublicUser,
-  type SessionInfo,
-} from "../../shared/api.js";
+import { LoginBodySchema, SessionInfoSchema, type PublicUser, type SessionInfo } from "../../shared/api.js";
 import type { Logger } from "../../shared/logger.js";
 import type { ApiRegistry } from "./ApiRegistry.js";
 import { issueCsrfToken } from "./csrf.js";
@@ -64,7 +59,10 @@ export function authRoutes(api: ApiRegistry, deps: AuthRoutesDeps): void {
         200: { description: "logged in", schema: SessionInfoSchema },
         401: { description: "wrong username or password", schema: z.object({ error: z.string() }) },
         403: { description: "a request from another origin", schema: z.object({ error: z.string() }) },
-        429: { description: "too many failed logins; see Retry-After", schema: z.object({ error: z.string() }) },
+        429: {
+          description: "too many failed logins; see Retry-After",
+          schema: z.object({ error: z.string() }),
+        },
       },
     },
     async (req, res) => {

@@ -57,8 +57,7 @@ function operation(spec: RouteSpec): Record<string, unknown> {
   }
   if (spec.access === "admin") responses["403"] = errorBody("needs the admin role (or a CSRF problem)");
   responses["500"] ??= errorBody("internal error (no details are given)");
-  const security =
-    spec.access === "public" ? [] : changes ? [{ session: [], csrf: [] }] : [{ session: [] }];
+  const security = spec.access === "public" ? [] : changes ? [{ session: [], csrf: [] }] : [{ session: [] }];
   return {
     operationId: `${spec.method}${openApiPath(spec.path)
       .replace(/[{}]/g, "")

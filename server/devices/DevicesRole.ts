@@ -3,7 +3,7 @@ import { readFile } from "node:fs/promises";
 import path from "node:path";
 import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { HueLinkButtonSchema, type HueLampStatus, type LogEntry } from "../../shared/messages.js";
+import { HueLinkButtonSchema, type HueLampStatus } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import { ConfigError, type Config } from "../config.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -97,14 +97,8 @@ async function startLamp(
 ): Promise<number | null> {
   const { config, bus, clock } = deps;
   const log = deps.logger.child({ component: "hue" });
-  // The lamp's news go to the robot's event log too, where the console shows them (ARCHITECTURE §3).
-  const report = (level: "info" | "warn", message: string) => {
-    const entry: LogEntry = { ts: Math.round(clock.now()), level, message: message.slice(0, 300) };
-    bus.send(topics.log(config.robotId), entry);
-  };
   const unusable = (error: string, data: Record<string, unknown>) => {
     log.error(data, error);
-    report("warn", `Hue lamp: ${error}`);
     const status: HueLampStatus = { reachable: false, on: null, error, ts: Math.round(clock.now()) };
     bus.send(topics.hueLampStatus(), status, { retain: true });
     return null;
@@ -152,7 +146,6 @@ async function startLamp(
     minIntervalMs: real(HUE_MIN_INTERVAL_MS),
     retryMs: real(250),
     maxRetryMs: real(5000),
-    report,
   });
   deps.traffic?.addProbe(() => client.pending);
   await lamp.start();

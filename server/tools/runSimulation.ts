@@ -37,7 +37,7 @@ export interface SimulationOptions {
   map?: MapChoice;
   /** give up after this much sim time from START; default: 5 s per tile of the room, 30 min to 12 h */
   maxSimMs?: number;
-  /** the sim's tick (snapshots, collision reports), ms of sim time; default 500 */
+  /** the sim's tick (snapshots, collision reports), ms of sim time; default 250 */
   simTickMs?: number;
   /** the cleaner's timer check, ms of sim time; default 250 */
   cleanerTickMs?: number;
@@ -99,6 +99,15 @@ export class SimulationInputError extends Error {
 }
 
 const HOUR = 3_600_000;
+
+/**
+ * Timing tuned for speed, not meaning. The sim ticks every 250 ms instead of 50 (fewer snapshots; a
+ * collision is noticed up to a tick later, the robot standing still meanwhile; motion ends stay exact).
+ * The lamp blinks every 5 s instead of 0.5 s: a blink costs three messages and a Hue HTTP request, as
+ * much as a move, and the lamp is no part of a run's result.
+ */
+const SIMULATION_SIM_TICK_MS = 250;
+const SIMULATION_BLINK_MS = 5000;
 
 export function percentile(sorted: readonly number[], p: number): number {
   if (sorted.length === 0) return 0;
@@ -182,6 +191,7 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
     const before = await fileIdentity(mapFile);
     const clock = new VirtualClock(0);
     const overrides: Partial<Config> = {
+      blinkMs: SIMULATION_BLINK_MS,
       ...options.config,
       roles: ["broker", "sim", "devices", "cleaner", "robot"],
       mqttPort: 0,
@@ -198,7 +208,7 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
     const samples: number[] = [];
     const system = await startSystem(overrides, {
       clock,
-      simTickMs: options.simTickMs ?? 500,
+      simTickMs: options.simTickMs ?? SIMULATION_SIM_TICK_MS,
       ...(options.cleanerTickMs !== undefined ? { cleanerTickMs: options.cleanerTickMs } : {}),
       onCleanerStep: ({ effects, ms }) => {
         if (effects.some((e) => e.type === "move")) samples.push(ms);

@@ -45,7 +45,9 @@ export async function fullRound(page: Page, testInfo: TestInfo, prefix: string):
   await expect(page.locator("#event-log li").first()).toContainText(/cleaning started by admin/);
 
   // The bar grows: two readings, the second larger.
-  await expect.poll(() => progress(page), { message: "progress after START", timeout: 20_000 }).toBeGreaterThan(0);
+  await expect
+    .poll(() => progress(page), { message: "progress after START", timeout: 20_000 })
+    .toBeGreaterThan(0);
   const early = await progress(page);
   await expect
     .poll(() => progress(page), { message: "progress growing", timeout: 20_000 })
@@ -80,7 +82,9 @@ export async function fullRound(page: Page, testInfo: TestInfo, prefix: string):
   await expect(row.locator("td.num").first()).not.toHaveText("0 %");
   await expect(page.locator("#history-summary")).toContainText("1 run: 1 stopped");
   await expect(page.locator("#history-charts svg")).toHaveCount(2);
-  await keepScreenshot(testInfo, `${prefix}-history.png`, (path) => page.screenshot({ path, fullPage: true }));
+  await keepScreenshot(testInfo, `${prefix}-history.png`, (path) =>
+    page.screenshot({ path, fullPage: true }),
+  );
 
   // Back to the dashboard with the browser's Back button; the page reloads into the history too.
   await page.goBack();
@@ -89,4 +93,3 @@ export async function fullRound(page: Page, testInfo: TestInfo, prefix: string):
   await expect(page.locator("#history-rows tr")).toHaveCount(1);
   expect(violations, "CSP violations").toEqual([]);
 }
-

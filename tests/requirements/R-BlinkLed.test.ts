@@ -32,7 +32,7 @@ describe("R-BlinkLed", () => {
       robotId: "ddr",
       simHost: "127.0.0.1",
       simPort: t.system.ports.sim,
-      bus: await t.system.connectBus("robot-emulator"),
+      bus: await t.system.connectBus("robot-emulator", "robot"), // the robot's own account and ACL
       clock: t.clock,
       logger: silentLogger,
       traffic: t.system.traffic,

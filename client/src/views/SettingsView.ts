@@ -60,7 +60,16 @@ export class SettingsView {
         hint ? h("small", { id: `${id}-hint` }, hint) : null,
       );
     const num = (id: string, value: number | undefined, step: string, min: number, max: number) =>
-      h("input", { id, type: "number", step, min, max, value, required: true, "aria-describedby": `${id}-hint` });
+      h("input", {
+        id,
+        type: "number",
+        step,
+        min,
+        max,
+        value,
+        required: true,
+        "aria-describedby": `${id}-hint`,
+      });
     const strategy = h(
       "select",
       { id: "set-strategy" },
@@ -72,12 +81,41 @@ export class SettingsView {
     const form = h(
       "form",
       { id: "settings-form", class: "settings-form", novalidate: true },
-      field("set-max-temperature", "Highest temperature (°C)", num("set-max-temperature", s?.maxTemperature, "0.1", -20, 60), "START is refused and a run stops above this"),
-      field("set-window-from", "Working window from", h("input", { id: "set-window-from", type: "time", value: s?.window.from, required: true })),
-      field("set-window-to", "Working window to", h("input", { id: "set-window-to", type: "time", value: s?.window.to, required: true }), "it may wrap midnight"),
-      field("set-start-distance", "Start distance (tiles)", num("set-start-distance", s?.startDistance, "0.1", 0.1, 10), "sonar1 must see the robot this close for START"),
-      field("set-sensor-timeout", "Sensor timeout (ms)", num("set-sensor-timeout", s?.sensorTimeoutMs, "100", 500, 600000), "a silent thermometer or clock this long stops the run"),
-      field("set-blink", "Lamp blink half-period (ms)", num("set-blink", s?.blinkMs, "50", 100, 10000), "on this long, then off this long, while cleaning"),
+      field(
+        "set-max-temperature",
+        "Highest temperature (°C)",
+        num("set-max-temperature", s?.maxTemperature, "0.1", -20, 60),
+        "START is refused and a run stops above this",
+      ),
+      field(
+        "set-window-from",
+        "Working window from",
+        h("input", { id: "set-window-from", type: "time", value: s?.window.from, required: true }),
+      ),
+      field(
+        "set-window-to",
+        "Working window to",
+        h("input", { id: "set-window-to", type: "time", value: s?.window.to, required: true }),
+        "it may wrap midnight",
+      ),
+      field(
+        "set-start-distance",
+        "Start distance (tiles)",
+        num("set-start-distance", s?.startDistance, "0.1", 0.1, 10),
+        "sonar1 must see the robot this close for START",
+      ),
+      field(
+        "set-sensor-timeout",
+        "Sensor timeout (ms)",
+        num("set-sensor-timeout", s?.sensorTimeoutMs, "100", 500, 600000),
+        "a silent thermometer or clock this long stops the run",
+      ),
+      field(
+        "set-blink",
+        "Lamp blink half-period (ms)",
+        num("set-blink", s?.blinkMs, "50", 100, 10000),
+        "on this long, then off this long, while cleaning",
+      ),
       field("set-strategy", "Cleaning strategy", strategy),
       h(
         "div",
@@ -133,7 +171,11 @@ export class SettingsView {
       h("label", { for: "new-user-secret" }, "Their password (8+ characters)"),
       h("input", { id: "new-user-secret", type: "password", autocomplete: "new-password", required: true }),
       h("label", { for: "new-user-role" }, "Role"),
-      h("select", { id: "new-user-role" }, ...ROLE_NAMES.map((r) => h("option", { value: r, selected: r === "operator" }, r))),
+      h(
+        "select",
+        { id: "new-user-role" },
+        ...ROLE_NAMES.map((r) => h("option", { value: r, selected: r === "operator" }, r)),
+      ),
       h("button", { type: "submit" }, "Add user"),
     );
     form.addEventListener("submit", (e) => void this.addUser(e, form), { signal: this.abort.signal });
@@ -152,7 +194,18 @@ export class SettingsView {
         h(
           "table",
           { id: "users-table" },
-          h("thead", {}, h("tr", {}, h("th", { scope: "col" }, "Name"), h("th", { scope: "col" }, "Role"), h("th", { scope: "col" }, "Since"), h("th", { scope: "col" }, "Actions"))),
+          h(
+            "thead",
+            {},
+            h(
+              "tr",
+              {},
+              h("th", { scope: "col" }, "Name"),
+              h("th", { scope: "col" }, "Role"),
+              h("th", { scope: "col" }, "Since"),
+              h("th", { scope: "col" }, "Actions"),
+            ),
+          ),
           body,
         ),
       ),
@@ -173,12 +226,23 @@ export class SettingsView {
         );
         role.addEventListener(
           "change",
-          () => void this.change(u.name, { role: role.value as UserRecord["role"] }, `${u.name} is now ${role.value}.`),
+          () =>
+            void this.change(
+              u.name,
+              { role: role.value as UserRecord["role"] },
+              `${u.name} is now ${role.value}.`,
+            ),
           { signal: this.abort.signal },
         );
         const passwd = h("button", { type: "button" }, "New password");
-        passwd.addEventListener("click", () => this.askPassword(u.name, passwd), { signal: this.abort.signal });
-        const remove = h("button", { type: "button", class: "danger", disabled: u.name === this.me }, "Remove");
+        passwd.addEventListener("click", () => this.askPassword(u.name, passwd), {
+          signal: this.abort.signal,
+        });
+        const remove = h(
+          "button",
+          { type: "button", class: "danger", disabled: u.name === this.me },
+          "Remove",
+        );
         remove.addEventListener("click", () => void this.remove(u.name), { signal: this.abort.signal });
         return h(
           "tr",
@@ -195,15 +259,29 @@ export class SettingsView {
   private askPassword(name: string, after: HTMLElement): void {
     const id = `passwd-${name.replace(/[^A-Za-z0-9_-]/g, "_")}`;
     if (document.getElementById(id)) return;
-    const input = h("input", { id, type: "password", autocomplete: "new-password", "aria-label": `New password for ${name}` });
+    const input = h("input", {
+      id,
+      type: "password",
+      autocomplete: "new-password",
+      "aria-label": `New password for ${name}`,
+    });
     const ok = h("button", { type: "submit" }, "Set");
     const form = h("form", { class: "inline" }, input, ok);
     form.addEventListener(
       "submit",
       (e) => {
         e.preventDefault();
-        if (input.value.length < 8) return this.tell(this.usersMessage as HTMLElement, "A password needs at least 8 characters.", "error");
-        void this.change(name, { password: input.value }, `New password set for ${name}; their other sessions ended.`);
+        if (input.value.length < 8)
+          return this.tell(
+            this.usersMessage as HTMLElement,
+            "A password needs at least 8 characters.",
+            "error",
+          );
+        void this.change(
+          name,
+          { password: input.value },
+          `New password set for ${name}; their other sessions ended.`,
+        );
       },
       { signal: this.abort.signal },
     );

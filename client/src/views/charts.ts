@@ -20,7 +20,10 @@ function svg<K extends keyof SVGElementTagNameMap>(
  * A small bar chart in plain SVG: one bar per run, oldest left, a baseline and the top value labelled.
  * `label` is the chart's sentence for screen readers; every bar has a tooltip.
  */
-export function barChart(bars: readonly Bar[], opts: { label: string; max: number; top: string }): SVGSVGElement {
+export function barChart(
+  bars: readonly Bar[],
+  opts: { label: string; max: number; top: string },
+): SVGSVGElement {
   const width = 320;
   const height = 120;
   const pad = { left: 34, right: 6, top: 10, bottom: 16 };
@@ -40,7 +43,13 @@ export function barChart(bars: readonly Bar[], opts: { label: string; max: numbe
     y2: pad.top + plotH,
     class: "axis",
   });
-  const topLine = svg("line", { x1: pad.left, y1: pad.top, x2: width - pad.right, y2: pad.top, class: "grid" });
+  const topLine = svg("line", {
+    x1: pad.left,
+    y1: pad.top,
+    x2: width - pad.right,
+    y2: pad.top,
+    class: "grid",
+  });
   const topText = svg("text", { x: pad.left - 4, y: pad.top + 4, "text-anchor": "end", class: "tick" });
   topText.textContent = opts.top;
   const zero = svg("text", { x: pad.left - 4, y: pad.top + plotH + 4, "text-anchor": "end", class: "tick" });

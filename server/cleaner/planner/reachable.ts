@@ -1,6 +1,9 @@
 import type { Cell } from "../../../shared/tiles.js";
 import { isWalkableCode, type TileMap } from "./TileMap.js";
 
+/** The flood fill's queue, kept between calls (the planner runs after every move); null while in use. */
+let spare: Int32Array | null = null;
+
 /**
  * The tiles connected to `from` through walkable tiles (0, 1, p; or those `passable` accepts), by
  * 4-neighbour flood fill: 1 in the returned mask where reachable. `from` itself always counts, whatever
@@ -13,7 +16,8 @@ export function reachable(
 ): Uint8Array {
   const { cols, rows, cells } = map;
   const mask = new Uint8Array(map.size);
-  const queue = new Int32Array(map.size);
+  const queue = spare !== null && spare.length >= map.size ? spare : new Int32Array(map.size);
+  spare = null;
   const start = map.index(from);
   mask[start] = 1;
   queue[0] = start;
@@ -33,5 +37,6 @@ export function reachable(
     if (i >= cols) visit(i - cols);
     if (i < (rows - 1) * cols) visit(i + cols);
   }
+  spare = queue;
   return mask;
 }

@@ -22,8 +22,6 @@ export interface HueLampAdapterOptions {
   maxRetryMs?: number;
   /** consecutive failed attempts before the lamp is reported unreachable */
   unreachableAfter?: number;
-  /** a sentence for the event log at every change people should know of (unreachable, back, unusable) */
-  report?: (level: "info" | "warn", message: string) => void;
 }
 
 /**
@@ -174,10 +172,7 @@ export class HueLampAdapter {
   }
 
   private succeeded(on: boolean): void {
-    if (!this.status.reachable) {
-      this.opts.logger.info({ light: this.opts.light }, "Hue lamp reachable again");
-      this.opts.report?.("info", "Hue lamp reachable again");
-    }
+    if (!this.status.reachable) this.opts.logger.info({ light: this.opts.light }, "Hue lamp reachable again");
     this.failures = 0;
     this.setStatus({ reachable: true, on, error: null });
   }
@@ -196,16 +191,13 @@ export class HueLampAdapter {
     );
     this.nextAllowedAt = this.opts.clock.now() + Math.max(backoff, retryAfterMs ?? 0);
     const unreachable = transport && this.failures >= (this.opts.unreachableAfter ?? 3);
-    if (unreachable && this.status.reachable) {
+    if (unreachable && this.status.reachable)
       this.opts.logger.warn(
         { light: this.opts.light, error },
         "Hue lamp unreachable; cleaning goes on without it",
       );
-      this.opts.report?.("warn", `Hue lamp unreachable (${error}); cleaning goes on without it`);
-    } else if (error !== this.status.error) {
+    else if (error !== this.status.error)
       this.opts.logger.warn({ light: this.opts.light, error }, "Hue lamp command failed");
-      if (!transport) this.opts.report?.("warn", `Hue lamp: ${error}`);
-    }
     // A bridge that answers, even with a Hue error, is reachable.
     this.setStatus({ reachable: transport ? this.status.reachable && !unreachable : true, error });
   }
@@ -224,7 +216,6 @@ export class HueLampAdapter {
     if (r.kind === "results" && r.errors[0]) {
       const error = describeHueError(r.errors[0], this.opts.light);
       this.opts.logger.warn({ light: this.opts.light, error }, "Hue lamp not usable");
-      this.opts.report?.("warn", `Hue lamp: ${error}`);
       return this.setStatus({ error });
     }
     if (r.kind === "network" || r.kind === "timeout") {

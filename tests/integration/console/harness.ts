@@ -3,6 +3,7 @@ import { mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import mqtt, { type MqttClient } from "mqtt";
+import WebSocket from "ws";
 import { VirtualClock } from "../../../shared/clock.js";
 import type { Config } from "../../../server/config.js";
 import { startSystem, type System } from "../../../server/system.js";
@@ -133,4 +134,20 @@ export async function eventually(check: () => boolean, what: string, ms = 3000):
     if (Date.now() > until) throw new Error(`${what}: not within ${ms} ms`);
     await new Promise((r) => setTimeout(r, 5));
   }
+}
+
+/** The HTTP status the WebSocket upgrade at /mqtt gets (101 when accepted). */
+export function upgradeStatus(url: string, headers: Record<string, string>): Promise<number> {
+  return new Promise((resolve, reject) => {
+    const ws = new WebSocket(url, "mqtt", { headers });
+    ws.once("open", () => {
+      ws.terminate();
+      resolve(101);
+    });
+    ws.once("unexpected-response", (_req, res) => {
+      resolve(res.statusCode ?? 0);
+      ws.terminate();
+    });
+    ws.once("error", (err) => reject(err));
+  });
 }

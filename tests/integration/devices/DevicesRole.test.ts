@@ -95,10 +95,6 @@ describe("the devices role", () => {
       });
       expect(bus.on(THERMO)).toHaveLength(1);
       expect(role.components.map((c) => c.name)).toEqual(["thermometer", "clock"]);
-      expect(bus.last("ddr/ddr/log")).toMatchObject({
-        level: "warn",
-        message: expect.stringMatching(/^Hue lamp: HUE_USERNAME is not set/) as unknown,
-      });
     } finally {
       await stop(role);
     }

@@ -21,8 +21,6 @@ interface Rig {
   client: HueRestClient;
   bus: FakeBus;
   log: RecordingLogger;
-  /** what went to the event log */
-  reports: string[];
   lamp: HueLampAdapter;
   /** real time, briefly: until no request is in flight (but those the bridge holds on purpose) */
   quiet(): Promise<void>;
@@ -56,7 +54,6 @@ async function rig(
   });
   const bus = new FakeBus();
   const log = new RecordingLogger();
-  const reports: string[] = [];
   const lamp = new HueLampAdapter({
     bus,
     client,
@@ -68,7 +65,6 @@ async function rig(
     retryMs: 250,
     maxRetryMs: 5000,
     unreachableAfter: 3,
-    report: (level, message) => reports.push(`${level}: ${message}`),
   });
   const quiet = async () => {
     for (let turns = 0, still = 0; still < 3; turns++) {
@@ -94,7 +90,6 @@ async function rig(
     client,
     bus,
     log,
-    reports,
     lamp,
     quiet,
     runFor,
@@ -231,9 +226,6 @@ describe("HueLampAdapter against the mock bridge over HTTP", () => {
   it("error 1 (unauthorized user): reported at start and on commands, retried slowly, the lamp untouched", async () => {
     const r = await rig({ username: "not-whitelisted" });
     expect(r.status().error).toMatch(/Hue error 1.*HUE_USERNAME/);
-    expect(r.reports).toEqual([
-      expect.stringMatching(/^warn: Hue lamp: the bridge refuses the user \(Hue error 1/),
-    ]);
     for (let i = 0; i < 20; i++) {
       r.lamp.command(i % 2 === 0);
       await r.runFor(500);
@@ -349,12 +341,6 @@ describe("HueLampAdapter against the mock bridge over HTTP", () => {
     expect(r.lampOn()).toBe(false);
     expect(r.status()).toMatchObject({ reachable: true, on: false, error: null });
     expect(r.log.messages("info")).toContain("Hue lamp reachable again");
-    expect(r.reports).toEqual([
-      expect.stringMatching(
-        /^warn: Hue lamp unreachable \(cannot reach the bridge .*\); cleaning goes on without it$/,
-      ),
-      "info: Hue lamp reachable again",
-    ]);
   });
 
   it("stop() leaves no timer and no request behind, even mid-backoff", async () => {

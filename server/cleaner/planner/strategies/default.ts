@@ -70,7 +70,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       let zeros = 0;
       for (let i = cells.indexOf("0"); i >= 0 && zeros === 0; i = cells.indexOf("0", i + 1))
         zeros += known[i] ?? 0;
-      if (zeros === 0 && aheadState === "t" && Math.random() > 2)
+      if (zeros === 0 && aheadState === "t")
         return out({ kind: "wait", until: rechecks.dueAt(memory.ledger, map.index(ahead)) });
       const { end } = input.room;
       const path = nearest(

@@ -108,8 +108,9 @@ describe("waiting for a recheck", () => {
   it("sends nothing until the back-off is over, then tries the tile again", () => {
     const s = cleaning();
     const tile = { col: 0, row: 2 };
-    const map = TileMap.fromRows(["1111", "1111", "t111"]);
-    const ledger = s.memory.ledger.record(map.index(tile), false, 500);
+    // the robot will face the t at (0,2); the p at (3,0) waits: re-checking in place saves the trip
+    const map = TileMap.fromRows(["111p", "1111", "t111"]);
+    const ledger = s.memory.ledger.record(map.index(tile), false, 500).record(3, false, 0);
     const waiting = step({ ...s, map, memory: { ...s.memory, ledger } }, ev.done(0, 600));
     expect(waiting.effects).toEqual([]);
     expect(waiting.session.waitUntil).toBe(1500);

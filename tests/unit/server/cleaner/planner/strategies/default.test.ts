@@ -55,8 +55,9 @@ describe("default strategy", () => {
   });
 
   it("waits in place for a tile it faces rather than driving away to re-check another", () => {
-    const map = TileMap.fromRows(["1t11p"]);
-    const ledger = ObstacleLedger.empty(5).record(1, true, 0).record(1, true, 1000).record(4, false, 0);
+    // the p at (4,0) could be re-checked now, round by the lower row; the t ahead is due at 3000
+    const map = TileMap.fromRows(["1t11p", "11111"]);
+    const ledger = ObstacleLedger.empty(10).record(1, true, 0).record(1, true, 1000).record(4, false, 0);
     const out = strategy.next({
       ...inputFor(map, { col: 0, row: 0, facing: "e" }, 1500),
       memory: { ledger, gaveUp: false },

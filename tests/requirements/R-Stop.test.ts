@@ -1,0 +1,66 @@
+import { existsSync } from "node:fs";
+import path from "node:path";
+import { afterEach, describe, expect, it } from "vitest";
+import { ApiClient } from "../helpers/ApiClient.js";
+import { publicScene, startRequirementSystem, type RequirementSystem } from "./support.js";
+
+/**
+ * R-Stop: stop on STOP from the console. The robot halts where it is and stays there (sim ground truth), no
+ * move follows the halt, the lamp goes off, and the map of an unfinished run is not saved (R-Map).
+ */
+describe("R-Stop", () => {
+  let sys: RequirementSystem | undefined;
+  afterEach(async () => {
+    await sys?.stop();
+    sys = undefined;
+  });
+
+  it("halts the robot mid-run on STOP, for good, and saves no map", async () => {
+    sys = await startRequirementSystem({ scene: publicScene("empty-8x8") });
+    await sys.ready();
+    expect((await sys.command("start")).status).toBe(202);
+    await sys.untilPhase("cleaning");
+    await sys.t.runFor(5000);
+    const driven = sys.rec.driving.length;
+    expect(driven).toBeGreaterThan(5);
+
+    const stop = await sys.command("stop");
+    expect(stop).toEqual({ status: 202, body: { accepted: true } });
+    const stopped = await sys.untilPhase("stopped");
+    expect(stopped).toMatchObject({ reason: "user", message: "stopped by admin" });
+    expect(sys.rec.moves.at(-1)?.move).toBe("h");
+    await sys.t.runFor(1000); // a turn already under way ends (2018: rotations cannot be stopped)
+    const halted = sys.world().pose();
+    expect(sys.world().isMoving()).toBe(false);
+    const moves = sys.rec.moves.length;
+    await sys.t.runFor(10_000);
+    expect(sys.world().pose()).toEqual(halted);
+    expect(sys.rec.moves.length).toBe(moves);
+    expect(sys.now()).toMatchObject({ phase: "stopped", reason: "user", lamp: "off" });
+    expect(sys.truth().cleaned).toBeLessThan(64);
+    expect(existsSync(path.join(sys.t.mapsDir, "empty-8x8.json"))).toBe(false);
+  });
+
+  it("ignores a STOP from someone not logged in: the robot cleans on", async () => {
+    sys = await startRequirementSystem({ scene: publicScene("empty-8x8") });
+    await sys.ready();
+    expect((await sys.command("start")).status).toBe(202);
+    await sys.untilPhase("cleaning");
+    const stranger = new ApiClient(sys.t.system.url);
+    expect((await stranger.request("POST", "/api/robots/ddr/stop")).status).toBe(401);
+    const moves = sys.rec.driving.length;
+    await sys.t.runFor(3000);
+    expect(sys.now()?.phase).toBe("cleaning");
+    expect(sys.rec.driving.length).toBeGreaterThan(moves);
+  });
+
+  it("answers a STOP when idle and changes nothing", async () => {
+    sys = await startRequirementSystem();
+    await sys.ready();
+    expect(await sys.command("stop")).toEqual({ status: 202, body: { accepted: true } });
+    await sys.t.runFor(2000);
+    expect(sys.now()?.phase).toBe("idle");
+    expect(sys.rec.moves).toEqual([]);
+    expect(sys.world().pose()).toMatchObject({ col: 0, row: 0 });
+  });
+});

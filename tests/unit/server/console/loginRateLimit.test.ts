@@ -1,0 +1,68 @@
+import http from "node:http";
+import type { AddressInfo } from "node:net";
+import express from "express";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { VirtualClock } from "../../../../shared/clock.js";
+import { silentLogger } from "../../../../shared/logger.js";
+import { errorHandler } from "../../../../server/console/errors.js";
+import { loginRateLimit } from "../../../../server/console/loginRateLimit.js";
+
+/**
+ * The login limiters in front of a stand-in for the password check ("right" is the password), so the
+ * counting can be tried at speed; tests/integration/console/auth.test.ts tries them on the real login.
+ */
+describe("loginRateLimit", () => {
+  const clock = new VirtualClock(1_000_000);
+  let server: http.Server;
+  let url = "";
+
+  beforeAll(async () => {
+    const app = express();
+    app.set("trust proxy", true); // lets each request say its address in X-Forwarded-For
+    app.use(express.json());
+    app.post("/login", ...loginRateLimit({ clock, logger: silentLogger }), (req, res) => {
+      const { password } = req.body as { password?: string };
+      res.status(password === "right" ? 200 : 401).json({});
+    });
+    app.use(errorHandler(silentLogger));
+    server = http.createServer(app);
+    await new Promise<void>((resolve) => server.listen(0, "127.0.0.1", resolve));
+    url = `http://127.0.0.1:${(server.address() as AddressInfo).port}/login`;
+  });
+  afterAll(async () => {
+    await new Promise((resolve) => server.close(resolve));
+  });
+
+  const attempt = async (ip: string, username: string, password = "wrong") => {
+    const res = await fetch(url, {
+      method: "POST",
+      headers: { "content-type": "application/json", "x-forwarded-for": ip },
+      body: JSON.stringify({ username, password }),
+    });
+    return { status: res.status, retryAfter: res.headers.get("retry-after") };
+  };
+
+  it("allows five failures per username from any addresses, then 429 until the window passes", async () => {
+    for (let i = 0; i < 5; i++) expect((await attempt(`10.0.0.${i}`, "alice")).status).toBe(401);
+    const limited = await attempt("10.0.0.99", "alice", "right");
+    expect(limited).toEqual({ status: 429, retryAfter: "900" });
+    expect((await attempt("10.0.0.99", "ALICE ")).status).toBe(429); // one account, whatever the case
+    expect((await attempt("10.0.0.99", "bob", "right")).status).toBe(200);
+    clock.advance(10 * 60_000);
+    expect((await attempt("10.0.0.99", "alice")).retryAfter).toBe("300");
+    clock.advance(5 * 60_000);
+    expect((await attempt("10.0.0.99", "alice", "right")).status).toBe(200);
+  });
+
+  it("allows twenty failures per address across usernames", async () => {
+    for (let i = 0; i < 20; i++) expect((await attempt("192.0.2.7", `user${i}`)).status).toBe(401);
+    expect((await attempt("192.0.2.7", "fresh-name", "right")).status).toBe(429);
+    expect((await attempt("192.0.2.8", "fresh-name", "right")).status).toBe(200);
+  });
+
+  it("does not count successful logins", async () => {
+    for (let i = 0; i < 10; i++) expect((await attempt("198.51.100.1", "carol", "right")).status).toBe(200);
+    for (let i = 0; i < 5; i++) expect((await attempt("198.51.100.1", "carol")).status).toBe(401);
+    expect((await attempt("198.51.100.1", "carol")).status).toBe(429);
+  });
+});
