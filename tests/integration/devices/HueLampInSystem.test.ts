@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { MockHueBridge } from "../../../server/devices/hue-mock/MockHueBridge.js";
 import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
-import { HueLampStatusSchema, type HueLampStatus } from "../../../shared/messages.js";
+import { HueLampStatusSchema, LogEntrySchema, type HueLampStatus } from "../../../shared/messages.js";
 import { topics } from "../../../shared/topics.js";
 import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
 
@@ -16,6 +16,7 @@ describe("a Hue bridge that goes away while cleaning", () => {
   let t: TestSystem;
   let bridge: MockHueBridge;
   const statuses: HueLampStatus[] = [];
+  const log: string[] = [];
   const puts = () => bridge.requests.filter((q) => q.method === "PUT").length;
   const lampOn = () => bridge.model.lights.get("1")?.state.on ?? false;
 
@@ -31,6 +32,7 @@ describe("a Hue bridge that goes away while cleaning", () => {
     t = await startTestSystem({ hueBridgeUrl: bridge.url, hueUsername: USER });
     const watcher = await t.system.connectBus("lamp-watcher");
     await watcher.subscribe(topics.hueLampStatus(), HueLampStatusSchema, (s) => statuses.push(s));
+    await watcher.subscribe(topics.log("ddr"), LogEntrySchema, (e) => log.push(e.message));
     expect((await t.api.login("admin", TEST_PASSWORD)).status).toBe(200);
   });
   afterAll(async () => {
@@ -60,6 +62,9 @@ describe("a Hue bridge that goes away while cleaning", () => {
     expect(during.moves).toBeGreaterThan(before.moves + 5);
     expect(statuses.at(-1)).toMatchObject({ reachable: false });
     expect(statuses.at(-1)?.error).toMatch(/cannot reach the bridge/);
+    // …and the robot's state and event log say so, for the console.
+    expect(during.lampStatus).toMatchObject({ reachable: false });
+    expect(log.filter((l) => /Hue lamp is unreachable.*cleaning goes on/.test(l))).toHaveLength(1);
   });
 
   it("blinks the lamp again once the bridge is back, and turns it off at STOP", async () => {
@@ -69,6 +74,8 @@ describe("a Hue bridge that goes away while cleaning", () => {
     expect((await t.state()).phase).toBe("cleaning");
     expect(puts()).toBeGreaterThan(putsBefore + 4);
     expect(statuses.at(-1)).toMatchObject({ reachable: true, error: null });
+    expect((await t.state()).lampStatus).toEqual({ reachable: true, error: null });
+    expect(log.at(-1)).toBe("the Hue lamp is reachable again");
     const seen = new Set<boolean>();
     for (let i = 0; i < 4; i++) {
       await t.runFor(500);
