@@ -5,7 +5,18 @@ import prettier from "eslint-config-prettier";
 import globals from "globals";
 
 export default tseslint.config(
-  { ignores: ["node_modules/", "client/dist/", "data/", "test-results/", "playwright-report/", "**/*.js"] },
+  {
+    ignores: [
+      "node_modules/",
+      "client/dist/",
+      "data/",
+      "test-results/",
+      "playwright-report/",
+      "tmp-debug/",
+      "**/*.js",
+      "**/*.mjs",
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommendedTypeChecked,
   {
