@@ -9,7 +9,6 @@ import {
   MoveSchema,
   RobotEventSchema,
   type CmdReply,
-  type StopReason,
 } from "../../shared/messages.js";
 import type { Scene } from "../../shared/scene.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
@@ -68,7 +67,8 @@ export interface SimulationResult {
   strategy: "default" | "seed";
   /** refused: START was refused (reason: why); unfinished: the sim-time cap came first */
   outcome: "done" | "stopped" | "refused" | "unfinished";
-  reason: StopReason | string | null;
+  /** a StopReason when stopped; the refusal sentence when refused; the cap when unfinished */
+  reason: string | null;
   moves: MoveCounts;
   /** collisions the robot reported */
   bumps: number;
@@ -78,7 +78,7 @@ export interface SimulationResult {
   visitedGrid: string[];
   /** what the cleaner believed at the end (0, 1, x, t, p) */
   map: string[];
-  /** this run wrote MAPS_DIR/{room}.json */
+  /** this run wrote MAPS_DIR/{room}.json (the cleaner's own decision, reported as it happened) */
   mapSaved: boolean;
   /** sim time from START to the end of the run */
   simTimeMs: number;
@@ -230,20 +230,25 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
         if (e.type === "collision") bumps++;
       });
       await bus.subscribe(topics.move(robot), MoveSchema, (m) => {
-        const key = ({ w: "forward", s: "backward", a: "turnLeft", d: "turnRight", h: null } as const)[m.move];
+        const key = ({ w: "forward", s: "backward", a: "turnLeft", d: "turnRight", h: null } as const)[
+          m.move
+        ];
         if (key === null) return;
         moves[key]++;
         moves.total++;
       });
       const driver = new VirtualTimeDriver({ clock, traffic: system.traffic });
       const current = (): RobotState | null => state;
+      // START as soon as the cleaner knows the robot and both sensors; sonar1 reports the robot on connect,
+      // so a robot it has not seen after 2 s is not at the start point (and the cleaner will say so)
       await driver.runUntil(
         () => {
           const s = current();
           const c = s?.conditions;
-          return !!s && s.robotConnected && c?.sonar1 != null && c.temperature !== null && c.clock !== null;
+          if (!s?.robotConnected || c?.temperature === null || c?.clock === null) return false;
+          return c?.sonar1 != null || clock.now() >= 2000;
         },
-        { maxSimMs: 60_000, what: "the robot at the start point, the thermometer and the clock" },
+        { maxSimMs: 60_000, what: "the robot connected, the thermometer and the clock" },
       );
       await bus.publish(topics.cmd(robot), CmdSchema.parse({ cmd: "start", id, user: "simulate" }));
       const startAt = clock.now();
@@ -257,11 +262,8 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
         reason = refusal.reason ?? "refused";
       } else {
         const ended = () => ["done", "stopped"].includes(current()?.phase ?? "");
-        try {
-          await driver.runUntil(ended, { maxSimMs, what: "the end of the run" });
-        } catch (err) {
-          if (ended()) throw err;
-        }
+        // the cap (or a system with no timer left) is an outcome of its own, not an error
+        await driver.runUntil(ended, { maxSimMs, what: "the end of the run" }).catch(() => undefined);
         const s = current();
         outcome = s?.phase === "done" ? "done" : s?.phase === "stopped" ? "stopped" : "unfinished";
         reason = outcome === "unfinished" ? `no end within ${maxSimMs} ms of sim time` : (s?.reason ?? null);
@@ -284,8 +286,8 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
         cells: { reachable: reachable.count, cleaned: countCleaned(reachable.rows, visitedGrid) },
         visitedGrid,
         map: s?.map ?? [],
-        mapSaved: choice.kind !== "none" && after !== null && after !== before,
-        simTimeMs: Math.round((s?.startedAt !== null && s ? endedAt - (s.startedAt ?? startAt) : 0)),
+        mapSaved: after !== null && after !== before,
+        simTimeMs: outcome === "refused" ? 0 : Math.round(endedAt - (s?.startedAt ?? startAt)),
         wallTimeMs: Math.round(performance.now() - began),
         planner: timings(samples),
       };

@@ -24,13 +24,14 @@ const STRATEGIES = ["default", "seed"] as const;
 type Strategy = (typeof STRATEGIES)[number];
 
 /** The 2018 system on the public scenes (issue 4), replayed with one 200 ms command per move. */
-const FIGURES_2018: Record<string, { moves?: number; bumps?: number; cleaned?: number; reachable?: number }> = {
-  "tests/bench/scenes/public/empty-8x8.json": { moves: 86 },
-  "tests/bench/scenes/public/seed-empty-8x8.json": { moves: 88 },
-  "tests/bench/scenes/public/fixed-8x8.json": { moves: 197, bumps: 16 },
-  "tests/bench/scenes/public/unreachable-end-6x6.json": { moves: 79 },
-  "tests/bench/scenes/public/mobile-8x8.json": { cleaned: 61, reachable: 62 },
-};
+const FIGURES_2018: Record<string, { moves?: number; bumps?: number; cleaned?: number; reachable?: number }> =
+  {
+    "tests/bench/scenes/public/empty-8x8.json": { moves: 86 },
+    "tests/bench/scenes/public/seed-empty-8x8.json": { moves: 88 },
+    "tests/bench/scenes/public/fixed-8x8.json": { moves: 197, bumps: 16 },
+    "tests/bench/scenes/public/unreachable-end-6x6.json": { moves: 79 },
+    "tests/bench/scenes/public/mobile-8x8.json": { cleaned: 61, reachable: 62 },
+  };
 
 type Kind = "empty" | "furnished" | "mobile";
 
@@ -111,7 +112,10 @@ function table(rows: Row[]): string {
   return all.map((l) => l.map((c, i) => c.padEnd(widths[i] ?? 0)).join("  ")).join("\n");
 }
 
-function targets(rows: Row[], micro: Array<{ file: string; strategy: Strategy; result: MicroResult }>): Target[] {
+function targets(
+  rows: Row[],
+  micro: Array<{ file: string; strategy: Strategy; result: MicroResult }>,
+): Target[] {
   const out: Target[] = [];
   const get = (file: string, s: Strategy) => rows.find((r) => r.file === file && r.strategy === s);
   const files = [...new Set(rows.map((r) => r.file))];
@@ -145,7 +149,9 @@ function targets(rows: Row[], micro: Array<{ file: string; strategy: Strategy; r
       let met = true;
       if (old.moves !== undefined) {
         met &&= within(s.result.moves.total, old.moves);
-        parts.push(`moves ${s.result.moves.total} vs ${old.moves} (${pct(s.result.moves.total - old.moves, old.moves)})`);
+        parts.push(
+          `moves ${s.result.moves.total} vs ${old.moves} (${pct(s.result.moves.total - old.moves, old.moves)})`,
+        );
       }
       if (old.bumps !== undefined) {
         met &&= within(s.result.bumps, old.bumps);
@@ -153,7 +159,9 @@ function targets(rows: Row[], micro: Array<{ file: string; strategy: Strategy; r
       }
       if (old.cleaned !== undefined) {
         met &&= within(s.result.cells.cleaned, old.cleaned);
-        parts.push(`cleaned ${s.result.cells.cleaned}/${s.result.cells.reachable} vs ${old.cleaned}/${old.reachable}`);
+        parts.push(
+          `cleaned ${s.result.cells.cleaned}/${s.result.cells.reachable} vs ${old.cleaned}/${old.reachable}`,
+        );
       }
       out.push({ what: `${file}: seed within 10% of 2018`, met, detail: parts.join(", ") });
     }
@@ -193,7 +201,9 @@ async function main(): Promise<void> {
     platform: `${os.platform()} ${os.release()}`,
     loadAverage: os.loadavg().map((l) => Math.round(l * 100) / 100),
   };
-  process.stdout.write(`machine: ${machine.cpu}, ${machine.cores} cores, node ${machine.node}, load ${machine.loadAverage.join(" ")}\n`);
+  process.stdout.write(
+    `machine: ${machine.cpu}, ${machine.cores} cores, node ${machine.node}, load ${machine.loadAverage.join(" ")}\n`,
+  );
   const rows: Row[] = [];
   const micro: Array<{ file: string; strategy: Strategy; result: MicroResult }> = [];
   for (const file of await sceneFiles()) {
@@ -210,7 +220,11 @@ async function main(): Promise<void> {
         );
       }
       if (microOnly) continue;
-      const { visitedGrid: _v, map: _m, ...result } = await runSimulation({
+      const {
+        visitedGrid: _v,
+        map: _m,
+        ...result
+      } = await runSimulation({
         scene: path.join(ROOT, file),
         strategy,
       });

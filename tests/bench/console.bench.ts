@@ -3,7 +3,8 @@
  *
  *   npm run bench:console -- stop [tries, default 50]
  *     From STOP pressed (the POST leaves the client) to the robot halted in the simulated room, over `tries`
- *     fresh systems, each STOP pressed at a random moment of a run. Target: p99 ≤ 100 ms.
+ *     fresh systems, each STOP pressed at a random moment of a run, every fifth during a turn (the 2018
+ *     protocol finishes a turn before it halts: up to TURN_MS). Target: p99 ≤ 100 ms.
  *   npm run bench:console -- dashboards [clients, default 200] [seconds, default 30]
  *     That many dashboard clients, each its own logged-in session with MQTT over WebSocket subscribed as the
  *     page does, while the robot cleans: how long each state update takes from the cleaner to every client.
@@ -86,7 +87,9 @@ async function benchStop(tries: number): Promise<void> {
         const start = await api.json<{ accepted: boolean; reason?: string }>("POST", "/api/robots/ddr/start");
         if (start.status !== 202) throw new Error(`START refused: ${start.body.reason ?? start.status}`);
         await sleep(600 + random() * 3000);
-        await waitFor(() => sim.world.isMoving(), "the robot moving", 5000);
+        // Every fifth STOP is pressed during a turn, so that case is measured too (a turn is not halted).
+        if (i % 5 === 4) await waitFor(() => turning(system), "a turn", 20_000);
+        else await waitFor(() => sim.world.isMoving(), "the robot moving", 5000);
         const turn = turning(system);
         // Halted: at rest from that moment on. A move that ends by itself just after the press, followed
         // by the next one, is not a halt: a snapshot showing motion again starts the search over.
@@ -116,9 +119,9 @@ async function benchStop(tries: number): Promise<void> {
   const all = [...straight, ...duringTurn];
   process.stdout.write(
     `console.bench stop: STOP pressed → robot halted in the sim, SIM_SPEED 1, ${tries} tries\n` +
-      `  all presses:         ${summary(all)}\n` +
+      `  all presses:            ${summary(all)}\n` +
       `  during straight motion: ${summary(straight)}\n` +
-      `  during a turn (finishes first, 2018 protocol): ${duringTurn.length ? summary(duringTurn) : "none"}\n`,
+      `  during a turn (it finishes first, 2018 protocol): ${duringTurn.length ? summary(duringTurn) : "none"}\n`,
   );
 }
 

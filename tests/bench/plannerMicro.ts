@@ -98,7 +98,10 @@ export function runPlannerMicro(
     const out = pending;
     pending = [];
     for (const m of out) {
-      world.command(m.move === "h" ? { kind: "halt", id: m.seq } : { kind: KIND[m.move], ms: m.ms, id: m.seq }, now);
+      world.command(
+        m.move === "h" ? { kind: "halt", id: m.seq } : { kind: KIND[m.move], ms: m.ms, id: m.seq },
+        now,
+      );
       if (m.move !== "h") moves++;
     }
     const end = world.motionEndsAt();

@@ -10,8 +10,11 @@ import { ApiClient } from "./ApiClient.js";
 
 export const TEST_PASSWORD = "test-password-1";
 
-/** Timing of the system under test (see SystemOptions): raise the ticks for fast whole runs. */
-export type TestSystemOptions = Pick<SystemOptions, "simTickMs" | "cleanerTickMs" | "onCleanerStep">;
+/** Timing of the system under test (see SystemOptions): raise the ticks for fast whole runs; a logger to read. */
+export type TestSystemOptions = Pick<
+  SystemOptions,
+  "simTickMs" | "cleanerTickMs" | "onCleanerStep" | "logger"
+>;
 
 export interface TestSystem {
   system: System;

@@ -1,5 +1,11 @@
 import { afterEach, describe, expect, it } from "vitest";
-import { publicScene, reqScene, startRequirementSystem, tilesWith, type RequirementSystem } from "./support.js";
+import {
+  publicScene,
+  reqScene,
+  startRequirementSystem,
+  tilesWith,
+  type RequirementSystem,
+} from "./support.js";
 
 /**
  * R-FloorClean: clean every reachable tile of the room. Whole runs to done; "reachable" is the sim's

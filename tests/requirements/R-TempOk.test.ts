@@ -29,7 +29,11 @@ describe("R-TempOk", () => {
   it("refuses a START when it is too hot, then cleans the room to done once it is not", async () => {
     sys = await startRequirementSystem({ temperature: 27 });
     await sys.ready();
-    expect(sys.now()?.conditions).toMatchObject({ temperature: 27, temperatureOk: false, maxTemperature: 25 });
+    expect(sys.now()?.conditions).toMatchObject({
+      temperature: 27,
+      temperatureOk: false,
+      maxTemperature: 25,
+    });
     await refused(sys, "temperature 27.0 °C is above the 25.0 °C limit");
     const set = await sys.t.api.json("PUT", "/api/devices/thermometer", { value: 24 });
     expect(set).toEqual({ status: 200, body: { value: 24 } });

@@ -1,3 +1,6 @@
+import { rmSync } from "node:fs";
+import { cp, mkdtemp, rm } from "node:fs/promises";
+import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { expect } from "vitest";
@@ -14,13 +17,19 @@ import {
   type Move,
   type RobotEvent,
 } from "../../shared/messages.js";
+import type { Logger } from "../../shared/logger.js";
 import type { Scene } from "../../shared/scene.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
 import { BlockedTiles } from "../../sim/legacy/legacyGeometry.js";
 import type { World } from "../../sim/World.js";
-import { startTestSystem, TEST_PASSWORD, type TestSystem, type TestSystemOptions } from "../helpers/testSystem.js";
+import {
+  startTestSystem,
+  TEST_PASSWORD,
+  type TestSystem,
+  type TestSystemOptions,
+} from "../helpers/testSystem.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 
@@ -87,6 +96,24 @@ export interface GroundTruth {
   pose: ReturnType<World["pose"]>;
 }
 
+let template: Promise<string> | null = null;
+
+/**
+ * A DATA_DIR in which the console already has its admin (and the services their secrets), made once per
+ * test process by booting the system once: a system started on a copy of it skips the first start's
+ * password hashing (scrypt at OWASP cost, about a second), as a product restarted on its data does.
+ */
+function dataTemplate(): Promise<string> {
+  template ??= (async () => {
+    const dir = await mkdtemp(path.join(os.tmpdir(), "ddr-req-data-"));
+    process.once("exit", () => rmSync(dir, { recursive: true, force: true }));
+    const t = await startTestSystem({ dataDir: dir, roles: ["broker", "console"] });
+    await t.stop();
+    return dir;
+  })();
+  return template;
+}
+
 /**
  * The whole system (REST → broker → cleaner → adapter → sim, devices, console) for one requirement test,
  * on a virtual clock, logged in as admin, with a Recorder on the bus.
@@ -96,7 +123,12 @@ export async function startRequirementSystem(
   options: TestSystemOptions = {},
 ): Promise<RequirementSystem> {
   const sceneFile = overrides.scene ?? reqScene("room-4x4");
-  const t = await startTestSystem({ ...FAST_CONFIG, scene: sceneFile, ...overrides }, { ...FAST, ...options });
+  const dataDir = await mkdtemp(path.join(os.tmpdir(), "ddr-req-"));
+  await cp(await dataTemplate(), dataDir, { recursive: true });
+  const t = await startTestSystem(
+    { ...FAST_CONFIG, scene: sceneFile, dataDir, ...overrides },
+    { ...FAST, ...options },
+  );
   const scene = await loadSceneFile(path.resolve(ROOT, sceneFile));
   const rec = new Recorder();
   const bus = await t.system.connectBus("recorder");
@@ -121,7 +153,8 @@ export async function startRequirementSystem(
     });
     return now() as RobotState;
   };
-  const command: RequirementSystem["command"] = (cmd) => t.api.json<StartReply>("POST", `/api/robots/${robot}/${cmd}`);
+  const command: RequirementSystem["command"] = (cmd) =>
+    t.api.json<StartReply>("POST", `/api/robots/${robot}/${cmd}`);
   return {
     t,
     scene,
@@ -160,7 +193,10 @@ export async function startRequirementSystem(
         pose: w.pose(),
       };
     },
-    stop: () => t.stop(),
+    stop: async () => {
+      await t.stop();
+      await rm(dataDir, { recursive: true, force: true });
+    },
   };
 }
 
@@ -199,10 +235,38 @@ export async function fakeDevices(
       ts: Math.round(clock.now()),
     });
   const publishClock = () =>
-    bus.send(topics.sensor("clock"), { origin: "clock", value: opts.clock ?? "10:00:00", ts: Math.round(clock.now()) });
+    bus.send(topics.sensor("clock"), {
+      origin: "clock",
+      value: opts.clock ?? "10:00:00",
+      ts: Math.round(clock.now()),
+    });
   publishTemperature();
   const thermometer = clock.interval(1000, publishTemperature);
   if (opts.clock !== null) publishClock();
   const wallClock = clock.interval(1000, () => opts.clock !== null && publishClock());
   return { stopThermometer: () => thermometer.cancel(), stopClock: () => wallClock.cancel() };
+}
+
+/** A Logger that keeps every line (the product logs to pino; tests read what a person would see). */
+export class LogLines implements Logger {
+  constructor(readonly lines: Array<{ level: string; msg: string; data: Record<string, unknown> }> = []) {}
+  debug(obj: object | string, msg?: string): void {
+    this.add("debug", obj, msg);
+  }
+  info(obj: object | string, msg?: string): void {
+    this.add("info", obj, msg);
+  }
+  warn(obj: object | string, msg?: string): void {
+    this.add("warn", obj, msg);
+  }
+  error(obj: object | string, msg?: string): void {
+    this.add("error", obj, msg);
+  }
+  child(): Logger {
+    return new LogLines(this.lines);
+  }
+  private add(level: string, obj: object | string, msg?: string): void {
+    if (typeof obj === "string") this.lines.push({ level, msg: obj, data: {} });
+    else this.lines.push({ level, msg: msg ?? "", data: obj as Record<string, unknown> });
+  }
 }

@@ -90,11 +90,13 @@ export class StatusPanel {
     const lamp = confirmed ?? state.lamp;
     setText(this.lamp, lamp);
     this.lamp.dataset.lamp = lamp;
+    // The adapter's own report when this page hears it, else what the cleaner relays in its state.
+    const health = hue ?? state.lampStatus ?? null;
     say(
       this.lampNote,
-      hue && !hue.reachable
-        ? `the Hue bridge does not answer${hue.error ? `: ${hue.error}` : ""}`
-        : (hue?.error ?? null),
+      health && !health.reachable
+        ? `the Hue bridge does not answer${health.error ? `: ${health.error}` : ""}`
+        : (health?.error ?? null),
     );
   }
 }

@@ -1,6 +1,5 @@
 import { pathCells, type Path } from "../planner/Path.js";
 import type { StrategyInput } from "../planner/strategies/GoalStrategy.js";
-import { routeToEnd } from "../planner/strategies/routeToEnd.js";
 import { arrive } from "./arrive.js";
 import type { Effect } from "./Effect.js";
 import { sendMove } from "./sendMove.js";
@@ -48,8 +47,8 @@ export function driveOn(start: Session, now: number): Transition {
     const arrived = arrive(session, now);
     return { session: arrived.session, effects: [...effects, ...arrived.effects] };
   }
-  const route = routeToEnd(session.strategy, inputOf(session, now));
-  session = { ...session, map: route.map };
+  const route = session.strategy.toEnd(inputOf(session, now));
+  session = { ...session, map: route.map, memory: route.memory };
   const d = route.decision;
   if (d.kind === "goal") return follow(session, d.path, now, effects);
   if (d.kind === "wait") return { session: { ...session, waitUntil: d.until, plan: [] }, effects };

@@ -5,11 +5,20 @@ import type { MoveCosts, Path } from "../Path.js";
 import type { TileMap } from "../TileMap.js";
 import type { RecheckPolicy } from "./RecheckPolicy.js";
 
+/** A plan being driven to its end: `path` starts at `from`, and leads to `goal`. */
+export interface Route {
+  readonly from: Pose;
+  readonly goal: Cell;
+  readonly path: Path;
+}
+
 /** What a strategy carries from one decision to the next, besides the map. */
 export interface StrategyMemory {
   readonly ledger: ObstacleLedger;
   /** 2018's overrideCleanStatus: the remaining 0/p tiles were given up as inaccessible */
   readonly gaveUp: boolean;
+  /** the plan being followed, for a strategy that drives a plan to its end (2018 did) */
+  readonly route?: Route | null;
 }
 
 export interface StrategyInput {
@@ -36,10 +45,25 @@ export interface StrategyOutcome {
   decision: StrategyDecision;
 }
 
+export type EndDecision =
+  | { kind: "goal"; goal: Cell; path: Path }
+  | { kind: "wait"; until: number }
+  /** R-Obstacle: no way to the end-point, even after every suspected tile was re-checked */
+  | { kind: "blocked" };
+
+/** The way to the end-point, with the map and memory it was found on. */
+export interface EndOutcome {
+  map: TileMap;
+  memory: StrategyMemory;
+  decision: EndDecision;
+}
+
 /** Chooses where the robot cleans next. Pure: called after every move with the current map and pose. */
 export interface GoalStrategy {
   readonly name: "default" | "seed";
   readonly costs: MoveCosts;
   readonly rechecks: RecheckPolicy;
   next(input: StrategyInput): StrategyOutcome;
+  /** once `next` said done: the way to the end-point (R-End), or blocked (R-Obstacle) */
+  toEnd(input: StrategyInput): EndOutcome;
 }

@@ -1,9 +1,11 @@
 import { FACING_DELTA } from "../../../../shared/tiles.js";
+import { plan } from "../astar.js";
 import { nearest } from "../nearest.js";
 import { DEFAULT_COSTS, type MoveCosts } from "../Path.js";
 import { reachable } from "../reachable.js";
 import type { GoalStrategy, StrategyDecision, StrategyInput, StrategyOutcome } from "./GoalStrategy.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
+import { routeToEnd } from "./routeToEnd.js";
 
 export interface DefaultStrategyOptions {
   /** default: 1 per move, 2 extra for driving onto a suspected tile (so paths go round it) */
@@ -97,6 +99,10 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const last = path?.poses[path.poses.length - 1];
       if (path && last) return out({ kind: "goal", goal: { col: last.col, row: last.row }, path });
       return out(nextDue === null ? { kind: "done" } : { kind: "wait", until: nextDue });
+    },
+    toEnd(input: StrategyInput) {
+      const out = routeToEnd(rechecks, input, (map, from, goal) => plan(map, from, goal, costs));
+      return { ...out, memory: input.memory };
     },
   };
 }

@@ -1,46 +1,97 @@
 import type { Cell } from "../../../../shared/tiles.js";
-import { plan } from "../astar.js";
+import { plan2018 } from "../astar2018.js";
+import type { ObstacleLedger } from "../ObstacleLedger.js";
 import { DEFAULT_COSTS } from "../Path.js";
+import { reachable } from "../reachable.js";
 import type { TileMap } from "../TileMap.js";
-import type { GoalStrategy, StrategyInput, StrategyOutcome } from "./GoalStrategy.js";
+import type {
+  EndOutcome,
+  GoalStrategy,
+  StrategyInput,
+  StrategyMemory,
+  StrategyOutcome,
+} from "./GoalStrategy.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
+import { restAfterFirst, routeFrom } from "./route.js";
+import { routeToEnd } from "./routeToEnd.js";
 
-/** The first tile in `state` in the order 2018's loadStatus created them: column by column, top to bottom. */
-function firstInCreationOrder(map: TileMap, state: "0" | "p"): Cell | null {
-  const code = state.charCodeAt(0);
-  for (let col = 0; col < map.cols; col++)
-    for (let row = 0; row < map.rows; row++)
-      if (map.cells.charCodeAt(row * map.cols + col) === code) return { col, row };
-  return null;
+const ZERO = "0".charCodeAt(0);
+
+/**
+ * establishGoal/1 with findMove/4's backtracking: the first 0 in the order 2018's loadStatus created the
+ * facts (column by column, top to bottom) that A* can reach, else the first reachable p in the order the
+ * facts were asserted. A 0 fact is never re-asserted, so its place is its creation place; a p was asserted
+ * by recheck/1, in the order its t was (the order of the bumps). Null when no such tile is reachable.
+ */
+function establishGoal(map: TileMap, from: Cell, ledger: ObstacleLedger): Cell | null {
+  const { cols, rows, cells } = map;
+  const reach = reachable(map, from);
+  for (let col = 0; col < cols; col++)
+    for (let row = 0; row < rows; row++) {
+      const i = row * cols + col;
+      if (reach[i] === 1 && cells.charCodeAt(i) === ZERO) return { col, row };
+    }
+  let best = -1;
+  for (let i = cells.indexOf("p"); i >= 0; i = cells.indexOf("p", i + 1))
+    if (reach[i] === 1 && (best < 0 || ledger.lastBumpAt(i) < ledger.lastBumpAt(best))) best = i;
+  return best < 0 ? null : map.cellAt(best);
 }
 
 /**
- * The 2018 rule (report §4, establishGoal/1 and findMove/1), kept as the reference the new strategy is
- * measured against: the goal is the first 0 in creation order, else the first p; the path is A* with cost 1
- * per move. No 0 or p left: every t becomes p. The goal cannot be reached even after that: the remaining
- * tiles are given up as inaccessible (overrideCleanStatus) and cleaning is over.
+ * The 2018 rule (report §2.2.1 and §4), kept as the faithful baseline the default strategy is measured
+ * against; it is not to be made smarter.
+ * - The goal is establishGoal/1's: the first reachable 0 in creation order, else the first reachable p.
+ * - The path is 2018's own A* (astar2018.ts), and it is driven to its end: 2018 planned again only when the
+ *   plan was done or a bump cancelled it, so the route is remembered between moves.
+ * - A bumped 0 or 1 becomes t, a bumped p becomes x. When no 0 or p can be reached, every t becomes p; when
+ *   none can be reached even then, the rest is given up (overrideCleanStatus) and cleaning is over.
+ * - The way to the end-point is planned by the same A* and driven the same way.
  */
 export const seedStrategy: GoalStrategy = {
   name: "seed",
   costs: DEFAULT_COSTS,
   rechecks: new RecheckPolicy(1, 0),
   next(input: StrategyInput): StrategyOutcome {
+    const { pose } = input;
+    let { map, memory } = input;
+    if (memory.gaveUp) return { map, memory: { ...memory, route: null }, decision: { kind: "done" } };
+    const route = routeFrom(memory.route, pose);
+    if (route && route.path.moves[0] !== undefined) {
+      const decision = { kind: "goal" as const, goal: route.goal, path: route.path };
+      return { map, memory: { ...memory, route: restAfterFirst(pose, route.goal, route.path) }, decision };
+    }
+    for (;;) {
+      const goal = establishGoal(map, pose, memory.ledger);
+      const path = goal && plan2018(map, pose, goal);
+      if (goal && path && path.moves.length > 0) {
+        const next: StrategyMemory = { ...memory, route: restAfterFirst(pose, goal, path) };
+        return { map, memory: next, decision: { kind: "goal", goal, path } };
+      }
+      if (map.cells.includes("t")) {
+        // "no other tiles 0, or those present are not reachable" (report §2.2.1): recheck every t
+        map = map.recheckAll();
+        continue;
+      }
+      const left = map.cells.includes("0") || map.cells.includes("p");
+      memory = { ...memory, route: null, gaveUp: memory.gaveUp || left };
+      return { map, memory, decision: { kind: "done" } };
+    }
+  },
+  toEnd(input: StrategyInput): EndOutcome {
     const { pose, memory } = input;
-    let map = input.map;
-    if (memory.gaveUp) return { map, memory, decision: { kind: "done" } };
-    let goal = firstInCreationOrder(map, "0") ?? firstInCreationOrder(map, "p");
-    if (goal === null && map.cells.includes("t")) {
-      map = map.recheckAll();
-      goal = firstInCreationOrder(map, "p");
+    const route = routeFrom(memory.route, pose);
+    if (route && route.path.moves[0] !== undefined) {
+      const decision = { kind: "goal" as const, goal: route.goal, path: route.path };
+      return {
+        map: input.map,
+        memory: { ...memory, route: restAfterFirst(pose, route.goal, route.path) },
+        decision,
+      };
     }
-    if (goal === null) return { map, memory, decision: { kind: "done" } };
-    let path = plan(map, pose, goal, this.costs);
-    if (path === null && map.cells.includes("t")) {
-      // "no other tiles 0, or those present are not reachable" (report §2.2.1): recheck, then try again
-      map = map.recheckAll();
-      path = plan(map, pose, goal, this.costs);
-    }
-    if (path === null) return { map, memory: { ...memory, gaveUp: true }, decision: { kind: "done" } };
-    return { map, memory, decision: { kind: "goal", goal, path } };
+    const out = routeToEnd(this.rechecks, input, plan2018);
+    const d = out.decision;
+    const next = d.kind === "goal" ? restAfterFirst(pose, d.goal, d.path) : null;
+    return { map: out.map, memory: { ...memory, route: next }, decision: d };
   },
 };
+

@@ -9,7 +9,9 @@ const session = (user: string | null, maxAge = 60_000) =>
 
 function get(store: SqliteSessionStore, sid: string): Promise<SessionData | null | undefined> {
   return new Promise((resolve, reject) =>
-    store.get(sid, (err, s) => (err ? reject(err as Error) : resolve(s))),
+    store.get(sid, (err, s) =>
+      err ? reject(err instanceof Error ? err : new Error("store failed")) : resolve(s),
+    ),
   );
 }
 

@@ -1,0 +1,153 @@
+import { FACINGS, type Cell, type Facing, type Pose } from "../../../shared/tiles.js";
+import { BinaryHeap } from "./BinaryHeap.js";
+import type { DriveMove, Path } from "./Path.js";
+import { facingIndex } from "./StateSearch.js";
+import { isWalkableCode, type TileMap } from "./TileMap.js";
+
+/** Facing index i is FACINGS[i] (n e s w): left is +3, right is +1 (mod 4). */
+const DC = [0, 1, 0, -1] as const;
+const DR = [-1, 0, 1, 0] as const;
+const MOVE_OF: readonly DriveMove[] = ["w", "a", "d"];
+
+/** The search's bookkeeping, reused between calls (the seed plans after every goal and every bump). */
+interface Scratch {
+  size: number;
+  /** per state (tile × 4 + facing): the state it was generated from, -1 for the start */
+  parent: Int32Array;
+  /** per state: the move that generated it (index into MOVE_OF) */
+  via: Uint8Array;
+  /** per state: the moves from the start (g; a state is never re-opened, so it is set once) */
+  depth: Int32Array;
+  /** per state: generation stamp when the state is on the visited list */
+  state: Uint32Array;
+  /** per tile: generation stamp when some state of the tile is on the visited list */
+  tile: Uint32Array;
+  gen: number;
+}
+
+let scratch: Scratch | null = null;
+
+function scratchFor(tiles: number): Scratch {
+  if (scratch === null || scratch.size < tiles || scratch.gen >= 0xfffffffe)
+    scratch = {
+      size: tiles,
+      parent: new Int32Array(tiles * 4),
+      via: new Uint8Array(tiles * 4),
+      depth: new Int32Array(tiles * 4),
+      state: new Uint32Array(tiles * 4),
+      tile: new Uint32Array(tiles),
+      gen: 0,
+    };
+  scratch.gen++;
+  return scratch;
+}
+
+const heap = new BinaryHeap();
+
+/**
+ * The 2018 A* (report §4, astar.pl's findMove/4), reproduced move for move so that the seed strategy plans
+ * the paths 2018 planned, not merely paths as short. It is not an optimal A*; what makes it 2018's:
+ * - cost 1 per move, heuristic the Manhattan distance of the tile (the heading is ignored), f = g + h;
+ * - successors in next/2's order: forward (only onto a walkable tile inside the room), then turn left, then
+ *   turn right;
+ * - filterVisited/4: a state is marked visited when it is generated, not when it is expanded, and a forward
+ *   move is dropped when any state of its tile was visited, whatever the heading (a turn only when its
+ *   exact state was);
+ * - sort/3 orders one expansion's successors by heuristic, equal ones in reverse of next/2's order;
+ * - mergeSorted/4 puts new paths before old ones of equal f, so the open list is ordered by f, then by
+ *   expansion, newest first, then by that sort. A heap keyed that way pops what the list had first;
+ * - the goal test is on the first open path: its tile is the goal, in any heading.
+ * Null when the goal cannot be reached (2018's findMove failed, and establishGoal/1 backtracked).
+ */
+export function plan2018(map: TileMap, from: Pose, goal: Cell): Path | null {
+  if (!map.contains(goal)) return null;
+  const { cols, rows, cells } = map;
+  const s = scratchFor(map.size);
+  const { parent, via, depth, state, tile, gen } = s;
+  const goalIndex = map.index(goal);
+  const h = (t: number): number =>
+    Math.abs((t % cols) - goal.col) + Math.abs(((t / cols) | 0) - goal.row);
+  const start = map.index(from) * 4 + facingIndex(from.facing);
+  heap.clear();
+  state[start] = gen;
+  tile[start >> 2] = gen;
+  parent[start] = -1;
+  depth[start] = 0;
+  heap.push(start, h(start >> 2), 0);
+  let expansion = 0;
+  const succ = [0, 0, 0];
+  const kind = [0, 0, 0];
+  const order = [0, 1, 2];
+  while (heap.size > 0) {
+    const cur = heap.pop();
+    const t = cur >> 2;
+    if (t === goalIndex) return pathTo(cur, from);
+    const f = cur & 3;
+    const g = (depth[cur] as number) + 1;
+    expansion++;
+    let n = 0;
+    const col = (t % cols) + (DC[f] as number);
+    const row = ((t / cols) | 0) + (DR[f] as number);
+    if (col >= 0 && row >= 0 && col < cols && row < rows) {
+      const ahead = row * cols + col;
+      if (isWalkableCode(cells.charCodeAt(ahead)) && tile[ahead] !== gen) {
+        succ[n] = ahead * 4 + f;
+        kind[n++] = 0;
+      }
+    }
+    const left = t * 4 + ((f + 3) & 3);
+    if (state[left] !== gen) {
+      succ[n] = left;
+      kind[n++] = 1;
+    }
+    const right = t * 4 + ((f + 1) & 3);
+    if (state[right] !== gen) {
+      succ[n] = right;
+      kind[n++] = 2;
+    }
+    // sort/3: by heuristic, ties in reverse of generation order (insertSort puts an equal one first)
+    for (let i = 0; i < n; i++) order[i] = i;
+    for (let i = 1; i < n; i++)
+      for (let j = i; j > 0; j--) {
+        const a = order[j - 1] as number;
+        const b = order[j] as number;
+        const ha = h((succ[a] as number) >> 2);
+        const hb = h((succ[b] as number) >> 2);
+        if (hb < ha || (hb === ha && b > a)) {
+          order[j - 1] = b;
+          order[j] = a;
+        } else break;
+      }
+    for (let r = 0; r < n; r++) {
+      const i = order[r] as number;
+      const next = succ[i] as number;
+      state[next] = gen;
+      tile[next >> 2] = gen;
+      parent[next] = cur;
+      via[next] = kind[i] as number;
+      depth[next] = g;
+      heap.push(next, g + h(next >> 2), -expansion * 4 + r);
+    }
+  }
+  return null;
+}
+
+function pathTo(goalState: number, from: Pose): Path {
+  const s = scratch as Scratch;
+  const moves: DriveMove[] = [];
+  for (let st = goalState; (s.parent[st] as number) >= 0; st = s.parent[st] as number)
+    moves.push(MOVE_OF[s.via[st] as number] as DriveMove);
+  moves.reverse();
+  const poses: Pose[] = [];
+  let col = from.col;
+  let row = from.row;
+  let f = facingIndex(from.facing);
+  for (const m of moves) {
+    if (m === "w") {
+      col += DC[f] as number;
+      row += DR[f] as number;
+    } else f = (f + (m === "a" ? 3 : 1)) & 3;
+    poses.push({ col, row, facing: FACINGS[f] as Facing });
+  }
+  return { moves, poses, cost: moves.length };
+}

@@ -1,0 +1,69 @@
+import { existsSync } from "node:fs";
+import path from "node:path";
+import { afterEach, describe, expect, it } from "vitest";
+import { publicScene, reqScene, startRequirementSystem, type RequirementSystem } from "./support.js";
+
+/**
+ * R-End: stop at the end-point, detected by sonar2, when the room is clean. The run is done only with every
+ * reachable tile cleaned and the robot on the end tile (sim ground truth) with sonar2 seeing it within
+ * START_DISTANCE; passing the end-point earlier ends nothing, and an end-point sonar2 cannot see is no end.
+ */
+describe("R-End", () => {
+  let sys: RequirementSystem | undefined;
+  afterEach(async () => {
+    await sys?.stop();
+    sys = undefined;
+  });
+
+  it("is done on the end tile, seen by sonar2, with the room clean; the lamp off and the robot still", async () => {
+    sys = await startRequirementSystem({ scene: publicScene("empty-8x8") });
+    await sys.ready();
+    const end = await sys.runToEnd();
+    expect(end).toMatchObject({ phase: "done", reason: null, progress: 1, pose: { col: 7, row: 7 } });
+    expect(end.conditions.sonar2).not.toBeNull();
+    expect(end.conditions.sonar2).toBeLessThanOrEqual(1);
+    const truth = sys.truth();
+    expect(truth.pose).toMatchObject({ col: 7, row: 7, x: 7.5, y: 7.5 });
+    expect(truth.cleaned).toBe(64);
+    // no state said done before the last tile was clean
+    for (const s of sys.rec.states.filter((x) => x.phase === "done")) expect(s.progress).toBe(1);
+    const moves = sys.rec.moves.length;
+    await sys.t.runFor(5000);
+    expect(sys.rec.moves.length).toBe(moves);
+    expect(sys.world().pose()).toEqual(truth.pose);
+    expect(sys.now()?.lamp).toBe("off");
+    expect(existsSync(path.join(sys.t.mapsDir, "empty-8x8.json"))).toBe(true);
+  });
+
+  it("drives past an end-point it meets early, and comes back to it once the room is clean", async () => {
+    // end (0,3) lies on the first lane down column 0; sonar2 looks along row 3 from the left wall
+    sys = await startRequirementSystem({ scene: reqScene("end-early-4x4") });
+    await sys.ready();
+    const end = await sys.runToEnd();
+    expect(end).toMatchObject({ phase: "done", pose: { col: 0, row: 3 } });
+    const seenEarly = sys.rec.states.find(
+      (s) => s.phase === "cleaning" && s.pose.row === 3 && s.pose.col === 0,
+    );
+    expect(seenEarly, "the robot was on the end tile while cleaning").toBeDefined();
+    expect(seenEarly?.conditions.sonar2).toBe(0.5);
+    expect(seenEarly?.progress).toBeLessThan(1);
+    expect(sys.truth().cleaned).toBe(16);
+    expect(sys.truth().pose).toMatchObject({ col: 0, row: 3 });
+  });
+
+  it("is not done at an end-point sonar2 does not see: it waits, then stops", async () => {
+    // sonar2 looks along row 0, the end-point is (4,4)
+    sys = await startRequirementSystem({ scene: reqScene("blind-end-5x5") });
+    await sys.ready();
+    const end = await sys.runToEnd();
+    expect(end).toMatchObject({
+      phase: "stopped",
+      reason: "robot-lost",
+      message: "sonar2 does not see the robot at the end-point",
+      pose: { col: 4, row: 4 },
+    });
+    expect(sys.rec.logged(/at the end-point, waiting for sonar2/)).toHaveLength(1);
+    expect(sys.truth().pose).toMatchObject({ col: 4, row: 4 });
+    expect(existsSync(path.join(sys.t.mapsDir, "blind-end-5x5.json"))).toBe(false);
+  });
+});
