@@ -57,12 +57,16 @@ describe("npm run user", () => {
   });
 
   it("never takes a password from the command line, and refuses a short one", async () => {
-    const argv = await user(t.dataDir, ["add", "dave", "--password", "dave-password"]);
+    const [argv, short, unknown] = await Promise.all([
+      user(t.dataDir, ["add", "dave", "--password", "dave-password"]),
+      user(t.dataDir, ["add", "dave"], "short\n"),
+      user(t.dataDir, ["frobnicate"]),
+    ]);
     expect(argv.code).toBe(2);
     expect(argv.stderr).toMatch(/never taken from the command line/);
-    const short = await user(t.dataDir, ["add", "dave"], "short\n");
     expect(short.code).toBe(2);
     expect(short.stderr).toMatch(/at least 8 characters/);
+    expect(unknown.code).toBe(2);
     expect((await t.client().login("dave", "dave-password")).status).toBe(401);
   });
 
@@ -80,6 +84,5 @@ describe("npm run user", () => {
     const last = await user(t.dataDir, ["remove", "admin"]);
     expect(last.code).toBe(1);
     expect(last.stderr).toMatch(/admin is the last admin/);
-    expect(await user(t.dataDir, ["frobnicate"])).toMatchObject({ code: 2 });
   });
 });
