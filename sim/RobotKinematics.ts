@@ -87,8 +87,17 @@ export class RobotKinematics {
   apply(cmd: WorldCommand, t: number): SimEvent[] {
     const tr = this.translation;
     if (cmd.kind === "halt") {
-      // A halt never stops a turn (2018: rotations cannot be stopped).
       const halted = done(t, "halt", cmd.id, 0);
+      const turn = this.turn;
+      if (turn) {
+        // Unlike 2018 (rotations could not be stopped), a halt stops a turn at once, so STOP takes effect
+        // within milliseconds whatever the robot is doing. The robot then settles on the nearer right
+        // angle, as a robot with a heading controller does: its start facing if less than half turned.
+        const elapsedMs = Math.max(0, Math.min(turn.ms, t - turn.startAt));
+        this.turn = null;
+        if (elapsedMs * 2 >= turn.ms) this.facingNow = turn.to;
+        return [{ ...done(t, turn.kind, turn.id, elapsedMs), interrupted: "halt" }, halted];
+      }
       if (!tr) return [halted];
       this.translation = null;
       const cut: SimEvent = {

@@ -3,8 +3,8 @@
  *
  *   npm run bench:console -- stop [tries, default 50]
  *     From STOP pressed (the POST leaves the client) to the robot halted in the simulated room, over `tries`
- *     fresh systems, each STOP pressed at a random moment of a run, every fifth during a turn (the 2018
- *     protocol finishes a turn before it halts: up to TURN_MS). Target: p99 ≤ 100 ms.
+ *     fresh systems, each STOP pressed at a random moment of a run, every fifth during a turn (a halt stops
+ *     a turn at once; the 2018 robot finished it first). Target: p99 ≤ 100 ms.
  *   npm run bench:console -- dashboards [clients, default 200] [seconds, default 30]
  *     That many dashboard clients, each its own logged-in session with MQTT over WebSocket subscribed as the
  *     page does, while the robot cleans: how long each state update takes from the cleaner to every client.
@@ -121,7 +121,7 @@ async function benchStop(tries: number): Promise<void> {
     `console.bench stop: STOP pressed → robot halted in the sim, SIM_SPEED 1, ${tries} tries\n` +
       `  all presses:            ${summary(all)}\n` +
       `  during straight motion: ${summary(straight)}\n` +
-      `  during a turn (it finishes first, 2018 protocol): ${duringTurn.length ? summary(duringTurn) : "none"}\n`,
+      `  during a turn: ${duringTurn.length ? summary(duringTurn) : "none"}\n`,
   );
 }
 

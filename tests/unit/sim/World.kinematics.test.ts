@@ -76,20 +76,24 @@ describe("World kinematics", () => {
     ]);
   });
 
-  it("lets a turn finish through a halt (2018: rotations cannot be stopped)", () => {
+  it.each([
+    [100, "s"], // a third of the way: back to where it started
+    [200, "e"], // two thirds: on to the new facing
+  ])("stops a turn at once on a halt at %i ms and settles on the nearer right angle (%s)", (at, facing) => {
     const w = worldOf();
     const events = runScript(
       w,
       [
         [0, { kind: "turnLeft", ms: 300, id: 1 }],
-        [100, { kind: "halt" }],
+        [at, { kind: "halt", id: 2 }],
       ],
       1000,
     );
-    expect(w.pose().facing).toBe("e");
-    expect(only(events, "moveDone").map((e) => [e.at, e.kind])).toEqual([
-      [100, "halt"],
-      [300, "turnLeft"],
+    expect(w.pose().facing).toBe(facing);
+    expect(w.isMoving()).toBe(false);
+    expect(only(events, "moveDone")).toEqual([
+      { type: "moveDone", at, id: 1, kind: "turnLeft", elapsedMs: at, interrupted: "halt" },
+      { type: "moveDone", at, id: 2, kind: "halt", elapsedMs: 0 },
     ]);
   });
 
