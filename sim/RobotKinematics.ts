@@ -96,7 +96,15 @@ export class RobotKinematics {
         const elapsedMs = Math.max(0, Math.min(turn.ms, t - turn.startAt));
         this.turn = null;
         if (elapsedMs * 2 >= turn.ms) this.facingNow = turn.to;
-        return [{ ...done(t, turn.kind, turn.id, elapsedMs), interrupted: "halt" }, halted];
+        const cut: SimEvent = {
+          type: "moveDone",
+          at: t,
+          ...idOf(turn.id),
+          kind: turn.kind,
+          elapsedMs,
+          interrupted: "halt",
+        };
+        return [cut, halted];
       }
       if (!tr) return [halted];
       this.translation = null;

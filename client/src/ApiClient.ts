@@ -122,6 +122,10 @@ export class ApiClient {
     return this.call("PUT", "/api/devices/clock", body, null, [200, 202, 204]);
   }
 
+  async pressLinkButton(): Promise<ApiResult<unknown>> {
+    return this.call("POST", "/api/devices/hue/linkbutton", undefined, null, [202]);
+  }
+
   private robotPath(): string {
     return `/api/robots/${encodeURIComponent(this.robotId)}`;
   }

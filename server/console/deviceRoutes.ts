@@ -1,4 +1,5 @@
 import { ClockBodySchema, ThermometerBodySchema } from "../../shared/api.js";
+import type { HueLinkButton } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import type { ApiRegistry } from "./ApiRegistry.js";
@@ -12,7 +13,8 @@ export interface DeviceRoutesDeps {
 }
 
 /**
- * PUT /api/devices/thermometer and /clock: set the simulated devices (admins). The answer comes once the
+ * PUT /api/devices/thermometer and /clock: set the simulated devices (admins); POST
+ * /api/devices/hue/linkbutton presses the mock Hue bridge's link button. The answer comes once the
  * device has published a reading with the new value, so a START sent afterwards is judged on it.
  */
 export function deviceRoutes(api: ApiRegistry, deps: DeviceRoutesDeps): void {
@@ -63,6 +65,22 @@ export function deviceRoutes(api: ApiRegistry, deps: DeviceRoutesDeps): void {
       await deps.bus.publish(topics.deviceSet("clock"), { time: full });
       if (!(await seen)) throw new HttpError(504, "the clock did not confirm the new time");
       res.json({ time: full });
+    },
+  );
+
+  api.route(
+    {
+      method: "post",
+      path: "/devices/hue/linkbutton",
+      tag: "simulated devices",
+      summary: "Press the link button of the embedded mock Hue bridge (pairing: npm run hue:pair)",
+      access: "admin",
+      responses: { 202: { description: "the press was sent; the bridge accepts pairings for 30 s" } },
+    },
+    async (_req, res) => {
+      const press: HueLinkButton = { press: true };
+      await deps.bus.publish(topics.hueMockLinkButton(), press);
+      res.status(202).json({ pressed: true });
     },
   );
 }

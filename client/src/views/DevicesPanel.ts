@@ -12,6 +12,7 @@ export class DevicesPanel {
   private readonly thermometerValue = byId("thermometer-value", HTMLInputElement);
   private readonly clockForm = byId("clock-form", HTMLFormElement);
   private readonly clockValue = byId("clock-value", HTMLInputElement);
+  private readonly linkButtonForm = byId("linkbutton-form", HTMLFormElement);
   private readonly message = byId("devices-message", HTMLElement);
   private readonly abort = new AbortController();
 
@@ -24,6 +25,7 @@ export class DevicesPanel {
     const { signal } = this.abort;
     this.thermometerForm.addEventListener("submit", (e) => this.onThermometer(e), { signal });
     this.clockForm.addEventListener("submit", (e) => this.onClock(e), { signal });
+    this.linkButtonForm.addEventListener("submit", (e) => this.onLinkButton(e), { signal });
     say(this.message, null);
   }
 
@@ -46,6 +48,12 @@ export class DevicesPanel {
     if (!body.ok) return this.show("Enter a time as HH:MM, for example 10:00.", "error");
     const done = `Clock set to ${body.value.time}.`;
     void this.api.setClock(body.value).then((r) => this.report(r, done));
+  }
+
+  private onLinkButton(event: SubmitEvent): void {
+    event.preventDefault();
+    const done = "Link button pressed: run `npm run hue:pair` within 30 s.";
+    void this.api.pressLinkButton().then((r) => this.report(r, done));
   }
 
   private report(result: ApiResult<unknown>, done: string): void {
