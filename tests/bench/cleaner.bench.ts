@@ -13,6 +13,7 @@ import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { parseArgs } from "node:util";
+import * as prettier from "prettier";
 import type { Scene } from "../../shared/scene.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
 import { runSimulation, type SimulationResult } from "../../server/tools/runSimulation.js";
@@ -34,6 +35,9 @@ const FIGURES_2018: Record<string, { moves?: number; bumps?: number; cleaned?: n
   };
 
 type Kind = "empty" | "furnished" | "mobile";
+
+/** START_DISTANCE for the 2018 scenes (sim/scenes/legacy/): their player starts 2 to 4.3 tiles from sonar1. */
+const LEGACY_START_DISTANCE = 5;
 
 interface Row {
   file: string;
@@ -91,11 +95,12 @@ function table(rows: Row[]): string {
   );
   const lines = rows.map((r) => {
     const x = r.result;
-    const ratio = r.strategy === "default" ? x.moves.total / (seedMoves.get(r.file) ?? Number.NaN) : null;
+    const seed = seedMoves.get(r.file) ?? 0;
+    const ratio = r.strategy === "default" && seed > 0 ? x.moves.total / seed : null;
     return [
       r.file.replace(/^tests\/bench\/scenes\//, "bench/").replace(/^sim\/scenes\//, "sim/"),
       r.strategy,
-      x.outcome === "done" ? "done" : `${x.outcome}:${x.reason ?? ""}`,
+      x.outcome === "done" ? "done" : x.outcome === "stopped" ? `stopped:${x.reason ?? ""}` : x.outcome,
       `${x.cells.cleaned}/${x.cells.reachable}`,
       String(x.moves.total),
       fixed(x.moves.total / Math.max(1, x.cells.reachable)),
@@ -122,7 +127,7 @@ function targets(
   for (const file of files) {
     const d = get(file, "default");
     const s = get(file, "seed");
-    if (!d || !s) continue;
+    if (!d || !s || d.result.outcome === "refused" || s.result.outcome === "refused") continue;
     const { cleaned, reachable } = d.result.cells;
     out.push({
       what: `${file}: default cleans every reachable tile`,
@@ -143,6 +148,12 @@ function targets(
         detail: `${d.result.moves.total} vs ${s.result.moves.total} (×${fixed(ratio)}; limit ${Math.floor(0.6 * s.result.moves.total)})`,
       });
     const old = FIGURES_2018[file];
+    if (d.kind !== "empty" && old?.moves !== undefined)
+      out.push({
+        what: `${file}: default ≤ 0.6× the 2018 moves`,
+        met: d.result.moves.total <= 0.6 * old.moves,
+        detail: `${d.result.moves.total} vs 2018's ${old.moves} (×${fixed(d.result.moves.total / old.moves)}; limit ${Math.floor(0.6 * old.moves)})`,
+      });
     if (old) {
       const within = (ours: number, theirs: number) => Math.abs(ours - theirs) <= 0.1 * theirs;
       const parts: string[] = [];
@@ -216,7 +227,7 @@ async function main(): Promise<void> {
         const result = runPlannerMicro(scene, strategy);
         micro.push({ file, strategy, result });
         process.stdout.write(
-          `micro ${file} ${strategy}: ${result.outcome}, ${result.moves} moves, planner p99 ${result.planner.p99Ms} ms (${result.planner.calls} calls), ${fixed(result.wallTimeMs / 1000)} s\n`,
+          `micro ${file} ${strategy}: ${result.outcome}, ${result.cells.cleaned}/${result.cells.reachable} cleaned, ${result.moves} moves, ${result.bumps} bumps, planner p99 ${result.planner.p99Ms} ms (${result.planner.calls} calls), ${fixed(result.wallTimeMs / 1000)} s\n`,
         );
       }
       if (microOnly) continue;
@@ -227,6 +238,8 @@ async function main(): Promise<void> {
       } = await runSimulation({
         scene: path.join(ROOT, file),
         strategy,
+        // a 2018 scene starts the robot where its player stood, which sonar1 sees a few tiles away
+        ...(file.endsWith(".js") ? { config: { startDistance: LEGACY_START_DISTANCE } } : {}),
       });
       rows.push({ file, scene: scene.name, kind: kindOf(scene), size, strategy, result });
       process.stdout.write(
@@ -243,7 +256,9 @@ async function main(): Promise<void> {
   await mkdir(dir, { recursive: true });
   const file = path.join(dir, "cleaner.json");
   const json = { date: new Date().toISOString(), machine, rows, micro, targets: checked };
-  await writeFile(file, `${JSON.stringify(json, null, 2)}\n`);
+  // formatted as the repository formats JSON, so `prettier --check .` stays clean while the file is there
+  const options = (await prettier.resolveConfig(file)) ?? {};
+  await writeFile(file, await prettier.format(JSON.stringify(json), { ...options, parser: "json" }));
   process.stdout.write(`written ${path.relative(ROOT, file)}\n`);
 }
 

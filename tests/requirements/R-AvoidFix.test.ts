@@ -40,7 +40,7 @@ describe("R-AvoidFix", () => {
       const [c, r] = k.split(",").map(Number) as [number, number];
       expect(truth.blocked(c, r), `(${k}) marked x`).toBe(true);
     }
-    // bounded: a few re-checks per obstacle tile, not one bump per move
+    // bounded: per obstacle tile one bump and at most three failed re-checks (the default maxRechecks)
     expect(end.bumps).toBeLessThanOrEqual(4 * marked.length);
   });
 

@@ -1,3 +1,5 @@
+import { readFile } from "node:fs/promises";
+import path from "node:path";
 import { afterEach, describe, expect, it } from "vitest";
 import type { RobotState } from "../../shared/state.js";
 import {
@@ -32,7 +34,8 @@ describe("R-AvoidMobile", () => {
   };
 
   it("bumps into a cat, marks the tile t, re-checks it as p once the cat walked on, and cleans it", async () => {
-    // the cat strolls along row 3 from the left wall at 0.1 tiles/s: it is on (0,3) when the first lane gets there
+    // the cat strolls along row 3 from the left wall at 0.2 tiles/s: it is still on (0,3) when the first lane
+    // gets there (1.5 s), and off it after 4.5 s
     sys = await startRequirementSystem({ scene: reqScene("cat-6x6") });
     await sys.ready();
     const end = await sys.runToEnd();
@@ -59,6 +62,28 @@ describe("R-AvoidMobile", () => {
     expect(truth.cleaned).toBe(truth.reachable.count);
     // the table stays an obstacle; the bag's tile does not
     expect(end.map[3]?.[1]).toBe("1");
+  });
+
+  // The ball sweeps row 6 from x 6 to 10 and back every 6.3 s: the tiles it crosses are free floor most of
+  // the time. A tile the robot has cleaned is known free; a bump into the ball there must not end as an x
+  // in the saved map, or the next run (R-Map) would never clean it again.
+  it("cleans every tile of the 2018 example room, and saves no obstacle where only its ball goes", async () => {
+    // the 2018 player starts 4.3 tiles down sonar1's beam: that is this room's start point
+    sys = await startRequirementSystem({ scene: "sim/scenes/legacy/example-2018.js", startDistance: 5 });
+    await sys.ready();
+    const end = await sys.runToEnd();
+    expect(end.phase, end.message ?? "").toBe("done");
+    const truth = sys.truth();
+    expect(truth.reachable.count).toBe(242);
+    expect(truth.cleaned).toBe(242);
+    const saved = JSON.parse(await readFile(path.join(sys.t.mapsDir, "example-2018.json"), "utf8")) as {
+      cells: string[];
+    };
+    const phantom = tilesWith(saved.cells, "x").filter((k) => {
+      const [c, r] = k.split(",").map(Number) as [number, number];
+      return !truth.blocked(c, r);
+    });
+    expect(phantom, "saved as obstacles, but free floor").toEqual([]);
   });
 
   it("cleans all 62 reachable tiles of mobile-8x8, the ball rolling through row 5", async () => {

@@ -35,20 +35,20 @@ describe("R-End", () => {
     expect(existsSync(path.join(sys.t.mapsDir, "empty-8x8.json"))).toBe(true);
   });
 
-  it("drives past an end-point it meets early, and comes back to it once the room is clean", async () => {
-    // end (0,3) lies on the first lane down column 0; sonar2 looks along row 3 from the left wall
-    sys = await startRequirementSystem({ scene: reqScene("end-early-4x4") });
+  it("drives through an end-point it meets early, and comes back to it once the room is clean", async () => {
+    // the end-point (3,0) is the only way between the two halves of a 7×2 room: the robot must pass it to
+    // clean the far half, long before the room is clean; sonar2 looks down column 3 from the top wall
+    sys = await startRequirementSystem({ scene: reqScene("door-end-7x2") });
     await sys.ready();
     const end = await sys.runToEnd();
-    expect(end).toMatchObject({ phase: "done", pose: { col: 0, row: 3 } });
-    const seenEarly = sys.rec.states.find(
-      (s) => s.phase === "cleaning" && s.pose.row === 3 && s.pose.col === 0,
+    expect(end).toMatchObject({ phase: "done", pose: { col: 3, row: 0 } });
+    const early = sys.rec.states.filter(
+      (s) => s.phase === "cleaning" && s.pose.col === 3 && s.pose.row === 0,
     );
-    expect(seenEarly, "the robot was on the end tile while cleaning").toBeDefined();
-    expect(seenEarly?.conditions.sonar2).toBe(0.5);
-    expect(seenEarly?.progress).toBeLessThan(1);
-    expect(sys.truth().cleaned).toBe(16);
-    expect(sys.truth().pose).toMatchObject({ col: 0, row: 3 });
+    expect(early.length, "the robot was on the end tile while cleaning").toBeGreaterThan(0);
+    expect(early.some((s) => s.conditions.sonar2 === 0.5 && s.progress < 1)).toBe(true);
+    expect(sys.truth().cleaned).toBe(13);
+    expect(sys.truth().pose).toMatchObject({ col: 3, row: 0, x: 3.5, y: 0.5 });
   });
 
   it("is not done at an end-point sonar2 does not see: it waits, then stops", async () => {

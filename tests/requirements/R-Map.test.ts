@@ -112,8 +112,7 @@ describe("R-Map", () => {
     expect(SavedMapSchema.parse(JSON.parse(await readFile(file(), "utf8"))).room).toBe("fixed-8x8");
   });
 
-  // CleanerSettings.useMap: "load the saved map at START and save it after a complete run". The loading
-  // half holds; the saving half does not (reported: arrive() emits saveMap whatever useMap says).
+  // CleanerSettings.useMap: "load the saved map at START and save it after a complete run"
   it("with USE_MAP=false neither loads the saved map nor overwrites it", async () => {
     sys = await startRequirementSystem({ scene: reqScene("room-4x4"), useMap: false });
     const mine = path.join(sys.t.mapsDir, "room-4x4.json");

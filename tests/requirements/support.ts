@@ -1,9 +1,8 @@
-import { rmSync } from "node:fs";
 import { cp, mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { expect } from "vitest";
+import { afterAll, expect } from "vitest";
 import type { StartReply } from "../../shared/api.js";
 import type { Config } from "../../server/config.js";
 import { countCleaned, reachableTiles, type ReachableTiles } from "../../server/tools/groundTruth.js";
@@ -100,19 +99,24 @@ let template: Promise<string> | null = null;
 
 /**
  * A DATA_DIR in which the console already has its admin (and the services their secrets), made once per
- * test process by booting the system once: a system started on a copy of it skips the first start's
+ * test file by booting the system once: a system started on a copy of it skips the first start's
  * password hashing (scrypt at OWASP cost, about a second), as a product restarted on its data does.
  */
 function dataTemplate(): Promise<string> {
   template ??= (async () => {
     const dir = await mkdtemp(path.join(os.tmpdir(), "ddr-req-data-"));
-    process.once("exit", () => rmSync(dir, { recursive: true, force: true }));
     const t = await startTestSystem({ dataDir: dir, roles: ["broker", "console"] });
     await t.stop();
     return dir;
   })();
   return template;
 }
+
+// Each test file (vitest isolates them) makes its own template on first use and removes it at its end.
+afterAll(async () => {
+  if (template) await rm(await template, { recursive: true, force: true });
+  template = null;
+});
 
 /**
  * The whole system (REST → broker → cleaner → adapter → sim, devices, console) for one requirement test,
