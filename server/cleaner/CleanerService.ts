@@ -13,6 +13,7 @@ import {
   type LogEntry,
 } from "../../shared/messages.js";
 import { TILE_MS, TURN_MS } from "../../shared/robot.js";
+import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
 import type { RobotState } from "../../shared/state.js";
 import type { RoomInfo } from "../../shared/scene.js";
 import { topics } from "../../shared/topics.js";
@@ -59,7 +60,9 @@ export class CleanerService {
   private lastPublished = "";
   private queued = 0;
   private lampStatus: { reachable: boolean; error: string | null } | null = null;
-  private readonly settings: CleanerSettings;
+  /** settings an admin published during a run: they apply once it has ended */
+  private pendingSettings: RuntimeSettings | null = null;
+  private settings: CleanerSettings;
 
   constructor(private readonly opts: CleanerServiceOptions) {
     this.settings = { tileMs: TILE_MS, turnMs: TURN_MS, moveTimeoutMs: 5000, ...opts.settings };
@@ -96,6 +99,15 @@ export class CleanerService {
     await bus.subscribe(topics.ctrl(this.opts.lamp ?? "hueLamp"), CtrlSchema, (msg: Ctrl) =>
       this.enqueue(() => ({ type: "lamp", payload: msg.payload, now: now() })),
     );
+    await bus.subscribe(topics.settings(robotId), RuntimeSettingsSchema, (settings) => {
+      this.queued++;
+      this.queue = this.queue
+        .then(() => {
+          this.pendingSettings = settings;
+          this.applyPendingSettings();
+        })
+        .finally(() => this.queued--);
+    });
     // The lamp's health never affects cleaning (R-BlinkHue is best effort); it is shown and logged.
     await bus.subscribe(topics.hueLampStatus(), HueLampStatusSchema, (status) => this.onLampStatus(status));
     this.ticker = this.opts.clock.interval(this.opts.tickMs ?? 250, () =>
@@ -130,6 +142,30 @@ export class CleanerService {
     if (onStep) onStep({ event, effects, ms: performance.now() - began });
     this.session = session;
     for (const effect of effects) await this.run(effect);
+    this.applyPendingSettings();
+    this.publishState();
+  }
+
+  /** Runtime settings (PUT /api/settings) take effect between runs, never in the middle of one. */
+  private applyPendingSettings(): void {
+    const next = this.pendingSettings;
+    const phase = this.session.phase;
+    if (!next || phase === "cleaning" || phase === "returning") return;
+    this.pendingSettings = null;
+    const settings: CleanerSettings = {
+      ...this.session.settings,
+      maxTemperature: next.maxTemperature,
+      window: next.window,
+      startDistance: next.startDistance,
+      sensorTimeoutMs: next.sensorTimeoutMs,
+      strategy: next.strategy,
+      useMap: next.useMap,
+    };
+    // createSession validates the settings and builds the strategy they name; the rest of the session stays.
+    const fresh = createSession(this.opts.room, settings);
+    this.session = { ...this.session, settings: fresh.settings, strategy: fresh.strategy };
+    this.settings = fresh.settings;
+    this.opts.logger.info({ robot: this.opts.robotId, settings: next }, "settings applied");
     this.publishState();
   }
 
