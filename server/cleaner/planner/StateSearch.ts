@@ -60,7 +60,7 @@ export class StateSearch {
   }
 
   /**
-   * Search from `from` for the goal state with the lowest score. `score(tile, g)` is Infinity when the tile
+   * Search from `from` for the goal state with the lowest score. `score(tile, g, facing)` is Infinity when the tile
    * is no goal, else at least `g` (the path cost), so the search stops once no cheaper state is left:
    * `g` itself gives the nearest goal, `g` plus a penalty lets a strategy rank goals. Returns -1 when no
    * goal is reachable.
@@ -68,7 +68,7 @@ export class StateSearch {
   run(
     map: TileMap,
     from: Pose,
-    score: (tile: number, g: number) => number,
+    score: (tile: number, g: number, facing: number) => number,
     estimate: Estimate,
     costs: MoveCosts,
   ): number {
@@ -101,7 +101,7 @@ export class StateSearch {
       const cell = s >> 2;
       const f = s & 3;
       const gs = g[s] as number;
-      const sc = score(cell, gs);
+      const sc = score(cell, gs, f);
       if (sc < bestScore) {
         bestScore = sc;
         best = s;

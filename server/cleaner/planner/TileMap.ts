@@ -112,6 +112,23 @@ export class TileMap {
     return isWalkableCode(this.cells.charCodeAt(this.index(cell))) ? this.with(cell, "t") : this;
   }
 
+  /** A fixed obstacle for sure (our policy: a confirmed fixed object): 0, 1, t and p become x. */
+  confirm(cell: Cell): TileMap {
+    const s = this.get(cell);
+    return s === "x" ? this : this.with(cell, "x");
+  }
+
+  /** An x that turned out to be a mobile obstacle's: a suspect again (t), to be re-checked. */
+  unconfirm(cell: Cell): TileMap {
+    return this.get(cell) === "x" ? this.with(cell, "t") : this;
+  }
+
+  /** A suspect or obstacle that was only inferred, never bumped, whose object moves: unknown again (0). */
+  unknown(cell: Cell): TileMap {
+    const s = this.get(cell);
+    return s === "t" || s === "p" || s === "x" ? this.with(cell, "0") : this;
+  }
+
   /** recheck/1: a t tile becomes p, walkable again, to be re-checked. */
   recheck(cell: Cell): TileMap {
     return this.get(cell) === "t" ? this.with(cell, "p") : this;

@@ -65,8 +65,7 @@ export function plan2018(map: TileMap, from: Pose, goal: Cell): Path | null {
   const s = scratchFor(map.size);
   const { parent, via, depth, state, tile, gen } = s;
   const goalIndex = map.index(goal);
-  const h = (t: number): number =>
-    Math.abs((t % cols) - goal.col) + Math.abs(((t / cols) | 0) - goal.row);
+  const h = (t: number): number => Math.abs((t % cols) - goal.col) + Math.abs(((t / cols) | 0) - goal.row);
   const start = map.index(from) * 4 + facingIndex(from.facing);
   heap.clear();
   state[start] = gen;

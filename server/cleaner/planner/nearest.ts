@@ -5,9 +5,10 @@ import type { TileMap } from "./TileMap.js";
 
 /**
  * Ranks a reachable tile as a goal: Infinity when it is none, else its path cost `g` plus any penalty >= 0
- * (a strategy's preference). Called with tile indices (`row * cols + col`) in the search's inner loop.
+ * (a strategy's preference), which may depend on the heading the robot arrives with (`facing`, 0..3 for
+ * n e s w). Called with tile indices (`row * cols + col`) in the search's inner loop.
  */
-export type GoalScore = (tile: number, g: number) => number;
+export type GoalScore = (tile: number, g: number, facing: number) => number;
 
 /**
  * The multi-target search the strategies use: Dijkstra from `from` to the goal with the lowest score (by

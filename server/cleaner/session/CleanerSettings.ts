@@ -19,9 +19,13 @@ export interface CleanerSettings {
   turnMs: number;
   /** ms: no moveDone or collision within a move's own duration plus this means the robot is lost */
   moveTimeoutMs: number;
-  /** default strategy: failed rechecks a tile may have before it is x for good (default 3) */
+  /**
+   * default strategy: rechecks of a tile before it is given up (default 3): an object met there is fixed
+   * after that many (2 when it sits on the tile grid); a moving object's tile gets twice that many and is
+   * never marked x (RecheckPolicy)
+   */
   maxRechecks?: number;
-  /** default strategy: back-off before a bumped tile is re-checked, doubled at each bump (default 2000 ms) */
+  /** default strategy: back-off before a moving object's tile is re-checked, doubled each time (default 1000 ms) */
   recheckBackoffMs?: number;
 }
 

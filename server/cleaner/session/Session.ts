@@ -36,10 +36,10 @@ export interface InFlight {
 export interface Backing {
   /** ms of backward motion still to do */
   readonly remainingMs: number;
-  /** collisions while backing up; at 5 the robot is lost */
+  /** collisions while backing up; at MAX_BACKING_TRIES the robot is lost */
   readonly failures: number;
-  /** the last try was blocked: try again at the next tick */
-  readonly retry: boolean;
+  /** the last try was blocked: try again at the first tick from then on (null: not waiting) */
+  readonly retryAt: number | null;
 }
 
 /** The whole state of the cleaner: immutable, changed only by `step`. */
@@ -118,7 +118,7 @@ export function createSession(room: RoomInfo, settings: CleanerSettings): Sessio
     message: null,
     pose: { ...room.robot },
     map,
-    memory: { ledger: ObstacleLedger.empty(map.size), gaveUp: false },
+    memory: { ledger: ObstacleLedger.empty(map.size, map.cols), gaveUp: false },
     plan: [],
     inFlight: null,
     nextSeq: 0,

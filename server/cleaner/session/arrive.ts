@@ -27,7 +27,8 @@ export function arrive(session: Session, now: number): Transition {
     session: { ...session, phase: "done", reason: null, message, endedAt: now, arrivedAt: null, plan: [] },
     effects: [
       { type: "blinker", payload: "off" },
-      { type: "saveMap", rows: map.toSavedRows() },
+      // R-Map: saved after a complete run, unless maps are off (useMap: neither loaded nor saved)
+      ...(session.settings.useMap ? [{ type: "saveMap" as const, rows: map.toSavedRows() }] : []),
       { type: "log", level: "info", message, data: { cleaned, moves: session.moves, bumps: session.bumps } },
     ],
   };

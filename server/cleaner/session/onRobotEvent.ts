@@ -6,8 +6,14 @@ import { sendMove } from "./sendMove.js";
 import { isRunning, type InFlight, type Session, type Transition } from "./Session.js";
 import { stopRun } from "./stopRun.js";
 
-/** Collisions while backing up before the robot counts as lost. */
-const MAX_BACKING_TRIES = 5;
+/**
+ * Collisions while backing up before the robot counts as lost. Whatever blocks the way back came after the
+ * robot (the robot had just been there): something moving, so the tries wait longer each time for it to
+ * pass, BACKING_RETRY_MS × 2^(n-1) after the n-th, at most BACKING_RETRY_MAX_MS (about a minute in all).
+ */
+export const MAX_BACKING_TRIES = 16;
+const BACKING_RETRY_MS = 250;
+const BACKING_RETRY_MAX_MS = 4000;
 
 type Collision = Extract<RobotEvent, { type: "collision" }>;
 
@@ -44,7 +50,11 @@ function bumped(session: Session, hit: Collision, move: InFlight, now: number): 
   let { map, memory } = session;
   let log: Effect;
   if (map.contains(ahead)) {
-    const marked = session.strategy.rechecks.bump(map, memory.ledger, ahead, now);
+    const marked = session.strategy.rechecks.bump(map, memory.ledger, ahead, now, {
+      object: hit.object,
+      elapsedMs: hit.elapsedMs ?? null,
+      facing: pose.facing,
+    });
     map = marked.map;
     memory = { ...memory, ledger: marked.ledger };
     const data = { object: hit.object, col: ahead.col, row: ahead.row, tile: map.get(ahead) };
@@ -64,14 +74,14 @@ function bumped(session: Session, hit: Collision, move: InFlight, now: number): 
   const next: Session = { ...session, map, memory, bumps: session.bumps + 1, inFlight: null };
   const after =
     backMs > 0
-      ? sendMove({ ...next, backing: { remainingMs: backMs, failures: 0, retry: false } }, "s", backMs, now)
+      ? sendMove({ ...next, backing: { remainingMs: backMs, failures: 0, retryAt: null } }, "s", backMs, now)
       : driveOn(next, now);
   return { session: after.session, effects: [log, ...after.effects] };
 }
 
-/** Something is behind the robot while it backs up: retry the rest at the next tick, a few times. */
+/** Something is behind the robot while it backs up: retry the rest a little later, a few times. */
 function blockedBacking(session: Session, hit: Collision, move: InFlight, now: number): Transition {
-  const backing = session.backing ?? { remainingMs: move.ms, failures: 0, retry: false };
+  const backing = session.backing ?? { remainingMs: move.ms, failures: 0, retryAt: null };
   const elapsed = hit.elapsedMs ?? Math.max(0, now - move.sentAt);
   const remainingMs = Math.max(0, Math.round(backing.remainingMs - elapsed));
   const failures = backing.failures + 1;
@@ -82,10 +92,18 @@ function blockedBacking(session: Session, hit: Collision, move: InFlight, now: n
       `the robot cannot back away: ${hit.object} blocked it ${failures} times`,
       now,
     );
-  const idle: Session = { ...session, inFlight: null };
+  // it came from where the robot had just been: it moves
+  const learnt = session.strategy.rechecks.sawMove(session.map, session.memory.ledger, hit.object);
+  const idle: Session = {
+    ...session,
+    map: learnt.map,
+    memory: { ...session.memory, ledger: learnt.ledger },
+    inFlight: null,
+  };
   if (remainingMs === 0) return driveOn({ ...idle, backing: null }, now);
   const log: Effect = { type: "log", level: "warn", message: `bumped into ${hit.object} while backing up` };
-  return { session: { ...idle, backing: { remainingMs, failures, retry: true } }, effects: [log] };
+  const retryAt = now + Math.min(BACKING_RETRY_MAX_MS, BACKING_RETRY_MS * 2 ** (failures - 1));
+  return { session: { ...idle, backing: { remainingMs, failures, retryAt } }, effects: [log] };
 }
 
 /**
@@ -104,9 +122,11 @@ export function onRobotEvent(session: Session, event: RobotEvent, now: number): 
   if (event.type === "moveDone") return moveDone(session, move, now);
   if (move.move === "w") return bumped(session, event, move, now);
   if (move.move === "s") return blockedBacking(session, event, move, now);
-  // turns happen in place and are never interrupted (2018: rotations cannot be stopped): wait for moveDone
+  // turns happen in place and are never interrupted (2018: rotations cannot be stopped): wait for moveDone.
+  // Nothing fixed can touch a robot turning in place: the object moves.
+  const learnt = session.strategy.rechecks.sawMove(session.map, session.memory.ledger, event.object);
   return {
-    session,
+    session: { ...session, map: learnt.map, memory: { ...session.memory, ledger: learnt.ledger } },
     effects: [
       { type: "log", level: "warn", message: `${event.object} touched the robot while it was turning` },
     ],

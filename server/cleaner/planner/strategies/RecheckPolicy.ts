@@ -1,44 +1,178 @@
-import type { Cell } from "../../../../shared/tiles.js";
+import { FACINGS, type Cell, type Facing } from "../../../../shared/tiles.js";
 import type { ObstacleLedger } from "../ObstacleLedger.js";
 import type { TileMap } from "../TileMap.js";
 
+const ZERO = "0".charCodeAt(0);
+const CLEAN = "1".charCodeAt(0);
+const OBSTACLE = "x".charCodeAt(0);
 /**
- * How suspected obstacles are re-checked (R-AvoidMobile). A bumped tile becomes t; when the robot has
- * nothing better to do, t tiles become p and the robot tries them again. A tile whose recheck fails gets
- * another chance until it has failed `maxRechecks` rechecks, then it is x for good. `backoffMs` spaces the
- * rechecks of one tile: after its n-th bump it waits backoffMs × 2^(n-1) before it is tried again, giving a
- * cat time to walk away. 2018 is `maxRechecks` 1, `backoffMs` 0 (report §2.2.1: a p that fails is x).
+ * Two bumps of one tile from one heading whose elapsed times differ by more than this met the obstacle's
+ * edge at different places: it moved. More than the simulator's 10 ms physics step, far less than the
+ * 0.1 tile (50 ms) a slow cat walks in a second.
+ */
+const SAME_EDGE_MS = 15;
+/**
+ * A tile a moving object keeps blocking gets this many times maxRechecks rechecks before it is given up:
+ * the object is known to leave, the tile is floor, and a ball rolling to and fro is there half the time.
+ */
+const MOVING_PATIENCE = 2;
+/** the k-th of n rechecks of an object not known to move comes at fixedAfterMs × (k/n)^SPREAD */
+const SPREAD = 1.5;
+
+export interface RecheckOptions {
+  /**
+   * Learn per object (the collision names it), not only per tile (null, the default: every tile on its
+   * own, as in 2018). An object that stays where it was met is fixed once a tile of it has been re-checked
+   * over this many ms: twice when every bump there stopped the robot on the tile border (a box on the
+   * grid), else `maxRechecks` times (an off-grid box, or a ball that happens to be back each time), at
+   * growing intervals, the last one this long after it was met. Then all its t and p tiles become x at
+   * once and it is not re-checked again: one round of rechecks per object, not per tile. Long enough for a
+   * slow cat to walk on and a bag to be picked up. An object seen to move (a tile of it found free, bumps
+   * no fixed box can span, its edge met elsewhere from the same side, a touch where nothing fixed can)
+   * keeps per-tile rechecks with back-off, MOVING_PATIENCE × `maxRechecks` of them; a tile it still blocks
+   * after them is given up for the run but stays t, never x (it is floor).
+   */
+  fixedAfterMs?: number | null;
+  /**
+   * With objects: a fixed box covers every tile between the tiles where it was bumped, so the unknown
+   * ones among them are its suspects at once, no bump needed (default true).
+   */
+  fillBoxes?: boolean;
+}
+
+/** What the robot reports about a collision. */
+export interface Hit {
+  /** the name of what it hit */
+  object?: string | null;
+  /** how far into the forward move it came (0: before the robot moved at all) */
+  elapsedMs?: number | null;
+  /** the robot's heading */
+  facing?: Facing | null;
+}
+
+/** The map and ledger after something the policy learnt. */
+export interface Learnt {
+  map: TileMap;
+  ledger: ObstacleLedger;
+}
+
+/**
+ * How suspected obstacles are re-checked (R-AvoidMobile). A bumped tile becomes t; when its back-off is
+ * over it becomes p and the robot may try it again. A tile whose recheck fails gets another chance until it
+ * has failed `maxRechecks` rechecks, then it is x for good. `backoffMs` spaces the rechecks of one tile:
+ * after its n-th failed recheck it waits backoffMs × 2^n before it is tried again, giving a cat time to walk
+ * away. 2018 is `maxRechecks` 1, `backoffMs` 0, no `fixedAfterMs` (report §2.2.1: a p that fails is x).
  */
 export class RecheckPolicy {
+  readonly fixedAfterMs: number | null;
+  readonly fillBoxes: boolean;
+
   constructor(
     readonly maxRechecks: number,
     readonly backoffMs: number,
+    options: RecheckOptions = {},
   ) {
     if (!Number.isInteger(maxRechecks) || maxRechecks < 1 || maxRechecks > 100)
       throw new RangeError(`maxRechecks must be an integer from 1 to 100, got ${maxRechecks}`);
     if (!(backoffMs >= 0) || !Number.isFinite(backoffMs))
       throw new RangeError(`the recheck back-off must be a finite number of ms >= 0, got ${backoffMs}`);
+    const fixedAfterMs = options.fixedAfterMs ?? null;
+    if (fixedAfterMs !== null && (!(fixedAfterMs >= 0) || !Number.isFinite(fixedAfterMs)))
+      throw new RangeError(`fixedAfterMs must be a finite number of ms >= 0, got ${fixedAfterMs}`);
+    this.fixedAfterMs = fixedAfterMs;
+    this.fillBoxes = options.fillBoxes ?? true;
   }
 
-  /** The robot bumped into `cell` (the tile ahead of a forward move). */
-  bump(
-    map: TileMap,
-    ledger: ObstacleLedger,
-    cell: Cell,
-    now: number,
-  ): { map: TileMap; ledger: ObstacleLedger } {
+  /** Whether objects are learnt about (else every tile on its own). */
+  get byObject(): boolean {
+    return this.fixedAfterMs !== null;
+  }
+
+  /**
+   * The robot bumped into `cell` (the tile ahead of a forward move): into `hit.object` when the collision
+   * names it, `hit.elapsedMs` into the move (0: it did not get going; null: unknown), heading `hit.facing`.
+   */
+  bump(map: TileMap, ledger: ObstacleLedger, cell: Cell, now: number, hit: Hit = {}): Learnt {
     const index = map.index(cell);
     const wasRecheck = map.get(cell) === "p";
-    const next = ledger.record(index, wasRecheck, now);
-    const chancesLeft = wasRecheck && next.failedRechecks(index) < this.maxRechecks;
-    // obstacle(): 0 and 1 become t, p becomes x; suspect(): p goes back to t for another recheck later
-    return { map: chancesLeft ? map.suspect(cell) : map.obstacle(cell), ledger: next };
+    const named = this.byObject ? (hit.object ?? null) : null;
+    const elapsedMs = hit.elapsedMs ?? null;
+    const facing = hit.facing === undefined || hit.facing === null ? null : FACINGS.indexOf(hit.facing);
+    const next = ledger.record(index, wasRecheck, now, named, {
+      aligned: elapsedMs === 0,
+      elapsedMs,
+      facing,
+    });
+    const o = next.objectIndexAt(index);
+    const known = next.objects[o];
+    if (known === undefined) {
+      // every tile on its own. obstacle(): 0 and 1 become t, p becomes x; suspect(): p back to t
+      const chancesLeft = wasRecheck && next.failedRechecks(index) < this.maxRechecks;
+      return { map: chancesLeft ? map.suspect(cell) : map.obstacle(cell), ledger: next };
+    }
+    // met again from the same side, its edge is somewhere else: it moved
+    const before = ledger.lastHit(index);
+    const shifted =
+      ledger.objectIndexAt(index) === o &&
+      elapsedMs !== null &&
+      facing !== null &&
+      before.facing === facing &&
+      Math.abs(before.elapsedMs - elapsedMs) > SAME_EDGE_MS;
+    if (!known.moving && (shifted || !this.spansOneBox(map, next, o))) {
+      const moved = this.moved({ map, ledger: next }, o);
+      return { map: moved.map.suspect(cell), ledger: moved.ledger };
+    }
+    if (known.fixed) return this.fillBox({ map: map.confirm(cell), ledger: next }, o, now);
+    const sameStory = wasRecheck && ledger.objectIndexAt(index) === o && !ledger.inferred(index);
+    if (!known.moving && sameStory) {
+      // still there: fixed after its last recheck (the time is up), else another one later
+      const timeUp = now - ledger.firstBumpAt(index) >= (this.fixedAfterMs ?? 0);
+      if (timeUp && next.failedRechecks(index) >= this.rechecksToFix(next, index))
+        return this.fixed({ map: map.confirm(cell), ledger: next }, o);
+      return { map: map.suspect(cell), ledger: next };
+    }
+    // a moving object's tile is floor: even given up after its rechecks it stays t (never saved as x)
+    if (known.moving || wasRecheck) return { map: map.suspect(cell), ledger: next };
+    return this.fillBox({ map: map.suspect(cell), ledger: next }, o, now);
+  }
+
+  /**
+   * What the robot standing on `cell` tells: an object whose bumps span a box around this tile is no fixed
+   * box (every tile of a fixed box is blocked). Called after every move; one look per known object.
+   */
+  observe(map: TileMap, ledger: ObstacleLedger, cell: Cell): Learnt {
+    let out: Learnt = { map, ledger };
+    if (!this.byObject) return out;
+    ledger.objects.forEach((obj, o) => {
+      const b = obj.box;
+      if (obj.moving || !b) return;
+      if (cell.col >= b.minCol && cell.col <= b.maxCol && cell.row >= b.minRow && cell.row <= b.maxRow)
+        out = this.moved(out, o);
+    });
+    return out;
+  }
+
+  /** `name` touched the robot where nothing fixed can (during a turn, from behind): it moves. */
+  sawMove(map: TileMap, ledger: ObstacleLedger, name: string): Learnt {
+    if (!this.byObject) return { map, ledger };
+    const next = ledger.sawMove(name);
+    return this.moved({ map, ledger: next }, next.objectIndex(name));
   }
 
   /** When the tile at `index` may be re-checked again. */
   dueAt(ledger: ObstacleLedger, index: number): number {
-    const bumps = ledger.bumps(index);
-    return bumps === 0 ? -Infinity : ledger.lastBumpAt(index) + this.backoffMs * 2 ** (bumps - 1);
+    if (ledger.bumps(index) === 0) return -Infinity;
+    const byBackoff = ledger.lastBumpAt(index) + this.backoffMs * 2 ** ledger.failedRechecks(index);
+    const obj = ledger.objectAtTile(index);
+    if (!this.byObject || obj === null) return byBackoff;
+    // a moving object kept blocking it through all its rechecks: given up for this run
+    if (obj.moving)
+      return ledger.failedRechecks(index) >= this.maxRechecks * MOVING_PATIENCE ? Infinity : byBackoff;
+    // not known to move: its rechecks spread over fixedAfterMs from when it was met, at uneven intervals
+    // (growing), so that a ball rolling to and fro is not found back each time by chance
+    const n = this.rechecksToFix(ledger, index);
+    const k = Math.min(n, ledger.failedRechecks(index) + 1);
+    return Math.max(byBackoff, ledger.firstBumpAt(index) + (this.fixedAfterMs ?? 0) * (k / n) ** SPREAD);
   }
 
   /**
@@ -55,9 +189,73 @@ export class RecheckPolicy {
     const out = map.recheckWhere((i) => {
       const due = this.dueAt(ledger, i);
       if (due <= now) rechecked++;
-      else nextDue = nextDue === null ? due : Math.min(nextDue, due);
+      else if (due < Infinity) nextDue = nextDue === null ? due : Math.min(nextDue, due);
       return due <= now;
     });
     return { map: out, rechecked, nextDue };
+  }
+
+  /** How many failed rechecks of tile `index` make its object fixed: 2 on the grid, else maxRechecks. */
+  private rechecksToFix(ledger: ObstacleLedger, index: number): number {
+    return ledger.aligned(index) ? Math.min(2, this.maxRechecks) : this.maxRechecks;
+  }
+
+  /** `object` is fixed: every tile put down to it is x. */
+  private fixed(from: Learnt, object: number): Learnt {
+    const ledger = from.ledger.withObject(object, { fixed: true });
+    let map = from.map;
+    for (const i of ledger.tilesOf(object)) map = map.confirm(map.cellAt(i));
+    return { map, ledger };
+  }
+
+  /**
+   * A fixed box covers every tile between the tiles where it was bumped: the unknown ones are put down to
+   * the same object without a bump (x when it is fixed, else suspects that share its fate).
+   */
+  private fillBox(from: Learnt, object: number, now: number): Learnt {
+    const obj = from.ledger.objects[object];
+    const box = obj?.box;
+    if (!this.fillBoxes || !obj || !box || obj.moving) return from;
+    let { map, ledger } = from;
+    const { cols, cells } = map;
+    for (let row = box.minRow; row <= box.maxRow; row++)
+      for (let col = box.minCol; col <= box.maxCol; col++) {
+        const i = row * cols + col;
+        if (cells.charCodeAt(i) !== ZERO) continue;
+        ledger = ledger.record(i, false, now, obj.name, { inferred: true });
+        map = obj.fixed ? map.confirm({ col, row }) : map.suspect({ col, row });
+      }
+    return { map, ledger };
+  }
+
+  /**
+   * Tiles where `object` was bumped that one fixed box cannot cover: the smallest box around them holds a
+   * tile the robot has cleaned (so the object was not there at some time).
+   */
+  private spansOneBox(map: TileMap, ledger: ObstacleLedger, object: number): boolean {
+    const box = ledger.objects[object]?.box;
+    if (!box) return true;
+    const { cols, cells } = map;
+    for (let row = box.minRow; row <= box.maxRow; row++)
+      for (let col = box.minCol; col <= box.maxCol; col++)
+        if (cells.charCodeAt(row * cols + col) === CLEAN) return false;
+    return true;
+  }
+
+  /**
+   * `object` moves: never fixed; its inferred tiles are unknown again, and its x tiles are suspects again
+   * (re-checked while they have rechecks left; a moving object's tile is never an obstacle for good).
+   */
+  private moved(from: Learnt, object: number): Learnt {
+    let ledger = from.ledger.withObject(object, { moving: true, fixed: false });
+    let map = from.map;
+    for (const i of ledger.tilesOf(object)) {
+      const c = map.cellAt(i);
+      if (ledger.inferred(i)) {
+        ledger = ledger.forget(i);
+        map = map.unknown(c);
+      } else if (map.cells.charCodeAt(i) === OBSTACLE) map = map.unconfirm(c);
+    }
+    return { map, ledger };
   }
 }

@@ -1,9 +1,16 @@
-import { FACING_DELTA } from "../../../../shared/tiles.js";
+import type { RoomInfo } from "../../../../shared/scene.js";
+import { FACING_DELTA, FACINGS } from "../../../../shared/tiles.js";
 import { plan } from "../astar.js";
 import { nearest } from "../nearest.js";
 import { DEFAULT_COSTS, type MoveCosts } from "../Path.js";
 import { reachable } from "../reachable.js";
-import type { GoalStrategy, StrategyDecision, StrategyInput, StrategyOutcome } from "./GoalStrategy.js";
+import type {
+  EndOutcome,
+  GoalStrategy,
+  StrategyDecision,
+  StrategyInput,
+  StrategyOutcome,
+} from "./GoalStrategy.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
 
@@ -12,87 +19,156 @@ export interface DefaultStrategyOptions {
   costs?: MoveCosts;
   /** failed rechecks a tile may have before it is x for good (default 3) */
   maxRechecks?: number;
-  /** wait before a bumped tile is re-checked, doubled at each further bump (default 1000 ms) */
+  /** wait before a bumped tile is re-checked, doubled at each failed recheck (default 1000 ms) */
   recheckBackoffMs?: number;
+  /** RecheckOptions.fixedAfterMs: how long an object must stay to count as fixed (default 20 s) */
+  fixedAfterMs?: number;
   /** extra cost per uncleaned neighbour of a goal: the edge of the uncleaned area first (default 0.5) */
   edgePenalty?: number;
-  /** extra cost of a recheck goal over a 0 goal: other work first (default 4) */
+  /** extra cost per lane a goal lies beyond the first lane with an uncleaned tile (default 1) */
+  lanePenalty?: number;
+  /** extra cost of arriving at a goal across the lanes, not along them (default 1) */
+  crossPenalty?: number;
+  /** extra cost of a recheck goal over a 0 goal: cleaning first, unless the recheck is close (default 1) */
   recheckPenalty?: number;
-  /**
-   * extra cost of a recheck goal per tile it lies nearer the end-point than END_HORIZON tiles, so that the
-   * rechecks end near it (default 0.5)
-   */
-  towardEnd?: number;
 }
 
 const ZERO = "0".charCodeAt(0);
 const CLEAN = "1".charCodeAt(0);
 const SUSPECT = "p".charCodeAt(0);
-/** Rechecks within this many tiles of the end-point come last. Bounded, so a search never runs far past
- * the nearest goal: every score is within recheckPenalty + towardEnd × END_HORIZON of its path cost. */
-const END_HORIZON = 16;
+
+/** The turns from heading `from` to heading `to` (0..3 for n e s w): 0, 1 or 2. */
+function turnsBetween(from: number, to: number): number {
+  const d = (to - from + 4) % 4;
+  return d === 0 ? 0 : d === 2 ? 2 : 1;
+}
+
+export interface Lanes {
+  /** "col": lanes along the columns (the robot drives n/s), "row": along the rows */
+  axis: "col" | "row";
+  /** +1: the sweep goes from lane 0 toward the last lane; -1: the other way */
+  sweep: 1 | -1;
+}
 
 /**
- * Our strategy, measured against the seed in tests/unit/server/cleaner/session/strategyMoves.test.ts.
- * 1. Straight on while the tile ahead is 0: lanes, and no search at all for most moves.
- * 2. Else the cheapest goal by path cost, turns included (one Dijkstra): a 0 tile reachable through known
- *    free tiles, never one the known map encloses, preferring tiles on the edge of the uncleaned area so
- *    that no stray tile is left behind (in an empty room the lanes wind inward, a spiral); or a p tile
- *    being re-checked, at a small extra cost so that cleaning comes first, far ones from the end-point
- *    first so that the last recheck leaves the robot near it.
- * 3. A bumped tile (t) becomes p again once its back-off is over. When no 0 is left and the robot faces a
- *    t tile, it waits for that back-off where it stands and tries again: a recheck then costs one move,
- *    not a trip back (waiting costs time, not moves). A tile whose last recheck fails is x for good.
- * 4. Nothing left: done, unless suspected tiles are still backing off (wait for the first of them).
+ * The lane axis that sweeps the empty room the cheapest, start to end-point: lanes along the columns
+ * ("col", the robot drives n/s) or along the rows ("row"). The sweep starts in the robot's lane toward the
+ * lane's far end and moves lane by lane away from the robot; a lane change is two turns and a step; then
+ * the way from the last lane's end to the end-point. On a tie, columns (2018's order).
+ */
+export function laneAxis(room: RoomInfo): Lanes {
+  const { cols, rows, robot, end } = room;
+  const facing = FACINGS.indexOf(robot.facing);
+  const sweepOf = (axis: Lanes["axis"]): 1 | -1 =>
+    (axis === "col" ? robot.col < cols / 2 : robot.row < rows / 2) ? 1 : -1;
+  const cost = (axis: Lanes["axis"]): number => {
+    const lanes = axis === "col" ? cols : rows;
+    const length = axis === "col" ? rows : cols;
+    const across = axis === "col" ? robot.col : robot.row;
+    const along = axis === "col" ? robot.row : robot.col;
+    // headings along the lane: toward its far end first (s or e), or back (n or w)
+    const forth = axis === "col" ? 2 : 1;
+    const back = axis === "col" ? 0 : 3;
+    const first = along < length / 2 ? forth : back;
+    const lastLane = sweepOf(axis) > 0 ? lanes - 1 : 0;
+    const swept = Math.abs(lastLane - across) + 1;
+    const lastHeading = swept % 2 === 1 ? first : first === forth ? back : forth;
+    const lastAlong = lastHeading === forth ? length - 1 : 0;
+    const endAlong = axis === "col" ? end.row : end.col;
+    const endAcross = axis === "col" ? end.col : end.row;
+    const goBack = Math.abs(lastAlong - endAlong);
+    const sideways = Math.abs(lastLane - endAcross);
+    // back along the last lane: turn round; then sideways: one more turn
+    const backTurns = (goBack > 0 ? 2 : 0) + (sideways > 0 ? 1 : 0);
+    return (
+      turnsBetween(facing, first) + swept * (length - 1) + (swept - 1) * 3 + goBack + sideways + backTurns
+    );
+  };
+  const axis = cost("row") < cost("col") ? "row" : "col";
+  return { axis, sweep: sweepOf(axis) };
+}
+
+/**
+ * Our strategy, measured against the 2018 seed in tests/unit/server/cleaner/session/strategyMoves.test.ts
+ * and on generated rooms in tests/unit/server/cleaner/session/generatedRooms.test.ts.
+ * 1. Lanes (boustrophedon) along the axis that sweeps the empty room the cheapest from the start to the
+ *    end-point (laneAxis): straight on along a lane while the tile ahead is 0, with no search at all.
+ * 2. Else the cheapest goal by path cost, turns included (one Dijkstra), plus penalties: per lane beyond
+ *    the first lane that still has a 0 (the sweep goes lane by lane, so it ends at the far side, near the
+ *    end-point), for arriving across the lanes, and per uncleaned neighbour (no stray tile left behind). A
+ *    goal is a 0 reachable through known free tiles (never one the known map encloses, nor one behind
+ *    suspects), or a p being re-checked, dearer than cleaning unless it is close.
+ * 3. Obstacles are learnt per object (RecheckPolicy, fixedAfterMs): facing a suspect of an object it has
+ *    just met, the robot waits where it stands until the object's recheck is due and tries again, so a table
+ *    costs one extra bump and no trip back, and a ball that rolled away is found gone; facing a due suspect,
+ *    it re-checks it at once. An object found fixed makes all its tiles x (and the tiles between, which are
+ *    then never bumped); one seen to move keeps per-tile rechecks with back-off.
+ * 4. Nothing left: done, unless suspected tiles are still backing off (wait for the first of them), or only
+ *    suspects are left and one is ahead (wait for it where the robot stands: a move saved).
  */
 export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrategy {
   const costs = options.costs ?? { ...DEFAULT_COSTS, suspect: 2 };
-  const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000);
+  const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000, {
+    fixedAfterMs: options.fixedAfterMs ?? 20_000,
+  });
   const edgePenalty = options.edgePenalty ?? 0.5;
-  const recheckPenalty = options.recheckPenalty ?? 4;
-  const towardEnd = options.towardEnd ?? 0.5;
+  const lanePenalty = options.lanePenalty ?? 1;
+  const crossPenalty = options.crossPenalty ?? 1;
+  const recheckPenalty = options.recheckPenalty ?? 1;
   return {
     name: "default",
     costs,
     rechecks,
     next(input: StrategyInput): StrategyOutcome {
-      const { pose, memory, now } = input;
-      const { map, nextDue } = rechecks.recheckDue(input.map, memory.ledger, now);
+      const { pose, now } = input;
+      const seen = rechecks.observe(input.map, input.memory.ledger, pose);
+      const memory = { ...input.memory, ledger: seen.ledger };
+      const { map, nextDue } = rechecks.recheckDue(seen.map, memory.ledger, now);
       const out = (decision: StrategyDecision): StrategyOutcome => ({ map, memory, decision });
-      const { cols, cells } = map;
+      const { cols, rows, cells } = map;
+      const { axis, sweep } = laneAxis(input.room);
+      const vertical = axis === "col";
       const { dc, dr } = FACING_DELTA[pose.facing];
       const ahead = { col: pose.col + dc, row: pose.row + dr };
       const aheadState = map.contains(ahead) ? map.get(ahead) : null;
-      if (aheadState === "0") {
+      const alongLane = vertical === (pose.facing === "n" || pose.facing === "s");
+      if ((aheadState === "0" && alongLane) || aheadState === "p") {
+        // on along the lane, or re-check the due suspect ahead now: one move, no trip back later
         const path = { moves: ["w" as const], poses: [{ ...pose, ...ahead }], cost: costs.forward };
         return out({ kind: "goal", goal: ahead, path });
       }
+      if (aheadState === "t") {
+        const obj = memory.ledger.objectAtTile(map.index(ahead));
+        // an object just met: wait here for its recheck rather than come back for it
+        if (obj && !obj.moving && !obj.fixed)
+          return out({ kind: "wait", until: rechecks.dueAt(memory.ledger, map.index(ahead)) });
+      }
       // a 0 behind suspected tiles is not known to be reachable: it waits for their rechecks
       const known = reachable(map, pose, (code) => code === ZERO || code === CLEAN);
-      let zeros = 0;
-      for (let i = cells.indexOf("0"); i >= 0 && zeros === 0; i = cells.indexOf("0", i + 1))
-        zeros += known[i] ?? 0;
-      if (zeros === 0 && aheadState === "t")
-        return out({ kind: "wait", until: rechecks.dueAt(memory.ledger, map.index(ahead)) });
-      const { end } = input.room;
+      // the first lane in the sweep's order that still has a reachable 0
+      let firstLane = Infinity;
+      for (let i = cells.indexOf("0"); i >= 0; i = cells.indexOf("0", i + 1))
+        if (known[i] === 1) firstLane = Math.min(firstLane, sweep * (vertical ? i % cols : (i / cols) | 0));
+      const aheadDue = aheadState === "t" ? rechecks.dueAt(memory.ledger, map.index(ahead)) : Infinity;
+      if (firstLane === Infinity && aheadDue < Infinity) return out({ kind: "wait", until: aheadDue });
+
       const path = nearest(
         map,
         pose,
-        (i, g) => {
+        (i, g, f) => {
           const code = cells.charCodeAt(i);
+          if (code === SUSPECT) return g + recheckPenalty;
+          if (code !== ZERO || known[i] !== 1) return Infinity;
           const col = i % cols;
           const row = (i / cols) | 0;
-          if (code === SUSPECT) {
-            const toEnd = Math.abs(col - end.col) + Math.abs(row - end.row);
-            return g + recheckPenalty + towardEnd * Math.max(0, END_HORIZON - toEnd);
-          }
-          if (code !== ZERO || known[i] !== 1) return Infinity;
           let open = 0;
           if (col > 0 && cells.charCodeAt(i - 1) === ZERO) open++;
           if (col < cols - 1 && cells.charCodeAt(i + 1) === ZERO) open++;
-          if (cells.charCodeAt(i - cols) === ZERO) open++;
-          if (cells.charCodeAt(i + cols) === ZERO) open++;
-          return g + edgePenalty * open;
+          if (row > 0 && cells.charCodeAt(i - cols) === ZERO) open++;
+          if (row < rows - 1 && cells.charCodeAt(i + cols) === ZERO) open++;
+          const lane = sweep * (vertical ? col : row);
+          const across = vertical !== (f === 0 || f === 2);
+          return g + edgePenalty * open + lanePenalty * (lane - firstLane) + (across ? crossPenalty : 0);
         },
         costs,
       );
@@ -100,9 +176,13 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       if (path && last) return out({ kind: "goal", goal: { col: last.col, row: last.row }, path });
       return out(nextDue === null ? { kind: "done" } : { kind: "wait", until: nextDue });
     },
-    toEnd(input: StrategyInput) {
-      const out = routeToEnd(rechecks, input, (map, from, goal) => plan(map, from, goal, costs));
-      return { ...out, memory: input.memory };
+    toEnd(input: StrategyInput): EndOutcome {
+      const seen = rechecks.observe(input.map, input.memory.ledger, input.pose);
+      const memory = { ...input.memory, ledger: seen.ledger };
+      const out = routeToEnd(rechecks, { ...input, map: seen.map, memory }, (map, from, goal) =>
+        plan(map, from, goal, costs),
+      );
+      return { ...out, memory };
     },
   };
 }

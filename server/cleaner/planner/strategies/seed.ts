@@ -16,6 +16,7 @@ import { restAfterFirst, routeFrom } from "./route.js";
 import { routeToEnd } from "./routeToEnd.js";
 
 const ZERO = "0".charCodeAt(0);
+const SUSPECT = "p".charCodeAt(0);
 
 /**
  * establishGoal/1 with findMove/4's backtracking: the first 0 in the order 2018's loadStatus created the
@@ -31,10 +32,19 @@ function establishGoal(map: TileMap, from: Cell, ledger: ObstacleLedger): Cell |
       const i = row * cols + col;
       if (reach[i] === 1 && cells.charCodeAt(i) === ZERO) return { col, row };
     }
-  let best = -1;
-  for (let i = cells.indexOf("p"); i >= 0; i = cells.indexOf("p", i + 1))
-    if (reach[i] === 1 && (best < 0 || ledger.lastBumpAt(i) < ledger.lastBumpAt(best))) best = i;
-  return best < 0 ? null : map.cellAt(best);
+  let best: Cell | null = null;
+  let bestAt = Infinity;
+  for (let col = 0; col < cols; col++)
+    for (let row = 0; row < rows; row++) {
+      const i = row * cols + col;
+      const at = ledger.lastBumpAt(i);
+      // the p bumped first (then creation order, for p tiles with no bump on record)
+      if (reach[i] === 1 && cells.charCodeAt(i) === SUSPECT && (best === null || at < bestAt)) {
+        best = { col, row };
+        bestAt = at;
+      }
+    }
+  return best;
 }
 
 /**
@@ -94,4 +104,3 @@ export const seedStrategy: GoalStrategy = {
     return { map: out.map, memory: { ...memory, route: next }, decision: d };
   },
 };
-

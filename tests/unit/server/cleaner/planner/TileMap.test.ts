@@ -24,6 +24,24 @@ describe("TileMap", () => {
     expect(map.get(cell)).toBe(s); // never changed in place
   });
 
+  // our object learning: confirm (a fixed object), unconfirm (its x turned out a moving one's), unknown
+  // (an inferred tile of a box that moved)
+  const learnt: Array<[TileState, TileState, TileState, TileState]> = [
+    // state, confirm, unconfirm, unknown
+    ["0", "x", "0", "0"],
+    ["1", "x", "1", "1"],
+    ["t", "x", "t", "0"],
+    ["p", "x", "p", "0"],
+    ["x", "x", "t", "0"],
+  ];
+  it.each(learnt)("%s: confirm → %s, unconfirm → %s, unknown → %s", (s, c, u, n) => {
+    const map = one(s);
+    expect(map.confirm(cell).get(cell)).toBe(c);
+    expect(map.unconfirm(cell).get(cell)).toBe(u);
+    expect(map.unknown(cell).get(cell)).toBe(n);
+    expect(map.get(cell)).toBe(s);
+  });
+
   it("rechecks every t at once, or those a predicate picks, leaving the other tiles alone", () => {
     const map = TileMap.fromRows(["t0t", "x1t"]);
     expect(map.recheckAll().toRows()).toEqual(["p0p", "x1p"]);

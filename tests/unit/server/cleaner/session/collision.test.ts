@@ -5,6 +5,9 @@ import { step } from "../../../../../server/cleaner/session/step.js";
 import { cleaning, ev, feed, movesOf } from "./fixtures.js";
 
 /** START at 100: the robot at (0,0) facing s sends move 0, w into (0,1). */
+/** A tick at `t`, with fresh thermometer and clock readings (a long wait must not look like a silent sensor). */
+const tickAt = (s: Session, t: number) =>
+  feed(s, [ev.temperature(20, t), ev.clock("10:00:00", t), ev.tick(t)]);
 const bumped = (elapsedMs?: number): Session => step(cleaning(), ev.hit(0, 300, elapsedMs)).session;
 
 describe("collisions", () => {
@@ -26,41 +29,77 @@ describe("collisions", () => {
     expect(movesOf(step(cleaning(), ev.hit(0, 420)).effects)).toEqual([{ move: "s", ms: 320, seq: 1 }]);
   });
 
-  it("skip backing up when the move did not get going, and plan on at once", () => {
+  it("skip backing up when the move did not get going", () => {
     const out = step(cleaning(), ev.hit(0, 300, 0));
-    const [move] = movesOf(out.effects);
-    expect(move).toMatchObject({ seq: 1 });
-    expect(move!.move).not.toBe("s");
+    expect(movesOf(out.effects)).toEqual([]);
     expect(out.session.backing).toBeNull();
+    expect(out.session.inFlight).toBeNull();
   });
 
-  it("plan on once the backing is done", () => {
-    const out = step(bumped(200), ev.done(1, 600));
-    expect(out.session.backing).toBeNull();
-    expect(movesOf(out.effects)).toHaveLength(1);
-    expect(movesOf(out.effects)[0]!.move).not.toBe("s");
+  it("wait where the robot stands for the recheck of an object just met, then try it again", () => {
+    // a table on the tile grid (the bump came before the robot moved): rechecked twice over 20 s, the
+    // first time after 20 s × (1/2)^1.5 = 7.07 s
+    const first = step(cleaning(), ev.hit(0, 300, 0));
+    expect(first.session.waitUntil).toBeCloseTo(300 + 7071.07, 1);
+    expect(tickAt(first.session, 7250).all).toEqual([]);
+    const retry = tickAt(first.session, 7500);
+    expect(movesOf(retry.all)).toEqual([{ move: "w", ms: 500, seq: 1 }]);
+    expect(retry.session.map.get({ col: 0, row: 1 })).toBe("p");
+    // still there: t again, and the last recheck, 20 s after the first bump, makes it x
+    const again = step(retry.session, ev.hit(1, 7510, 0));
+    expect(again.session.map.get({ col: 0, row: 1 })).toBe("t");
+    expect(again.session.waitUntil).toBe(20_300);
+    const last = step(tickAt(again.session, 20_300).session, ev.hit(2, 20_310, 0));
+    expect(last.session.map.get({ col: 0, row: 1 })).toBe("x");
+    expect(last.session.memory.ledger.objects).toEqual([
+      { name: "table", moving: false, fixed: true, box: { minCol: 0, maxCol: 0, minRow: 1, maxRow: 1 } },
+    ]);
+    expect(movesOf(last.effects)).toHaveLength(1);
   });
 
-  it("while backing up: wait a tick, then back up the rest; lost after 5 tries", () => {
+  it("plan on once the backing is done (a ball that has rolled away is found gone)", () => {
+    const backed = step(bumped(200), ev.done(1, 600));
+    expect(backed.session.backing).toBeNull();
+    // the object was just met: wait for its recheck (off the grid: three over 20 s, the first at 3.85 s)
+    expect(movesOf(backed.effects)).toEqual([]);
+    const due = 300 + 20_000 * (1 / 3) ** 1.5;
+    expect(backed.session.waitUntil).toBeCloseTo(due, 6);
+    const retry = tickAt(backed.session, Math.ceil(due));
+    expect(movesOf(retry.all)).toEqual([{ move: "w", ms: 500, seq: 2 }]);
+    // the tile is free now: the object moved, the tile is clean
+    const through = step(retry.session, ev.done(2, Math.ceil(due) + 500));
+    expect(through.session.map.get({ col: 0, row: 1 })).toBe("1");
+    expect(through.session.memory.ledger.objects[0]).toMatchObject({ name: "table", moving: true });
+  });
+
+  it("while backing up: wait longer after each blocked try (at most 4 s); lost after 16 tries", () => {
     let s = bumped(200);
     const first = step(s, ev.hit(1, 380, 80, "cat"));
     expect(first.effects).toEqual([
       { type: "log", level: "warn", message: "bumped into cat while backing up" },
     ]);
-    expect(first.session.backing).toEqual({ remainingMs: 120, failures: 1, retry: true });
-    const retry = step(first.session, ev.tick(500));
+    expect(first.session.backing).toEqual({ remainingMs: 120, failures: 1, retryAt: 630 });
+    // something came after the robot, where it had just been: it moves
+    expect(first.session.memory.ledger.objects.find((o) => o.name === "cat")?.moving).toBe(true);
+    expect(step(first.session, ev.tick(500)).effects).toEqual([]);
+    const retry = step(first.session, ev.tick(750));
     expect(movesOf(retry.effects)).toEqual([{ move: "s", ms: 120, seq: 2 }]);
     s = retry.session;
-    for (let k = 2; k <= 4; k++) {
-      s = step(s, ev.hit(s.inFlight!.seq, 600 + k, 10, "cat")).session;
+    let t = 1000;
+    for (let k = 2; k <= 15; k++) {
+      s = step(s, ev.hit(s.inFlight!.seq, t, 5, "cat")).session;
       expect(s.backing?.failures).toBe(k);
-      s = step(s, ev.tick(700 + k)).session;
+      expect(s.backing?.retryAt).toBe(t + Math.min(4000, 250 * 2 ** (k - 1)));
+      t = s.backing!.retryAt!;
+      s = tickAt(s, t).session;
+      expect([s.phase, s.message, s.inFlight?.move]).toEqual(["cleaning", null, "s"]);
+      t += 10;
     }
-    const lost = step(s, ev.hit(s.inFlight!.seq, 900, 10, "cat"));
+    const lost = step(s, ev.hit(s.inFlight!.seq, t, 5, "cat"));
     expect([lost.session.phase, lost.session.reason, lost.session.message]).toEqual([
       "stopped",
       "robot-lost",
-      "the robot cannot back away: cat blocked it 5 times",
+      "the robot cannot back away: cat blocked it 16 times",
     ]);
   });
 
@@ -76,31 +115,78 @@ describe("collisions", () => {
     });
   });
 
-  it("during a turn are logged and the turn still counts when it ends", () => {
+  it("during a turn are logged, tell that the object moves, and the turn still counts when it ends", () => {
     const s = cleaning();
     const turning: Session = { ...s, inFlight: { seq: 0, move: "d", ms: 300, sentAt: 100 } };
     const touched = step(turning, ev.hit(0, 200, 0, "cat"));
-    expect(touched.session).toBe(turning);
     expect(touched.effects).toEqual([
       { type: "log", level: "warn", message: "cat touched the robot while it was turning" },
+    ]);
+    expect(touched.session.map).toBe(turning.map);
+    expect(touched.session.inFlight).toBe(turning.inFlight);
+    expect(touched.session.memory.ledger.objects).toEqual([
+      { name: "cat", moving: true, fixed: false, box: null },
     ]);
     expect(step(touched.session, ev.done(0, 400)).session.pose.facing).toBe("w");
   });
 
-  it("re-check a suspected tile and confirm it after its last chance (default: 3 rechecks)", () => {
-    let s = cleaning();
+  /** Bump the tile (0,1) at each time in `at`, re-checking it in between (its tile forced to p). */
+  const bumpAt = (at: number[], elapsedMs: number, object = "table", settings = {}): string[] => {
+    let s = cleaning(settings);
     const states: string[] = [];
     const tile = { col: 0, row: 1 };
-    for (let k = 0; k < 4; k++) {
-      s = {
-        ...s,
-        map: s.map.recheck(tile),
-        inFlight: { seq: s.nextSeq, move: "w", ms: 500, sentAt: 1000 * k },
-      };
-      s = feed(s, [ev.hit(s.nextSeq, 1000 * k + 1, 0)]).session;
+    for (const t of at) {
+      s = { ...s, map: s.map.recheck(tile), inFlight: { seq: s.nextSeq, move: "w", ms: 500, sentAt: t - 1 } };
+      s = feed(s, [ev.hit(s.nextSeq, t, elapsedMs, object)]).session;
       states.push(s.map.get(tile));
     }
-    expect(states).toEqual(["t", "t", "t", "x"]);
+    return states;
+  };
+
+  it.each([
+    ["on the grid: x after two rechecks spread over 20 s", [1000, 11_000, 21_000], 0, ["t", "t", "x"]],
+    ["off the grid: x after three", [1000, 8000, 14_000, 21_000], 120, ["t", "t", "t", "x"]],
+    [
+      "never x before 20 s, however often it is tried",
+      [1000, 2000, 3000, 4000, 5000],
+      0,
+      ["t", "t", "t", "t", "t"],
+    ],
+  ] as const)("re-check an object that stays: %s", (_name, at, elapsedMs, states) => {
+    expect(bumpAt([...at], elapsedMs)).toEqual(states);
+  });
+
+  it("give a tile up after 6 failed rechecks of an object that moves (twice maxRechecks), never marking it x", () => {
+    // from the same heading, the cat's edge is met at another place each time: it moves
+    const s = cleaning();
+    const tile = { col: 0, row: 1 };
+    let cur = s;
+    const states: string[] = [];
+    [
+      [1000, 100],
+      [9000, 300],
+      [12_000, 200],
+      [20_000, 400],
+      [30_000, 100],
+      [50_000, 300],
+      [90_000, 200],
+    ].forEach(([t, elapsed]) => {
+      cur = {
+        ...cur,
+        map: cur.map.recheck(tile),
+        inFlight: { seq: cur.nextSeq, move: "w", ms: 500, sentAt: t! - 1 },
+      };
+      cur = feed(cur, [ev.hit(cur.nextSeq, t!, elapsed, "cat")]).session;
+      states.push(cur.map.get(tile));
+    });
+    expect(states).toEqual(["t", "t", "t", "t", "t", "t", "t"]);
+    expect(cur.memory.ledger.objects[0]).toMatchObject({ name: "cat", moving: true });
+    expect(cur.memory.ledger.failedRechecks(cur.map.index(tile))).toBe(6);
+    expect(cur.strategy.rechecks.dueAt(cur.memory.ledger, cur.map.index(tile))).toBe(Infinity);
+  });
+
+  it("re-check a tile on its own with no object learning (the seed, 2018): x after its one recheck", () => {
+    expect(bumpAt([1000, 2000], 0, "table", { strategy: "seed" })).toEqual(["t", "x"]);
   });
 });
 

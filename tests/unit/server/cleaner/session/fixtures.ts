@@ -11,7 +11,8 @@ import type { SessionEvent } from "../../../../../server/cleaner/session/Session
 import { step } from "../../../../../server/cleaner/session/step.js";
 import { roomOf, SETTINGS } from "./scriptedRobot.js";
 
-export const ROOM: RoomInfo = roomOf(4, 3);
+/** 3 columns, 4 rows: lanes along the columns, so the first move from (0,0) facing s is w into (0,1) */
+export const ROOM: RoomInfo = roomOf(3, 4);
 
 export const cmd = (kind: "start" | "stop", id = "c1", user = "alice"): Cmd => ({ cmd: kind, id, user });
 

@@ -45,11 +45,11 @@ describe("a whole run with a scripted robot", () => {
   });
 
   it("stops with R-Obstacle when the end-point is walled in, and saves no map", () => {
-    // unreachable-end-6x6: two thin walls fence in the corner tile
+    // unreachable-end-6x6: two thin walls fence in the corner tile (in the scene both touch (4,4))
     const r = runScripted({
       room: roomOf(6, 6),
-      world: ["......", "......", "......", "......", "....ww", "....w."],
-      names: { w: "wall-a" },
+      world: ["......", "......", "......", "......", "....aa", "....b."],
+      names: { a: "wall-a", b: "wall-b" },
     });
     expect([r.session.phase, r.session.reason]).toEqual(["stopped", "obstacle"]);
     expect(r.session.message).toBe("the end-point (5,5) cannot be reached: obstacles block every way");
@@ -117,6 +117,21 @@ describe("the end of a run", () => {
     expect(out.session.phase).toBe("done");
     expect(typesOf(out.effects)).toEqual(["blinker", "saveMap", "log"]);
     expect(out.session.endedAt).toBe(900);
+  });
+
+  it("saves no map after a complete run when maps are off (useMap false: neither loaded nor saved)", () => {
+    const room = { ...roomOf(2, 1, "e"), end: { col: 1, row: 0 } };
+    const s = feed(createSession(room, { ...SETTINGS, useMap: false }), [
+      ev.connected(true, 0),
+      ev.sonar("sonar1", 0.5, 0),
+      ev.temperature(20, 0),
+      ev.clock("10:00:00", 0),
+      ev.start(100),
+      ev.done(0, 600),
+    ]).session;
+    const out = step(s, ev.sonar("sonar2", 0.5, 900));
+    expect(out.session.phase).toBe("done");
+    expect(typesOf(out.effects)).toEqual(["blinker", "log"]);
   });
 
   it("gives up when sonar2 never sees the robot", () => {

@@ -28,6 +28,8 @@ export interface ScriptOptions {
   /** replaces the strategy the settings name (to compare variants) */
   strategy?: GoalStrategy;
   bumpElapsedMs?: number;
+  /** how far into its move the robot gets before a mobile obstacle stops it (default: bumpElapsedMs) */
+  mobileElapsedMs?: number;
   /** give up after this many events (a runaway session fails the test instead of hanging it) */
   maxEvents?: number;
 }
@@ -40,6 +42,8 @@ export interface ScriptResult {
   saved: string[] | null;
   /** where the robot really is */
   truth: Pose;
+  /** ground truth: one string per row, 1 where the robot has really been */
+  visited: string[];
 }
 
 export const SETTINGS: CleanerSettings = { ...DEFAULT_CLEANER_SETTINGS };
@@ -65,16 +69,21 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
   if (opts.strategy) session = { ...session, strategy: opts.strategy };
   let now = 0;
   let truth: Pose = { ...room.robot };
+  const been = Array.from({ length: room.rows }, () => Array<string>(room.cols).fill("0"));
+  const enter = (c: Cell) => {
+    const row = been[c.row];
+    if (row && c.col >= 0 && c.col < row.length) row[c.col] = "1";
+  };
+  enter(truth);
   const effects: Effect[] = [];
   const moves: Move[] = [];
   let saved: string[] | null = null;
   /** the robot's answer to the move in flight, when it comes */
   const robotSide: { answer: { at: number; events: SessionEvent[] } | null } = { answer: null };
-  const blockedBy = (c: Cell, t: number): string | null => {
+  const fixedAt = (c: Cell): string | null => {
     if (c.col < 0 || c.row < 0 || c.col >= room.cols || c.row >= room.rows) return "floor-border";
     const ch = world[c.row]?.[c.col] ?? ".";
-    if (ch !== "." && ch !== "0") return opts.names?.[ch] ?? "table";
-    return opts.mobile?.(c, t) ?? null;
+    return ch !== "." && ch !== "0" ? (opts.names?.[ch] ?? "table") : null;
   };
   const robot = (event: RobotEvent, at: number): SessionEvent => ({ type: "robot", event, now: at });
   const respond = (move: Move): void => {
@@ -85,13 +94,16 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
     } else if (move.move === "w") {
       const { dc, dr } = FACING_DELTA[truth.facing];
       const ahead = { col: truth.col + dc, row: truth.row + dr };
-      const hit = blockedBy(ahead, now);
+      const fixed = fixedAt(ahead);
+      const hit = fixed ?? opts.mobile?.(ahead, now) ?? null;
       if (hit !== null) {
-        const event = { type: "collision", object: hit, seq: move.seq, elapsedMs: bumpMs } as const;
-        robotSide.answer = { at: now + bumpMs, events: [robot(event, now + bumpMs)] };
+        const ms = fixed !== null ? bumpMs : (opts.mobileElapsedMs ?? bumpMs);
+        const event = { type: "collision", object: hit, seq: move.seq, elapsedMs: ms } as const;
+        robotSide.answer = { at: now + ms, events: [robot(event, now + ms)] };
         return;
       }
       truth = { ...truth, ...ahead };
+      enter(truth);
     }
     const events: SessionEvent[] = [];
     if (truth.col === room.end.col && truth.row === room.end.row)
@@ -142,5 +154,5 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
     }
   }
   const logs = effects.flatMap((e) => (e.type === "log" ? [e.message] : []));
-  return { session, effects, moves, logs, saved, truth };
+  return { session, effects, moves, logs, saved, truth, visited: been.map((r) => r.join("")) };
 }

@@ -129,17 +129,17 @@ describe("START", () => {
   });
 
   it("starts from the saved map when useMap is on, and ignores one that does not fit the room", () => {
-    const saved = ["0x00", "0x00", "0000"];
+    const saved = ["0x0", "0x0", "000", "000"];
     const withMap = step(ready({ useMap: true }), ev.start(100, saved));
-    expect(withMap.session.map.toRows()).toEqual(["1x00", "0x00", "0000"]);
+    expect(withMap.session.map.toRows()).toEqual(["1x0", "0x0", "000", "000"]);
     const notUsed = step(ready({ useMap: false }), ev.start(100, saved));
-    expect(notUsed.session.map.toRows()).toEqual(["1000", "0000", "0000"]);
+    expect(notUsed.session.map.toRows()).toEqual(["100", "000", "000", "000"]);
     const wrongSize = step(ready({ useMap: true }), ev.start(100, ["00", "00"]));
-    expect(wrongSize.session.map.toRows()).toEqual(["1000", "0000", "0000"]);
+    expect(wrongSize.session.map.toRows()).toEqual(["100", "000", "000", "000"]);
     expect(wrongSize.effects).toContainEqual({
       type: "log",
       level: "warn",
-      message: "the saved map is not used: it is 2×2, the room is 4×3",
+      message: "the saved map is not used: it is 2×2, the room is 3×4",
     });
   });
 

@@ -1,84 +1,124 @@
 import { describe, expect, it } from "vitest";
+import type { Cell } from "../../../../../shared/tiles.js";
+import { ballAt, reachableFrom } from "./generatedRooms.js";
 import { runScripted, roomOf, type ScriptResult } from "./scriptedRobot.js";
 
 /**
  * Moves of the 2018 seed strategy and ours with the scripted robot, on the shapes of the shared scenes
- * (../shared/scenes: empty-8x8 and fixed-8x8, robot at (0,0) facing s, end (7,7)). Two kinds of bump: the
+ * (../shared/scenes, robot at (0,0) facing s unless told, end at the bottom right). Two kinds of bump: the
  * robot stops at once (elapsedMs 0, what our sim reports for furniture on the tile grid, no backing up),
- * or half a tile in (250 ms, then backs up: 2018's padded obstacles). 2018's reference for the seed: 86
- * moves on empty-8x8, 197 moves and 16 bumps on fixed-8x8.
+ * or half a tile in (250 ms, then it backs up, as 2018's robot always did). The 2018 replay of astar.pl:
+ * 86 moves on empty-8x8, 88 on seed-empty-8x8, 197 moves and 16 bumps on fixed-8x8, 79 moves to give up on
+ * unreachable-end-6x6.
  */
-const SCENES = {
-  "empty-8x8": Array<string>(8).fill("........"),
+interface Shape {
+  world: string[];
+  facing?: "n" | "s";
+  mobile?: (c: Cell, now: number) => string | null;
+}
+const SHAPES: Record<string, Shape> = {
+  "empty-8x8": { world: Array<string>(8).fill("........") },
+  "seed-empty-8x8": { world: Array<string>(8).fill("........"), facing: "n" },
   // table x2 y2 2×2, shelf x5 y0 1×3, plant x6 y5 1×1
-  "fixed-8x8": [
-    ".....S..",
-    ".....S..",
-    "..TT.S..",
-    "..TT....",
-    "........",
-    "......P.",
-    "........",
-    "........",
-  ],
-} as const;
-const NAMES = { S: "shelf", T: "table", P: "plant" };
+  "fixed-8x8": {
+    world: [".....S..", ".....S..", "..TT.S..", "..TT....", "........", "......P.", "........", "........"],
+  },
+  // wall-a along the top of (4,4),(5,4), wall-b down the left of (4,4),(4,5): the end (5,5) is cut off
+  "unreachable-end-6x6": { world: ["......", "......", "......", "......", "....AA", "....B."] },
+  // a 2×1 table, and a ball 0.6 wide rolling along row 5 from x 1.2 to 6.2 at 0.4 tiles/s
+  "mobile-8x8": {
+    world: ["........", "........", "........", "...TT...", "........", "........", "........", "........"],
+    mobile: (c, now) => ballAt({ row: 5, from: 1.2, to: 6.2, speed: 0.4 }, c, now),
+  },
+};
+const NAMES = { S: "shelf", T: "table", P: "plant", A: "wall-a", B: "wall-b" };
 
-type Variant = { label: string; strategy: "seed" | "default"; maxRechecks?: number };
-const VARIANTS: Variant[] = [
-  { label: "seed", strategy: "seed" },
-  { label: "default", strategy: "default" },
-  { label: "default, maxRechecks 1", strategy: "default", maxRechecks: 1 },
-];
-
-const runs = Object.entries(SCENES).flatMap(([scene, world]) =>
+const runs = Object.entries(SHAPES).flatMap(([scene, shape]) =>
   [0, 250].flatMap((bumpElapsedMs) =>
-    VARIANTS.map((v) => {
-      const settings = { strategy: v.strategy, ...(v.maxRechecks ? { maxRechecks: v.maxRechecks } : {}) };
-      const r = runScripted({ room: roomOf(8, 8), world: [...world], names: NAMES, bumpElapsedMs, settings });
-      return { scene, bumpElapsedMs, variant: v.label, r };
+    (["seed", "default"] as const).map((strategy) => {
+      const room = roomOf(shape.world[0]!.length, shape.world.length, shape.facing ?? "s");
+      const r = runScripted({
+        room,
+        world: shape.world,
+        names: NAMES,
+        bumpElapsedMs,
+        ...(shape.mobile ? { mobile: shape.mobile, mobileElapsedMs: 130 } : {}),
+        settings: { strategy },
+      });
+      return { scene, bumpElapsedMs, strategy, r };
     }),
   ),
 );
-const find = (scene: string, variant: string, bumpElapsedMs: number): ScriptResult =>
-  runs.find((x) => x.scene === scene && x.variant === variant && x.bumpElapsedMs === bumpElapsedMs)!.r;
+const find = (scene: string, strategy: string, bumpElapsedMs: number): ScriptResult =>
+  runs.find((x) => x.scene === scene && x.strategy === strategy && x.bumpElapsedMs === bumpElapsedMs)!.r;
+/** the moves the robot was asked to make: not the halt a stop sends */
+const driving = (r: ScriptResult) => r.moves.filter((m) => m.move !== "h").length;
 
 describe("moves per strategy on the shared scenes", () => {
   it.each(
     runs.map(
       (x) =>
         [
-          `${x.variant} on ${x.scene}, bumps ${x.bumpElapsedMs} ms in: ${x.r.moves.length} moves, ${x.r.session.bumps} bumps`,
+          `${x.strategy} on ${x.scene}, bumps ${x.bumpElapsedMs} ms in: ${driving(x.r)} moves, ${x.r.session.bumps} bumps`,
           x,
         ] as const,
     ),
-  )("%s", (_name, { scene, r }) => {
-    const world = SCENES[scene as keyof typeof SCENES];
+  )("%s: every reachable tile cleaned", (_name, { scene, r }) => {
+    const { world } = SHAPES[scene]!;
+    const reachable = reachableFrom(world);
+    expect(reachable.filter((c) => r.visited[c.row]![c.col] !== "1")).toEqual([]);
+    if (scene === "unreachable-end-6x6") {
+      expect([r.session.phase, r.session.reason]).toEqual(["stopped", "obstacle"]);
+      return;
+    }
     expect(r.session.phase).toBe("done");
-    // every free tile cleaned, every furniture tile known
-    expect(r.session.map.toRows()).toEqual(
-      world.map((row) => row.replace(/\./g, "1").replace(/[STP]/g, "x")),
+    // no free tile believed blocked for good
+    expect(reachable.filter((c) => r.session.map.get(c) === "x")).toEqual([]);
+  });
+
+  it("seed reproduces the 2018 figures exactly when it backs up after each bump, as 2018's robot did", () => {
+    expect(driving(find("empty-8x8", "seed", 250))).toBe(86);
+    expect(driving(find("seed-empty-8x8", "seed", 250))).toBe(88);
+    expect([driving(find("fixed-8x8", "seed", 250)), find("fixed-8x8", "seed", 250).session.bumps]).toEqual([
+      197, 16,
+    ]);
+    expect(driving(find("unreachable-end-6x6", "seed", 250))).toBe(79);
+  });
+
+  it("seed stays within 10% of 2018 when bumps stop the robot at once (no backing move per bump)", () => {
+    const fixed = find("fixed-8x8", "seed", 0);
+    expect([driving(fixed), fixed.session.bumps]).toEqual([181, 16]);
+    expect(driving(fixed)).toBeGreaterThanOrEqual(197 * 0.9);
+    expect(driving(find("unreachable-end-6x6", "seed", 0))).toBe(73);
+    expect(driving(find("unreachable-end-6x6", "seed", 0))).toBeGreaterThanOrEqual(79 * 0.9);
+    expect(driving(find("empty-8x8", "seed", 0))).toBe(86);
+  });
+
+  it.each([0, 250])("default is never worse than the seed on an empty room (bumps %i ms in)", (ms) => {
+    for (const scene of ["empty-8x8", "seed-empty-8x8"])
+      expect(driving(find(scene, "default", ms))).toBeLessThanOrEqual(driving(find(scene, "seed", ms)));
+  });
+
+  it.each([0, 250])("default needs at most 0.6× the seed's moves with furniture (bumps %i ms in)", (ms) => {
+    expect(driving(find("fixed-8x8", "default", ms))).toBeLessThanOrEqual(
+      0.6 * driving(find("fixed-8x8", "seed", ms)),
     );
-  });
-
-  it("seed: 86 moves on the empty room, as in 2018; 16 bumps with the furniture, as in 2018", () => {
-    expect(find("empty-8x8", "seed", 0).moves).toHaveLength(86);
-    expect(find("fixed-8x8", "seed", 0).session.bumps).toBe(16);
-  });
-
-  it("default is never worse on the empty room", () => {
-    expect(find("empty-8x8", "default", 0).moves.length).toBeLessThanOrEqual(
-      find("empty-8x8", "seed", 0).moves.length,
+    expect(driving(find("fixed-8x8", "default", 0))).toBeLessThanOrEqual(118);
+    // one round of rechecks per object, not per tile: fewer bumps than 2018's two per furniture tile
+    expect(find("fixed-8x8", "default", ms).session.bumps).toBeLessThan(
+      find("fixed-8x8", "seed", ms).session.bumps,
     );
   });
 
   it.each([0, 250])(
-    "default beats the seed with furniture on the same recheck budget (bumps %i ms in)",
+    "default beats the seed with a ball rolling through, and where the end is cut off (bumps %i ms in)",
     (ms) => {
-      const seed = find("fixed-8x8", "seed", ms);
-      const ours = find("fixed-8x8", "default, maxRechecks 1", ms);
-      expect(ours.session.bumps).toBe(seed.session.bumps);
-      expect(ours.moves.length).toBeLessThan(seed.moves.length * 0.9);
+      expect(driving(find("mobile-8x8", "default", ms))).toBeLessThan(
+        0.9 * driving(find("mobile-8x8", "seed", ms)),
+      );
+      expect(driving(find("unreachable-end-6x6", "default", ms))).toBeLessThan(
+        driving(find("unreachable-end-6x6", "seed", ms)),
+      );
     },
   );
 });

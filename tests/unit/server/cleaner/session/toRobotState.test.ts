@@ -17,7 +17,7 @@ describe("toRobotState", () => {
       reason: null,
       message: null,
       pose: ROOM.robot,
-      map: ["0000", "0000", "0000"],
+      map: ["000", "000", "000", "000"],
       progress: 0,
       plan: [],
       start: ROOM.start,
@@ -72,11 +72,11 @@ describe("toRobotState", () => {
       robotConnected: true,
     });
     expect(state.plan).toEqual([{ col: 0, row: 1 }]);
-    expect(state.map[0]).toBe("1000");
+    expect(state.map[0]).toBe("100");
     expect(state.progress).toBeCloseTo(1 / 12);
     // a wall cuts the room in half: only the robot's half counts
-    const walled = { ...s, map: TileMap.fromRows(["11x0", "10x0", "00x0"]) };
-    expect(toRobotState(walled, "ddr", 200).progress).toBeCloseTo(3 / 6);
+    const walled = { ...s, map: TileMap.fromRows(["1x0", "1x0", "0x0", "0x0"]) };
+    expect(toRobotState(walled, "ddr", 200).progress).toBeCloseTo(2 / 4);
   });
 
   it("reports 1 when done", () => {

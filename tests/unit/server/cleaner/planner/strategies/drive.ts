@@ -23,7 +23,7 @@ export function inputFor(map: TileMap, pose: Pose, now = 0): StrategyInput {
     map,
     pose,
     room: roomFor(map, pose),
-    memory: { ledger: ObstacleLedger.empty(map.size), gaveUp: false },
+    memory: { ledger: ObstacleLedger.empty(map.size, map.cols), gaveUp: false },
     now,
   };
 }

@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import { ObstacleLedger } from "../../../../../../server/cleaner/planner/ObstacleLedger.js";
 import { seedStrategy } from "../../../../../../server/cleaner/planner/strategies/seed.js";
 import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
 import { goalsInOrder, inputFor } from "./drive.js";
@@ -19,10 +20,15 @@ describe("seed strategy (2018, report §4)", () => {
     ]);
   });
 
-  it("takes the first p once no 0 is left, in the same order", () => {
+  it("takes the first p once no 0 is left, in the order the tiles were bumped (recheck/1 asserted them so)", () => {
     const map = TileMap.fromRows(["1p1", "p11"]);
-    const out = seedStrategy.next(inputFor(map, { col: 2, row: 1, facing: "w" }));
-    expect(out.decision).toMatchObject({ kind: "goal", goal: { col: 0, row: 1 } });
+    const pose = { col: 2, row: 1, facing: "w" as const };
+    // no bump on record: creation order, (0,1) before (1,0)
+    expect(seedStrategy.next(inputFor(map, pose)).decision).toMatchObject({ goal: { col: 0, row: 1 } });
+    // (1,0) was bumped first
+    const ledger = ObstacleLedger.empty(6, 3).record(1, false, 100).record(3, false, 200);
+    const out = seedStrategy.next({ ...inputFor(map, pose), memory: { ledger, gaveUp: false } });
+    expect(out.decision).toMatchObject({ kind: "goal", goal: { col: 1, row: 0 } });
   });
 
   it("turns every t into p when only t tiles are left", () => {
@@ -32,9 +38,16 @@ describe("seed strategy (2018, report §4)", () => {
     expect(out.decision).toMatchObject({ kind: "goal", goal: { col: 1, row: 0 } });
   });
 
-  it("gives the rest up when its goal cannot be reached (overrideCleanStatus), even with reachable 0s left", () => {
-    // the first 0, (1,0), is walled in by x; (2,2) could be cleaned but 2018 stopped cleaning
+  it("skips a 0 it cannot reach for the next one in creation order (findMove fails, establishGoal backtracks)", () => {
+    // the first 0, (1,0), is walled in by x; (2,2) can be cleaned
     const map = TileMap.fromRows(["x0x", "1x1", "110"]);
+    const out = seedStrategy.next(inputFor(map, { col: 0, row: 2, facing: "e" }));
+    expect(out.decision).toMatchObject({ kind: "goal", goal: { col: 2, row: 2 } });
+    expect(out.memory.gaveUp).toBe(false);
+  });
+
+  it("gives the rest up (overrideCleanStatus) when no 0 or p can be reached, even after rechecking", () => {
+    const map = TileMap.fromRows(["x0x", "1x1", "111"]);
     const first = seedStrategy.next(inputFor(map, { col: 0, row: 2, facing: "e" }));
     expect(first.decision).toEqual({ kind: "done" });
     expect(first.memory.gaveUp).toBe(true);
@@ -53,11 +66,27 @@ describe("seed strategy (2018, report §4)", () => {
     expect(out.memory.gaveUp).toBe(false);
   });
 
+  it("drives its plan to the end: the rest is remembered, and dropped when the robot is not where it expects", () => {
+    const map = TileMap.fromRows(["100", "000"]);
+    const pose = { col: 0, row: 0, facing: "n" as const };
+    const first = seedStrategy.next(inputFor(map, pose));
+    expect(first.decision).toMatchObject({ kind: "goal", goal: { col: 0, row: 1 } });
+    const path = first.decision.kind === "goal" ? first.decision.path : null;
+    expect(path?.moves).toEqual(["d", "d", "w"]);
+    // after the first turn the remembered route goes on, with no new plan
+    const turned = { ...pose, facing: "e" as const };
+    expect(first.memory.route).toMatchObject({ from: turned, goal: { col: 0, row: 1 } });
+    const second = seedStrategy.next({ ...inputFor(map, turned), memory: first.memory });
+    expect(second.decision).toMatchObject({ path: { moves: ["d", "w"] } });
+    // a robot elsewhere (a bump left it behind) plans afresh
+    const elsewhere = seedStrategy.next({ ...inputFor(map, pose), memory: first.memory });
+    expect(elsewhere.decision).toMatchObject({ path: { moves: ["d", "d", "w"] } });
+  });
+
   it("is done on a clean map", () => {
-    expect(
-      seedStrategy.next(inputFor(TileMap.fromRows(["11x", "x11"]), { col: 0, row: 0, facing: "e" })).decision,
-    ).toEqual({
-      kind: "done",
-    });
+    const out = seedStrategy.next(
+      inputFor(TileMap.fromRows(["11x", "x11"]), { col: 0, row: 0, facing: "e" }),
+    );
+    expect(out.decision).toEqual({ kind: "done" });
   });
 });
