@@ -146,7 +146,21 @@ export class ObstacleLedger {
     object: string | null = null,
     options: RecordOptions = {},
   ): ObstacleLedger {
-    if (!(index >= 0 && index < this.size)) throw new RangeError(`tile index ${index} is outside the ledger`);
+    return this.recordAll([index], failedRecheck, now, object, options);
+  }
+
+  /** `record` for several different tiles at once, with one copy of the ledger (a box filled in). */
+  recordAll(
+    indices: readonly number[],
+    failedRecheck: boolean,
+    now: number,
+    object: string | null = null,
+    options: RecordOptions = {},
+  ): ObstacleLedger {
+    if (indices.length === 0) return this;
+    for (const index of indices)
+      if (!(index >= 0 && index < this.size))
+        throw new RangeError(`tile index ${index} is outside the ledger`);
     let objects = this.objects;
     let o = object === null ? NONE : this.objectIndex(object);
     if (object !== null && o === NONE) {
@@ -155,7 +169,8 @@ export class ObstacleLedger {
     }
     const obj = objects[o];
     if (obj !== undefined) {
-      const box = grow(obj.box, index % this.cols, Math.floor(index / this.cols));
+      let box = obj.box;
+      for (const index of indices) box = grow(box, index % this.cols, Math.floor(index / this.cols));
       objects = objects.map((x, i) => (i === o ? { ...obj, box } : x));
     }
     const bumps = this.bumpCounts.slice();
@@ -166,24 +181,27 @@ export class ObstacleLedger {
     const flags = this.flags.slice();
     const lastElapsed = this.lastElapsed.slice();
     const lastFacing = this.lastFacing.slice();
-    lastElapsed[index] = options.elapsedMs ?? NaN;
-    lastFacing[index] = options.facing ?? -1;
     const inferred = options.inferred === true;
-    const fresh =
-      this.bumps(index) === 0 || this.objectIndexAt(index) !== o || (this.inferred(index) && !inferred);
     const aligned = options.aligned === true ? ALIGNED : 0;
-    bumps[index] = Math.min(255, this.bumps(index) + 1);
-    if (fresh) {
-      firstAt[index] = now;
-      failed[index] = 0;
-      flags[index] = aligned | (inferred ? INFERRED : 0);
-    } else {
-      if (failedRecheck) failed[index] = Math.min(255, this.failedRechecks(index) + 1);
-      flags[index] = (flags[index] as number) & (aligned | INFERRED);
+    let bumped = this.bumped;
+    for (const index of indices) {
+      lastElapsed[index] = options.elapsedMs ?? NaN;
+      lastFacing[index] = options.facing ?? -1;
+      const fresh =
+        this.bumps(index) === 0 || this.objectIndexAt(index) !== o || (this.inferred(index) && !inferred);
+      bumps[index] = Math.min(255, this.bumps(index) + 1);
+      if (fresh) {
+        firstAt[index] = now;
+        failed[index] = 0;
+        flags[index] = aligned | (inferred ? INFERRED : 0);
+      } else {
+        if (failedRecheck) failed[index] = Math.min(255, this.failedRechecks(index) + 1);
+        flags[index] = (flags[index] as number) & (aligned | INFERRED);
+      }
+      lastAt[index] = now;
+      objectAt[index] = o;
+      if (this.bumps(index) === 0) bumped = [...bumped, index];
     }
-    lastAt[index] = now;
-    objectAt[index] = o;
-    const bumped = this.bumps(index) === 0 ? [...this.bumped, index] : this.bumped;
     return new ObstacleLedger(
       this.cols,
       bumps,

@@ -58,10 +58,11 @@ export interface Learnt {
 
 /**
  * How suspected obstacles are re-checked (R-AvoidMobile). A bumped tile becomes t; when its back-off is
- * over it becomes p and the robot may try it again. A tile whose recheck fails gets another chance until it
- * has failed `maxRechecks` rechecks, then it is x for good. `backoffMs` spaces the rechecks of one tile:
- * after its n-th failed recheck it waits backoffMs × 2^n before it is tried again, giving a cat time to walk
- * away. 2018 is `maxRechecks` 1, `backoffMs` 0, no `fixedAfterMs` (report §2.2.1: a p that fails is x).
+ * over it becomes p and the robot may try it again. Tile by tile (no `fixedAfterMs`, or a collision that
+ * names nothing): a tile whose recheck fails gets another chance until it has failed `maxRechecks`
+ * rechecks, then it is x for good; `backoffMs` spaces them, backoffMs × 2^n after the n-th failed one,
+ * giving a cat time to walk away. 2018 is `maxRechecks` 1, `backoffMs` 0 (report §2.2.1: a p that fails is
+ * x). With `fixedAfterMs`, the policy learns per object (RecheckOptions): the default strategy's.
  */
 export class RecheckPolicy {
   readonly fixedAfterMs: number | null;
@@ -216,16 +217,17 @@ export class RecheckPolicy {
     const obj = from.ledger.objects[object];
     const box = obj?.box;
     if (!this.fillBoxes || !obj || !box || obj.moving) return from;
-    let { map, ledger } = from;
+    let map = from.map;
     const { cols, cells } = map;
+    const filled: number[] = [];
     for (let row = box.minRow; row <= box.maxRow; row++)
       for (let col = box.minCol; col <= box.maxCol; col++) {
         const i = row * cols + col;
         if (cells.charCodeAt(i) !== ZERO) continue;
-        ledger = ledger.record(i, false, now, obj.name, { inferred: true });
+        filled.push(i);
         map = obj.fixed ? map.confirm({ col, row }) : map.suspect({ col, row });
       }
-    return { map, ledger };
+    return { map, ledger: from.ledger.recordAll(filled, false, now, obj.name, { inferred: true }) };
   }
 
   /**

@@ -99,10 +99,11 @@ export function laneAxis(room: RoomInfo): Lanes {
  *    goal is a 0 reachable through known free tiles (never one the known map encloses, nor one behind
  *    suspects), or a p being re-checked, dearer than cleaning unless it is close.
  * 3. Obstacles are learnt per object (RecheckPolicy, fixedAfterMs): facing a suspect of an object it has
- *    just met, the robot waits where it stands until the object's recheck is due and tries again, so a table
- *    costs one extra bump and no trip back, and a ball that rolled away is found gone; facing a due suspect,
- *    it re-checks it at once. An object found fixed makes all its tiles x (and the tiles between, which are
- *    then never bumped); one seen to move keeps per-tile rechecks with back-off.
+ *    just met, the robot waits where it stands until the object's next recheck is due and tries again
+ *    (time, not moves), so a table costs its two rechecks and no trip back, and a ball that rolled away is
+ *    found gone; facing a due suspect, it re-checks it at once. An object found fixed makes all its tiles x
+ *    (and the tiles between, which are then never bumped); one seen to move keeps per-tile rechecks with
+ *    back-off, and a tile it keeps blocking is given up as t, never x.
  * 4. Nothing left: done, unless suspected tiles are still backing off (wait for the first of them), or only
  *    suspects are left and one is ahead (wait for it where the robot stands: a move saved).
  */
