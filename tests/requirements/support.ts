@@ -16,7 +16,6 @@ import {
   type Move,
   type RobotEvent,
 } from "../../shared/messages.js";
-import type { Logger } from "../../shared/logger.js";
 import type { Scene } from "../../shared/scene.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
@@ -252,25 +251,4 @@ export async function fakeDevices(
 }
 
 /** A Logger that keeps every line (the product logs to pino; tests read what a person would see). */
-export class LogLines implements Logger {
-  constructor(readonly lines: Array<{ level: string; msg: string; data: Record<string, unknown> }> = []) {}
-  debug(obj: object | string, msg?: string): void {
-    this.add("debug", obj, msg);
-  }
-  info(obj: object | string, msg?: string): void {
-    this.add("info", obj, msg);
-  }
-  warn(obj: object | string, msg?: string): void {
-    this.add("warn", obj, msg);
-  }
-  error(obj: object | string, msg?: string): void {
-    this.add("error", obj, msg);
-  }
-  child(): Logger {
-    return new LogLines(this.lines);
-  }
-  private add(level: string, obj: object | string, msg?: string): void {
-    if (typeof obj === "string") this.lines.push({ level, msg: obj, data: {} });
-    else this.lines.push({ level, msg: msg ?? "", data: obj as Record<string, unknown> });
-  }
-}
+export { RecordingLogger as LogLines } from "../helpers/RecordingLogger.js";

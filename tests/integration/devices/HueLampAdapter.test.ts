@@ -10,7 +10,7 @@ import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
 import type { HueLampStatus } from "../../../shared/messages.js";
 import { FakeBus } from "../../unit/server/devices/FakeBus.js";
-import { RecordingLogger } from "../../unit/server/devices/RecordingLogger.js";
+import { RecordingLogger } from "../../helpers/RecordingLogger.js";
 
 const USER = "ddr-test-user";
 const STATUS = "ddr/devices/hueLamp/status";

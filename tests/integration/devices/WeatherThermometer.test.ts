@@ -4,7 +4,7 @@ import { afterEach, beforeEach, describe, expect, it } from "vitest";
 import { WeatherThermometer } from "../../../server/devices/WeatherThermometer.js";
 import { VirtualClock } from "../../../shared/clock.js";
 import { FakeBus } from "../../unit/server/devices/FakeBus.js";
-import { RecordingLogger } from "../../unit/server/devices/RecordingLogger.js";
+import { RecordingLogger } from "../../helpers/RecordingLogger.js";
 
 /** A stand-in for api.open-meteo.com on 127.0.0.1: answers what the test queues, records what it was asked. */
 class FixtureWeatherApi {
