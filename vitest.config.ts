@@ -1,6 +1,6 @@
 import { defineConfig } from "vitest/config";
 
-// Two projects so each layer can run alone; `vitest run` runs both.
+// One project per layer so each can run alone; `vitest run` runs them all.
 export default defineConfig({
   test: {
     projects: [
@@ -11,6 +11,29 @@ export default defineConfig({
           include: ["tests/integration/**/*.test.ts", "tests/requirements/**/*.test.ts"],
           environment: "node",
           testTimeout: 60_000,
+          hookTimeout: 60_000,
+        },
+      },
+      {
+        // Property-based fuzzing of every input boundary: a fixed seed and few runs here, many under `npm run fuzz`.
+        test: {
+          name: "fuzz",
+          include: ["tests/fuzz/**/*.fuzz.test.ts"],
+          environment: "node",
+          testTimeout: 120_000,
+          hookTimeout: 60_000,
+        },
+      },
+      {
+        // The soak (issue 7): 10 simulated minutes here, the full hour under `npm run soak`. Its own worker
+        // process with a forced GC, so heap figures are after a full collection.
+        test: {
+          name: "soak",
+          include: ["tests/soak/**/*.test.ts"],
+          environment: "node",
+          pool: "forks",
+          execArgv: ["--expose-gc"],
+          testTimeout: 240_000,
           hookTimeout: 60_000,
         },
       },

@@ -17,6 +17,38 @@ const hhmm = z.string().regex(/^([01]\d|2[0-3]):[0-5]\d$/, 'must be a time of da
 const bool = z
   .enum(["true", "false", "1", "0"], { error: "must be true or false" })
   .transform((v) => v === "true" || v === "1");
+const robotIdRule = z.string().regex(ROBOT_ID_RE, "must be 1-32 lowercase letters, digits or '-'");
+const commaList = (s: string) =>
+  s
+    .split(",")
+    .map((r) => r.trim())
+    .filter(Boolean);
+const unique = (list: string[]) => new Set(list).size === list.length;
+/** `ddr:1,ddr2:2` (or, as an override, `{ ddr: "1" }`) → which Hue light follows which robot */
+const hueLights = z.preprocess(
+  (v) =>
+    v && typeof v === "object" && !Array.isArray(v)
+      ? Object.entries(v as Record<string, unknown>)
+          .map(([robot, light]) => `${robot}:${String(light)}`)
+          .join(",")
+      : v,
+  z.string().transform((text, ctx) => {
+    const map: Record<string, string> = {};
+    for (const pair of commaList(text)) {
+      const m = /^([a-z0-9-]{1,32}):(\d{1,4})$/.exec(pair);
+      if (!m?.[1] || !m[2]) {
+        ctx.addIssue({ code: "custom", message: `"${pair.slice(0, 40)}" is not robot:light, like ddr:1` });
+        return z.NEVER;
+      }
+      if (map[m[1]] !== undefined) {
+        ctx.addIssue({ code: "custom", message: `names robot ${m[1]} twice` });
+        return z.NEVER;
+      }
+      map[m[1]] = m[2];
+    }
+    return map;
+  }),
+);
 
 export const ConfigSchema = z.object({
   port: port.default(3000),
@@ -28,6 +60,12 @@ export const ConfigSchema = z.object({
     .optional(),
   mqttUsername: z.string().min(1).optional(),
   mqttPassword: z.string().min(1).optional(),
+  /** TLS to an external broker (mqtts://, wss://): PEM files of the CA, and of a client certificate and key */
+  mqttCa: z.string().min(1).optional(),
+  mqttCert: z.string().min(1).optional(),
+  mqttKey: z.string().min(1).optional(),
+  /** false only for a test broker with a self-signed certificate and no MQTT_CA */
+  mqttRejectUnauthorized: bool.default(true),
   simPort: port.default(8999),
   simHost: z.string().min(1).default("127.0.0.1"),
   hueMockPort: port.default(8000),
@@ -56,7 +94,22 @@ export const ConfigSchema = z.object({
     .default([...ROLES]),
   /** virtual: the robot adapter drives the sim over TCP; physical: the robot speaks MQTT itself */
   robot: z.enum(["virtual", "physical"], { error: "must be virtual or physical" }).default("virtual"),
-  robotId: z.string().regex(ROBOT_ID_RE, "must be 1-32 lowercase letters, digits or '-'").default("ddr"),
+  /** the deployment's default robot (the console's first, the one robot-less sensors speak of); see loadConfig */
+  robotId: robotIdRule.optional(),
+  /** the fleet: every robot's id; unset: [ROBOT_ID] */
+  robots: z
+    .string()
+    .transform(commaList)
+    .pipe(z.array(robotIdRule).min(1, "names no robot").refine(unique, "names a robot twice"))
+    .optional(),
+  /** one scene file per robot in ROBOTS order, or one for all; unset: SCENE for all */
+  scenes: z
+    .string()
+    .transform(commaList)
+    .pipe(z.array(z.string().min(1)).min(1, "names no scene"))
+    .optional(),
+  /** which Hue light follows which robot; unset: HUE_LIGHT follows the default robot (ROBOT_ID) */
+  hueLights: hueLights.optional(),
   logLevel: z.enum(["trace", "debug", "info", "warn", "error", "fatal", "silent"]).default("info"),
   /** the virtual clock's time of day at boot; unset: the real time of day */
   clockStart: hhmm.optional(),
@@ -137,7 +190,13 @@ export const ConfigSchema = z.object({
     .default(600_000),
 });
 
-export type Config = z.output<typeof ConfigSchema>;
+type ParsedConfig = z.output<typeof ConfigSchema>;
+/** The validated config, with the fleet resolved: `robots` always lists every robot, `scenes` one per robot. */
+export type Config = Omit<ParsedConfig, "robotId" | "robots" | "scenes"> & {
+  robotId: string;
+  robots: string[];
+  scenes: string[];
+};
 export type ConfigInput = z.input<typeof ConfigSchema>;
 
 /** env var → config key. Every variable the product reads is here, and in the README's table. */
@@ -149,6 +208,10 @@ export const ENV_VARS: Record<string, keyof Config> = {
   MQTT_URL: "mqttUrl",
   MQTT_USERNAME: "mqttUsername",
   MQTT_PASSWORD: "mqttPassword",
+  MQTT_CA: "mqttCa",
+  MQTT_CERT: "mqttCert",
+  MQTT_KEY: "mqttKey",
+  MQTT_REJECT_UNAUTHORIZED: "mqttRejectUnauthorized",
   SIM_PORT: "simPort",
   SIM_HOST: "simHost",
   HUE_MOCK_PORT: "hueMockPort",
@@ -160,6 +223,9 @@ export const ENV_VARS: Record<string, keyof Config> = {
   ROLES: "roles",
   ROBOT: "robot",
   ROBOT_ID: "robotId",
+  ROBOTS: "robots",
+  SCENES: "scenes",
+  HUE_LIGHTS: "hueLights",
   LOG_LEVEL: "logLevel",
   CLOCK_START: "clockStart",
   TEMPERATURE: "temperature",
@@ -222,5 +288,34 @@ export function loadConfig(env: Record<string, string | undefined>, overrides: P
     const got = raw[key] === undefined ? "" : ` (got ${JSON.stringify(raw[key])})`;
     throw new ConfigError(`${name}: ${issue?.message ?? "is invalid"}${got}`);
   }
-  return result.data;
+  return resolveFleet(result.data, (key) => Object.keys(ENV_VARS).find((n) => ENV_VARS[n] === key) ?? key);
+}
+
+/**
+ * The fields that depend on each other: ROBOTS defaults to [ROBOT_ID], ROBOT_ID to the first of ROBOTS
+ * (else "ddr"), and must be one of them; SCENES names one scene for all or one per robot (default SCENE);
+ * HUE_LIGHTS names robots of ROBOTS only.
+ */
+function resolveFleet(parsed: ParsedConfig, nameOf: (key: keyof Config) => string): Config {
+  const robots = parsed.robots ?? [parsed.robotId ?? "ddr"];
+  const robotId = parsed.robotId ?? robots[0] ?? "ddr";
+  const fleet = robots.join(", ");
+  if (!robots.includes(robotId))
+    throw new ConfigError(`${nameOf("robotId")}: "${robotId}" is not one of ${nameOf("robots")} (${fleet})`);
+  const scenes = parsed.scenes ?? [parsed.scene];
+  if (scenes.length !== 1 && scenes.length !== robots.length)
+    throw new ConfigError(
+      `${nameOf("scenes")}: names ${scenes.length} scenes for ${robots.length} robots: give one for all or one per robot (${fleet})`,
+    );
+  for (const robot of Object.keys(parsed.hueLights ?? {}))
+    if (!robots.includes(robot))
+      throw new ConfigError(
+        `${nameOf("hueLights")}: robot ${robot} is not one of ${nameOf("robots")} (${fleet})`,
+      );
+  return {
+    ...parsed,
+    robotId,
+    robots,
+    scenes: scenes.length === 1 ? robots.map(() => scenes[0] ?? parsed.scene) : scenes,
+  };
 }

@@ -18,6 +18,9 @@ async function main(): Promise<void> {
   }
   const system = await bootSystem(config, { announce: (line) => process.stdout.write(`\n  ${line}\n\n`) });
   if (system.url) process.stdout.write(`DDR Cleaner console: http://localhost:${system.ports.http}\n`);
+  // One machine-readable line once every role is up (scripts and tests that start the roles as processes).
+  const ready = { roles: config.roles, robots: config.robots, ports: system.ports };
+  process.stdout.write(`DDR Cleaner ready ${JSON.stringify(ready)}\n`);
   let stopping = false;
   const shutdown = () => {
     if (stopping) return;

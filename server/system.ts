@@ -3,31 +3,29 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { RealClock, type Clock } from "../shared/clock.js";
 import type { Logger } from "../shared/logger.js";
-import { roomInfo } from "../shared/scene.js";
+import type { Scene } from "../shared/scene.js";
 import { topics } from "../shared/topics.js";
 import { loadSceneFileWithWarnings } from "../sim/sceneLoader.js";
-import { SimRunner } from "../sim/SimRunner.js";
-import { SimTcpServer } from "../sim/SimTcpServer.js";
-import { SimViewerPublisher } from "../sim/SimViewerPublisher.js";
-import { World } from "../sim/World.js";
+import type { SimRunner } from "../sim/SimRunner.js";
 import { MqttBroker, type Credential } from "./broker/MqttBroker.js";
-import { Blinker } from "./cleaner/Blinker.js";
-import { CleanerService, type CleanerServiceOptions } from "./cleaner/CleanerService.js";
-import { MapStore } from "./cleaner/MapStore.js";
-import { loadConfig, type Config, type Role } from "./config.js";
-import {
-  roleOfComponent,
-  SERVICE_PUBLISH,
-  SERVICE_ROLES,
-  type ServiceRole,
-} from "./broker/serviceAccounts.js";
+import type { CleanerServiceOptions } from "./cleaner/CleanerService.js";
+import { ConfigError, loadConfig, type Config, type Role } from "./config.js";
+import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "./broker/serviceAccounts.js";
 import { startConsoleRole } from "./console/ConsoleRole.js";
 import { loadOrCreateSecrets } from "./credentials.js";
 import { startDevicesRole } from "./devices/DevicesRole.js";
+import { Presence } from "./fleet/Presence.js";
+import {
+  startCleaner,
+  startRobotLink,
+  startSim,
+  type PartsContext,
+  type RobotPlan,
+} from "./fleet/RobotParts.js";
 import { createLogger } from "./logger.js";
 import { MqttBus } from "./mqtt/MqttBus.js";
+import { loadTlsFiles } from "./mqtt/tlsFiles.js";
 import { Traffic } from "./mqtt/Traffic.js";
-import { VirtualRobotAdapter } from "./robot/VirtualRobotAdapter.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 
@@ -55,10 +53,14 @@ export interface System {
   clock: Clock;
   /** http://127.0.0.1:PORT of the console, when this process runs it */
   url: string;
-  ports: { http: number; mqtt: number; sim: number; hueMock: number | null };
+  /** `sim`: the first robot's sim port; `sims`: every robot's whose sim runs here */
+  ports: { http: number; mqtt: number; sim: number; sims: Record<string, number>; hueMock: number | null };
   /** messages on their way between this process's components (tests move virtual time only at 0) */
   traffic: Traffic;
+  /** the first robot's sim, when this process runs the sims */
   sim: SimRunner | null;
+  /** every robot's sim that runs in this process, by robot id */
+  sims: ReadonlyMap<string, SimRunner>;
   /**
    * A new started MQTT connection, closed by stop() (tools and tests): with `as`, that role's account (and
    * its publish rights); without, an account of this process only (any topic; never written to disk).
@@ -74,7 +76,9 @@ interface Stoppable {
 
 /**
  * The composition root: builds every component of the roles in config from the validated config, wires
- * them, and starts them in dependency order (broker, sim, then the MQTT clients). `stop()` closes them in
+ * them, and starts them in dependency order (broker, sims, devices, cleaners, robot adapters, console).
+ * Each robot of ROBOTS gets its own sim, cleaner, blinker and adapter (server/fleet/RobotParts.ts); every
+ * component's MQTT connection has a retained last will on its presence topic. `stop()` closes them in
  * reverse and leaves no timer or socket behind.
  */
 export async function startSystem(
@@ -91,7 +95,8 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
   const wallClock = options.wallClock ?? new RealClock(1);
   const has = (role: Role) => config.roles.includes(role);
   const running: Stoppable[] = [];
-  const ports: System["ports"] = { http: 0, mqtt: 0, sim: config.simPort, hueMock: null };
+  const ports: System["ports"] = { http: 0, mqtt: 0, sim: config.simPort, sims: {}, hueMock: null };
+  const sims = new Map<string, SimRunner>();
   const traffic = new Traffic();
 
   const stop = async () => {
@@ -107,6 +112,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
 
   try {
     const secrets = await loadOrCreateSecrets(config.dataDir);
+    const tls = await loadTlsFiles(config);
     // MQTT_USERNAME/MQTT_PASSWORD: one account for every role (an external broker's ACL is its own affair).
     // Otherwise each role has its own, allowed to publish only its topics; tools and tests in this process
     // get one more, which lives in memory only.
@@ -121,10 +127,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
     const accountOf = (role: ServiceRole | null): Credential =>
       single ?? (role ? secrets.services[role] : toolsAccount);
 
-    const sceneFile = path.resolve(ROOT, config.scene);
-    const { scene, warnings } = await loadSceneFileWithWarnings(sceneFile);
-    for (const warning of warnings) log.warn({ component: "sim", scene: sceneFile }, warning);
-    const robotId = config.robotId;
+    const plans = await planFleet(config, log);
 
     const nonce = randomBytes(3).toString("hex");
     let broker: MqttBroker | null = null;
@@ -144,7 +147,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
       running.push({ name: "broker", stop: () => broker?.stop() });
     }
     const mqttUrl = config.mqttUrl ?? `mqtt://127.0.0.1:${ports.mqtt || config.mqttPort}`;
-    const connect = async (component: string, role: ServiceRole | null) => {
+    const connect = async (component: string, role: ServiceRole | null, presence?: Presence) => {
       const account = accountOf(role);
       const b = new MqttBus({
         url: mqttUrl,
@@ -153,45 +156,47 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         password: account.password,
         logger: log.child({ component, part: "mqtt" }),
         traffic,
+        ...(presence ? { will: presence.will() } : {}),
+        ...(tls ? { tls } : {}),
       });
       await b.start();
-      running.push({ name: `${component}-mqtt`, stop: () => b.stop() });
+      running.push({
+        name: `${component}-mqtt`,
+        stop: async () => {
+          presence?.offline(b);
+          await b.stop();
+        },
+      });
       return b;
     };
-    // this process's components: each on its role's account
-    const bus = (component: string) => connect(component, roleOfComponent(component));
     const connectBus = (component: string, as?: ServiceRole) => connect(component, as ?? null);
+    const parts: PartsContext = {
+      config,
+      clock,
+      log,
+      traffic,
+      connect: (component, role, presence) => connect(component, role, presence),
+      onStop: (name, stopPart) => running.push({ name, stop: stopPart }),
+      ...(options.simTickMs !== undefined ? { simTickMs: options.simTickMs } : {}),
+      ...(options.cleanerTickMs !== undefined ? { cleanerTickMs: options.cleanerTickMs } : {}),
+      ...(options.onCleanerStep ? { onCleanerStep: options.onCleanerStep } : {}),
+    };
 
-    let sim: SimRunner | null = null;
-    if (has("sim")) {
-      const simBus = await bus("sim");
-      const viewer = new SimViewerPublisher(robotId, scene, simBus);
-      const runner = new SimRunner({
-        world: new World(scene),
-        clock,
-        ...(options.simTickMs !== undefined ? { tickMs: options.simTickMs } : {}),
-      });
-      sim = runner;
-      runner.onSnapshot((s) => viewer.publishSnapshot(s));
-      const server = new SimTcpServer({
-        runner,
-        host: config.simHost,
-        port: config.simPort,
-        logger: log.child({ component: "sim" }),
-        onFrame: (direction) => (direction === "in" ? traffic.simIn++ : traffic.simOut++),
-      });
-      runner.start();
-      running.push({ name: "sim-runner", stop: () => runner.stop() });
-      ports.sim = await server.start();
-      running.push({ name: "sim-tcp", stop: () => server.stop() });
-      viewer.publishScene();
-      viewer.publishSnapshot(runner.world.snapshot());
-    }
+    if (has("sim"))
+      for (const [i, plan] of plans.entries()) {
+        const sim = await startSim(parts, plan, simPortOf(config, i));
+        sims.set(plan.robot, sim.runner);
+        ports.sims[plan.robot] = sim.port;
+      }
+    const firstRobot = plans[0]?.robot ?? config.robotId;
+    if (ports.sims[firstRobot] !== undefined) ports.sim = ports.sims[firstRobot];
 
     if (has("devices")) {
+      const presence = Presence.ofHouse("devices", clock);
+      const devicesBus = await connect("devices", "devices", presence);
       const devices = await startDevicesRole({
         config,
-        bus: await bus("devices"),
+        bus: devicesBus,
         clock,
         logger: log,
         realTimeOfDayMs: realTimeOfDayMs(),
@@ -199,75 +204,40 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
       });
       running.push(...devices.components);
       ports.hueMock = devices.hueMockPort;
+      await presence.online(devicesBus);
     }
 
-    if (has("cleaner")) {
-      const cleanerBus = await bus("cleaner");
-      const blinker = new Blinker({
-        bus: cleanerBus,
-        clock,
-        logger: log.child({ component: "blinker" }),
-        blinkMs: config.blinkMs,
-        robotId,
-        // R-BlinkHue with the virtual robot, R-BlinkLed (the robot's own LED) with a physical one
-        lamp: config.robot === "physical" ? "robotLed" : "hueLamp",
-      });
-      await blinker.start();
-      running.push({ name: "blinker", stop: () => blinker.stop() });
-      const cleaner = new CleanerService({
-        robotId,
-        room: roomInfo(scene),
-        settings: {
-          maxTemperature: config.maxTemperature,
-          window: { from: config.windowFrom, to: config.windowTo },
-          startDistance: config.startDistance,
-          sensorTimeoutMs: config.sensorTimeoutMs,
-          strategy: config.strategy,
-          useMap: config.useMap,
-        },
-        bus: cleanerBus,
-        clock,
-        logger: log.child({ component: "cleaner" }),
-        maps: new MapStore(path.resolve(config.mapsDir), log.child({ component: "maps" })),
-        lamp: config.robot === "physical" ? "robotLed" : "hueLamp",
-        ...(options.cleanerTickMs !== undefined ? { tickMs: options.cleanerTickMs } : {}),
-        ...(options.onCleanerStep ? { onStep: options.onCleanerStep } : {}),
-      });
-      traffic.addProbe(() => cleaner.pending);
-      await cleaner.start();
-      running.push({ name: "cleaner", stop: () => cleaner.stop() });
-    }
+    if (has("cleaner")) for (const plan of plans) await startCleaner(parts, plan);
 
     // A physical robot implements ddr/{robot}/move and ddr/{robot}/event itself (docs/physical-robot.md).
     if (has("robot") && config.robot === "virtual") {
-      const robotBus = await bus("robot");
-      const adapter = new VirtualRobotAdapter({
-        robotId,
-        host: config.simHost === "0.0.0.0" ? "127.0.0.1" : config.simHost,
-        port: ports.sim,
-        bus: robotBus,
-        clock,
-        logger: log.child({ component: "robot" }),
-        traffic,
-      });
-      await adapter.start();
-      running.push({ name: "robot", stop: () => adapter.stop() });
+      const host = config.simHost === "0.0.0.0" ? "127.0.0.1" : config.simHost;
+      for (const [i, plan] of plans.entries()) {
+        const port = ports.sims[plan.robot] ?? simPortOf(config, i);
+        if (port === 0)
+          throw new ConfigError(
+            "SIM_PORT: 0 (a random port) works only when the sim runs in the same process (ROLES=robot,sim)",
+          );
+        await startRobotLink(parts, plan, host, port);
+      }
     }
 
     let url = "";
     if (has("console")) {
       const consoleLog = log.child({ component: "console" });
+      const presence = Presence.ofHouse("console", clock);
+      const consoleBus = await connect("console", "console", presence);
       const role = await startConsoleRole({
         dataDir: config.dataDir,
         host: config.host,
         port: config.port,
-        robotId,
+        robotId: config.robotId,
         adminPassword: config.adminPassword,
         announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
         idleMinutes: config.sessionIdleMinutes,
         trustProxy: config.trustProxy,
         sessionSecret: secrets.sessionSecret,
-        bus: await bus("console"),
+        bus: consoleBus,
         broker,
         wallClock,
         logger: consoleLog,
@@ -283,23 +253,54 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         clientDir: path.join(ROOT, "client", "dist"),
         health: (directory) => ({
           roles: config.roles,
-          robots: directory.list().map((s) => ({ robot: s.robot, phase: s.phase })),
+          robots: directory
+            .list()
+            .map((s) => ({ robot: s.robot, phase: s.phase, presence: directory.presenceOf(s.robot) })),
+          presence: directory.house(),
         }),
       });
       running.push({ name: "console", stop: () => role.stop() });
       ports.http = role.port;
       url = role.url;
+      await presence.online(consoleBus);
       consoleLog.info(
-        { url: `http://localhost:${ports.http}`, robot: topics.state(robotId) },
+        { url: `http://localhost:${ports.http}`, robot: topics.state(config.robotId) },
         "console ready",
       );
     }
 
-    return { config, clock, url, ports, traffic, sim, connectBus, stop };
+    return { config, clock, url, ports, traffic, sim: sims.get(firstRobot) ?? null, sims, connectBus, stop };
   } catch (err) {
     await stop();
     throw err;
   }
+}
+
+/** Each robot of ROBOTS with its scene (SCENES, loaded once per file) and whether it is the default robot. */
+async function planFleet(config: Config, log: Logger): Promise<RobotPlan[]> {
+  const scenes = new Map<string, Scene>();
+  const plans: RobotPlan[] = [];
+  for (const [i, robot] of config.robots.entries()) {
+    const file = path.resolve(ROOT, config.scenes[i] ?? config.scene);
+    let scene = scenes.get(file);
+    if (!scene) {
+      const loaded = await loadSceneFileWithWarnings(file);
+      for (const warning of loaded.warnings) log.warn({ component: "sim", scene: file }, warning);
+      scene = loaded.scene;
+      scenes.set(file, scene);
+    }
+    plans.push({ robot, scene, isDefault: robot === config.robotId });
+  }
+  return plans;
+}
+
+/** Robot i's sim listens on SIM_PORT+i; SIM_PORT=0 gives every sim a random port. */
+function simPortOf(config: Config, index: number): number {
+  if (config.simPort === 0) return 0;
+  const port = config.simPort + index;
+  if (port > 65535)
+    throw new ConfigError(`SIM_PORT: ${config.simPort} + ${config.robots.length} robots goes past 65535`);
+  return port;
 }
 
 /** The real local time of day, ms since midnight: the composition root is where the real world enters. */

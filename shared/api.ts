@@ -1,5 +1,6 @@
 import { z } from "zod";
-import { LogEntrySchema, ReasonSchema } from "./messages.js";
+import { LogEntrySchema, ReasonSchema, RobotPresenceSchema } from "./messages.js";
+import { RobotStateSchema } from "./state.js";
 
 /** REST bodies of the console API (README "REST API"); the server validates, the client builds them. */
 export const LoginBodySchema = z
@@ -133,3 +134,7 @@ export type HistoryReply = z.infer<typeof HistoryReplySchema>;
 /** 200 from GET /api/robots/{id}/log: the robot's recent event log, oldest first */
 export const LogReplySchema = z.object({ entries: z.array(LogEntrySchema) }).strict();
 export type LogReply = z.infer<typeof LogReplySchema>;
+
+/** One robot in 200 from GET /api/robots: its state, and which of its components are online (presence). */
+export const RobotListEntrySchema = RobotStateSchema.extend({ presence: RobotPresenceSchema });
+export type RobotListEntry = z.infer<typeof RobotListEntrySchema>;

@@ -1,5 +1,5 @@
 import { z } from "zod";
-import { ROBOT_ID_RE } from "./topics.js";
+import { HOUSE_COMPONENTS, ROBOT_COMPONENTS, ROBOT_ID_RE } from "./topics.js";
 
 /**
  * Every MQTT payload of ARCHITECTURE.md §3 as a zod schema plus its type. Publishers build these types;
@@ -7,6 +7,12 @@ import { ROBOT_ID_RE } from "./topics.js";
  */
 
 const shortText = z.string().min(1).max(200);
+export const robotIdSchema = z.string().regex(ROBOT_ID_RE, "must be 1-32 lowercase letters, digits or '-'");
+/**
+ * The robot a room sensor's reading or a ctrl message is about, in a fleet. Absent: the deployment's default
+ * robot (ROBOT_ID), as a 2018 sonar or an older cleaner sends it (docs/fleet.md).
+ */
+const aboutRobot = robotIdSchema.optional();
 export const ReasonSchema = z.enum([
   "user",
   "temperature",
@@ -82,6 +88,7 @@ export const SonarReadingSchema = z
     origin: z.enum(["sonar1", "sonar2"]),
     value: z.object({ distance: z.number().min(0).nullable() }).strict(),
     ts,
+    robot: aboutRobot,
   })
   .strict();
 export type SonarReading = z.infer<typeof SonarReadingSchema>;
@@ -101,11 +108,13 @@ export type ClockReading = z.infer<typeof ClockReadingSchema>;
 
 /** seed: ctrlMsg(blinker, on|off) and ctrlEvent(hueLamp|robotLed, on|off) */
 export const CtrlSchema = z
-  .object({ target: z.enum(["blinker", "hueLamp", "robotLed"]), payload: z.enum(["on", "off"]) })
+  .object({
+    target: z.enum(["blinker", "hueLamp", "robotLed"]),
+    payload: z.enum(["on", "off"]),
+    robot: aboutRobot,
+  })
   .strict();
 export type Ctrl = z.infer<typeof CtrlSchema>;
-
-export const robotIdSchema = z.string().regex(ROBOT_ID_RE, "must be 1-32 lowercase letters, digits or '-'");
 
 /** console → virtual thermometer: the new temperature, °C */
 export const ThermometerSetSchema = z.object({ value: z.number().min(-60).max(100) }).strict();
@@ -131,6 +140,8 @@ export const HueLampStatusSchema = z
     /** a sentence for people about the last problem (unauthorized user, unknown light, no answer), or null */
     error: z.string().max(300).nullable(),
     ts,
+    /** the robot whose lamp this is (HUE_LIGHTS); absent: the house's one lamp, shown to every robot */
+    robot: robotIdSchema.optional(),
   })
   .strict();
 export type HueLampStatus = z.infer<typeof HueLampStatusSchema>;
@@ -170,3 +181,24 @@ export const LogEntrySchema = z
   })
   .strict();
 export type LogEntry = z.infer<typeof LogEntrySchema>;
+
+/**
+ * A component's presence (retained on `ddr/{robot}/presence/{component}` or `ddr/presence/{component}`):
+ * `online: true` once it has started, `false` when it stops cleanly or, as its last will, when the broker
+ * loses it. `at` is the component's clock ms when it said so; in a will, when it connected.
+ */
+export const PresenceSchema = z
+  .object({
+    component: z.enum([...ROBOT_COMPONENTS, ...HOUSE_COMPONENTS]),
+    online: z.boolean(),
+    at: ts,
+  })
+  .strict();
+export type Presence = z.infer<typeof PresenceSchema>;
+
+/** What the console knows of one robot's components: the latest presence of each that has said anything. */
+export const RobotPresenceSchema = z.partialRecord(
+  z.enum(ROBOT_COMPONENTS),
+  z.object({ online: z.boolean(), at: ts }).strict(),
+);
+export type RobotPresence = z.infer<typeof RobotPresenceSchema>;

@@ -24,6 +24,13 @@ export type SensorName = (typeof SENSOR_NAMES)[number];
 export const CTRL_TARGETS = ["blinker", "hueLamp", "robotLed"] as const;
 export type CtrlTarget = (typeof CTRL_TARGETS)[number];
 
+/** Components that run once per robot, each on its own MQTT connection with a last will. */
+export const ROBOT_COMPONENTS = ["cleaner", "blinker", "robot", "sim"] as const;
+export type RobotComponent = (typeof ROBOT_COMPONENTS)[number];
+/** Components that run once per deployment (thermometer, clock and lamp are the house's, not a robot's). */
+export const HOUSE_COMPONENTS = ["console", "devices"] as const;
+export type HouseComponent = (typeof HOUSE_COMPONENTS)[number];
+
 export const topics = {
   /** console → cleaner: START / STOP */
   cmd: (robot: string) => `ddr/${assertRobotId(robot)}/cmd`,
@@ -49,6 +56,10 @@ export const topics = {
   ctrl: (target: CtrlTarget) => `ddr/ctrl/${target}`,
   /** Hue adapter → cleaner, console (retained): whether the bridge answers for the lamp, its state, the last error */
   hueLampStatus: () => "ddr/devices/hueLamp/status",
+  /** a robot's component → everyone (retained, and its last will): online or not (shared/messages Presence) */
+  presence: (robot: string, component: RobotComponent) => `ddr/${assertRobotId(robot)}/presence/${component}`,
+  /** a house-wide component → everyone (retained, and its last will) */
+  housePresence: (component: HouseComponent) => `ddr/presence/${component}`,
   /** embedded mock Hue bridge → console (retained): its lights as the bridge holds them, the live lamp */
   hueMockLights: () => "ddr/devices/hueMock/lights",
   /** console → embedded mock Hue bridge: press its link button (pairing, `npm run hue:pair`) */
@@ -64,4 +75,6 @@ export const BROWSER_SUBSCRIBE_FILTERS = [
   "ddr/sensors/+",
   "ddr/ctrl/+",
   "ddr/devices/hueLamp/status",
+  "ddr/+/presence/+",
+  "ddr/presence/+",
 ] as const;

@@ -1,5 +1,6 @@
 import net from "node:net";
 import type { Logger } from "../shared/logger.js";
+import { rejectedInput, type RejectedInput } from "../shared/rejectedInput.js";
 import { encodeFrame, FrameDecoder } from "./FrameCodec.js";
 import { eventToFrame, parseCommand, type SimFrame } from "./protocol.js";
 import type { SimRunner } from "./SimRunner.js";
@@ -15,6 +16,8 @@ export interface SimTcpServerOptions {
   maxBacklogBytes?: number;
   /** told of every frame read and written (the composition root counts traffic with it) */
   onFrame?: (direction: "in" | "out") => void;
+  /** where malformed and unknown frames are counted (`/api/health`); default this process's registry */
+  rejectedInput?: RejectedInput;
 }
 
 /** Longest `reason` sent back for a refused input, so an echo of hostile input stays small. */
@@ -65,6 +68,18 @@ export class SimTcpServer {
     await new Promise<void>((resolve) => this.server.close(() => resolve()));
   }
 
+  /**
+   * Cut every client's connection at once, as a network failure would, and go on listening (fault tests:
+   * the robot adapter must notice and reconnect). Answers how many were cut.
+   */
+  dropClients(): number {
+    const n = this.clients.size;
+    for (const socket of this.clients) socket.destroy();
+    this.clients.clear();
+    if (n > 0) this.log.warn({ clients: n }, "dropped every sim client");
+    return n;
+  }
+
   /** Number of connected clients. */
   clientCount(): number {
     return this.clients.size;
@@ -80,11 +95,11 @@ export class SimTcpServer {
       for (const frame of decoder.push(chunk)) {
         this.opts.onFrame?.("in");
         if (!frame.ok) {
-          this.reply(socket, frame.error);
+          this.refuse(socket, frame.error);
           continue;
         }
         const cmd = parseCommand(frame.value);
-        if (!cmd.ok) this.reply(socket, cmd.error, idIn(frame.value));
+        if (!cmd.ok) this.refuse(socket, cmd.error, idIn(frame.value));
         else if (!this.opts.runner.isRunning())
           this.reply(socket, "the simulation is not running", cmd.value.id);
         else this.command(socket, cmd.value);
@@ -115,6 +130,12 @@ export class SimTcpServer {
       this.log.error({ err, cmd }, "sim command failed");
       this.reply(socket, `command failed: ${(err as Error).message}`, cmd.id);
     }
+  }
+
+  /** Bad input (not JSON, not a command, wrong args): counted, then answered like any refusal. */
+  private refuse(socket: net.Socket, reason: string, id?: number): void {
+    (this.opts.rejectedInput ?? rejectedInput).count("simTcp");
+    this.reply(socket, reason, id);
   }
 
   private reply(socket: net.Socket, reason: string, id?: number): void {

@@ -1,5 +1,6 @@
 import { readFile, stat } from "node:fs/promises";
 import { basename, extname } from "node:path";
+import { rejectedInput } from "../shared/rejectedInput.js";
 import { parseScene, SceneError, type Scene } from "../shared/scene.js";
 import { convertLegacyScene } from "./legacy/convertLegacyScene.js";
 import { looksLikeLegacyScene, parseLegacyScene } from "./legacy/LegacySceneSchema.js";
@@ -29,6 +30,15 @@ export async function loadSceneFile(path: string): Promise<Scene> {
 
 /** loadSceneFile, also returning the conversion warnings of a 2018 scene, for the caller to log. */
 export async function loadSceneFileWithWarnings(path: string): Promise<LoadedScene> {
+  try {
+    return await readScene(path);
+  } catch (err) {
+    if (err instanceof SceneError) rejectedInput.count("scene");
+    throw err;
+  }
+}
+
+async function readScene(path: string): Promise<LoadedScene> {
   const label = basename(path);
   let text: string;
   try {

@@ -3,6 +3,7 @@ import {
   ErrorBodySchema,
   HistoryReplySchema,
   LogReplySchema,
+  RobotListEntrySchema,
   SessionInfoSchema,
   StartReplySchema,
   UserRecordSchema,
@@ -11,6 +12,7 @@ import {
   type LoginBody,
   type LogReply,
   type NewUserBody,
+  type RobotListEntry,
   type SessionInfo,
   type StartReply,
   type ThermometerBody,
@@ -27,7 +29,7 @@ export type ApiResult<T> =
   | { ok: true; status: number; value: T }
   | { ok: false; status: number; error: string; retryAfterS: number | null };
 
-const RobotListSchema = z.array(RobotStateSchema);
+const RobotListSchema = z.array(RobotListEntrySchema);
 const UserListSchema = z.array(UserRecordSchema);
 
 /**
@@ -72,7 +74,8 @@ export class ApiClient {
     return this.call("POST", `${this.robotPath()}/${cmd}`, undefined, StartReplySchema, [202, 409]);
   }
 
-  async robots(): Promise<ApiResult<RobotState[]>> {
+  /** every robot that has reported: its state and which of its components are online */
+  async robots(): Promise<ApiResult<RobotListEntry[]>> {
     return this.call("GET", "/api/robots", undefined, RobotListSchema, [200]);
   }
 

@@ -27,6 +27,11 @@ export interface BrowserIdentity {
 export interface MqttBrokerOptions {
   host: string;
   port: number;
+  /**
+   * false: no TCP listener, only browsers over WebSocket, fed by `inject` (the console's browser bridge when
+   * the broker is external, server/console/BrowserBridge.ts); default true
+   */
+  listen?: boolean;
   logger: Logger;
   /** accounts of services and devices (TCP clients); anonymous clients are refused */
   credentials: Credential[];
@@ -56,6 +61,8 @@ export class MqttBroker {
   /** the account each service client logged in with */
   private readonly accounts = new WeakMap<Client, Credential>();
   private readonly maxPayload: number;
+  /** last wills being published: routed by the broker, but never sent (so never counted) by their client */
+  private readonly wills = new WeakSet<object>();
   private boundPort = 0;
 
   constructor(private readonly opts: MqttBrokerOptions) {
@@ -66,7 +73,8 @@ export class MqttBroker {
     return this.boundPort;
   }
 
-  async start(): Promise<number> {
+  /** Listen on `port` (default the configured one); resolves with the bound port. */
+  async start(port = this.opts.port): Promise<number> {
     const log = this.opts.logger;
     const aedes = await Aedes.createBroker({
       authenticate: (client, username, password, done) => this.authenticate(client, username, password, done),
@@ -84,6 +92,8 @@ export class MqttBroker {
         const allowed = client ? this.accounts.get(client)?.publish : undefined;
         if (client && allowed && !allowed.some((f) => topicMatches(f, packet.topic)))
           return refuse("this account may not publish on this topic");
+        // aedes asks here for a last will too, once the client is closed: the client never counted it.
+        if (client?.closed) this.wills.add(packet);
         done(null);
       },
       authorizeSubscribe: (client, sub, done) => {
@@ -97,19 +107,25 @@ export class MqttBroker {
       },
       authorizeForward: (client, packet) => {
         const t = this.opts.traffic;
-        if (t && t.tracked(client.id)) t.traffic.delivered++;
+        // a broker being shut down by restart() delivers to nobody that will read it: not counted
+        if (t && this.aedes === aedes && t.tracked(client.id)) t.traffic.delivered++;
         return packet;
       },
     });
     const t = this.opts.traffic;
     if (t)
-      aedes.on("publish", (_packet, client) => {
-        if (client && t.tracked(client.id)) t.traffic.routed++;
+      aedes.on("publish", (packet, client) => {
+        if (client && this.aedes === aedes && t.tracked(client.id) && !this.wills.has(packet))
+          t.traffic.routed++;
       });
     this.aedes = aedes;
     aedes.on("clientError", (client, err) =>
       log.debug({ client: client.id, err: err.message }, "client error"),
     );
+    if (this.opts.listen === false) {
+      log.info("mqtt broker for browsers only (no TCP listener)");
+      return 0;
+    }
     const tcp = net.createServer((socket) => {
       socket.setNoDelay(true); // commands and events are small; never hold them back for Nagle
       aedes.handle(socket);
@@ -117,7 +133,7 @@ export class MqttBroker {
     this.tcp = tcp;
     await new Promise<void>((resolve, reject) => {
       tcp.once("error", reject);
-      tcp.listen(this.opts.port, this.opts.host, () => resolve());
+      tcp.listen(port, this.opts.host, () => resolve());
     });
     this.boundPort = (tcp.address() as net.AddressInfo).port;
     log.info({ port: this.boundPort, host: this.opts.host }, "mqtt broker listening");
@@ -133,7 +149,7 @@ export class MqttBroker {
     path: string,
     identify: (req: IncomingMessage) => Promise<BrowserIdentity | null>,
   ): void {
-    const aedes = this.requireAedes();
+    this.requireAedes(); // only a started broker takes browsers
     const wss = new WebSocketServer({ noServer: true, maxPayload: this.maxPayload + 1024 });
     this.wss = wss;
     server.on("upgrade", (req: IncomingMessage, socket: Duplex, head: Buffer) => {
@@ -157,7 +173,7 @@ export class MqttBroker {
             });
             const stream = createWebSocketStream(ws);
             stream.on("error", () => ws.terminate());
-            aedes.handle(stream, req);
+            this.requireAedes().handle(stream, req); // the current one: restart() replaces it
           });
         })
         .catch((err: unknown) => {
@@ -165,6 +181,27 @@ export class MqttBroker {
           socket.destroy();
         });
     });
+  }
+
+  /**
+   * Publish a message from inside this process (the browser bridge), refused as a client's publish would be
+   * when it is over the payload limit or on a $-topic. Resolves once aedes has routed it (order kept when
+   * the caller waits for each).
+   */
+  inject(topic: string, payload: Buffer, retain: boolean): Promise<void> {
+    const aedes = this.requireAedes();
+    if (payload.length > this.maxPayload)
+      return Promise.reject(new Error(`payload of ${payload.length} bytes exceeds ${this.maxPayload}`));
+    if (topic.startsWith("$")) return Promise.reject(new Error("$-topics are the broker's"));
+    return new Promise((resolve, reject) => {
+      const packet = { cmd: "publish", topic, payload, qos: 0, retain, dup: false } as const;
+      aedes.publish(packet, (err?: Error | null) => (err ? reject(err) : resolve()));
+    });
+  }
+
+  /** MQTT connections open right now (services, devices, browsers) */
+  clientCount(): number {
+    return this.aedes?.connectedClients ?? 0;
   }
 
   /** the console sessions that have MQTT-over-WebSocket connections open */
@@ -191,6 +228,26 @@ export class MqttBroker {
     this.aedes = null;
     if (aedes) await new Promise<void>((resolve) => aedes.close(() => resolve()));
     if (tcp) await new Promise<void>((resolve) => tcp.close(() => resolve()));
+  }
+
+  /**
+   * Crash and come back on the same port (fault tests): every connection is cut at once and aedes is
+   * replaced by a fresh one, so sessions, subscriptions and retained messages are gone, as after a broker
+   * restart without persistence. Clients must reconnect, resubscribe and republish what they retain. The
+   * WebSocket endpoint stays attached and serves the new aedes. Resolves with the (same) port.
+   */
+  async restart(): Promise<number> {
+    const port = this.boundPort;
+    const tcp = this.tcp;
+    const aedes = this.requireAedes();
+    this.tcp = null;
+    this.aedes = null;
+    for (const set of this.sockets.values()) for (const ws of set) ws.terminate();
+    this.sockets.clear();
+    await new Promise<void>((resolve) => aedes.close(() => resolve()));
+    if (tcp) await new Promise<void>((resolve) => tcp.close(() => resolve()));
+    this.opts.logger.warn({ port }, "mqtt broker restarting");
+    return this.start(port);
   }
 
   private authenticate(

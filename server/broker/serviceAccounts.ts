@@ -2,7 +2,9 @@
  * The services' MQTT accounts on the embedded broker: one per role, each allowed to publish only its own
  * topics (ARCHITECTURE §3 "from → to"). The broker refuses any other publish and closes the connection, so a
  * leaked device password cannot, say, send moves to the robot: only the cleaner publishes `ddr/+/move`,
- * only the console `ddr/+/cmd` and `ddr/+/settings`. Filters use MQTT syntax (`+` one level).
+ * only the console `ddr/+/cmd` and `ddr/+/settings`. Each role may say only its own components' presence
+ * (`ddr/{robot}/presence/{component}`, `ddr/presence/{component}`), also as a last will. Filters use MQTT
+ * syntax (`+` one level).
  */
 export const SERVICE_ROLES = ["console", "cleaner", "robot", "sim", "devices"] as const;
 export type ServiceRole = (typeof SERVICE_ROLES)[number];
@@ -14,6 +16,7 @@ export const SERVICE_PUBLISH: Record<ServiceRole, readonly string[]> = {
     "ddr/devices/thermometer/set",
     "ddr/devices/clock/set",
     "ddr/devices/hueMock/linkbutton",
+    "ddr/presence/console",
   ],
   // the blinker runs in the cleaner's role: it drives the Hue lamp or the robot's LED
   cleaner: [
@@ -24,15 +27,18 @@ export const SERVICE_PUBLISH: Record<ServiceRole, readonly string[]> = {
     "ddr/ctrl/blinker",
     "ddr/ctrl/hueLamp",
     "ddr/ctrl/robotLed",
+    "ddr/+/presence/cleaner",
+    "ddr/+/presence/blinker",
   ],
   // the robot adapter (or a physical robot) and the room's sonars it reports
-  robot: ["ddr/+/event", "ddr/sensors/sonar1", "ddr/sensors/sonar2"],
-  sim: ["ddr/+/scene", "ddr/+/sim"],
+  robot: ["ddr/+/event", "ddr/sensors/sonar1", "ddr/sensors/sonar2", "ddr/+/presence/robot"],
+  sim: ["ddr/+/scene", "ddr/+/sim", "ddr/+/presence/sim"],
   devices: [
     "ddr/sensors/thermometer",
     "ddr/sensors/clock",
     "ddr/devices/hueLamp/status",
     "ddr/devices/hueMock/lights",
+    "ddr/presence/devices",
   ],
 };
 

@@ -3,6 +3,7 @@ import type { Logger } from "../../shared/logger.js";
 import { CtrlSchema, type Ctrl } from "../../shared/messages.js";
 import { RuntimeSettingsSchema } from "../../shared/settings.js";
 import { topics } from "../../shared/topics.js";
+import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 
 export interface BlinkerOptions {
@@ -14,6 +15,11 @@ export interface BlinkerOptions {
   robotId?: string;
   /** hueLamp for the virtual robot (R-BlinkHue), robotLed for a physical one (R-BlinkLed) */
   lamp: "hueLamp" | "robotLed";
+  /**
+   * With robotId: whether ctrlMsg(blinker) naming no robot is this blinker's (the default robot's, see
+   * server/fleet/addressedTo.ts); default true. Its lamp events then name robotId.
+   */
+  ownsUnaddressed?: boolean;
 }
 
 /**
@@ -32,6 +38,8 @@ export class Blinker {
   async start(): Promise<void> {
     await this.opts.bus.subscribe(topics.ctrl("blinker"), CtrlSchema, (msg) => {
       if (msg.target !== "blinker") return;
+      const { robotId } = this.opts;
+      if (robotId && !addressedTo(msg.robot, robotId, this.opts.ownsUnaddressed ?? true)) return;
       if (msg.payload === "on") this.on();
       else this.off();
     });
@@ -66,7 +74,8 @@ export class Blinker {
 
   private emit(payload: "on" | "off"): void {
     this.lit = payload === "on";
-    const msg: Ctrl = { target: this.opts.lamp, payload };
+    const { robotId } = this.opts;
+    const msg: Ctrl = { target: this.opts.lamp, payload, ...(robotId ? { robot: robotId } : {}) };
     this.opts.bus.send(topics.ctrl(this.opts.lamp), msg);
   }
 }

@@ -17,8 +17,10 @@ import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settin
 import type { RobotState } from "../../shared/state.js";
 import type { RoomInfo } from "../../shared/scene.js";
 import { topics } from "../../shared/topics.js";
+import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import type { MapStore } from "./MapStore.js";
+import type { RunJournal } from "./RunJournal.js";
 import {
   createSession,
   step,
@@ -37,8 +39,15 @@ export interface CleanerServiceOptions {
   clock: Clock;
   logger: Logger;
   maps: MapStore;
+  /** where a run in progress is noted, so a restart after a crash mid-run halts the robot (none: no note) */
+  journal?: RunJournal;
   /** the lamp the blinker drives: its ctrlEvents are mirrored in the state (default hueLamp) */
   lamp?: "hueLamp" | "robotLed";
+  /**
+   * Whether sonar readings and ctrl messages naming no robot are this robot's: true for the deployment's
+   * default robot (the only one outside a fleet), false for the others (server/fleet/addressedTo.ts).
+   */
+  ownsUnaddressed?: boolean;
   /** how often the session checks its timers (sensor timeout, move timeout), ms of clock time */
   tickMs?: number;
   /**
@@ -77,6 +86,7 @@ export class CleanerService {
   async start(): Promise<void> {
     const { bus, robotId } = this.opts;
     const now = () => this.opts.clock.now();
+    await this.recoverInterruptedRun();
     await bus.subscribe(topics.cmd(robotId), CmdSchema, (cmd) =>
       this.enqueue(async () => {
         const savedMap = cmd.cmd === "start" && this.settings.useMap ? await this.loadMap() : null;
@@ -87,18 +97,18 @@ export class CleanerService {
       this.enqueue(() => ({ type: "robot", event, now: now() })),
     );
     for (const sonar of ["sonar1", "sonar2"] as const)
-      await bus.subscribe(topics.sensor(sonar), SonarReadingSchema, (reading) =>
-        this.enqueue(() => ({ type: "sensor", reading, now: now() })),
-      );
+      await bus.subscribe(topics.sensor(sonar), SonarReadingSchema, (reading) => {
+        if (this.isMine(reading.robot)) this.enqueue(() => ({ type: "sensor", reading, now: now() }));
+      });
     await bus.subscribe(topics.sensor("thermometer"), ThermometerReadingSchema, (reading) =>
       this.enqueue(() => ({ type: "sensor", reading, now: now() })),
     );
     await bus.subscribe(topics.sensor("clock"), ClockReadingSchema, (reading) =>
       this.enqueue(() => ({ type: "sensor", reading, now: now() })),
     );
-    await bus.subscribe(topics.ctrl(this.opts.lamp ?? "hueLamp"), CtrlSchema, (msg: Ctrl) =>
-      this.enqueue(() => ({ type: "lamp", payload: msg.payload, now: now() })),
-    );
+    await bus.subscribe(topics.ctrl(this.opts.lamp ?? "hueLamp"), CtrlSchema, (msg: Ctrl) => {
+      if (this.isMine(msg.robot)) this.enqueue(() => ({ type: "lamp", payload: msg.payload, now: now() }));
+    });
     await bus.subscribe(topics.settings(robotId), RuntimeSettingsSchema, (settings) => {
       this.queued++;
       this.queue = this.queue
@@ -138,12 +148,46 @@ export class CleanerService {
   private async dispatch(event: SessionEvent): Promise<void> {
     const { onStep } = this.opts;
     const began = onStep ? performance.now() : 0;
-    const { session, effects } = step(this.session, event);
+    const before = this.session;
+    const { session, effects } = step(before, event);
     if (onStep) onStep({ event, effects, ms: performance.now() - began });
     this.session = session;
+    const { journal } = this.opts;
+    // noted before the first move goes out, cleared once the last effect (the map save) is done
+    if (journal && !isRunning(before) && isRunning(session))
+      await journal.begin({
+        robot: this.opts.robotId,
+        room: this.opts.room.name,
+        user: session.user,
+        startedAt: session.startedAt ?? this.opts.clock.now(),
+      });
     for (const effect of effects) await this.run(effect);
+    if (journal && isRunning(before) && !isRunning(session)) await journal.end();
     this.applyPendingSettings();
     this.publishState();
+  }
+
+  /**
+   * A journal left by the previous process means it died mid-run (kill -9, a crash, a power cut): the
+   * robot may still be carrying out its last move and the blinker may have left the lamp on. Halt the robot,
+   * switch the blinker off, and say so; the session starts idle with that message, so the console records
+   * the run as interrupted (its history closes a run whose robot comes back idle).
+   */
+  private async recoverInterruptedRun(): Promise<void> {
+    const found = await this.opts.journal?.recover();
+    if (!found) return;
+    const seq = this.session.nextSeq;
+    await this.run({ type: "move", move: { move: "h", ms: 0, seq } });
+    await this.run({ type: "blinker", payload: "off" });
+    const who = "entry" in found && found.entry.user ? ` started by ${found.entry.user}` : "";
+    const message = `the run${who} was interrupted: the cleaner restarted mid-run; the robot was halted`;
+    this.session = { ...this.session, nextSeq: seq + 1, message };
+    await this.run({
+      type: "log",
+      level: "warn",
+      message,
+      data: "entry" in found ? { ...found.entry } : { journal: found.corrupt },
+    });
   }
 
   /** Runtime settings (PUT /api/settings) take effect between runs, never in the middle of one. */
@@ -179,7 +223,11 @@ export class CleanerService {
         bus.send(topics.cmdReply(robotId), effect.reply);
         return;
       case "blinker":
-        bus.send(topics.ctrl("blinker"), { target: "blinker", payload: effect.payload } satisfies Ctrl);
+        bus.send(topics.ctrl("blinker"), {
+          target: "blinker",
+          payload: effect.payload,
+          robot: robotId,
+        } satisfies Ctrl);
         return;
       case "saveMap": {
         const { room } = this.opts;
@@ -209,7 +257,14 @@ export class CleanerService {
     }
   }
 
+  /** a sonar reading or ctrl message for this robot (fleet) */
+  private isMine(robot: string | undefined): boolean {
+    return addressedTo(robot, this.opts.robotId, this.opts.ownsUnaddressed ?? true);
+  }
+
   private onLampStatus(status: HueLampStatus): void {
+    // A status naming a robot is that robot's own lamp (HUE_LIGHTS); one naming none is the house's lamp.
+    if (status.robot !== undefined && status.robot !== this.opts.robotId) return;
     const before = this.lampStatus;
     this.lampStatus = { reachable: status.reachable, error: status.error };
     if (before && before.reachable !== status.reachable)
@@ -242,4 +297,8 @@ export class CleanerService {
     this.lastPublished = key;
     this.opts.bus.send(topics.state(this.opts.robotId), state, { retain: true });
   }
+}
+
+function isRunning(session: Session): boolean {
+  return session.phase === "cleaning" || session.phase === "returning";
 }

@@ -1,9 +1,10 @@
+import { randomBytes } from "node:crypto";
 import { promises as fs } from "node:fs";
 import path from "node:path";
 import { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
+import { rejectedInput } from "../../shared/rejectedInput.js";
 import { describeZodError } from "../../shared/validation.js";
-import { writeFileAtomic } from "../atomicWrite.js";
 
 /** maps/{room}.json (ARCHITECTURE §5): obstacles only, `x`, everything else `0`. */
 export const SavedMapSchema = z
@@ -25,9 +26,13 @@ export const SavedMapSchema = z
 export type SavedMap = z.infer<typeof SavedMapSchema>;
 
 /**
- * Reads and writes room maps (R-Map). A save is atomic (temp file + rename), so a crash mid-save leaves the
- * old map or the new one, never a truncated file. A corrupt file is reported in one log line, renamed
- * `.corrupt` for a person to look at, and treated as no map.
+ * Reads and writes room maps (R-Map). A save writes a temp file in the same folder, fsyncs it, renames it
+ * over the map (atomic within a file system) and fsyncs the folder (so the rename itself survives a power
+ * cut): a kill -9 or a crash at any point leaves the old map or the new one, whole, never a truncated file
+ * (tests/integration/faults/map-save-kill.test.ts kills a saver 200 times to check it). A temp file left by
+ * a killed saver is never read, and removed by the next save or load once its writer (the pid in its name)
+ * is gone. A corrupt map is reported in one log line, renamed `.corrupt` for a person to look at, and
+ * treated as no map.
  */
 export class MapStore {
   constructor(
@@ -41,6 +46,7 @@ export class MapStore {
 
   async load(room: string, cols: number, rows: number): Promise<SavedMap | null> {
     const file = this.fileOf(room);
+    await this.removeStrayTemps(room);
     let text: string;
     try {
       text = await fs.readFile(file, "utf8");
@@ -50,6 +56,7 @@ export class MapStore {
     }
     const problem = this.check(text, room, cols, rows);
     if (typeof problem !== "string") return problem;
+    rejectedInput.count("map");
     const corrupt = `${file}.corrupt`;
     await fs.rename(file, corrupt);
     this.logger.warn(
@@ -63,8 +70,44 @@ export class MapStore {
     const parsed = SavedMapSchema.safeParse(map);
     if (!parsed.success)
       throw new Error(`refusing to save an invalid map: ${describeZodError(parsed.error)}`);
-    await writeFileAtomic(this.fileOf(map.room), `${JSON.stringify(map, null, 2)}\n`);
-    this.logger.info({ room: map.room, file: this.fileOf(map.room) }, "map saved");
+    const file = this.fileOf(map.room);
+    await fs.mkdir(this.dir, { recursive: true });
+    await this.removeStrayTemps(map.room);
+    const tmp = path.join(this.dir, `.${map.room}.json.${process.pid}.${randomBytes(4).toString("hex")}.tmp`);
+    const handle = await fs.open(tmp, "wx", 0o644);
+    try {
+      await handle.writeFile(`${JSON.stringify(map, null, 2)}\n`, "utf8");
+      await handle.sync();
+    } finally {
+      await handle.close();
+    }
+    try {
+      await fs.rename(tmp, file);
+    } catch (err) {
+      await fs.rm(tmp, { force: true });
+      throw err;
+    }
+    await syncDir(this.dir);
+    this.logger.info({ room: map.room, file }, "map saved");
+  }
+
+  /** Temp files of `room` whose writer is dead (killed mid-save): nobody will rename them any more. */
+  private async removeStrayTemps(room: string): Promise<void> {
+    let names: string[];
+    try {
+      names = await fs.readdir(this.dir);
+    } catch {
+      return; // no folder yet: nothing stray
+    }
+    const prefix = `.${room}.json.`;
+    for (const name of names) {
+      if (!name.startsWith(prefix) || !name.endsWith(".tmp")) continue;
+      // `.{room}.json.{pid}.{hex}.tmp`; the older `.{room}.json.{hex}.tmp` names no writer: stray
+      const pid = /^(\d+)\.[0-9a-f]+\.tmp$/.exec(name.slice(prefix.length))?.[1];
+      if (pid !== undefined && isAlive(Number(pid))) continue;
+      await fs.rm(path.join(this.dir, name), { force: true });
+      this.logger.info({ file: name }, "removed a temp file left by an interrupted map save");
+    }
   }
 
   private check(text: string, room: string, cols: number, rows: number): SavedMap | string {
@@ -80,5 +123,33 @@ export class MapStore {
     if (m.room !== room || m.cols !== cols || m.rows !== rows)
       return `it is for ${m.room} ${m.cols}×${m.rows}, not ${room} ${cols}×${rows}`;
     return m;
+  }
+}
+
+/** fsync a folder, so a rename in it is on disk; a platform that cannot open folders (Windows) skips it. */
+async function syncDir(dir: string): Promise<void> {
+  let handle: fs.FileHandle;
+  try {
+    handle = await fs.open(dir, "r");
+  } catch {
+    return;
+  }
+  try {
+    await handle.sync();
+  } catch (err) {
+    const code = (err as NodeJS.ErrnoException).code;
+    if (code !== "EINVAL" && code !== "EISDIR" && code !== "EPERM") throw err;
+  } finally {
+    await handle.close();
+  }
+}
+
+function isAlive(pid: number): boolean {
+  if (pid === process.pid) return true;
+  try {
+    process.kill(pid, 0); // signal 0: only asks whether the process exists
+    return true;
+  } catch (err) {
+    return (err as NodeJS.ErrnoException).code === "EPERM"; // exists, someone else's
   }
 }

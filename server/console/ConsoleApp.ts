@@ -9,7 +9,9 @@ import { z } from "zod";
 import type { PublicUser } from "../../shared/api.js";
 import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
+import { rejectedInput, type RejectedInput } from "../../shared/rejectedInput.js";
 import type { BrowserIdentity } from "../broker/MqttBroker.js";
+import { RejectedCountsSchema } from "../health/RejectedCountsSchema.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import { DOCS_STYLE_HASH, renderDocsPage } from "./apiDocsPage.js";
 import { ApiRegistry, type Access } from "./ApiRegistry.js";
@@ -51,6 +53,8 @@ export interface ConsoleAppDeps {
   trustProxy: boolean;
   version: string;
   health: () => Record<string, unknown>;
+  /** the input refused, shown by /api/health; default this process's registry */
+  rejectedInput?: RejectedInput;
   /** a session ended at logout: close its MQTT connections */
   onLogout: (sessionId: string) => void;
   replyTimeoutMs?: number;
@@ -67,7 +71,7 @@ export interface ConsoleApp {
   identifyUpgrade: (req: IncomingMessage) => Promise<BrowserIdentity | null>;
 }
 
-const HealthSchema = z.object({ ok: z.literal(true) }).loose();
+const HealthSchema = z.object({ ok: z.literal(true), rejected: RejectedCountsSchema }).loose();
 
 /**
  * Express 5 console: helmet, login (passport-local), SQLite sessions, CSRF, the REST API with its OpenAPI
@@ -126,12 +130,12 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
       method: "get",
       path: "/health",
       tag: "system",
-      summary: "Whether the console runs, its roles and the robots' phases",
+      summary: "Whether the console runs, its roles, the robots' phases and the input it refused",
       access: "public",
       responses: { 200: { description: "running", schema: HealthSchema } },
     },
     (_req, res) => {
-      res.json({ ok: true, ...deps.health() });
+      res.json({ ok: true, ...deps.health(), rejected: (deps.rejectedInput ?? rejectedInput).snapshot() });
     },
   );
   const limiters = loginRateLimit({ clock: deps.wallClock, logger: deps.logger, ...deps.loginLimits });

@@ -8,6 +8,7 @@ import type { Logger } from "../../shared/logger.js";
 import type { RuntimeSettings } from "../../shared/settings.js";
 import type { MqttBroker } from "../broker/MqttBroker.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
+import { BrowserBridge } from "./BrowserBridge.js";
 import { consoleDatabaseFile, openConsoleDatabase, type Db } from "./ConsoleDatabase.js";
 import { createConsoleApp, type ConsoleApp, type ConsoleAppDeps } from "./ConsoleApp.js";
 import { RobotDirectory } from "./RobotDirectory.js";
@@ -31,7 +32,10 @@ export interface ConsoleRoleOptions {
   sessionSecret: string;
   /** the console's MQTT connection (the console's account) */
   bus: MqttBus;
-  /** the embedded broker, when it runs in this process: it serves MQTT over WebSocket at /mqtt */
+  /**
+   * the embedded broker, when it runs in this process: it serves MQTT over WebSocket at /mqtt; null (the
+   * broker is external): a BrowserBridge from it serves /mqtt instead
+   */
   broker: MqttBroker | null;
   /** real time for people: idle timeouts, rate-limit windows, reply waits, the history's dates */
   wallClock: Clock;
@@ -61,7 +65,7 @@ const SWEEP_MS = 30_000;
 /**
  * The console role: its SQLite file (users, sessions, history, settings), the robot directory and the run
  * history fed by the state stream, the Express app on its HTTP server, and MQTT over WebSocket at /mqtt on
- * the same port when the broker runs here. `stop()` closes all of it.
+ * the same port (from the embedded broker, or bridged from an external one). `stop()` closes all of it.
  */
 export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<ConsoleRole> {
   const log = opts.logger;
@@ -69,6 +73,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
   const db: Db = openConsoleDatabase(consoleDatabaseFile(opts.dataDir));
   let sweeper: Timer | null = null;
   let server: http.Server | null = null;
+  const { broker, bridge } = browserBroker(opts);
   try {
     const users = new UserStore(db, now);
     const imported = users.importLegacyFile(path.join(opts.dataDir, "users.json"));
@@ -79,7 +84,8 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
         `first start: created user admin with password ${created.password} (shown once; change it later)`,
       );
 
-    const closeSockets = (sid: string) => opts.broker?.closeSession(sid);
+    await bridge?.start();
+    const closeSockets = (sid: string) => broker.closeSession(sid);
     const idleMs = opts.idleMinutes * 60_000;
     const sessions = new SqliteSessionStore(db, opts.wallClock, idleMs, closeSockets);
     const directory = new RobotDirectory(opts.bus, opts.wallClock, log);
@@ -112,7 +118,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
 
     const httpServer = http.createServer(app.app);
     server = httpServer;
-    if (opts.broker) opts.broker.attachWebSocket(httpServer, "/mqtt", app.identifyUpgrade);
+    broker.attachWebSocket(httpServer, "/mqtt", app.identifyUpgrade);
     await new Promise<void>((resolve, reject) => {
       httpServer.once("error", reject);
       httpServer.listen(opts.port, opts.host, () => resolve());
@@ -124,7 +130,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
     sweeper = opts.wallClock.interval(SWEEP_MS, () => {
       try {
         sessions.sweep();
-        for (const sid of opts.broker?.sessionIds() ?? []) {
+        for (const sid of broker.sessionIds()) {
           const user = sessions.userOf(sid);
           if (!user || !users.find(user)) closeSockets(sid);
         }
@@ -136,6 +142,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
     const stop = async () => {
       sweeper?.cancel();
       sweeper = null;
+      await bridge?.stop(); // first: it closes the browsers' upgraded sockets, which the HTTP server does not
       await new Promise<void>((resolve) => {
         httpServer.closeAllConnections();
         httpServer.close(() => resolve());
@@ -155,9 +162,17 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
   } catch (err) {
     sweeper?.cancel();
     server?.close();
+    await bridge?.stop();
     db.close();
     throw err;
   }
+}
+
+/** Who serves the browsers' live view at /mqtt: the embedded broker, or a bridge from the external one. */
+function browserBroker(opts: ConsoleRoleOptions): { broker: MqttBroker; bridge: BrowserBridge | null } {
+  if (opts.broker) return { broker: opts.broker, bridge: null };
+  const bridge = new BrowserBridge({ bus: opts.bus, logger: opts.logger.child({ part: "browser-bridge" }) });
+  return { broker: bridge.broker, bridge };
 }
 
 function packageVersion(): string {

@@ -4,12 +4,15 @@ import {
   ClockReadingSchema,
   CmdReplySchema,
   LogEntrySchema,
+  PresenceSchema,
   ThermometerReadingSchema,
   type CmdReply,
   type LogEntry,
+  type Presence,
+  type RobotPresence,
 } from "../../shared/messages.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
-import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
+import { ROBOT_COMPONENTS, ROBOT_ID_RE, topics, type RobotComponent } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 
 type Waiter = (reply: CmdReply) => void;
@@ -27,6 +30,8 @@ export class RobotDirectory {
   private readonly waiters = new Map<string, Waiter>();
   private readonly sensorWaiters = new Set<(origin: string, value: unknown) => void>();
   private readonly stateListeners = new Set<(state: RobotState) => void>();
+  private readonly presence = new Map<string, RobotPresence>();
+  private readonly housePresence = new Map<string, Presence>();
   temperature: number | null = null;
   clock: string | null = null;
 
@@ -57,6 +62,19 @@ export class RobotDirectory {
       this.waiters.delete(reply.id);
       waiter(reply);
     });
+    // Retained, and the components' last wills: who is online, per robot and house-wide.
+    await this.bus.subscribe("ddr/+/presence/+", PresenceSchema, (p, topic) => {
+      const robot = robotOf(topic);
+      const component = topic.split("/")[3] as RobotComponent;
+      if (!robot || component !== p.component || !ROBOT_COMPONENTS.includes(component))
+        return this.logger.warn({ topic, component: p.component }, "a presence on the wrong topic");
+      this.presence.set(robot, { ...this.presence.get(robot), [component]: { online: p.online, at: p.at } });
+    });
+    await this.bus.subscribe("ddr/presence/+", PresenceSchema, (p, topic) => {
+      if (topic.split("/")[2] !== p.component)
+        return this.logger.warn({ topic, component: p.component }, "a presence on the wrong topic");
+      this.housePresence.set(p.component, p);
+    });
     await this.bus.subscribe(topics.sensor("thermometer"), ThermometerReadingSchema, (r) => {
       this.temperature = r.value;
       for (const w of this.sensorWaiters) w("thermometer", r.value);
@@ -79,6 +97,18 @@ export class RobotDirectory {
 
   get(robot: string): RobotState | undefined {
     return this.states.get(robot);
+  }
+
+  /** which of the robot's components (cleaner, blinker, robot, sim) are online, as they last said */
+  presenceOf(robot: string): RobotPresence {
+    return { ...this.presence.get(robot) };
+  }
+
+  /** whether the house-wide components (console, devices) are online, as they last said */
+  house(): Record<string, { online: boolean; at: number }> {
+    return Object.fromEntries(
+      [...this.housePresence.values()].map((p) => [p.component, { online: p.online, at: p.at }]),
+    );
   }
 
   /** the robot's recent event log, oldest first */

@@ -52,14 +52,17 @@ export class RunHistory {
         this.open.set(state.robot, { ...step.run, last: state });
         return;
       case "begin": {
-        if (step.interrupted) this.close(state.robot, "interrupted", null);
+        if (step.interrupted)
+          this.close(state.robot, "interrupted", null, "a new run began before this one's end was seen");
         const id = this.insert(state);
         this.open.set(state.robot, { id, runStarted: state.startedAt ?? 0, last: state });
         this.logger.info({ robot: state.robot, run: id, user: state.user }, "run began");
         return;
       }
       case "end":
-        this.close(state.robot, step.outcome, step.outcome === "interrupted" ? null : state);
+        if (step.outcome !== "interrupted") this.close(state.robot, step.outcome, state);
+        // A cleaner that comes back idle from a crash says what happened (RunJournal); else it is a guess.
+        else this.close(state.robot, "interrupted", null, interruptionNote(state));
         return;
     }
   }
@@ -87,8 +90,16 @@ export class RunHistory {
     return Number(result.lastInsertRowid);
   }
 
-  /** `final` is the state that ended the run; null when its end was not seen (the last one seen is used) */
-  private close(robot: string, outcome: Exclude<RunOutcome, "running">, final: RobotState | null): void {
+  /**
+   * `final` is the state that ended the run; null when its end was not seen (the last one seen is used,
+   * and `note` says why the run counts as interrupted).
+   */
+  private close(
+    robot: string,
+    outcome: Exclude<RunOutcome, "running">,
+    final: RobotState | null,
+    note: string | null = null,
+  ): void {
     const run = this.open.get(robot);
     if (!run) return;
     this.open.delete(robot);
@@ -105,7 +116,7 @@ export class RunHistory {
         this.now(),
         outcome,
         final?.reason ?? null,
-        final?.message ?? null,
+        final ? final.message : note,
         duration,
         s?.progress ?? null,
         s?.moves ?? null,
@@ -114,6 +125,14 @@ export class RunHistory {
       );
     this.logger.info({ robot, run: run.id, outcome }, "run ended");
   }
+}
+
+/** Why a run whose end the console never saw is over, from the state that showed it. */
+function interruptionNote(state: RobotState): string {
+  if (state.phase === "idle" && state.message) return state.message;
+  return state.phase === "idle"
+    ? "the cleaner came back idle: it restarted mid-run"
+    : "the console missed the end of this run";
 }
 
 function toRecord(r: Row): RunRecord {

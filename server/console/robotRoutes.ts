@@ -1,6 +1,13 @@
 import { randomUUID } from "node:crypto";
 import { z } from "zod";
-import { LogReplySchema, StartReplySchema, type PublicUser, type StartReply } from "../../shared/api.js";
+import {
+  LogReplySchema,
+  RobotListEntrySchema,
+  StartReplySchema,
+  type PublicUser,
+  type RobotListEntry,
+  type StartReply,
+} from "../../shared/api.js";
 import type { Cmd } from "../../shared/messages.js";
 import { RobotStateSchema } from "../../shared/state.js";
 import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
@@ -34,12 +41,17 @@ export function robotRoutes(api: ApiRegistry, deps: RobotRoutesDeps): void {
       method: "get",
       path: "/robots",
       tag: "robots",
-      summary: "Every robot that has reported, with its whole state",
+      summary: "Every robot that has reported, with its whole state and which of its components are online",
       access: "user",
-      responses: { 200: { description: "the robots' states", schema: z.array(RobotStateSchema) } },
+      responses: {
+        200: { description: "the robots' states and presence", schema: z.array(RobotListEntrySchema) },
+      },
     },
     (_req, res) => {
-      res.json(deps.directory.list());
+      const robots: RobotListEntry[] = deps.directory
+        .list()
+        .map((state) => ({ ...state, presence: deps.directory.presenceOf(state.robot) }));
+      res.json(robots);
     },
   );
 

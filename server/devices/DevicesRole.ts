@@ -135,21 +135,31 @@ async function startLamp(
     return unusable("HUE_USERNAME is not set: pair with `npm run hue:pair -- --bridge URL` and set it", {
       bridge: bridgeUrl,
     });
-  const client = new HueRestClient({ bridgeUrl, username, clock, timeoutMs: real(HUE_TIMEOUT_MS) });
-  const lamp = new HueLampAdapter({
-    bus,
-    client,
-    light: config.hueLight,
-    brightness: config.hueBrightness,
-    clock,
-    logger: log,
-    minIntervalMs: real(HUE_MIN_INTERVAL_MS),
-    retryMs: real(250),
-    maxRetryMs: real(5000),
-  });
-  deps.traffic?.addProbe(() => client.pending);
-  await lamp.start();
-  components.push({ name: "hue", stop: () => lamp.stop() });
+  // A fleet: HUE_LIGHTS gives robots lights of their own; without it the one lamp (HUE_LIGHT) follows the
+  // default robot (ROBOT_ID), and the other robots' blinkers drive no lamp.
+  const lights = config.hueLights
+    ? Object.entries(config.hueLights).map(([robot, light]) => ({ robot, light, ownLamp: true }))
+    : [{ robot: config.robotId, light: config.hueLight, ownLamp: false }];
+  for (const { robot, light, ownLamp } of lights) {
+    // one client per lamp: stopping a lamp aborts its client's requests, never another lamp's
+    const client = new HueRestClient({ bridgeUrl, username, clock, timeoutMs: real(HUE_TIMEOUT_MS) });
+    const lamp = new HueLampAdapter({
+      bus,
+      client,
+      light,
+      brightness: config.hueBrightness,
+      clock,
+      logger: ownLamp ? log.child({ robot }) : log,
+      minIntervalMs: real(HUE_MIN_INTERVAL_MS),
+      retryMs: real(250),
+      maxRetryMs: real(5000),
+      follows: { robot, ownsUnaddressed: robot === config.robotId },
+      ownLamp,
+    });
+    deps.traffic?.addProbe(() => client.pending);
+    await lamp.start();
+    components.push({ name: ownLamp ? `hue-${robot}` : "hue", stop: () => lamp.stop() });
+  }
   return hueMockPort;
 }
 

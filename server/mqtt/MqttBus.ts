@@ -1,7 +1,9 @@
 import mqtt, { type MqttClient } from "mqtt";
 import type { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
+import { rejectedInput, type RejectedInput } from "../../shared/rejectedInput.js";
 import { parseJsonWith } from "../../shared/validation.js";
+import { topicFamily } from "../health/topicFamily.js";
 import type { Traffic } from "./Traffic.js";
 
 export interface MqttBusOptions {
@@ -14,9 +16,16 @@ export interface MqttBusOptions {
   will?: { topic: string; payload: string; retain: boolean };
   /** counts this client's messages (see Traffic) */
   traffic?: Traffic;
+  /** TLS to the broker (mqtts://, wss://): PEM contents; rejectUnauthorized false only for test brokers */
+  tls?: { ca?: Buffer; cert?: Buffer; key?: Buffer; rejectUnauthorized: boolean };
+  /** where dropped payloads are counted by topic family (`/api/health`); default this process's registry */
+  rejectedInput?: RejectedInput;
 }
 
 type Handler = (topic: string, payload: Buffer) => void;
+
+/** Longest reason logged for a dropped payload. */
+const MAX_LOGGED_ERROR = 500;
 
 /**
  * One component's MQTT connection. Every subscription names the zod schema of its payload: a payload that
@@ -28,14 +37,21 @@ export class MqttBus {
   /** payloads dropped because they failed their schema, per topic filter */
   readonly rejected = new Map<string, number>();
 
+  /** the retained "birth" message announce() set: sent again after every reconnect */
+  private announcement: { topic: string; payload: () => unknown } | null = null;
+  /** the latest payload published retained, per topic: published again after every reconnect */
+  private readonly retainedSent = new Map<string, { payload: string | Buffer; qos: 0 | 1 }>();
+  private connects = 0;
+
   constructor(private readonly opts: MqttBusOptions) {}
 
   async start(): Promise<void> {
-    const { url, clientId, username, password, will } = this.opts;
+    const { url, clientId, username, password, will, tls } = this.opts;
     const client = mqtt.connect(url, {
       clientId,
       username,
       password,
+      ...(tls ? { ...tls } : {}),
       protocolVersion: 4, // aedes speaks MQTT 3.1.1
       reconnectPeriod: 1000,
       connectTimeout: 10_000,
@@ -54,6 +70,13 @@ export class MqttBus {
       // Small messages must not wait for Nagle's algorithm (up to 40 ms with delayed ACKs on Linux).
       (client.stream as { setNoDelay?: (on: boolean) => void }).setNoDelay?.(true);
       if (!ack.sessionPresent && this.handlers.size > 0) void this.resubscribe();
+    });
+    // After the subscriptions (same connection, so in order): while we were away the broker may have sent
+    // our will, or lost its retained messages in a restart; say again that we are here.
+    client.on("connect", () => {
+      if (this.connects++ > 0) this.republishRetained();
+      if (this.announcement)
+        this.send(this.announcement.topic, this.announcement.payload(), { retain: true });
     });
     await new Promise<void>((resolve, reject) => {
       const onError = (err: Error) => {
@@ -74,6 +97,7 @@ export class MqttBus {
     const client = this.client;
     this.client = null;
     this.handlers.clear();
+    this.announcement = null;
     if (client) await client.endAsync();
   }
 
@@ -87,12 +111,42 @@ export class MqttBus {
     payload: unknown,
     opts: { retain?: boolean; qos?: 0 | 1 } = {},
   ): Promise<void> {
+    await this.publishRaw(topic, JSON.stringify(payload), opts);
+  }
+
+  /** Publish bytes as they are, unvalidated: for tools and the fuzz tests (components publish typed payloads). */
+  async publishRaw(
+    topic: string,
+    payload: string | Buffer,
+    opts: { retain?: boolean; qos?: 0 | 1 } = {},
+  ): Promise<void> {
     const client = this.requireClient();
+    if (opts.retain) this.retainedSent.set(topic, { payload, qos: opts.qos ?? 1 });
     if (this.opts.traffic) this.opts.traffic.published++;
-    await client.publishAsync(topic, JSON.stringify(payload), {
-      qos: opts.qos ?? 1,
-      retain: opts.retain ?? false,
-    });
+    await client.publishAsync(topic, payload, { qos: opts.qos ?? 1, retain: opts.retain ?? false });
+  }
+
+  /**
+   * A broker restarted without persistence (Mosquitto's default) has lost every retained message: the
+   * robot's state, the settings, the scene. Each publisher says its own again once it is back; harmless
+   * when the broker kept them (the same latest value).
+   */
+  private republishRetained(): void {
+    for (const [topic, { payload, qos }] of this.retainedSent) {
+      if (topic === this.announcement?.topic) continue; // announce() sends a fresh one
+      this.publishRaw(topic, payload, { retain: true, qos }).catch((err: unknown) =>
+        this.opts.logger.warn({ err: (err as Error).message, topic }, "republish failed"),
+      );
+    }
+  }
+
+  /**
+   * Publish a retained "birth" message now and again after every reconnect (the counterpart of the will:
+   * presence). `payload` is called each time, so it can carry the time.
+   */
+  async announce(topic: string, payload: () => unknown): Promise<void> {
+    this.announcement = { topic, payload };
+    await this.publish(topic, payload(), { retain: true });
   }
 
   /** Fire-and-forget publish; a failure is logged, never thrown (for effects from timers and handlers). */
@@ -112,7 +166,10 @@ export class MqttBus {
       const parsed = parseJsonWith(schema, payload.toString("utf8"));
       if (!parsed.ok) {
         this.rejected.set(filter, (this.rejected.get(filter) ?? 0) + 1);
-        this.opts.logger.warn({ topic, error: parsed.error }, "dropped a payload that fails its schema");
+        (this.opts.rejectedInput ?? rejectedInput).countMqtt(topicFamily(filter));
+        // Capped: the reason may quote the input (an unknown key), and a hostile payload must not bloat the log.
+        const error = parsed.error.slice(0, MAX_LOGGED_ERROR);
+        this.opts.logger.warn({ topic, error }, "dropped a payload that fails its schema");
         return;
       }
       try {

@@ -16,7 +16,7 @@ export interface VirtualRobotAdapterOptions {
   bus: MqttBus;
   clock: Clock;
   logger: Logger;
-  /** first reconnect delay, doubled up to maxReconnectMs */
+  /** first reconnect delay (clock ms), doubled after each failed try up to maxReconnectMs */
   reconnectMs?: number;
   maxReconnectMs?: number;
   traffic?: Traffic;
@@ -25,19 +25,27 @@ export interface VirtualRobotAdapterOptions {
 /**
  * The seed's robot adapter: translates `ddr/{robot}/move` into the 2018 virtual-robot TCP protocol and the
  * sim's events into `ddr/{robot}/event` and `ddr/sensors/sonarN`. The move's seq travels as the command's
- * `id`, which the sim echoes in move-done and collision. Reconnects with backoff when the sim goes away.
+ * `id`, which the sim echoes in move-done and collision. Reconnects with backoff when the sim goes away:
+ * 250 ms, doubled after every failed try up to 5 s, back to 250 ms once the sim has said `webpage-ready`
+ * (a TCP connect alone proves little: a sim that accepts and hangs up must not make the adapter spin).
+ * The link's changes go out as `connection` events, so the cleaner stops a run at once (`robot-lost`).
  */
 export class VirtualRobotAdapter implements RobotAdapter {
   private socket: net.Socket | null = null;
   private decoder = new FrameDecoder();
   private reconnectTimer: Timer | null = null;
-  private delay: number;
+  /** failed tries since the link was last up: the next wait is reconnectMs × 2^failures, capped */
+  private failures = 0;
   private stopped = false;
   private isConnected = false;
+  /**
+   * A halt arrived while the link was down. It is sent as soon as the sim is back: the robot may still be
+   * running its last command (a move with ms < 0 runs until a collision), and the cleaner, which has
+   * stopped the run, will not send another.
+   */
+  private haltPending: Move | null = null;
 
-  constructor(private readonly opts: VirtualRobotAdapterOptions) {
-    this.delay = opts.reconnectMs ?? 250;
-  }
+  constructor(private readonly opts: VirtualRobotAdapterOptions) {}
 
   get connected(): boolean {
     return this.isConnected;
@@ -46,10 +54,8 @@ export class VirtualRobotAdapter implements RobotAdapter {
   async start(): Promise<void> {
     this.stopped = false;
     await this.opts.bus.subscribe(topics.move(this.opts.robotId), MoveSchema, (move) => this.send(move));
-    await this.connect().catch((err: unknown) => {
-      this.opts.logger.warn({ err: (err as Error).message }, "sim not reachable yet; retrying");
-      this.scheduleReconnect();
-    });
+    // not there yet: the socket's close logs it and schedules the next try
+    await this.connect().catch(() => undefined);
   }
 
   async stop(): Promise<void> {
@@ -71,15 +77,17 @@ export class VirtualRobotAdapter implements RobotAdapter {
       socket.once("connect", () => {
         this.socket = socket;
         this.decoder = new FrameDecoder();
-        this.delay = this.opts.reconnectMs ?? 250;
         logger.info({ host, port }, "connected to the sim");
         resolve();
       });
       socket.on("data", (chunk: string) => this.receive(chunk));
+      let failure: Error | undefined;
       socket.on("error", (err) => {
-        if (!this.isConnected) reject(err);
-        logger.warn({ err: err.message }, "sim connection error");
+        failure = err;
+        reject(err); // no-op once connected
+        logger.debug({ err: err.message }, "sim connection error");
       });
+      // A net.Socket always closes after an error: this is the one place a reconnect is scheduled.
       socket.on("close", () => {
         if (this.socket === socket) this.socket = null;
         if (this.isConnected) {
@@ -87,27 +95,45 @@ export class VirtualRobotAdapter implements RobotAdapter {
           logger.warn("lost the sim");
           this.emit({ type: "connection", connected: false });
         }
-        if (!this.stopped) this.scheduleReconnect();
+        if (!this.stopped) this.scheduleReconnect(failure);
       });
     });
   }
 
-  private scheduleReconnect(): void {
+  private scheduleReconnect(err?: Error): void {
     if (this.stopped || this.reconnectTimer) return;
-    const wait = this.delay;
-    this.delay = Math.min(this.delay * 2, this.opts.maxReconnectMs ?? 5000);
+    const wait = reconnectDelay(
+      this.failures,
+      this.opts.reconnectMs ?? 250,
+      this.opts.maxReconnectMs ?? 5000,
+    );
+    this.failures++;
+    this.opts.logger.warn(
+      { attempt: this.failures, retryInMs: wait, ...(err ? { err: err.message } : {}) },
+      `sim not reachable; retrying in ${wait} ms`,
+    );
     this.reconnectTimer = this.opts.clock.timeout(wait, () => {
       this.reconnectTimer = null;
-      this.connect().catch(() => this.scheduleReconnect());
+      this.connect().catch(() => undefined); // the socket's close schedules the next try
     });
   }
 
   private send(move: Move): void {
-    const socket = this.socket;
+    const socket = this.isConnected ? this.socket : null;
     if (!socket) {
-      this.opts.logger.warn({ seq: move.seq }, "move dropped: not connected to the sim");
+      if (move.move === "h") this.haltPending = move;
+      this.opts.logger.warn(
+        { seq: move.seq, move: move.move },
+        move.move === "h"
+          ? "not connected to the sim: the halt goes out when it is back"
+          : "move dropped: not connected to the sim",
+      );
       return;
     }
+    this.write(socket, move);
+  }
+
+  private write(socket: net.Socket, move: Move): void {
     if (this.opts.traffic) this.opts.traffic.adapterOut++;
     socket.write(encodeCommand(moveToCommand(move)));
   }
@@ -133,6 +159,10 @@ export class VirtualRobotAdapter implements RobotAdapter {
       case "webpage-ready":
         if (!this.isConnected) {
           this.isConnected = true;
+          this.failures = 0;
+          const halt = this.haltPending;
+          this.haltPending = null;
+          if (halt && this.socket) this.write(this.socket, halt);
           this.emit({ type: "connection", connected: true });
         }
         return;
@@ -162,6 +192,8 @@ export class VirtualRobotAdapter implements RobotAdapter {
       origin: name,
       value: { distance: distance === null ? null : Math.abs(distance) },
       ts: Math.round(this.opts.clock.now()),
+      // the sonars are the sim's room's: in a fleet every robot's share the topic, so they say whose
+      robot: this.opts.robotId,
     };
     this.opts.bus.send(topics.sensor(name), reading, { retain: true });
   }
@@ -169,4 +201,9 @@ export class VirtualRobotAdapter implements RobotAdapter {
   private emit(event: RobotEvent): void {
     this.opts.bus.send(topics.event(this.opts.robotId), event);
   }
+}
+
+/** The wait before reconnect try `failures + 1`: first × 2^failures, at most max. */
+export function reconnectDelay(failures: number, first: number, max: number): number {
+  return Math.min(first * 2 ** Math.min(failures, 30), max);
 }

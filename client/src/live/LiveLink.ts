@@ -2,8 +2,10 @@ import mqtt, { type MqttClient } from "mqtt";
 import {
   HueLampStatusSchema,
   LogEntrySchema,
+  PresenceSchema,
   type HueLampStatus,
   type LogEntry,
+  type Presence,
 } from "../../../shared/messages.js";
 import { parseScene, type Scene } from "../../../shared/scene.js";
 import {
@@ -12,7 +14,7 @@ import {
   type RobotState,
   type SimSnapshot,
 } from "../../../shared/state.js";
-import { topics } from "../../../shared/topics.js";
+import { ROBOT_ID_RE, topics } from "../../../shared/topics.js";
 import { parseWith, type Parsed } from "../../../shared/validation.js";
 
 export interface LiveHandlers {
@@ -25,7 +27,12 @@ export interface LiveHandlers {
   onHueStatus(status: HueLampStatus): void;
   /** true when the broker link is up, false when it dropped (mqtt.js keeps retrying) */
   onConnection(up: boolean): void;
+  /** any robot's component said it is online or offline (retained, or its last will) */
+  onPresence(robot: string, presence: Presence): void;
 }
+
+/** Every robot's presence: the dashboard shows the watched robot's and learns of robots it had not seen. */
+const PRESENCE_FILTER = "ddr/+/presence/+";
 
 /** `ws://host/mqtt`, or `wss://` when the page came over https. */
 export function liveUrl(location: Location): string {
@@ -68,6 +75,7 @@ export class LiveLink {
       topics.scene(this.robot),
       topics.sim(this.robot),
       topics.hueLampStatus(),
+      PRESENCE_FILTER,
     ];
     // After stop() the old client may still emit a last "close": `current` keeps it from reaching the page.
     const current = () => this.client === client;
@@ -111,7 +119,16 @@ export class LiveLink {
     else if (topic === topics.log(this.robot))
       this.deliver(parseWith(LogEntrySchema, data), (e) => h.onLog(e));
     else if (topic === topics.hueLampStatus())
-      this.deliver(parseWith(HueLampStatusSchema, data), (st) => h.onHueStatus(st));
+      this.deliver(parseWith(HueLampStatusSchema, data), (st) => {
+        // a lamp of another robot's (HUE_LIGHTS); one naming no robot is the house's, shown for all
+        if (st.robot === undefined || st.robot === this.robot) h.onHueStatus(st);
+      });
+    else if (presenceRobot(topic) !== null)
+      this.deliver(parseWith(PresenceSchema, data), (p) => {
+        const robot = presenceRobot(topic, p.component);
+        if (robot === null) this.droppedCount++;
+        else h.onPresence(robot, p);
+      });
     else if (topic === topics.scene(this.robot)) this.deliverScene(data);
     else this.droppedCount++;
   }
@@ -131,4 +148,12 @@ export class LiveLink {
     }
     this.handlers.onScene(scene);
   }
+}
+
+/** The robot of `ddr/{robot}/presence/{component}` (with that component, when given), else null. */
+function presenceRobot(topic: string, component?: string): string | null {
+  const levels = topic.split("/");
+  const [root, robot = "", level, last] = levels;
+  if (levels.length !== 4 || root !== "ddr" || level !== "presence" || !ROBOT_ID_RE.test(robot)) return null;
+  return component === undefined || component === last ? robot : null;
 }

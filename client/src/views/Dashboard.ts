@@ -1,5 +1,5 @@
 import type { SessionInfo } from "../../../shared/api.js";
-import type { HueLampStatus, LogEntry } from "../../../shared/messages.js";
+import type { HueLampStatus, LogEntry, Presence, RobotPresence } from "../../../shared/messages.js";
 import type { Scene } from "../../../shared/scene.js";
 import type { RobotState, SimSnapshot } from "../../../shared/state.js";
 import type { ApiClient } from "../ApiClient.js";
@@ -11,6 +11,7 @@ import { CommandBar } from "./CommandBar.js";
 import { DevicesPanel } from "./DevicesPanel.js";
 import { EventLog } from "./EventLog.js";
 import { renderLegend } from "./Legend.js";
+import { PresencePanel } from "./PresencePanel.js";
 import { StatusPanel } from "./StatusPanel.js";
 import { TileMap2D } from "./TileMap2D.js";
 
@@ -31,6 +32,9 @@ export interface DashboardEvents {
 export class Dashboard {
   private readonly status = new StatusPanel();
   private readonly log = new EventLog();
+  private readonly presence = new PresencePanel();
+  /** every robot heard of (robot list, presence), with what the list said of its components */
+  private readonly known = new Map<string, RobotPresence>();
   private readonly commands: CommandBar;
   private readonly devices: DevicesPanel;
   private readonly room: RoomView;
@@ -90,6 +94,7 @@ export class Dashboard {
     this.api.setRobot(robot);
     this.state = null;
     this.log.clear();
+    this.presence.reset(this.known.get(robot));
     this.live?.stop();
     this.live = new LiveLink(liveUrl(window.location), robot, {
       onState: (s) => this.applyState(s, "live"),
@@ -98,17 +103,37 @@ export class Dashboard {
       onLog: (e: LogEntry) => this.log.add(e),
       onHueStatus: (st: HueLampStatus) => this.status.renderHue(st),
       onConnection: (up) => this.onConnection(up),
+      onPresence: (id, p) => this.onPresence(id, p),
     });
     this.live.start();
     void this.fetchState();
     void this.fetchLog();
   }
 
-  /** The robot selector lists every robot that has reported (ready for several robots). */
+  /**
+   * The robot selector lists every robot that has reported a state or a presence (a fleet). When the
+   * robot watched by default has never reported and others have, the first of them is watched instead.
+   */
   private async listRobots(): Promise<void> {
     const result = await this.api.robots();
     if (!result.ok) return;
-    const ids = [...new Set([this.api.robot, ...result.value.map((s) => s.robot)])].sort();
+    for (const entry of result.value) this.known.set(entry.robot, entry.presence);
+    const first = result.value[0]?.robot;
+    if (first !== undefined && !this.known.has(this.api.robot) && this.state === null) this.watch(first);
+    else this.presence.reset(this.known.get(this.api.robot));
+    this.renderSelector();
+  }
+
+  /** A component of some robot said online/offline: shown for the watched robot, learnt for the selector. */
+  private onPresence(robot: string, presence: Presence): void {
+    const before = this.known.get(robot);
+    this.known.set(robot, { ...before, [presence.component]: { online: presence.online, at: presence.at } });
+    if (robot === this.api.robot) this.presence.update(presence);
+    if (!before) this.renderSelector();
+  }
+
+  private renderSelector(): void {
+    const ids = [...new Set([this.api.robot, ...this.known.keys()])].sort();
     this.robotSelect.replaceChildren(
       ...ids.map((id) => {
         const option = document.createElement("option");

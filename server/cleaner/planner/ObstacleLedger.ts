@@ -55,6 +55,8 @@ export class ObstacleLedger {
     /** per tile: the last bump's elapsed ms (NaN: unknown) and heading (-1: unknown) */
     private readonly lastElapsed: Float64Array,
     private readonly lastFacing: Int8Array,
+    /** per tile: bit f set when a bump from heading f stopped the robot on the tile border */
+    private readonly alignedFrom: Uint8Array,
     readonly objects: readonly ObstacleObject[],
     /** the tiles with an entry, in the order of their first bump */
     readonly bumped: readonly number[],
@@ -74,6 +76,7 @@ export class ObstacleLedger {
       new Uint8Array(tiles),
       new Float64Array(tiles).fill(NaN),
       new Int8Array(tiles).fill(-1),
+      new Uint8Array(tiles),
       [],
       [],
     );
@@ -114,6 +117,19 @@ export class ObstacleLedger {
   /** the last bump at the tile: how far into the move it came (NaN: unknown) and the heading (-1: unknown) */
   lastHit(index: number): { elapsedMs: number; facing: number } {
     return { elapsedMs: this.lastElapsed[index] ?? NaN, facing: this.lastFacing[index] ?? -1 };
+  }
+
+  /**
+   * How many times object `object` was met on the tile grid at a different tile or from a different side:
+   * the (tile, heading) pairs of its bumped tiles whose every bump stopped the robot on the tile border.
+   */
+  alignedSides(object: number): number {
+    let n = 0;
+    for (const i of this.tilesOf(object)) {
+      if (!this.aligned(i) || this.inferred(i)) continue;
+      for (let m = this.alignedFrom[i] as number; m !== 0; m &= m - 1) n++;
+    }
+    return n;
   }
 
   /** the index in `objects` of the object last met at the tile, -1 when none */
@@ -181,8 +197,11 @@ export class ObstacleLedger {
     const flags = this.flags.slice();
     const lastElapsed = this.lastElapsed.slice();
     const lastFacing = this.lastFacing.slice();
+    const alignedFrom = this.alignedFrom.slice();
     const inferred = options.inferred === true;
     const aligned = options.aligned === true ? ALIGNED : 0;
+    const facing = options.facing ?? -1;
+    const side = aligned !== 0 && !inferred && facing >= 0 ? 1 << facing : 0;
     let bumped = this.bumped;
     for (const index of indices) {
       lastElapsed[index] = options.elapsedMs ?? NaN;
@@ -194,9 +213,11 @@ export class ObstacleLedger {
         firstAt[index] = now;
         failed[index] = 0;
         flags[index] = aligned | (inferred ? INFERRED : 0);
+        alignedFrom[index] = side;
       } else {
         if (failedRecheck) failed[index] = Math.min(255, this.failedRechecks(index) + 1);
         flags[index] = (flags[index] as number) & (aligned | INFERRED);
+        alignedFrom[index] = aligned ? (alignedFrom[index] as number) | side : 0;
       }
       lastAt[index] = now;
       objectAt[index] = o;
@@ -212,6 +233,7 @@ export class ObstacleLedger {
       flags,
       lastElapsed,
       lastFacing,
+      alignedFrom,
       objects,
       bumped,
     );
@@ -237,6 +259,7 @@ export class ObstacleLedger {
       flags,
       this.lastElapsed,
       this.lastFacing,
+      this.alignedFrom,
       this.objects,
       bumped,
     );
@@ -269,6 +292,7 @@ export class ObstacleLedger {
       this.flags,
       this.lastElapsed,
       this.lastFacing,
+      this.alignedFrom,
       objects,
       this.bumped,
     );

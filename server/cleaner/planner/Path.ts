@@ -1,8 +1,8 @@
 import type { MoveKind } from "../../../shared/messages.js";
 import type { Cell, Pose } from "../../../shared/tiles.js";
 
-/** The moves a plan is made of: forward one tile, turn 90° left, turn 90° right. */
-export type DriveMove = Extract<MoveKind, "w" | "a" | "d">;
+/** The moves a plan is made of: one tile forward or backward, turn 90° left, turn 90° right. */
+export type DriveMove = Extract<MoveKind, "w" | "s" | "a" | "d">;
 
 /** What one move costs the planner; all >= 0 and forward > 0. */
 export interface MoveCosts {
@@ -10,6 +10,11 @@ export interface MoveCosts {
   readonly turn: number;
   /** extra cost of driving onto a p tile (a suspected obstacle): paths go round it unless it is the goal */
   readonly suspect?: number;
+  /**
+   * cost of one tile backward, > 0; absent: plans never drive backward. Backward only onto 0 and 1 tiles: a
+   * suspected tile is re-checked head on.
+   */
+  readonly backward?: number;
 }
 
 export const DEFAULT_COSTS: MoveCosts = { forward: 1, turn: 1 };
@@ -21,12 +26,12 @@ export interface Path {
   cost: number;
 }
 
-/** The tiles a path enters, in order (the pose's tile after each forward move). */
+/** The tiles a path enters, in order (the pose's tile after each forward or backward move). */
 export function pathCells(path: Path): Cell[] {
   const cells: Cell[] = [];
   path.moves.forEach((m, i) => {
     const p = path.poses[i];
-    if (m === "w" && p) cells.push({ col: p.col, row: p.row });
+    if ((m === "w" || m === "s") && p) cells.push({ col: p.col, row: p.row });
   });
   return cells;
 }
@@ -39,4 +44,7 @@ export function assertCosts(costs: MoveCosts): void {
   const suspect = costs.suspect ?? 0;
   if (!(suspect >= 0) || !Number.isFinite(suspect))
     throw new RangeError(`the extra cost of a suspected tile must be a finite number >= 0, got ${suspect}`);
+  const { backward } = costs;
+  if (backward !== undefined && (!(backward > 0) || !Number.isFinite(backward)))
+    throw new RangeError(`the cost of a backward move must be a finite number > 0, got ${backward}`);
 }

@@ -11,7 +11,8 @@ const SUSPECT = "p".charCodeAt(0);
 const VIA_FORWARD = 1;
 const VIA_LEFT = 2;
 const VIA_RIGHT = 3;
-const VIA_MOVE: readonly DriveMove[] = ["w", "w", "a", "d"];
+const VIA_BACKWARD = 4;
+const VIA_MOVE: readonly DriveMove[] = ["w", "w", "a", "d", "s"];
 
 export function facingIndex(f: Facing): number {
   return FACINGS.indexOf(f);
@@ -83,6 +84,7 @@ export class StateSearch {
     parent[start] = -1;
     heap.push(start, estimate ? estimate(start >> 2, start & 3) : 0, 0);
     const suspect = costs.suspect ?? 0;
+    const backward = costs.backward ?? -1;
     let best = -1;
     let bestScore = Infinity;
     const relax = (s: number, to: number, cost: number, how: number): void => {
@@ -116,6 +118,15 @@ export class StateSearch {
       }
       relax(s, cell * 4 + ((f + 3) & 3), gs + costs.turn, VIA_LEFT);
       relax(s, cell * 4 + ((f + 1) & 3), gs + costs.turn, VIA_RIGHT);
+      if (backward > 0) {
+        const bcol = (cell % cols) - (DC[f] as number);
+        const brow = ((cell / cols) | 0) - (DR[f] as number);
+        if (bcol >= 0 && brow >= 0 && bcol < cols && brow < rows) {
+          const behind = brow * cols + bcol;
+          const code = cells.charCodeAt(behind);
+          if (isWalkableCode(code) && code !== SUSPECT) relax(s, behind * 4 + f, gs + backward, VIA_BACKWARD);
+        }
+      }
     }
     return best;
   }
@@ -131,9 +142,10 @@ export class StateSearch {
     let row = from.row;
     let f = facingIndex(from.facing);
     for (const m of moves) {
-      if (m === "w") {
-        col += DC[f] as number;
-        row += DR[f] as number;
+      if (m === "w" || m === "s") {
+        const sign = m === "w" ? 1 : -1;
+        col += sign * (DC[f] as number);
+        row += sign * (DR[f] as number);
       } else f = (f + (m === "a" ? 3 : 1)) & 3;
       poses.push({ col, row, facing: FACINGS[f] as Facing });
     }
@@ -146,9 +158,10 @@ export class StateSearch {
    */
   private queueFor(costs: MoveCosts, estimate: Estimate): Queue {
     const suspect = costs.suspect ?? 0;
-    const integral = [costs.forward, costs.turn, suspect].every(Number.isInteger);
+    const backward = costs.backward ?? 0;
+    const integral = [costs.forward, costs.turn, suspect, backward].every(Number.isInteger);
     if (estimate || !integral) return this.heap;
-    const span = Math.max(costs.forward + suspect, costs.turn, 1);
+    const span = Math.max(costs.forward + suspect, costs.turn, backward, 1);
     let queue = this.buckets.get(span);
     if (!queue) {
       queue = new BucketQueue(span);

@@ -19,18 +19,32 @@ export function minTurns(f: number, dc: number, dr: number): number {
   return reversed ? 2 : 1;
 }
 
+/**
+ * minTurns for a robot that may also drive backward: a heading on the axis of an offset closes it either
+ * way, so only a change of axis costs a turn. Consistent for the same reasons.
+ */
+export function minAxisTurns(f: number, dc: number, dr: number): number {
+  const vertical = f === 0 || f === 2;
+  if (dc !== 0 && dr !== 0) return 1;
+  if (dc !== 0) return vertical ? 1 : 0;
+  if (dr !== 0) return vertical ? 0 : 1;
+  return 0;
+}
+
 function towards(map: TileMap, goal: Cell, costs: MoveCosts): Estimate {
   const { cols } = map;
+  const step = Math.min(costs.forward, costs.backward ?? Infinity);
+  const turnsFor = costs.backward === undefined ? minTurns : minAxisTurns;
   return (cell, f) => {
     const dc = goal.col - (cell % cols);
     const dr = goal.row - ((cell / cols) | 0);
-    return (Math.abs(dc) + Math.abs(dr)) * costs.forward + minTurns(f, dc, dr) * costs.turn;
+    return (Math.abs(dc) + Math.abs(dr)) * step + turnsFor(f, dc, dr) * costs.turn;
   };
 }
 
 /**
  * A* over (tile, facing) with the moves w (one tile forward, only onto a walkable tile of the room),
- * a and d (90° turns in place). `goal` is a tile, or any tile a predicate accepts (then it is Dijkstra,
+ * a and d (90° turns in place), and s (one tile backward onto a 0 or 1 tile) when `costs.backward` is set. `goal` is a tile, or any tile a predicate accepts (then it is Dijkstra,
  * nearest by path cost). Never mutates `map`. Returns the cheapest path, or null when there is none.
  */
 export function plan(

@@ -32,9 +32,11 @@ export interface InFlight {
   readonly sentAt: number;
 }
 
-/** Backing up after a bump, to realign with the tiles. */
+/** Moving back onto the robot's tile after a bump, to realign with the tiles. */
 export interface Backing {
-  /** ms of backward motion still to do */
+  /** "s" after a bump going forward (backing up), "w" after a bump going backward */
+  readonly move: "s" | "w";
+  /** ms of that motion still to do */
   readonly remainingMs: number;
   /** collisions while backing up; at MAX_BACKING_TRIES the robot is lost */
   readonly failures: number;
@@ -59,6 +61,12 @@ export interface Session {
   readonly inFlight: InFlight | null;
   readonly nextSeq: number;
   readonly backing: Backing | null;
+  /**
+   * ms the robot stands into its last forward move, where a bump stopped it and it did not back up (0: on
+   * its tile): a strategy that realigns only when it must (realign "moved") waits there and resumes the
+   * move for the rest of its time, or backs up this far before any other move.
+   */
+  readonly partway: number;
   /** the strategy waits for a recheck back-off until then */
   readonly waitUntil: number | null;
   /** when the robot reached the end tile, waiting for sonar2 (R-End) */
@@ -123,6 +131,7 @@ export function createSession(room: RoomInfo, settings: CleanerSettings): Sessio
     inFlight: null,
     nextSeq: 0,
     backing: null,
+    partway: 0,
     waitUntil: null,
     arrivedAt: null,
     readings: { temperature: null, clock: null, sonar1: null, sonar2: null },

@@ -11,11 +11,25 @@ function inputOf(session: Session, now: number): StrategyInput {
   return { map, pose, room, memory, now };
 }
 
-/** Send the first move of a fresh plan; the rest is re-planned after it (the map may change meanwhile). */
+/** The robot stands part-way into a tile (Session.partway): back up onto its own tile first. */
+function realign(session: Session, now: number, effects: Effect[]): Transition {
+  const { partway } = session;
+  const backing = { move: "s" as const, remainingMs: partway, failures: 0, retryAt: null };
+  const sent = sendMove({ ...session, partway: 0, backing, plan: [] }, "s", partway, now);
+  return { session: sent.session, effects: [...effects, ...sent.effects] };
+}
+
+/**
+ * Send the first move of a fresh plan; the rest is re-planned after it (the map may change meanwhile). A
+ * robot part-way into the tile ahead resumes a forward move for the rest of its time, and backs up before
+ * any other move (and is planned again once back).
+ */
 function follow(session: Session, path: Path, now: number, effects: Effect[]): Transition {
   const move = path.moves[0];
   if (move === undefined) throw new Error(`the ${session.strategy.name} strategy returned an empty path`);
-  const ms = move === "w" ? session.settings.tileMs : session.settings.turnMs;
+  const { tileMs, turnMs } = session.settings;
+  if (session.partway > 0 && move !== "w") return realign(session, now, effects);
+  const ms = move === "w" ? Math.max(1, tileMs - session.partway) : move === "s" ? tileMs : turnMs;
   const sent = sendMove({ ...session, plan: pathCells(path) }, move, ms, now);
   return { session: sent.session, effects: [...effects, ...sent.effects] };
 }
@@ -44,6 +58,7 @@ export function driveOn(start: Session, now: number): Transition {
   }
   const { end } = session.room;
   if (session.pose.col === end.col && session.pose.row === end.row) {
+    if (session.partway > 0) return realign(session, now, effects);
     const arrived = arrive(session, now);
     return { session: arrived.session, effects: [...effects, ...arrived.effects] };
   }

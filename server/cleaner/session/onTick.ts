@@ -22,7 +22,12 @@ export function onTick(session: Session, now: number): Transition {
   if (arrivedAt !== null && now - arrivedAt > settings.sensorTimeoutMs)
     return stopRun(session, "robot-lost", "sonar2 does not see the robot at the end-point", now);
   if (backing && backing.retryAt !== null && now >= backing.retryAt && !inFlight)
-    return sendMove({ ...session, backing: { ...backing, retryAt: null } }, "s", backing.remainingMs, now);
+    return sendMove(
+      { ...session, backing: { ...backing, retryAt: null } },
+      backing.move,
+      backing.remainingMs,
+      now,
+    );
   if (waitUntil !== null && now >= waitUntil && !inFlight) return driveOn(session, now);
   return { session, effects: [] };
 }

@@ -12,6 +12,12 @@ export interface MockHueBridgeOptions extends HueBridgeModelOptions {
   logger: Logger;
 }
 
+/**
+ * How many requests the log keeps, newest last. The embedded bridge runs in the product too (no
+ * HUE_BRIDGE_URL): a blinking lamp makes two requests a second, so an unbounded log grows for ever.
+ */
+export const REQUEST_LOG_SIZE = 1000;
+
 export interface RecordedRequest {
   method: string;
   path: string;
@@ -22,8 +28,9 @@ export interface RecordedRequest {
 
 /**
  * An embedded Philips Hue bridge over HTTP, so the lamp works with no hardware and tests talk real HTTP.
- * The rules are HueBridgeModel's; this adds the server, a request log, and two test switches: `hangNext`
- * (requests that never get an answer) and stop/start on the same port (a bridge that goes away and returns).
+ * The rules are HueBridgeModel's; this adds the server, a request log (the last REQUEST_LOG_SIZE), and two
+ * test switches: `hangNext` (requests that never get an answer) and stop/start on the same port (a bridge
+ * that goes away and returns).
  * Besides the v1 API, `POST /linkbutton` presses the link button (the console's button uses MQTT).
  */
 export class MockHueBridge {
@@ -108,6 +115,8 @@ export class MockHueBridge {
     app.use((req: Request, res: Response) => {
       const body = typeof req.body === "string" ? req.body : "";
       this.requests.push({ method: req.method, path: req.path, body, at: this.opts.clock.now() });
+      if (this.requests.length > REQUEST_LOG_SIZE)
+        this.requests.splice(0, this.requests.length - REQUEST_LOG_SIZE);
       if (this.hang > 0) {
         this.hang--;
         this.held.add(res);

@@ -2,6 +2,7 @@ import type { Clock, Timer } from "../../../shared/clock.js";
 import type { Logger } from "../../../shared/logger.js";
 import { CtrlSchema, type HueLampStatus } from "../../../shared/messages.js";
 import { topics } from "../../../shared/topics.js";
+import { addressedTo } from "../../fleet/addressedTo.js";
 import type { MqttBus } from "../../mqtt/MqttBus.js";
 import { HUE_ERROR, HueLightSchema, type HueError, type HueLightStateBody } from "./hueApi.js";
 import type { HueCall, HueRestClient } from "./HueRestClient.js";
@@ -22,6 +23,13 @@ export interface HueLampAdapterOptions {
   maxRetryMs?: number;
   /** consecutive failed attempts before the lamp is reported unreachable */
   unreachableAfter?: number;
+  /**
+   * The robot whose blinker drives this light (a fleet): ctrl naming another robot is ignored, ctrl naming
+   * none counts when `ownsUnaddressed` (the default robot). Unset: every ctrlEvent(hueLamp) drives it.
+   */
+  follows?: { robot: string; ownsUnaddressed: boolean };
+  /** the light is `follows.robot`'s own (HUE_LIGHTS), so its status names that robot; else the house's lamp */
+  ownLamp?: boolean;
 }
 
 /**
@@ -57,6 +65,8 @@ export class HueLampAdapter {
   async start(): Promise<void> {
     this.stopped = false;
     await this.opts.bus.subscribe(topics.ctrl("hueLamp"), CtrlSchema, (msg) => {
+      const { follows } = this.opts;
+      if (follows && !addressedTo(msg.robot, follows.robot, follows.ownsUnaddressed)) return;
       if (msg.target === "hueLamp") this.command(msg.payload === "on");
     });
     // Learn the lamp's state and surface a wrong user or light at boot, not at the first START.
@@ -229,6 +239,9 @@ export class HueLampAdapter {
     const key = JSON.stringify({ ...this.status, ts: 0 });
     if (key === this.lastPublished) return;
     this.lastPublished = key;
-    this.opts.bus.send(topics.hueLampStatus(), this.status, { retain: true });
+    const robot = this.opts.ownLamp ? this.opts.follows?.robot : undefined;
+    this.opts.bus.send(topics.hueLampStatus(), robot ? { ...this.status, robot } : this.status, {
+      retain: true,
+    });
   }
 }

@@ -3,6 +3,7 @@ import type { Cell, Pose } from "../../../../shared/tiles.js";
 import type { ObstacleLedger } from "../ObstacleLedger.js";
 import type { MoveCosts, Path } from "../Path.js";
 import type { TileMap } from "../TileMap.js";
+import type { LanePlan } from "./lanePlan.js";
 import type { RecheckPolicy } from "./RecheckPolicy.js";
 
 /** A plan being driven to its end: `path` starts at `from`, and leads to `goal`. */
@@ -19,6 +20,8 @@ export interface StrategyMemory {
   readonly gaveUp: boolean;
   /** the plan being followed, for a strategy that drives a plan to its end (2018 did) */
   readonly route?: Route | null;
+  /** the sweep order of the run, for a strategy that sweeps lanes (chosen at the run's first decision) */
+  readonly lanes?: LanePlan | null;
 }
 
 export interface StrategyInput {
@@ -63,6 +66,12 @@ export interface GoalStrategy {
   readonly name: "default" | "seed";
   readonly costs: MoveCosts;
   readonly rechecks: RecheckPolicy;
+  /**
+   * After a bump: "always" backs up even when the robot never left its tile (a backward for the time the
+   * forward move ran, 0 ms: the sim answers it at once without moving), as the 2018 cleaner did; "moved"
+   * backs up only when the robot left its tile (session/onRobotEvent.ts).
+   */
+  readonly realign: "always" | "moved";
   next(input: StrategyInput): StrategyOutcome;
   /** once `next` said done: the way to the end-point (R-End), or blocked (R-Obstacle) */
   toEnd(input: StrategyInput): EndOutcome;

@@ -124,6 +124,10 @@ export class RecheckPolicy {
       return { map: moved.map.suspect(cell), ledger: moved.ledger };
     }
     if (known.fixed) return this.fillBox({ map: map.confirm(cell), ledger: next }, o, now);
+    // met on the tile border at two places (two tiles, or one tile from two sides): the edges of furniture
+    // standing on the grid. A ball stops the robot right on a border only by chance, twice hardly ever.
+    if (!known.moving && next.alignedSides(o) >= 2)
+      return this.fillBox(this.fixed({ map: map.confirm(cell), ledger: next }, o), o, now);
     const sameStory = wasRecheck && ledger.objectIndexAt(index) === o && !ledger.inferred(index);
     if (!known.moving && sameStory) {
       // still there: fixed after its last recheck (the time is up), else another one later
@@ -196,9 +200,12 @@ export class RecheckPolicy {
     return { map: out, rechecked, nextDue };
   }
 
-  /** How many failed rechecks of tile `index` make its object fixed: 2 on the grid, else maxRechecks. */
+  /**
+   * How many failed rechecks of tile `index` make its object fixed: 1 on the grid (the recheck is the second
+   * time it is met on the tile border), else maxRechecks.
+   */
   private rechecksToFix(ledger: ObstacleLedger, index: number): number {
-    return ledger.aligned(index) ? Math.min(2, this.maxRechecks) : this.maxRechecks;
+    return ledger.aligned(index) ? 1 : this.maxRechecks;
   }
 
   /** `object` is fixed: every tile put down to it is x. */

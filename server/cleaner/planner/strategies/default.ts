@@ -11,11 +11,15 @@ import type {
   StrategyInput,
   StrategyOutcome,
 } from "./GoalStrategy.js";
+import { planLanes } from "./lanePlan.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
 
 export interface DefaultStrategyOptions {
-  /** default: 1 per move, 2 extra for driving onto a suspected tile (so paths go round it) */
+  /**
+   * default: 1 per move, 2 extra for driving onto a suspected tile (so paths go round it), and backward
+   * moves (a way back along a lane needs no turning round)
+   */
   costs?: MoveCosts;
   /** failed rechecks a tile may have before it is x for good (default 3) */
   maxRechecks?: number;
@@ -31,6 +35,12 @@ export interface DefaultStrategyOptions {
   crossPenalty?: number;
   /** extra cost of a recheck goal over a 0 goal: cleaning first, unless the recheck is close (default 1) */
   recheckPenalty?: number;
+  /**
+   * extra cost of every goal but a neighbour of the end-point next to the robot (default 2): those are the
+   * ways to the end-point, so passing by, the robot looks whether they are open (R-Obstacle: an end-point
+   * found cut off early spares coming back to prove it)
+   */
+  endBonus?: number;
 }
 
 const ZERO = "0".charCodeAt(0);
@@ -108,7 +118,7 @@ export function laneAxis(room: RoomInfo): Lanes {
  *    suspects are left and one is ahead (wait for it where the robot stands: a move saved).
  */
 export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrategy {
-  const costs = options.costs ?? { ...DEFAULT_COSTS, suspect: 2 };
+  const costs = options.costs ?? { ...DEFAULT_COSTS, suspect: 2, backward: 1 };
   const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000, {
     fixedAfterMs: options.fixedAfterMs ?? 20_000,
   });
@@ -116,18 +126,22 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   const lanePenalty = options.lanePenalty ?? 1;
   const crossPenalty = options.crossPenalty ?? 1;
   const recheckPenalty = options.recheckPenalty ?? 1;
+  const endBonus = options.endBonus ?? 2;
   return {
     name: "default",
     costs,
     rechecks,
+    // a robot still on its tile is aligned with the tiles: backing up would be a move for nothing
+    realign: "moved",
     next(input: StrategyInput): StrategyOutcome {
       const { pose, now } = input;
       const seen = rechecks.observe(input.map, input.memory.ledger, pose);
-      const memory = { ...input.memory, ledger: seen.ledger };
+      const lanes = input.memory.lanes ?? planLanes(input.room, pose);
+      const memory = { ...input.memory, ledger: seen.ledger, lanes };
       const { map, nextDue } = rechecks.recheckDue(seen.map, memory.ledger, now);
       const out = (decision: StrategyDecision): StrategyOutcome => ({ map, memory, decision });
       const { cols, rows, cells } = map;
-      const { axis, sweep } = laneAxis(input.room);
+      const { axis, rank } = lanes;
       const vertical = axis === "col";
       const { dc, dr } = FACING_DELTA[pose.facing];
       const ahead = { col: pose.col + dc, row: pose.row + dr };
@@ -139,20 +153,29 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         return out({ kind: "goal", goal: ahead, path });
       }
       if (aheadState === "t") {
-        const obj = memory.ledger.objectAtTile(map.index(ahead));
-        // an object just met: wait here for its recheck rather than come back for it
-        if (obj && !obj.moving && !obj.fixed)
-          return out({ kind: "wait", until: rechecks.dueAt(memory.ledger, map.index(ahead)) });
+        const { ledger } = memory;
+        const obj = ledger.objectAtTile(map.index(ahead));
+        const due = rechecks.dueAt(ledger, map.index(ahead));
+        // an object just met: wait here for its recheck rather than come back for it; a moving one in the
+        // lane too (a wait costs time, no moves; a way round costs moves and leaves the tile for later)
+        // Not for furniture on the grid met along the lane: the sweep goes on and likely meets it on the
+        // grid again, which tells it is fixed without a recheck (RecheckPolicy).
+        const onGrid = ledger.aligned(map.index(ahead));
+        if (obj && !obj.fixed && (obj.moving ? alongLane && due < Infinity : !(onGrid && alongLane)))
+          return out({ kind: "wait", until: due });
       }
       // a 0 behind suspected tiles is not known to be reachable: it waits for their rechecks
       const known = reachable(map, pose, (code) => code === ZERO || code === CLEAN);
       // the first lane in the sweep's order that still has a reachable 0
       let firstLane = Infinity;
       for (let i = cells.indexOf("0"); i >= 0; i = cells.indexOf("0", i + 1))
-        if (known[i] === 1) firstLane = Math.min(firstLane, sweep * (vertical ? i % cols : (i / cols) | 0));
+        if (known[i] === 1) firstLane = Math.min(firstLane, rank[i] as number);
       const aheadDue = aheadState === "t" ? rechecks.dueAt(memory.ledger, map.index(ahead)) : Infinity;
       if (firstLane === Infinity && aheadDue < Infinity) return out({ kind: "wait", until: aheadDue });
 
+      const { end } = input.room;
+      const nextToEnd = (col: number, row: number): boolean =>
+        Math.abs(col - end.col) + Math.abs(row - end.row) === 1;
       const path = nearest(
         map,
         pose,
@@ -167,9 +190,15 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
           if (col < cols - 1 && cells.charCodeAt(i + 1) === ZERO) open++;
           if (row > 0 && cells.charCodeAt(i - cols) === ZERO) open++;
           if (row < rows - 1 && cells.charCodeAt(i + cols) === ZERO) open++;
-          const lane = sweep * (vertical ? col : row);
+          const lane = rank[i] as number;
           const across = vertical !== (f === 0 || f === 2);
-          return g + edgePenalty * open + lanePenalty * (lane - firstLane) + (across ? crossPenalty : 0);
+          return (
+            g +
+            edgePenalty * open +
+            lanePenalty * (lane - firstLane) +
+            (across ? crossPenalty : 0) +
+            (g <= costs.forward + costs.turn && nextToEnd(col, row) ? 0 : endBonus)
+          );
         },
         costs,
       );

@@ -61,6 +61,11 @@ export const seedStrategy: GoalStrategy = {
   name: "seed",
   costs: DEFAULT_COSTS,
   rechecks: new RecheckPolicy(1, 0),
+  // Report §2.2: on a bump "the robot will have to go back to realign with the virtual tiles", and the 2018
+  // cleaner always sent that backward move, for the time the forward one had run. Its figures count it
+  // (fixed-8x8: 197 moves = 181 + one per each of its 16 bumps). Our sim stops the robot on its tile when
+  // furniture sits on the tile border; the backward is then 0 ms, still sent, as 2018 sent it.
+  realign: "always",
   next(input: StrategyInput): StrategyOutcome {
     const { pose } = input;
     let { map, memory } = input;

@@ -69,6 +69,8 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
   if (opts.strategy) session = { ...session, strategy: opts.strategy };
   let now = 0;
   let truth: Pose = { ...room.robot };
+  /** ms the robot stands into the tile ahead of `truth` (< 0: into the tile behind), where a bump stopped it */
+  let into = 0;
   const been = Array.from({ length: room.rows }, () => Array<string>(room.cols).fill("0"));
   const enter = (c: Cell) => {
     const row = been[c.row];
@@ -90,18 +92,32 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
     const at = now + move.ms;
     if (move.move === "h") return;
     if (move.move === "a" || move.move === "d") {
+      if (into !== 0) throw new Error(`turn ${move.seq} sent with the robot ${into} ms into a tile`);
       truth = { ...truth, facing: move.move === "a" ? turnLeft(truth.facing) : turnRight(truth.facing) };
-    } else if (move.move === "w") {
+    } else if ((move.move === "s" && into > 0) || (move.move === "w" && into < 0)) {
+      // back onto the tile from part-way into the next one, never beyond
+      if (move.ms > Math.abs(into)) throw new Error(`move ${move.seq} goes ${move.ms} ms back, ${into} ms in`);
+      into += move.move === "s" ? -move.ms : move.ms;
+    } else if (move.move === "s" && move.ms === 0) {
+      // a backward of no time (the seed's realigning after a bump that stopped the robot on its tile)
+    } else if (move.move === "w" || move.move === "s") {
+      const sign = move.move === "w" ? 1 : -1;
       const { dc, dr } = FACING_DELTA[truth.facing];
-      const ahead = { col: truth.col + dc, row: truth.row + dr };
+      const ahead = { col: truth.col + sign * dc, row: truth.row + sign * dr };
       const fixed = fixedAt(ahead);
       const hit = fixed ?? opts.mobile?.(ahead, now) ?? null;
       if (hit !== null) {
-        const ms = fixed !== null ? bumpMs : (opts.mobileElapsedMs ?? bumpMs);
+        // the obstacle's edge is `reach` ms into the tile: from `into` the robot gets that far, no further
+        const reach = fixed !== null ? bumpMs : (opts.mobileElapsedMs ?? bumpMs);
+        const ms = Math.max(0, reach - sign * into);
+        into = sign * Math.max(sign * into, reach);
         const event = { type: "collision", object: hit, seq: move.seq, elapsedMs: ms } as const;
         robotSide.answer = { at: now + ms, events: [robot(event, now + ms)] };
         return;
       }
+      if (sign * into + move.ms < settings.tileMs)
+        throw new Error(`move ${move.seq} (${move.ms} ms from ${into} ms in) ends between two tiles`);
+      into = 0;
       truth = { ...truth, ...ahead };
       enter(truth);
     }

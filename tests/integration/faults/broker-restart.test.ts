@@ -1,0 +1,159 @@
+import { randomBytes } from "node:crypto";
+import { existsSync } from "node:fs";
+import { mkdtemp, rm } from "node:fs/promises";
+import os from "node:os";
+import path from "node:path";
+import { afterEach, describe, expect, it } from "vitest";
+import { MqttBroker } from "../../../server/broker/MqttBroker.js";
+import { Traffic } from "../../../server/mqtt/Traffic.js";
+import { startSystem, type System } from "../../../server/system.js";
+import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
+import { VirtualClock } from "../../../shared/clock.js";
+import { silentLogger } from "../../../shared/logger.js";
+import { SceneSchema } from "../../../shared/scene.js";
+import { RuntimeSettingsSchema, type RuntimeSettings } from "../../../shared/settings.js";
+import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
+import { topics } from "../../../shared/topics.js";
+import { ApiClient } from "../../helpers/ApiClient.js";
+import { TEST_PASSWORD } from "../../helpers/testSystem.js";
+import { FaultRecorder } from "./faultSupport.js";
+
+/** Wait (real time, polling) for something that happens over real sockets on their own timers. */
+async function eventually(check: () => boolean, what: string, timeoutMs = 20_000): Promise<void> {
+  const deadline = performance.now() + timeoutMs;
+  while (!check()) {
+    if (performance.now() > deadline) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((resolve) => setTimeout(resolve, 10));
+  }
+}
+
+/**
+ * Issue 7, fault "the broker restarts": the whole system (console, cleaner, robot, sim, devices) runs on an
+ * "external" broker, the product's MqttBroker started by the test, which crashes and comes back on the same
+ * port with nothing kept (no sessions, no subscriptions, no retained messages), as Mosquitto does without
+ * persistence. Every component must reconnect and resubscribe (mqtt.js retries every second, real time;
+ * the virtual clock waits), the retained messages must be published again by their owners (MqttBus), and
+ * cleaning must work across it: a START after a restart cleans the room to `done`, through a second
+ * restart mid-run, and the map is saved.
+ */
+describe("fault: the MQTT broker restarts", () => {
+  let system: System | undefined;
+  let broker: MqttBroker | undefined;
+  let root: string | undefined;
+  afterEach(async () => {
+    await system?.stop();
+    await broker?.stop();
+    if (root) await rm(root, { recursive: true, force: true });
+    system = broker = root = undefined;
+  });
+
+  it("every component reconnects and resubscribes, retained state comes back, a START cleans to done", async () => {
+    root = await mkdtemp(path.join(os.tmpdir(), "ddr-broker-restart-"));
+    const account = { username: "ddr-fault-test", password: randomBytes(18).toString("base64url") };
+    // the broker counts routing for every client (they are all this process's), into its own Traffic
+    const routing = new Traffic();
+    broker = new MqttBroker({
+      host: "127.0.0.1",
+      port: 0,
+      logger: silentLogger,
+      credentials: [account],
+      traffic: { traffic: routing, tracked: () => true },
+    });
+    const port = await broker.start();
+    const clock = new VirtualClock(0);
+    system = await startSystem(
+      {
+        roles: ["console", "cleaner", "robot", "sim", "devices"],
+        mqttUrl: `mqtt://127.0.0.1:${port}`,
+        mqttUsername: account.username,
+        mqttPassword: account.password,
+        port: 0,
+        host: "127.0.0.1",
+        simPort: 0,
+        hueMockPort: 0,
+        dataDir: path.join(root, "data"),
+        mapsDir: path.join(root, "maps"),
+        adminPassword: TEST_PASSWORD,
+        clockStart: "10:00",
+        logLevel: "silent",
+        scene: "tests/requirements/scenes/room-4x4.json",
+        blinkMs: 2000,
+      },
+      { clock, simTickMs: 250 },
+    );
+    const sys = system;
+    const counts = sys.traffic;
+    const driver = new VirtualTimeDriver({
+      clock,
+      traffic: {
+        inFlight: () => counts.inFlight() - routing.routed + routing.delivered,
+        total: () => counts.total() + routing.routed + routing.delivered,
+      },
+    });
+    const rec = await FaultRecorder.on(await sys.connectBus("recorder"));
+    const api = new ApiClient(sys.url);
+    expect((await api.login("admin", TEST_PASSWORD)).status).toBe(200);
+    await driver.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
+    const settings = (await api.json<RuntimeSettings>("GET", "/api/settings")).body;
+    const changed = { ...settings, maxTemperature: 26.5 };
+    expect((await api.json("PUT", "/api/settings", changed)).status).toBe(200);
+    await driver.settle();
+
+    const restart = async () => {
+      await driver.settle(); // a quiet moment: nothing is on its way
+      const clients = broker?.clientCount() ?? 0;
+      const components = rec.onlineSince(0);
+      expect([...components].sort()).toEqual([
+        "ddr/ddr/presence/blinker",
+        "ddr/ddr/presence/cleaner",
+        "ddr/ddr/presence/robot",
+        "ddr/ddr/presence/sim",
+        "ddr/presence/console",
+        "ddr/presence/devices",
+      ]);
+      const presenceBefore = rec.presence.length;
+      expect(await broker?.restart()).toBe(port);
+      expect(broker?.clientCount()).toBe(0);
+      await eventually(() => (broker?.clientCount() ?? 0) >= clients, `${clients} clients back`);
+      // each component says it is online after resubscribing, on the same connection: then it hears again
+      await eventually(
+        () => rec.onlineSince(presenceBefore).size >= components.size,
+        `${[...components].join(", ")} online again`,
+      );
+      await driver.settle();
+    };
+
+    // 1. restart while idle: a client that subscribes afterwards still finds the retained messages
+    await restart();
+    const late = await sys.connectBus("late-subscriber");
+    const retained: { state?: RobotState; settings?: RuntimeSettings; scene?: string } = {};
+    await late.subscribe(topics.state("ddr"), RobotStateSchema, (s) => (retained.state = s));
+    await late.subscribe(topics.settings("ddr"), RuntimeSettingsSchema, (s) => (retained.settings = s));
+    await late.subscribe(topics.scene("ddr"), SceneSchema, (s) => (retained.scene = s.name));
+    await driver.settle();
+    expect(retained.state).toMatchObject({ robot: "ddr", phase: "idle", robotConnected: true });
+    expect(retained.settings).toEqual(changed);
+    expect(retained.scene).toBe("room-4x4");
+
+    // 2. a START after the restart: the console's command reaches the cleaner, its reply comes back
+    const start = await api.json("POST", "/api/robots/ddr/start");
+    expect(start, JSON.stringify(start.body)).toEqual({ status: 202, body: { accepted: true } });
+    await driver.runUntil(() => rec.state?.phase === "cleaning" && rec.moves.length >= 4, {
+      what: "4 moves",
+    });
+
+    // 3. a restart mid-run: the run goes on (the link of every component comes back at a quiet moment)
+    await restart();
+    const movesAtRestart = rec.moves.length;
+    await driver.runUntil(() => rec.state?.phase === "done" || rec.state?.phase === "stopped", {
+      maxSimMs: 10 * 60_000,
+      what: "the end of the run",
+    });
+    expect(rec.state, rec.state?.message ?? "").toMatchObject({ phase: "done", progress: 1 });
+    expect(rec.moves.length).toBeGreaterThan(movesAtRestart);
+    expect(rec.state?.conditions.maxTemperature).toBe(26.5);
+    expect(existsSync(path.join(root, "maps", "room-4x4.json"))).toBe(true);
+    const history = await api.json<{ runs: Array<{ outcome: string }> }>("GET", "/api/history");
+    expect(history.body.runs.map((r) => r.outcome)).toEqual(["done"]);
+  });
+});

@@ -1,0 +1,168 @@
+import { spawn, type ChildProcess } from "node:child_process";
+import { randomBytes } from "node:crypto";
+import { existsSync } from "node:fs";
+import { mkdtemp, rm } from "node:fs/promises";
+import os from "node:os";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { afterEach, describe, expect, it } from "vitest";
+import type { RunRecord } from "../../../shared/api.js";
+import { startSystem, type System } from "../../../server/system.js";
+import type { SimEvent } from "../../../sim/simTypes.js";
+import { ApiClient } from "../../helpers/ApiClient.js";
+import { TEST_PASSWORD } from "../../helpers/testSystem.js";
+import { FaultRecorder } from "./faultSupport.js";
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
+const SCENE = "sim/scenes/empty-8x8.json";
+/** both processes run on the real clock at this speed: a tile takes 250 ms, a move timeout 2.5 s */
+const SIM_SPEED = 2;
+
+/** Wait (real time, polling) for what two processes do on their own clocks. */
+async function eventually(
+  check: () => boolean | Promise<boolean>,
+  what: string,
+  timeoutMs = 60_000,
+): Promise<void> {
+  const deadline = performance.now() + timeoutMs;
+  while (!(await check())) {
+    if (performance.now() > deadline) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((resolve) => setTimeout(resolve, 20));
+  }
+}
+
+/**
+ * Issue 7, fault "the cleaner process is killed mid-run": this process runs broker, console, devices,
+ * robot adapter and sim (real clock, SIM_SPEED 2); the cleaner runs as a real child process
+ * (`ROLES=cleaner`, the product's server/main.ts) on the same broker with an MQTT_USERNAME/PASSWORD
+ * account. The test SIGKILLs it mid-run and starts it again: the new cleaner finds its run journal in
+ * DATA_DIR, halts the robot (an `h` move reaches the sim), switches the blinker off, and comes back idle
+ * saying why, so the console's history records the run as interrupted.
+ */
+describe("fault: the cleaner process is killed mid-run", () => {
+  let system: System | undefined;
+  let root: string | undefined;
+  const children: ChildProcess[] = [];
+  afterEach(async () => {
+    for (const child of children)
+      if (child.exitCode === null && child.signalCode === null) child.kill("SIGKILL");
+    children.length = 0;
+    await system?.stop();
+    if (root) await rm(root, { recursive: true, force: true });
+    system = root = undefined;
+  });
+
+  it("on restart the run shows as interrupted in the history and the robot is halted", async () => {
+    root = await mkdtemp(path.join(os.tmpdir(), "ddr-cleaner-killed-"));
+    const account = { username: "ddr-fault-cleaner", password: randomBytes(18).toString("base64url") };
+    const cleanerData = path.join(root, "cleaner-data");
+    system = await startSystem({
+      roles: ["broker", "console", "devices", "robot", "sim"],
+      mqttUsername: account.username,
+      mqttPassword: account.password,
+      port: 0,
+      host: "127.0.0.1",
+      mqttPort: 0,
+      simPort: 0,
+      hueMockPort: 0,
+      dataDir: path.join(root, "data"),
+      mapsDir: path.join(root, "maps"),
+      adminPassword: TEST_PASSWORD,
+      clockStart: "10:00",
+      logLevel: "silent",
+      scene: SCENE,
+      simSpeed: SIM_SPEED,
+      blinkMs: 1000,
+    });
+    const sys = system;
+    const sim = sys.sim;
+    if (!sim) throw new Error("the system runs no sim");
+    const simEvents: SimEvent[] = [];
+    sim.onEvent((e) => simEvents.push(e));
+    const rec = await FaultRecorder.on(await sys.connectBus("recorder"));
+    const api = new ApiClient(sys.url);
+    expect((await api.login("admin", TEST_PASSWORD)).status).toBe(200);
+
+    let stderr = "";
+    const startCleaner = () => {
+      const child = spawn(process.execPath, ["--import", "tsx", "server/main.ts"], {
+        cwd: ROOT,
+        env: {
+          ...process.env,
+          ROLES: "cleaner",
+          MQTT_URL: `mqtt://127.0.0.1:${sys.ports.mqtt}`,
+          MQTT_USERNAME: account.username,
+          MQTT_PASSWORD: account.password,
+          DATA_DIR: cleanerData,
+          MAPS_DIR: path.join(root ?? "", "maps"),
+          SCENE,
+          SIM_SPEED: String(SIM_SPEED),
+          // the devices live in the other process: a busy machine must not make their readings look stale
+          SENSOR_TIMEOUT_MS: "60000",
+          LOG_LEVEL: "warn",
+        },
+        stdio: ["ignore", "ignore", "pipe"],
+      });
+      child.stderr?.on("data", (c: Buffer) => (stderr += c.toString()));
+      children.push(child);
+      return child;
+    };
+    const exited = (child: ChildProcess) =>
+      new Promise<void>((resolve) =>
+        child.exitCode !== null || child.signalCode !== null
+          ? resolve()
+          : child.once("exit", () => resolve()),
+      );
+
+    // 1. the cleaner runs in its own process and cleans
+    const first = startCleaner();
+    await eventually(() => rec.ready && rec.state?.phase === "idle", `the child cleaner ready (${stderr})`);
+    expect((await api.json("POST", "/api/robots/ddr/start")).status).toBe(202);
+    await eventually(() => rec.state?.phase === "cleaning" && rec.moves.length >= 3, "3 moves");
+    const journal = path.join(cleanerData, "cleaner-run-ddr.json");
+    expect(existsSync(journal)).toBe(true);
+    const history = async () => (await api.json<{ runs: RunRecord[] }>("GET", "/api/history")).body.runs;
+    await eventually(async () => (await history())[0]?.outcome === "running", "the console saw the run");
+
+    // 2. kill -9 mid-run: nothing of the cleaner runs any more, the run's end is never published
+    first.kill("SIGKILL");
+    await exited(first);
+    expect(rec.state?.phase).toBe("cleaning");
+    const moves = rec.moves.length;
+    const events = simEvents.length;
+    const lampCtrl = rec.lampCtrl.length;
+
+    // 3. started again: it finds the journal, halts the robot, and comes back idle saying why
+    startCleaner();
+    await eventually(
+      () => rec.state?.phase === "idle" && /interrupted/.test(rec.state.message ?? ""),
+      `the restarted cleaner's state (${stderr})`,
+    );
+    expect(rec.state?.message).toBe(
+      "the run started by admin was interrupted: the cleaner restarted mid-run; the robot was halted",
+    );
+    expect(rec.moves.slice(moves).map((m) => m.move)).toEqual(["h"]);
+    await eventually(
+      () => simEvents.slice(events).some((e) => e.type === "moveDone" && e.kind === "halt"),
+      "the sim halted",
+    );
+    expect(sim.world.snapshot().robot.moving).toBe(false);
+    expect(existsSync(journal)).toBe(false);
+    // the lamp: the restarted blinker and the recovery both say off, and the bridge's light is off
+    await eventually(() => rec.bridgeLightOn === false, "the bridge's light off");
+    expect(rec.lampCtrl.slice(lampCtrl).every((c) => c.payload === "off")).toBe(true);
+    expect(rec.logs.map((l) => l.message)).toContain(rec.state?.message);
+
+    // 4. the console's history: the run is interrupted, and says why
+    await eventually(async () => (await history())[0]?.outcome !== "running", "the history to close the run");
+    const runs = await history();
+    expect(runs).toHaveLength(1);
+    expect(runs[0]).toMatchObject({
+      outcome: "interrupted",
+      user: "admin",
+      message:
+        "the run started by admin was interrupted: the cleaner restarted mid-run; the robot was halted",
+    });
+    expect(runs[0]?.moves).toBeGreaterThanOrEqual(3);
+  }, 180_000);
+});

@@ -1,0 +1,93 @@
+import { afterEach, describe, expect, it } from "vitest";
+import { startDevicesRole, type DevicesRole } from "../../../server/devices/DevicesRole.js";
+import { silentLogger } from "../../../shared/logger.js";
+import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
+import { FaultRecorder } from "./faultSupport.js";
+
+const SENSOR_TIMEOUT_MS = 5000;
+
+/**
+ * Issue 7, fault "sensor silence → sensor-timeout stop", with the product's own devices role (not a fake):
+ * the test runs the devices role itself on the system's broker and clock, so it can stop one of its
+ * components mid-run, the way an unplugged thermometer (or a crashed clock service) goes silent. The
+ * R-TempKo/R-TimeKo tests cover the same rule with test-made sensors.
+ */
+describe("fault: a sensor goes silent mid-run", () => {
+  let t: TestSystem | undefined;
+  let devices: DevicesRole | undefined;
+  afterEach(async () => {
+    for (const c of [...(devices?.components ?? [])].reverse()) await c.stop();
+    devices = undefined;
+    await t?.stop();
+    t = undefined;
+  });
+
+  it.each([
+    ["thermometer", /^no reading from the thermometer for 5\.\d s$/],
+    ["clock", /^no reading from the clock for 5\.\d s$/],
+  ] as const)(
+    "the %s stops publishing: the run stops with sensor-timeout, robot halted, lamp off",
+    async (sensor, message) => {
+      t = await startTestSystem(
+        {
+          roles: ["broker", "console", "cleaner", "robot", "sim"],
+          sensorTimeoutMs: SENSOR_TIMEOUT_MS,
+          blinkMs: 2000,
+        },
+        { simTickMs: 250 },
+      );
+      const sys = t;
+      devices = await startDevicesRole({
+        config: sys.system.config,
+        bus: await sys.system.connectBus("devices", "devices"),
+        clock: sys.clock,
+        logger: silentLogger,
+        realTimeOfDayMs: 0, // CLOCK_START=10:00 (testSystem) sets the time of day
+        traffic: sys.system.traffic,
+      });
+      const rec = await FaultRecorder.on(await sys.system.connectBus("recorder"));
+      expect((await sys.api.login("admin", TEST_PASSWORD)).status).toBe(200);
+      await sys.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
+
+      expect((await sys.api.json("POST", "/api/robots/ddr/start")).status).toBe(202);
+      await sys.runUntil(() => rec.state?.phase === "cleaning" && rec.bridgeLightOn === true, {
+        what: "cleaning, the bridge's light on",
+      });
+      await sys.runFor(3000);
+      expect(rec.state?.phase).toBe("cleaning");
+
+      const component = devices.components.find((c) => c.name === sensor);
+      if (!component) throw new Error(`the devices role has no ${sensor}`);
+      await component.stop();
+      const silentAt = sys.clock.now();
+      const movesBefore = rec.moves.length;
+      await sys.runUntil(() => rec.state?.phase === "stopped", {
+        maxSimMs: SENSOR_TIMEOUT_MS + 2000,
+        what: "the stop",
+      });
+      const stopped = rec.state;
+      expect(stopped?.reason).toBe("sensor-timeout");
+      expect(stopped?.message).toMatch(message);
+      // its last reading came at most a period (1 s) before the silence; the check runs every tick (250 ms)
+      const late = (stopped?.endedAt ?? 0) - silentAt;
+      expect(late).toBeGreaterThan(SENSOR_TIMEOUT_MS - 1000);
+      expect(late).toBeLessThanOrEqual(SENSOR_TIMEOUT_MS + 250);
+
+      // halted: the stop's last word to the robot is `h`, and the robot stays put from then on
+      expect(rec.moves.slice(movesBefore).at(-1)?.move).toBe("h");
+      await sys.runFor(1000);
+      const world = sys.system.sim?.world;
+      const pose = world?.pose();
+      const moves = rec.moves.length;
+      const lampOns = rec.lampCtrl.filter((c) => c.payload === "on").length;
+      await sys.runFor(6000);
+      expect(world?.pose()).toEqual(pose);
+      expect(rec.moves.length).toBe(moves);
+      // the lamp went off and stays off: the blinker stopped, the Hue adapter switched the bridge's light off
+      expect(rec.lampCtrl.at(-1)?.payload).toBe("off");
+      expect(rec.lampCtrl.filter((c) => c.payload === "on").length).toBe(lampOns);
+      expect(rec.bridgeLightOn).toBe(false);
+      expect(rec.state?.lamp).toBe("off");
+    },
+  );
+});

@@ -1,0 +1,28 @@
+import { describe, expect, it } from "vitest";
+import { runSoak } from "./soak.js";
+
+/**
+ * Issue 7's soak, short: 10 minutes of simulated time (the full hour is `npm run soak`) of the whole system
+ * with a ball and a cat in the room and a START or a STOP every few seconds. After the warm-up and at the
+ * end, in the same situation (robot stopped, nothing in flight): heap after GC within 10 %, and the same
+ * sockets, servers, timers, MQTT connections and listeners.
+ */
+describe("soak", () => {
+  it("runs 10 simulated minutes of START/STOP with moving obstacles and holds nothing more at the end", async () => {
+    const report = await runSoak({ simMs: 10 * 60_000, warmupMs: 2 * 60_000 });
+    expect(report.problems).toEqual([]);
+    // it exercised the system: many runs, some to the end (map saved and loaded), bumps into both movers
+    const { counts, warm } = report;
+    expect(counts.refused).toBe(0);
+    expect(counts.stops).toBeGreaterThanOrEqual(25);
+    expect(counts.ended.done ?? 0).toBeGreaterThanOrEqual(2);
+    expect(counts.collisions.cat ?? 0).toBeGreaterThan(0);
+    expect(counts.collisions.ball ?? 0).toBeGreaterThan(0);
+    // and the probe saw the system's parts, not an empty process
+    expect(warm.buses).toBeGreaterThanOrEqual(7);
+    expect(warm.listeners["bus handler"] ?? 0).toBeGreaterThan(10);
+    expect(warm.listeners.Socket ?? 0).toBeGreaterThan(20);
+    expect(warm.resources.TCPServerWrap ?? 0).toBeGreaterThanOrEqual(3);
+    expect(warm.clockTimers).toBeGreaterThanOrEqual(3);
+  });
+});

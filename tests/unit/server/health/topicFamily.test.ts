@@ -1,0 +1,49 @@
+import { describe, expect, it } from "vitest";
+import { topicFamily } from "../../../../server/health/topicFamily.js";
+import { RejectedInput } from "../../../../shared/rejectedInput.js";
+import { topics } from "../../../../shared/topics.js";
+
+describe("topicFamily", () => {
+  it.each([
+    [topics.cmd("ddr"), "cmd"],
+    ["ddr/+/cmd", "cmd"],
+    [topics.cmdReply("ddr2"), "cmdReply"],
+    ["ddr/+/cmd/reply", "cmdReply"],
+    [topics.move("ddr"), "move"],
+    [topics.event("ddr"), "event"],
+    ["ddr/+/state", "state"],
+    [topics.settings("ddr"), "settings"],
+    ["ddr/+/log", "log"],
+    [topics.sensor("thermometer"), "sensors"],
+    ["ddr/sensors/+", "sensors"],
+    [topics.ctrl("hueLamp"), "ctrl"],
+    [topics.deviceSet("clock"), "deviceSet"],
+    [topics.hueLampStatus(), "hueLampStatus"],
+    [topics.hueMockLights(), "hueMockLights"],
+    [topics.hueMockLinkButton(), "hueLinkButton"],
+    [topics.presence("ddr", "cleaner"), "presence"],
+    ["ddr/+/presence/+", "presence"],
+    [topics.housePresence("console"), "presence"],
+    ["ddr/presence/+", "presence"],
+    ["ddr/ddr/unknown", "other"],
+    ["#", "other"],
+    ["elsewhere/ddr/cmd", "other"],
+  ])("%s → %s", (filter, family) => {
+    expect(topicFamily(filter)).toBe(family);
+  });
+});
+
+describe("RejectedInput", () => {
+  it("counts MQTT payloads by family and the rest by kind, and sums them", () => {
+    const r = new RejectedInput();
+    expect(r.snapshot()).toEqual({ mqtt: {}, simTcp: 0, rest: 0, scene: 0, map: 0 });
+    r.countMqtt("sensors");
+    r.countMqtt("cmd");
+    r.countMqtt("sensors");
+    r.count("simTcp");
+    r.count("map");
+    expect(r.snapshot()).toEqual({ mqtt: { cmd: 1, sensors: 2 }, simTcp: 1, rest: 0, scene: 0, map: 1 });
+    expect(Object.keys(r.snapshot().mqtt)).toEqual(["cmd", "sensors"]);
+    expect(r.total()).toBe(5);
+  });
+});
