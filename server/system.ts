@@ -175,7 +175,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
       clock,
       log,
       traffic,
-      connect: (component, role, presence) => connect(component, role, presence),
+      connect,
       onStop: (name, stopPart) => running.push({ name, stop: stopPart }),
       ...(options.simTickMs !== undefined ? { simTickMs: options.simTickMs } : {}),
       ...(options.cleanerTickMs !== undefined ? { cleanerTickMs: options.cleanerTickMs } : {}),

@@ -19,7 +19,8 @@ export class HttpError extends Error {
 /** Validate a request body; a 400 names the field and the reason (`value: must be a number`). */
 export function parseBody<T>(schema: z.ZodType<T>, body: unknown): T {
   // Express leaves the body undefined when no parser took it: none was sent, or not as JSON.
-  if (body === undefined) throw new HttpError(400, "a JSON body is required (Content-Type: application/json)");
+  if (body === undefined)
+    throw new HttpError(400, "a JSON body is required (Content-Type: application/json)");
   const result = schema.safeParse(body);
   if (!result.success) throw new HttpError(400, describeZodError(result.error));
   return result.data;
@@ -61,6 +62,11 @@ export function errorHandler(logger: Logger): ErrorRequestHandler {
     // its Content-Length) are http-errors marked `expose`: the client's fault, and safe to show.
     if (e.expose === true && typeof e.status === "number" && e.status >= 400 && e.status < 500) {
       answer(e.status, { error: `the body cannot be read: ${String(e.message).slice(0, 200)}` });
+      return;
+    }
+    // Express's router: a path parameter that is not valid percent-encoding (`/api/users/%E0%A4%A`)
+    if (err instanceof URIError) {
+      answer(400, { error: "the URL is not valid percent-encoding" });
       return;
     }
     logger.error({ err: (err as Error).stack, path: req.path }, "request failed");

@@ -35,7 +35,7 @@ export class RobotResync {
         if (mine) this.latest.set(reading.origin, reading);
       });
     await bus.subscribe(topics.presence(robotId, "cleaner"), PresenceSchema, (presence) => {
-      if (presence.online && process.env.NO_RESYNC === undefined) this.repeat();
+      if (presence.online) this.repeat();
     });
   }
 

@@ -80,14 +80,12 @@ export const hostileJson: fc.Arbitrary<unknown> = fc.oneof(
 export const hostileBytes: fc.Arbitrary<Buffer> = fc.oneof(
   fc.uint8Array({ maxLength: 600 }).map((a) => Buffer.from(a)),
   fc.string({ unit: "binary", maxLength: 300 }).map((s) => Buffer.from(s, "utf8")),
-  fc
-    .tuple(fc.jsonValue(), fc.nat(), fc.uint8Array({ minLength: 1, maxLength: 4 }))
-    .map(([v, at, junk]) => {
-      // valid JSON with a few bytes spliced in (invalid UTF-8, a stray brace)
-      const text = Buffer.from(JSON.stringify(v) ?? "null", "utf8");
-      const cut = at % (text.length + 1);
-      return Buffer.concat([text.subarray(0, cut), Buffer.from(junk), text.subarray(cut)]);
-    }),
+  fc.tuple(fc.jsonValue(), fc.nat(), fc.uint8Array({ minLength: 1, maxLength: 4 })).map(([v, at, junk]) => {
+    // valid JSON with a few bytes spliced in (invalid UTF-8, a stray brace)
+    const text = Buffer.from(JSON.stringify(v) ?? "null", "utf8");
+    const cut = at % (text.length + 1);
+    return Buffer.concat([text.subarray(0, cut), Buffer.from(junk), text.subarray(cut)]);
+  }),
   fc.constantFrom(
     Buffer.alloc(0),
     Buffer.from([0xff, 0xfe, 0x00]),
@@ -181,33 +179,37 @@ export function nearMiss(valid: unknown): fc.Arbitrary<NearMiss> {
   const wrongType = anyPath.chain((path) => {
     const own = kindOf(getAt(valid, path));
     const others = (Object.keys(SAMPLE_OF_KIND) as JsonKind[]).filter((k) => k !== own);
-    return fc.constantFrom(...others).map(
-      (k): NearMiss => ({
-        doc: setAt(valid, path, SAMPLE_OF_KIND[k]),
-        mutation: { kind: "wrongType", path, value: SAMPLE_OF_KIND[k] },
-      }),
-    );
+    return fc.constantFrom(...others).map((k): NearMiss => ({
+      doc: setAt(valid, path, SAMPLE_OF_KIND[k]),
+      mutation: { kind: "wrongType", path, value: SAMPLE_OF_KIND[k] },
+    }));
   });
-  const replace = fc.tuple(anyPath, oddValue).map(
-    ([path, value]): NearMiss => ({ doc: setAt(valid, path, value), mutation: { kind: "replace", path, value } }),
-  );
-  const remove = anyPath.map((path): NearMiss => ({ doc: deleteAt(valid, path), mutation: { kind: "delete", path } }));
+  const replace = fc.tuple(anyPath, oddValue).map(([path, value]): NearMiss => ({
+    doc: setAt(valid, path, value),
+    mutation: { kind: "replace", path, value },
+  }));
+  const remove = anyPath.map((path): NearMiss => ({
+    doc: deleteAt(valid, path),
+    mutation: { kind: "delete", path },
+  }));
   const extraKey = fc
     .tuple(
       fc.constantFrom(...objects),
-      fc.oneof(fc.string({ minLength: 1, maxLength: 20 }), fc.constantFrom("__proto__", "constructor", "x".repeat(300))),
+      fc.oneof(
+        fc.string({ minLength: 1, maxLength: 20 }),
+        fc.constantFrom("__proto__", "constructor", "x".repeat(300)),
+      ),
       oddValue,
     )
     .filter(([path, key]) => !Object.prototype.hasOwnProperty.call(getAt(valid, path), key))
-    .map(
-      ([path, key, value]): NearMiss => ({
-        doc: setAt(valid, [...path, key], value),
-        mutation: { kind: "extraKey", path, key },
-      }),
-    );
-  const wrap = fc
-    .constantFrom<JsonPath>([], ...paths)
-    .map((path): NearMiss => ({ doc: setAt(valid, path, [getAt(valid, path)]), mutation: { kind: "wrap", path } }));
+    .map(([path, key, value]): NearMiss => ({
+      doc: setAt(valid, [...path, key], value),
+      mutation: { kind: "extraKey", path, key },
+    }));
+  const wrap = fc.constantFrom<JsonPath>([], ...paths).map((path): NearMiss => ({
+    doc: setAt(valid, path, [getAt(valid, path)]),
+    mutation: { kind: "wrap", path },
+  }));
   return fc.oneof(wrongType, replace, remove, extraKey, wrap);
 }
 

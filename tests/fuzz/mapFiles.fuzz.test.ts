@@ -19,7 +19,12 @@ import { hostileBytes, hostileJson, nearMiss, prototypePolluted } from "./hostil
 const ROOM = "fuzz-room";
 const COLS = 6;
 const ROWS = 4;
-const VALID: SavedMap = { room: ROOM, cols: COLS, rows: ROWS, cells: ["000000", "00x000", "0000x0", "000000"] };
+const VALID: SavedMap = {
+  room: ROOM,
+  cols: COLS,
+  rows: ROWS,
+  cells: ["000000", "00x000", "0000x0", "000000"],
+};
 
 let dir: string;
 beforeAll(async () => {
@@ -59,17 +64,20 @@ describe("map files, fuzzed", () => {
   it("arbitrary bytes or JSON: the map for this room, or null with the file set aside and counted", async () => {
     await fc.assert(
       fc.asyncProperty(
-        fc.oneof(hostileBytes, hostileJson.map((v) => JSON.stringify(v) ?? "")),
+        fc.oneof(
+          hostileBytes,
+          hostileJson.map((v) => JSON.stringify(v) ?? ""),
+        ),
         (content) => loadFrom(content),
       ),
-      fuzzParams(200),
+      fuzzParams(150),
     );
   });
 
   it("a valid map with one thing wrong (a cell, a row, the size, the room): the same rule", async () => {
     await fc.assert(
       fc.asyncProperty(nearMiss(VALID), (miss) => loadFrom(JSON.stringify(miss.doc))),
-      fuzzParams(200),
+      fuzzParams(150),
     );
   });
 

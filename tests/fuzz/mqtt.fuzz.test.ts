@@ -10,7 +10,14 @@ import { parseJsonWith } from "../../shared/validation.js";
 import { RecordingLogger } from "../helpers/RecordingLogger.js";
 import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../helpers/testSystem.js";
 import { fuzzParams, fuzzTimeout } from "./fuzzConfig.js";
-import { hostileBytes, hostileJson, namesField, nearMiss, prototypePolluted, type NearMiss } from "./hostile.js";
+import {
+  hostileBytes,
+  hostileJson,
+  namesField,
+  nearMiss,
+  prototypePolluted,
+  type NearMiss,
+} from "./hostile.js";
 
 /**
  * MQTT payloads (ARCHITECTURE §3: "a payload that fails its schema is dropped with a warning and counted,
@@ -39,11 +46,17 @@ const VALID: Array<{ topic: string; payload: () => unknown }> = [
   { topic: topics.cmd(ROBOT), payload: () => ({ cmd: "stop", id: "fuzz-1", user: "alice" }) },
   { topic: topics.cmdReply(ROBOT), payload: () => ({ id: "fuzz-1", ok: false, reason: "no" }) },
   { topic: topics.move(ROBOT), payload: () => ({ move: "h", ms: 0, seq: 1 }) },
-  { topic: topics.event(ROBOT), payload: () => ({ type: "collision", object: "table", seq: 3, elapsedMs: 40 }) },
+  {
+    topic: topics.event(ROBOT),
+    payload: () => ({ type: "collision", object: "table", seq: 3, elapsedMs: 40 }),
+  },
   { topic: topics.settings(ROBOT), payload: () => SETTINGS },
   { topic: topics.state(ROBOT), payload: () => t.latest(ROBOT) },
   { topic: topics.log(ROBOT), payload: () => ({ ts: 1, level: "info", message: "hello", data: { a: 1 } }) },
-  { topic: topics.presence(ROBOT, "cleaner"), payload: () => ({ component: "cleaner", online: true, at: 1 }) },
+  {
+    topic: topics.presence(ROBOT, "cleaner"),
+    payload: () => ({ component: "cleaner", online: true, at: 1 }),
+  },
   { topic: topics.presence(ROBOT, "sim"), payload: () => ({ component: "sim", online: false, at: 1 }) },
   { topic: topics.housePresence("devices"), payload: () => ({ component: "devices", online: true, at: 1 }) },
   {
@@ -87,7 +100,12 @@ beforeAll(async () => {
   // sensors heard, robot connected and seen at the start: a valid START would now be accepted
   await t.runUntil(() => {
     const s = t.latest(ROBOT);
-    return s.robotConnected && s.conditions.sonar1 !== null && s.conditions.temperature !== null && s.conditions.clock !== null;
+    return (
+      s.robotConnected &&
+      s.conditions.sonar1 !== null &&
+      s.conditions.temperature !== null &&
+      s.conditions.clock !== null
+    );
   });
 });
 
@@ -97,7 +115,11 @@ afterAll(async () => {
 
 /** What the system shows that a refused payload must leave as it was. */
 function observable(): unknown {
-  return { state: { ...t.latest(ROBOT), ts: 0 }, world: t.system.sim?.world.snapshot(), states: statesPublished };
+  return {
+    state: { ...t.latest(ROBOT), ts: 0 },
+    world: t.system.sim?.world.snapshot(),
+    states: statesPublished,
+  };
 }
 
 /** The subscriptions that hear `topic` and the ones among them whose schema refuses `bytes`. */
@@ -109,13 +131,32 @@ function refusers(topic: string, bytes: Buffer): { hearing: Subscription[]; refu
 
 const DROPPED = "dropped a payload that fails its schema";
 
+/**
+ * The broker's own limit (MqttBroker maxPayloadBytes): it refuses a bigger PUBLISH by closing the
+ * publisher (MQTT 3.1.1 §3.3.5), so no component ever sees one; tests/integration/broker.test.ts has that.
+ */
+const MAX_PAYLOAD = 64 * 1024;
+
+/** Publish through the broker; fails (instead of hanging on a QoS 1 retry) if the broker drops the fuzzer. */
+async function publish(topic: string, bytes: Buffer): Promise<void> {
+  let timer: NodeJS.Timeout | undefined;
+  const dropped = new Promise<never>((_, reject) => {
+    timer = setTimeout(() => reject(new Error(`no PUBACK for ${topic} within 10 s`)), 10_000);
+  });
+  try {
+    await Promise.race([fuzzer.publishRaw(topic, bytes), dropped]);
+  } finally {
+    clearTimeout(timer);
+  }
+}
+
 async function publishRefused(topic: string, bytes: Buffer, miss: NearMiss | null): Promise<void> {
   const { refusing } = refusers(topic, bytes);
   const family = topicFamily(topic);
   const before = { counted: rejectedInput.snapshot().mqtt[family] ?? 0, seen: observable() };
   log.lines.length = 0;
 
-  await fuzzer.publishRaw(topic, bytes);
+  await publish(topic, bytes);
   await t.settle();
 
   const warnings = log.lines.filter((l) => l.msg === DROPPED && l.data.topic === topic);
@@ -150,10 +191,14 @@ describe("MQTT payloads, fuzzed on every subscribed topic", () => {
       const payloads = fc.oneof(
         hostileBytes.map((bytes) => ({ bytes, miss: null })),
         hostileJson.map((v) => ({ bytes: Buffer.from(JSON.stringify(v) ?? ""), miss: null })),
-        { weight: 3, arbitrary: nearMiss(base).map((miss) => ({ bytes: Buffer.from(JSON.stringify(miss.doc)), miss })) },
+        {
+          weight: 3,
+          arbitrary: nearMiss(base).map((miss) => ({ bytes: Buffer.from(JSON.stringify(miss.doc)), miss })),
+        },
       );
       // Refused by everyone who hears it: a payload some subscriber takes may change things, as it should.
       const refused = payloads.filter(({ bytes }) => {
+        if (bytes.length > MAX_PAYLOAD) return false;
         const r = refusers(topic, bytes);
         return r.refusing.length === r.hearing.length;
       });
@@ -179,4 +224,34 @@ describe("MQTT payloads, fuzzed on every subscribed topic", () => {
       what: "cleaning, with a move made",
     });
   });
+
+  it(
+    "odd but valid payloads on every topic, while it cleans: no handler fails, and STOP still stops it",
+    async () => {
+      const accepted = fc
+        .constantFrom(...VALID)
+        .chain(({ topic, payload }) => nearMiss(payload()).map((miss) => ({ topic, doc: miss.doc })))
+        .filter(({ topic, doc }) => {
+          const bytes = Buffer.from(JSON.stringify(doc));
+          if (bytes.length > MAX_PAYLOAD) return false;
+          const r = refusers(topic, bytes);
+          return r.refusing.length < r.hearing.length;
+        });
+      expect((await t.api.login("admin", TEST_PASSWORD)).status).toBe(200);
+      log.lines.length = 0;
+      await fc.assert(
+        fc.asyncProperty(accepted, async ({ topic, doc }) => {
+          await publish(topic, Buffer.from(JSON.stringify(doc)));
+          await t.runFor(100);
+          expect(log.lines.filter((l) => l.level === "error")).toEqual([]);
+        }),
+        fuzzParams(RUNS * 2),
+      );
+      const stop = await t.api.json("POST", `/api/robots/${ROBOT}/stop`);
+      expect(stop).toEqual({ status: 202, body: { accepted: true } });
+      await t.runUntil(() => !["cleaning", "returning"].includes(t.latest(ROBOT).phase), { what: "stopped" });
+      expect(log.lines.filter((l) => l.level === "error")).toEqual([]);
+    },
+    fuzzTimeout(RUNS * 2, 500),
+  );
 });

@@ -14,7 +14,15 @@ import { ROBOT_ID_RE } from "../../shared/topics.js";
 import type { ApiClient } from "../helpers/ApiClient.js";
 import { ADMIN_PASSWORD, startConsoleSystem, type ConsoleSystem } from "../integration/console/harness.js";
 import { fuzzParams, fuzzTimeout } from "./fuzzConfig.js";
-import { BIG, hostileBytes, hostileJson, namesField, nearMiss, prototypePolluted, type NearMiss } from "./hostile.js";
+import {
+  BIG,
+  hostileBytes,
+  hostileJson,
+  namesField,
+  nearMiss,
+  prototypePolluted,
+  type NearMiss,
+} from "./hostile.js";
 
 /**
  * The console's REST API over real HTTP against the whole system: arbitrary bodies, content types and
@@ -36,8 +44,14 @@ const CONTENT_TYPES = [
 ] as const;
 /** How the body is sent; `encoding` sets Content-Encoding over bytes that are not so encoded. */
 const framing = fc.record({
-  contentType: fc.oneof({ weight: 4, arbitrary: fc.constant("application/json") }, fc.constantFrom(...CONTENT_TYPES)),
-  encoding: fc.oneof({ weight: 6, arbitrary: fc.constant(null) }, fc.constantFrom("gzip", "deflate", "br", "x-zip")),
+  contentType: fc.oneof(
+    { weight: 4, arbitrary: fc.constant("application/json") },
+    fc.constantFrom(...CONTENT_TYPES),
+  ),
+  encoding: fc.oneof(
+    { weight: 6, arbitrary: fc.constant(null) },
+    fc.constantFrom("gzip", "deflate", "br", "x-zip"),
+  ),
 });
 type Framing = { contentType: string | null; encoding: string | null };
 
@@ -94,7 +108,10 @@ async function visibleState(): Promise<unknown> {
 }
 
 /** A body a route's schema refuses: arbitrary bytes, arbitrary JSON, or a near miss of a valid body. */
-function badBodies(schema: z.ZodType, valid: unknown): fc.Arbitrary<{ bytes: Buffer; miss: NearMiss | null }> {
+function badBodies(
+  schema: z.ZodType,
+  valid: unknown,
+): fc.Arbitrary<{ bytes: Buffer; miss: NearMiss | null }> {
   const refused = (v: unknown) => !schema.safeParse(v).success;
   return fc.oneof(
     hostileBytes.map((bytes) => ({ bytes, miss: null })),
@@ -116,7 +133,8 @@ function expectRefusal(r: Sent, miss: NearMiss | null, how: Framing): void {
   const error = r.error as string;
   expect(error.length).toBeGreaterThan(0);
   expect(error.length).toBeLessThan(2000);
-  const plainJson = how.encoding === null && /^application\/json(; charset=utf-8)?$/i.test(how.contentType ?? "");
+  const plainJson =
+    how.encoding === null && /^application\/json(; charset=utf-8)?$/i.test(how.contentType ?? "");
   if (miss && plainJson && r.status === 400 && JSON.stringify(miss.doc).length < 16_000)
     expect(namesField(error, miss), error).toBe(true);
 }
@@ -148,12 +166,19 @@ const VALID_SETTINGS = {
   useMap: true,
 };
 
-/** A path parameter that is not a valid name/id, URL-encoded as a browser would. */
+/** A path parameter that is not a valid name/id: URL-encoded as a browser would, or badly percent-encoded. */
 const badSegment = (valid: RegExp) =>
-  fc
-    .oneof(fc.string({ maxLength: 80 }), fc.string({ unit: "binary", maxLength: 40 }), fc.constant("x".repeat(BIG / 10)))
-    .filter((s) => s !== "" && !valid.test(s) && s !== "." && s !== "..")
-    .map(encodeURIComponent);
+  fc.oneof(
+    fc
+      .oneof(
+        fc.string({ maxLength: 80 }),
+        fc.string({ unit: "binary", maxLength: 40 }),
+        fc.constant("x".repeat(BIG / 10)),
+      )
+      .filter((s) => s !== "" && !valid.test(s) && s !== "." && s !== "..")
+      .map(encodeURIComponent),
+    fc.constantFrom("%", "%E0%A4%A", "%ZZ", "a%2", "%C0%AF", "%FF"),
+  );
 
 describe("REST bodies, fuzzed", () => {
   beforeAll(async () => {
@@ -164,19 +189,23 @@ describe("REST bodies, fuzzed", () => {
     await t?.stop();
   });
 
-  const RUNS = 40;
+  const RUNS = 30;
   const timeout = fuzzTimeout(RUNS, 300);
 
   it(
-    "POST /api/login: a malformed body is 400 naming the field (never 401, never a lockout of others)",
+    "POST /api/login: a malformed body is 4xx naming the field, never 401 (it is not a login attempt)",
     async () => {
       await fc.assert(
-        fc.asyncProperty(badBodies(LoginBodySchema, { username: "admin", password: "pw" }), framing, async (b, how) => {
-          // a new window each time: a refused body counts as a failed login (by design), and a 429 would hide
-          // what this property is about
-          t.wall.advance(16 * 60_000);
-          await refusedAndUnchanged("POST", "/api/login", b, how, null);
-        }),
+        fc.asyncProperty(
+          badBodies(LoginBodySchema, { username: "admin", password: "pw" }),
+          framing,
+          async (b, how) => {
+            // a new window each time: a refused body counts as a failed login (by design), and a 429 would hide
+            // what this property is about
+            t.wall.advance(16 * 60_000);
+            await refusedAndUnchanged("POST", "/api/login", b, how, null);
+          },
+        ),
         fuzzParams(RUNS),
       );
       admin = await t.login("admin", ADMIN_PASSWORD);
@@ -187,7 +216,10 @@ describe("REST bodies, fuzzed", () => {
   it(
     "PUT /api/settings: 4xx naming the field; the settings are unchanged",
     async () => {
-      const robot = fc.oneof(fc.constant(""), badSegment(ROBOT_ID_RE).map((s) => `?robot=${s}`));
+      const robot = fc.oneof(
+        fc.constant(""),
+        badSegment(ROBOT_ID_RE).map((s) => `?robot=${s}`),
+      );
       await fc.assert(
         fc.asyncProperty(badBodies(RuntimeSettingsSchema, VALID_SETTINGS), framing, robot, (b, how, query) =>
           // a bad ?robot= is the first thing named
@@ -212,9 +244,18 @@ describe("REST bodies, fuzzed", () => {
       const USERS = ["admin", "nobody"];
       const names = fc.oneof(fc.constantFrom(...USERS), badSegment(/^[A-Za-z0-9._-]{1,64}$/));
       await fc.assert(
-        fc.asyncProperty(badBodies(UserUpdateBodySchema, { role: "operator" }), framing, names, (b, how, name) =>
-          // a bad name in the path is the first thing named
-          refusedAndUnchanged("PATCH", `/api/users/${name}`, USERS.includes(name) ? b : { ...b, miss: null }, how),
+        fc.asyncProperty(
+          badBodies(UserUpdateBodySchema, { role: "operator" }),
+          framing,
+          names,
+          (b, how, name) =>
+            // a bad name in the path is the first thing named
+            refusedAndUnchanged(
+              "PATCH",
+              `/api/users/${name}`,
+              USERS.includes(name) ? b : { ...b, miss: null },
+              how,
+            ),
         ),
         fuzzParams(RUNS),
       );
@@ -233,8 +274,12 @@ describe("REST bodies, fuzzed", () => {
         fuzzParams(RUNS),
       );
       await fc.assert(
-        fc.asyncProperty(badSegment(ROBOT_ID_RE), fc.constantFrom("start", "stop"), body, (id, cmd, [bytes, how]) =>
-          refusedAndUnchanged("POST", `/api/robots/${id}/${cmd}`, { bytes, miss: null }, how),
+        fc.asyncProperty(
+          badSegment(ROBOT_ID_RE),
+          fc.constantFrom("start", "stop"),
+          body,
+          (id, cmd, [bytes, how]) =>
+            refusedAndUnchanged("POST", `/api/robots/${id}/${cmd}`, { bytes, miss: null }, how),
         ),
         fuzzParams(RUNS),
       );

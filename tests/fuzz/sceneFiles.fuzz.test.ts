@@ -49,7 +49,8 @@ async function load(content: string | Buffer, ext: ".json" | ".js"): Promise<Out
     expect(rejectedInput.snapshot().scene).toBe(before);
     return { ok: true, scene, file };
   } catch (err) {
-    if (!(err instanceof SceneError)) throw new Error(`not a SceneError: ${(err as Error).stack}`, { cause: err });
+    if (!(err instanceof SceneError))
+      throw new Error(`not a SceneError: ${(err as Error).stack}`, { cause: err });
     const label = `${path.basename(file)}: `;
     expect(err.message.startsWith(label)).toBe(true);
     expect(rejectedInput.snapshot().scene).toBe(before + 1);
@@ -69,10 +70,16 @@ function expectUsable(scene: Scene): void {
 describe("scene files, fuzzed", () => {
   it("arbitrary bytes in a .json file: a SceneError naming the file, or a usable scene", async () => {
     await fc.assert(
-      fc.asyncProperty(fc.oneof(hostileBytes, hostileJson.map((v) => JSON.stringify(v) ?? "")), async (content) => {
-        const r = await load(content, ".json");
-        if (r.ok) expectUsable(r.scene);
-      }),
+      fc.asyncProperty(
+        fc.oneof(
+          hostileBytes,
+          hostileJson.map((v) => JSON.stringify(v) ?? ""),
+        ),
+        async (content) => {
+          const r = await load(content, ".json");
+          if (r.ok) expectUsable(r.scene);
+        },
+      ),
       fuzzParams(200),
     );
   });

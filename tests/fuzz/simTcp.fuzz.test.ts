@@ -20,7 +20,11 @@ import { hostileBytes, hostileJson, nearMiss, oddValue } from "./hostile.js";
  * read as if nothing had happened. Which frames the bytes hold is told by the codec itself (FrameDecoder,
  * unit-tested on its own): the server must agree with it however TCP cuts the stream.
  */
-const scene = parseScene({ name: "fuzz", room: { cols: 6, rows: 6 }, robot: { col: 0, row: 0, facing: "s" } });
+const scene = parseScene({
+  name: "fuzz",
+  room: { cols: 6, rows: 6 },
+  robot: { col: 0, row: 0, facing: "s" },
+});
 
 let clock: VirtualClock;
 let runner: SimRunner;
@@ -40,7 +44,10 @@ beforeAll(async () => {
   const port = await server.start();
   sender = await SimTestClient.connect(port);
   bystander = await SimTestClient.connect(port);
-  await eventually(() => sender.of("webpage-ready").length + bystander.of("webpage-ready").length === 2, "greetings");
+  await eventually(
+    () => sender.of("webpage-ready").length + bystander.of("webpage-ready").length === 2,
+    "greetings",
+  );
   initialWorld = runner.world.snapshot();
 });
 
@@ -79,13 +86,13 @@ const garbage: fc.Arbitrary<Buffer> = fc.oneof(
     .tuple(fc.constantFrom("moveForward", "moveBackward", "turnLeft", "turnRight"), oddValue, oddValue)
     .map(([type, arg, id]) => Buffer.from(frame({ type, arg, id }))),
   // broken framing: separators missing, doubled, or inside the JSON
-  fc.tuple(fc.constantFrom(...VALID_COMMANDS), fc.nat(), fc.constantFrom(";", ";;", "\n", "", "{", "}")).map(
-    ([c, at, sep]) => {
+  fc
+    .tuple(fc.constantFrom(...VALID_COMMANDS), fc.nat(), fc.constantFrom(";", ";;", "\n", "", "{", "}"))
+    .map(([c, at, sep]) => {
       const text = JSON.stringify(c);
       const i = at % (text.length + 1);
       return Buffer.from(`${text.slice(0, i)}${sep}${text.slice(i)}`);
-    },
-  ),
+    }),
   fc.constantFrom(
     Buffer.from("x".repeat(MAX_FRAME_CHARS + 10)),
     Buffer.from(`;{"type":"moveForward","arg":"${"9".repeat(MAX_FRAME_CHARS)}"};`),

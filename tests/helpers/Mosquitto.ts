@@ -1,6 +1,6 @@
 import { spawn, spawnSync, type ChildProcess } from "node:child_process";
 import { accessSync, constants } from "node:fs";
-import { chmod, mkdtemp, rm, writeFile } from "node:fs/promises";
+import { chmod, copyFile, mkdtemp, rm, writeFile } from "node:fs/promises";
 import net from "node:net";
 import os from "node:os";
 import path from "node:path";
@@ -27,6 +27,8 @@ export function findExecutable(name: string): string | null {
 export interface MosquittoOptions {
   /** the accounts; none: anonymous clients are allowed */
   users?: Array<{ username: string; password: string }>;
+  /** PEM files: the listener speaks TLS only (mqtts://) with this server certificate */
+  tls?: { cafile: string; certfile: string; keyfile: string };
 }
 
 export interface RunningMosquitto {
@@ -62,6 +64,13 @@ export async function startMosquitto(opts: MosquittoOptions = {}): Promise<Runni
     }
     await chmod(passwordFile, 0o644);
   }
+  const tlsLines: string[] = [];
+  for (const [key, file] of Object.entries(opts.tls ?? {})) {
+    const copy = path.join(dir, `${key}.pem`);
+    await copyFile(file, copy);
+    await chmod(copy, 0o644);
+    tlsLines.push(`${key} ${copy}`);
+  }
   for (let attempt = 1; ; attempt++) {
     const port = await freePort();
     const conf = path.join(dir, "mosquitto.conf");
@@ -71,6 +80,7 @@ export async function startMosquitto(opts: MosquittoOptions = {}): Promise<Runni
         `listener ${port} 127.0.0.1`,
         `allow_anonymous ${authenticated ? "false" : "true"}`,
         ...(authenticated ? [`password_file ${passwordFile}`] : []),
+        ...tlsLines,
         "persistence false",
         "log_dest stderr",
         "",
@@ -102,7 +112,8 @@ export async function startMosquitto(opts: MosquittoOptions = {}): Promise<Runni
       };
       probe();
     });
-    if (outcome === "up") return running(child, port, authenticated, () => output, dir);
+    if (outcome === "up")
+      return running(child, port, authenticated, () => output, dir, opts.tls !== undefined);
     if (outcome === "in-use" && attempt < 5) continue;
     await rm(dir, { recursive: true, force: true });
     throw new Error(`mosquitto did not start on port ${port}:\n${output}`);
@@ -115,9 +126,10 @@ function running(
   authenticated: boolean,
   output: () => string,
   dir: string,
+  tls: boolean,
 ): RunningMosquitto {
   return {
-    url: `mqtt://127.0.0.1:${port}`,
+    url: `${tls ? "mqtts" : "mqtt"}://127.0.0.1:${port}`,
     port,
     authenticated,
     output,

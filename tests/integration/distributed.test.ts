@@ -114,7 +114,9 @@ async function startDeployment(
   mosquitto: RunningMosquitto,
   root: string,
   robots: Robot[],
-): Promise<{ processes: RoleProcess[]; api: ApiClient; mapsDir: string }> {
+  /** filled as they start, so that afterAll kills them even when a later one fails */
+  processes: RoleProcess[],
+): Promise<{ api: ApiClient; mapsDir: string }> {
   const mapsDir = path.join(root, "maps");
   const common = (name: string): Record<string, string> => ({
     MQTT_URL: mosquitto.url,
@@ -132,9 +134,7 @@ async function startDeployment(
     CLOCK_START: "10:00",
     SENSOR_TIMEOUT_MS: "60000",
     LOG_LEVEL: "warn",
-    NO_RESYNC: "1",
   });
-  const processes: RoleProcess[] = [];
   const start = async (name: string, roles: string) => {
     const p = await startRoleProcess(name, { ...common(name), ROLES: roles });
     processes.push(p);
@@ -146,7 +146,7 @@ async function startDeployment(
   await start("cleaner", "cleaner");
   const api = new ApiClient(`http://127.0.0.1:${consoleProcess.ready.ports.http}`);
   expect((await api.login("admin", ADMIN_PASSWORD)).status).toBe(200);
-  return { processes, api, mapsDir };
+  return { api, mapsDir };
 }
 
 const ready = (s: RobotState | undefined) =>
@@ -165,7 +165,7 @@ describe("roles split across processes on Mosquitto", () => {
   describe("console+devices, cleaner, robot+sim: three processes", () => {
     let root = "";
     let mosquitto: RunningMosquitto | undefined;
-    let processes: RoleProcess[] = [];
+    const processes: RoleProcess[] = [];
     const watch = new BrokerWatch();
 
     beforeAll(async () => {
@@ -184,9 +184,7 @@ describe("roles split across processes on Mosquitto", () => {
       "cleans a room to done with the map saved, and shows the cleaner offline when its process dies",
       async () => {
         if (!mosquitto) throw new Error("no mosquitto");
-        const deployment = await startDeployment(mosquitto, root, ["ddr"]);
-        processes = deployment.processes;
-        const { api, mapsDir } = deployment;
+        const { api, mapsDir } = await startDeployment(mosquitto, root, ["ddr"], processes);
         const wait = (check: () => boolean, what: string, ms = 60_000) =>
           watch.until(check, what, ms, processes);
 
@@ -223,7 +221,8 @@ describe("roles split across processes on Mosquitto", () => {
         const cleaner = processes.find((p) => p.name === "cleaner");
         await cleaner?.kill();
         await wait(() => watch.online("ddr/presence/cleaner") === false, "the cleaner's will");
-        expect(watch.online("ddr/presence/blinker")).toBe(false); // same process, its own connection and will
+        // the blinker ran in the same process, on its own connection with its own will
+        await wait(() => watch.online("ddr/presence/blinker") === false, "the blinker's will");
         expect(watch.online("ddr/presence/robot")).toBe(true);
         const list = await consoleSees(
           () => api.json<RobotListEntry[]>("GET", "/api/robots"),
@@ -234,11 +233,15 @@ describe("roles split across processes on Mosquitto", () => {
 
         // A new cleaner process: online again, and told by the robot side that the robot is connected.
         if (!cleaner) throw new Error("no cleaner process");
-        processes = processes.filter((p) => p !== cleaner);
+        processes.splice(processes.indexOf(cleaner), 1);
         const again = await startRoleProcess("cleaner-2", cleaner.env);
         processes.push(again);
         await wait(() => watch.online("ddr/presence/cleaner") === true, "the new cleaner online");
-        await wait(() => watch.state("ddr")?.robotConnected === true, "the new cleaner knowing the robot");
+        // Its first state is idle (the old one's, retained, was done), and it learns the robot is there.
+        await wait(
+          () => watch.state("ddr")?.phase === "idle" && watch.state("ddr")?.robotConnected === true,
+          "the new cleaner's state, knowing the robot",
+        );
       },
       RUN_TIMEOUT_MS + 120_000,
     );
@@ -247,7 +250,7 @@ describe("roles split across processes on Mosquitto", () => {
   describe("a fleet of three robots across the same three processes", () => {
     let root = "";
     let mosquitto: RunningMosquitto | undefined;
-    let processes: RoleProcess[] = [];
+    const processes: RoleProcess[] = [];
     const watch = new BrokerWatch();
     const fleet: Robot[] = ["ddr", "ddr2", "ddr3"];
 
@@ -267,9 +270,7 @@ describe("roles split across processes on Mosquitto", () => {
       "cleans three rooms at once to done and saves three maps",
       async () => {
         if (!mosquitto) throw new Error("no mosquitto");
-        const deployment = await startDeployment(mosquitto, root, fleet);
-        processes = deployment.processes;
-        const { api, mapsDir } = deployment;
+        const { api, mapsDir } = await startDeployment(mosquitto, root, fleet, processes);
         const wait = (check: () => boolean, what: string, ms = 60_000) =>
           watch.until(check, what, ms, processes);
         expect(Object.keys(processes.find((p) => p.name === "robot")?.ready.ports.sims ?? {})).toEqual(fleet);

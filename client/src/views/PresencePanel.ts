@@ -41,6 +41,9 @@ export class PresencePanel {
         : known.map((c) => `${c} ${this.presence[c]?.online ? "online" : "offline"}`).join(", ");
     this.line.dataset.ok = String(offline.length === 0);
     this.banner.dataset.offline = offline.join(" ");
-    say(this.banner, offline.length ? offline.map((c) => `${c} offline: ${CONSEQUENCE[c]}`).join(". ") : null);
+    say(
+      this.banner,
+      offline.length ? offline.map((c) => `${c} offline: ${CONSEQUENCE[c]}`).join(". ") : null,
+    );
   }
 }

@@ -10,11 +10,13 @@ export interface MoveCosts {
   readonly turn: number;
   /** extra cost of driving onto a p tile (a suspected obstacle): paths go round it unless it is the goal */
   readonly suspect?: number;
-  /**
-   * cost of one tile backward, > 0; absent: plans never drive backward. Backward only onto 0 and 1 tiles: a
-   * suspected tile is re-checked head on.
-   */
+  /** cost of one tile backward onto a cleaned tile, > 0; absent: plans never drive backward */
   readonly backward?: number;
+  /**
+   * extra cost of backward onto a 0 tile, >= 0; absent: never (what is behind is not known to be free, and
+   * an obstacle met backward is not re-checked where the robot stands). Never onto p, t or x.
+   */
+  readonly backwardUnknown?: number;
 }
 
 export const DEFAULT_COSTS: MoveCosts = { forward: 1, turn: 1 };
@@ -44,7 +46,11 @@ export function assertCosts(costs: MoveCosts): void {
   const suspect = costs.suspect ?? 0;
   if (!(suspect >= 0) || !Number.isFinite(suspect))
     throw new RangeError(`the extra cost of a suspected tile must be a finite number >= 0, got ${suspect}`);
-  const { backward } = costs;
+  const { backward, backwardUnknown } = costs;
   if (backward !== undefined && (!(backward > 0) || !Number.isFinite(backward)))
     throw new RangeError(`the cost of a backward move must be a finite number > 0, got ${backward}`);
+  if (backwardUnknown !== undefined && (!(backwardUnknown >= 0) || !Number.isFinite(backwardUnknown)))
+    throw new RangeError(
+      `the extra cost of backward onto an unknown tile must be a finite number >= 0, got ${backwardUnknown}`,
+    );
 }

@@ -8,6 +8,8 @@ import { isWalkableCode, type TileMap } from "./TileMap.js";
 const DC = [0, 1, 0, -1] as const;
 const DR = [-1, 0, 1, 0] as const;
 const SUSPECT = "p".charCodeAt(0);
+const CLEAN = "1".charCodeAt(0);
+const FREE = "0".charCodeAt(0);
 const VIA_FORWARD = 1;
 const VIA_LEFT = 2;
 const VIA_RIGHT = 3;
@@ -85,6 +87,7 @@ export class StateSearch {
     heap.push(start, estimate ? estimate(start >> 2, start & 3) : 0, 0);
     const suspect = costs.suspect ?? 0;
     const backward = costs.backward ?? -1;
+    const backwardUnknown = costs.backwardUnknown ?? -1;
     let best = -1;
     let bestScore = Infinity;
     const relax = (s: number, to: number, cost: number, how: number): void => {
@@ -124,7 +127,9 @@ export class StateSearch {
         if (bcol >= 0 && brow >= 0 && bcol < cols && brow < rows) {
           const behind = brow * cols + bcol;
           const code = cells.charCodeAt(behind);
-          if (isWalkableCode(code) && code !== SUSPECT) relax(s, behind * 4 + f, gs + backward, VIA_BACKWARD);
+          if (code === CLEAN) relax(s, behind * 4 + f, gs + backward, VIA_BACKWARD);
+          else if (code === FREE && backwardUnknown >= 0)
+            relax(s, behind * 4 + f, gs + backward + backwardUnknown, VIA_BACKWARD);
         }
       }
     }
@@ -159,9 +164,10 @@ export class StateSearch {
   private queueFor(costs: MoveCosts, estimate: Estimate): Queue {
     const suspect = costs.suspect ?? 0;
     const backward = costs.backward ?? 0;
-    const integral = [costs.forward, costs.turn, suspect, backward].every(Number.isInteger);
+    const unknown = costs.backwardUnknown ?? 0;
+    const integral = [costs.forward, costs.turn, suspect, backward, unknown].every(Number.isInteger);
     if (estimate || !integral) return this.heap;
-    const span = Math.max(costs.forward + suspect, costs.turn, backward, 1);
+    const span = Math.max(costs.forward + suspect, costs.turn, backward + unknown, 1);
     let queue = this.buckets.get(span);
     if (!queue) {
       queue = new BucketQueue(span);

@@ -21,7 +21,9 @@ function moveDone(session: Session, done: InFlight, now: number): Transition {
       const sign = done.move === "w" ? 1 : -1;
       const { dc, dr } = FACING_DELTA[pose.facing];
       const next = { ...pose, col: pose.col + sign * dc, row: pose.row + sign * dr };
-      return driveOn({ ...idle, pose: next, partway: 0, map: session.map.visit(next) }, now);
+      // a suspect entered (a move resumed once what stopped it had gone) is floor: t, p, then 1
+      const map = session.map.recheck(next).visit(next);
+      return driveOn({ ...idle, pose: next, partway: 0, map }, now);
     }
     case "a":
       return driveOn({ ...idle, pose: { ...pose, facing: turnLeft(pose.facing) } }, now);

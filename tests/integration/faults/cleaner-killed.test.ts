@@ -1,7 +1,7 @@
 import { spawn, type ChildProcess } from "node:child_process";
 import { randomBytes } from "node:crypto";
 import { existsSync } from "node:fs";
-import { mkdtemp, rm } from "node:fs/promises";
+import { mkdir, mkdtemp, readFile, rm, writeFile } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
@@ -10,7 +10,8 @@ import type { RunRecord } from "../../../shared/api.js";
 import { startSystem, type System } from "../../../server/system.js";
 import type { SimEvent } from "../../../sim/simTypes.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
-import { TEST_PASSWORD } from "../../helpers/testSystem.js";
+import { RecordingLogger } from "../../helpers/RecordingLogger.js";
+import { startTestSystem, TEST_PASSWORD } from "../../helpers/testSystem.js";
 import { FaultRecorder } from "./faultSupport.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
@@ -165,4 +166,43 @@ describe("fault: the cleaner process is killed mid-run", () => {
     });
     expect(runs[0]?.moves).toBeGreaterThanOrEqual(3);
   }, 180_000);
+
+  it("keeps the journal exactly while a run is on; a corrupt journal at boot still halts the robot", async () => {
+    root = await mkdtemp(path.join(os.tmpdir(), "ddr-journal-"));
+    const dataDir = path.join(root, "data");
+    const journal = path.join(dataDir, "cleaner-run-ddr.json");
+    await mkdir(dataDir, { recursive: true });
+    await writeFile(journal, '{"robot":"ddr","room":'); // a power cut mid-write (not atomic: hand-made)
+    const log = new RecordingLogger();
+    const t = await startTestSystem({ dataDir, logLevel: "warn" }, { simTickMs: 250, logger: log });
+    try {
+      const rec = await FaultRecorder.on(await t.system.connectBus("recorder"));
+      await t.runUntil(() => rec.ready, { what: "ready" });
+      // the retained state tells what happened at boot; the journal is gone
+      expect(rec.state?.message).toBe(
+        "the run was interrupted: the cleaner restarted mid-run; the robot was halted",
+      );
+      expect(existsSync(journal)).toBe(false);
+      const told = log.lines.find((l) => l.msg === rec.state?.message);
+      expect(told?.level).toBe("warn");
+      expect(told?.data.journal).toMatch(/cleaner-run-ddr\.json is not a run journal: not valid JSON/);
+
+      expect((await t.api.login("admin", TEST_PASSWORD)).status).toBe(200);
+      expect((await t.api.json("POST", "/api/robots/ddr/start")).status).toBe(202);
+      await t.runUntil(() => rec.state?.phase === "cleaning", { what: "cleaning" });
+      expect(rec.moves[0]?.seq).toBe(1); // seq 0 was the halt at boot
+      expect(JSON.parse(await readFile(journal, "utf8"))).toEqual({
+        robot: "ddr",
+        room: "empty-8x8",
+        user: "admin",
+        startedAt: rec.state?.startedAt,
+      });
+      expect(rec.state?.message).toBeNull();
+      expect((await t.api.json("POST", "/api/robots/ddr/stop")).status).toBe(202);
+      await t.runUntil(() => rec.state?.phase === "stopped", { what: "stopped" });
+      expect(existsSync(journal)).toBe(false);
+    } finally {
+      await t.stop();
+    }
+  });
 });

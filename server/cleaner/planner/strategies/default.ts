@@ -1,8 +1,17 @@
 import type { RoomInfo } from "../../../../shared/scene.js";
-import { FACING_DELTA, FACINGS } from "../../../../shared/tiles.js";
+import {
+  FACING_DELTA,
+  FACINGS,
+  turnLeft,
+  turnRight,
+  type Cell,
+  type Facing,
+  type Pose,
+} from "../../../../shared/tiles.js";
 import { plan } from "../astar.js";
 import { nearest } from "../nearest.js";
 import { DEFAULT_COSTS, type MoveCosts } from "../Path.js";
+import type { TileMap } from "../TileMap.js";
 import { reachable } from "../reachable.js";
 import type {
   EndOutcome,
@@ -41,11 +50,56 @@ export interface DefaultStrategyOptions {
    * found cut off early spares coming back to prove it)
    */
   endBonus?: number;
+  /** obstacles up to this many tiles long in a lane are driven round, to go on along it (default 2; 0: never) */
+  detourTiles?: number;
 }
 
+/** moves a way round an obstacle in a lane may cost beyond the straight way (wayRound) */
+const DETOUR_EXTRA = Number(process.env.DX ?? 6);
 const ZERO = "0".charCodeAt(0);
 const CLEAN = "1".charCodeAt(0);
 const SUSPECT = "p".charCodeAt(0);
+
+/**
+ * The lane goes on beyond an obstacle a few tiles long: the way round it to the lane's next 0 (with no
+ * more than DETOUR_EXTRA moves more than driving straight there), so the sweep keeps its order instead of
+ * leaving the rest of the lane for later. Null when there is no such 0 or the way round is long.
+ */
+function wayRound(
+  map: TileMap,
+  pose: Pose,
+  known: Uint8Array,
+  skip: number,
+  costs: MoveCosts,
+): StrategyDecision | null {
+  const { dc, dr } = FACING_DELTA[pose.facing];
+  for (let k = 2; k <= skip + 1; k++) {
+    const c = { col: pose.col + k * dc, row: pose.row + k * dr };
+    if (!map.contains(c)) return null;
+    const state = map.get(c);
+    if (state === "1") return null;
+    if (state !== "0") continue;
+    if (known[map.index(c)] !== 1) return null;
+    const path = plan(map, pose, c, costs);
+    if (path === null || path.cost > k * costs.forward + DETOUR_EXTRA) return null;
+    return { kind: "goal", goal: c, path };
+  }
+  return null;
+}
+
+/** One move forward onto `ahead`, the tile in front of the robot. */
+function straightOn(pose: Pose, ahead: Cell, cost: number): StrategyDecision {
+  return { kind: "goal", goal: ahead, path: { moves: ["w"], poses: [{ ...pose, ...ahead }], cost } };
+}
+
+/** The tiles left and right of the robot, with the turn that faces each and the heading after it. */
+function sides(pose: Pose): Array<Cell & { turn: "a" | "d"; facing: Facing }> {
+  return (["a", "d"] as const).map((turn) => {
+    const facing = turn === "a" ? turnLeft(pose.facing) : turnRight(pose.facing);
+    const { dc, dr } = FACING_DELTA[facing];
+    return { col: pose.col + dc, row: pose.row + dr, turn, facing };
+  });
+}
 
 /** The turns from heading `from` to heading `to` (0..3 for n e s w): 0, 1 or 2. */
 function turnsBetween(from: number, to: number): number {
@@ -118,7 +172,7 @@ export function laneAxis(room: RoomInfo): Lanes {
  *    suspects are left and one is ahead (wait for it where the robot stands: a move saved).
  */
 export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrategy {
-  const costs = options.costs ?? { ...DEFAULT_COSTS, suspect: 2, backward: 1 };
+  const costs = options.costs ?? { ...DEFAULT_COSTS, suspect: 2, backward: 1, backwardUnknown: 1 };
   const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000, {
     fixedAfterMs: options.fixedAfterMs ?? 20_000,
   });
@@ -127,6 +181,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   const crossPenalty = options.crossPenalty ?? 1;
   const recheckPenalty = options.recheckPenalty ?? 1;
   const endBonus = options.endBonus ?? 2;
+  const detourTiles = options.detourTiles ?? Number(process.env.DT ?? 2);
   return {
     name: "default",
     costs,
@@ -147,21 +202,46 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const ahead = { col: pose.col + dc, row: pose.row + dr };
       const aheadState = map.contains(ahead) ? map.get(ahead) : null;
       const alongLane = vertical === (pose.facing === "n" || pose.facing === "s");
-      if ((aheadState === "0" && alongLane) || aheadState === "p") {
-        // on along the lane, or re-check the due suspect ahead now: one move, no trip back later
-        const path = { moves: ["w" as const], poses: [{ ...pose, ...ahead }], cost: costs.forward };
-        return out({ kind: "goal", goal: ahead, path });
+      const { end } = input.room;
+      const nextToEnd = (col: number, row: number): boolean =>
+        Math.abs(col - end.col) + Math.abs(row - end.row) === 1;
+      if (aheadState === "p") return out(straightOn(pose, ahead, costs.forward));
+      // a due suspect beside the robot is re-checked now: a turn and a move, where coming back for it once
+      // the robot has swept on costs a trip
+      for (const side of sides(pose))
+        if (map.contains(side) && map.get(side) === "p")
+          return out({
+            kind: "goal",
+            goal: side,
+            path: {
+              moves: [side.turn, "w"],
+              poses: [
+                { ...pose, facing: side.facing },
+                { col: side.col, row: side.row, facing: side.facing },
+              ],
+              cost: costs.turn + costs.forward + (costs.suspect ?? 0),
+            },
+          });
+      // a way to the end-point next to the robot is looked at first, ahead or behind: passing by, one move
+      // tells whether it is open (R-Obstacle), where coming back later to find out costs many
+      const behind = { col: pose.col - dc, row: pose.row - dr };
+      const behindState = map.contains(behind) ? map.get(behind) : null;
+      const probeBehind =
+        costs.backward !== undefined && behindState === "0" && nextToEnd(behind.col, behind.row);
+      if (probeBehind && !(aheadState === "0" && nextToEnd(ahead.col, ahead.row))) {
+        const path = { moves: ["s" as const], poses: [{ ...pose, ...behind }], cost: costs.backward };
+        return out({ kind: "goal", goal: behind, path });
       }
+      if (aheadState === "0" && (alongLane || nextToEnd(ahead.col, ahead.row)))
+        // on along the lane (or a look at a way to the end-point): one move, no search
+        return out(straightOn(pose, ahead, costs.forward));
       if (aheadState === "t") {
         const { ledger } = memory;
         const obj = ledger.objectAtTile(map.index(ahead));
         const due = rechecks.dueAt(ledger, map.index(ahead));
         // an object just met: wait here for its recheck rather than come back for it; a moving one in the
         // lane too (a wait costs time, no moves; a way round costs moves and leaves the tile for later)
-        // Not for furniture on the grid met along the lane: the sweep goes on and likely meets it on the
-        // grid again, which tells it is fixed without a recheck (RecheckPolicy).
-        const onGrid = ledger.aligned(map.index(ahead));
-        if (obj && !obj.fixed && (obj.moving ? alongLane && due < Infinity : !(onGrid && alongLane)))
+        if (obj && !obj.fixed && (!obj.moving || (alongLane && due < Infinity)))
           return out({ kind: "wait", until: due });
       }
       // a 0 behind suspected tiles is not known to be reachable: it waits for their rechecks
@@ -172,10 +252,12 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         if (known[i] === 1) firstLane = Math.min(firstLane, rank[i] as number);
       const aheadDue = aheadState === "t" ? rechecks.dueAt(memory.ledger, map.index(ahead)) : Infinity;
       if (firstLane === Infinity && aheadDue < Infinity) return out({ kind: "wait", until: aheadDue });
+      const round =
+        alongLane && (aheadState === "x" || aheadState === "t") && detourTiles > 0
+          ? wayRound(map, pose, known, detourTiles, costs)
+          : null;
+      if (round) return out(round);
 
-      const { end } = input.room;
-      const nextToEnd = (col: number, row: number): boolean =>
-        Math.abs(col - end.col) + Math.abs(row - end.row) === 1;
       const path = nearest(
         map,
         pose,

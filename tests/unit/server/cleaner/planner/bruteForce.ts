@@ -65,6 +65,14 @@ export function replay(
       p = { ...p, col: p.col + dc, row: p.row + dr };
       if (!map.isWalkable(p)) throw new Error(`move ${i} enters (${p.col},${p.row}), which is not walkable`);
       cost += costs.forward + (map.get(p) === "p" ? (costs.suspect ?? 0) : 0);
+    } else if (m === "s") {
+      const { dc, dr } = FACING_DELTA[p.facing];
+      p = { ...p, col: p.col - dc, row: p.row - dr };
+      const state = map.isWalkable(p) ? map.get(p) : null;
+      if (state !== "1" && !(state === "0" && costs.backwardUnknown !== undefined))
+        throw new Error(`move ${i} backs onto (${p.col},${p.row}), which is not free`);
+      if (costs.backward === undefined) throw new Error(`move ${i} goes backward with no backward cost`);
+      cost += costs.backward + (state === "0" ? (costs.backwardUnknown ?? 0) : 0);
     } else {
       p = { ...p, facing: m === "a" ? turnLeft(p.facing) : turnRight(p.facing) };
       cost += costs.turn;

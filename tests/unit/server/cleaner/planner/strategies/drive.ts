@@ -42,9 +42,10 @@ export function goalsInOrder(strategy: GoalStrategy, start: StrategyInput, limit
     if (out.decision.kind !== "goal") return goals;
     goals.push(out.decision.goal);
     for (const m of out.decision.path.moves) {
-      if (m === "w") {
+      if (m === "w" || m === "s") {
+        const sign = m === "w" ? 1 : -1;
         const { dc, dr } = FACING_DELTA[pose.facing];
-        pose = { ...pose, col: pose.col + dc, row: pose.row + dr };
+        pose = { ...pose, col: pose.col + sign * dc, row: pose.row + sign * dr };
         map = map.visit(pose);
       } else pose = { ...pose, facing: m === "a" ? turnLeft(pose.facing) : turnRight(pose.facing) };
     }

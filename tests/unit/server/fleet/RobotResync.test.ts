@@ -1,0 +1,89 @@
+import { describe, expect, it } from "vitest";
+import type { z } from "zod";
+import { addressedTo } from "../../../../server/fleet/addressedTo.js";
+import { RobotResync } from "../../../../server/fleet/RobotResync.js";
+import { topicMatches } from "../../../../server/mqtt/MqttBus.js";
+import { silentLogger } from "../../../../shared/logger.js";
+
+/** An in-memory bus: subscriptions validate like MqttBus's, `deliver` plays the broker, `sent` records. */
+function fakeBus() {
+  const subs: Array<{ filter: string; schema: z.ZodType; on: (v: unknown, topic: string) => void }> = [];
+  const sent: Array<{ topic: string; payload: unknown; retain: boolean }> = [];
+  return {
+    sent,
+    subscribe<T>(filter: string, schema: z.ZodType<T>, on: (v: T, topic: string) => void): Promise<void> {
+      subs.push({ filter, schema, on: on as (v: unknown, topic: string) => void });
+      return Promise.resolve();
+    },
+    send(topic: string, payload: unknown, opts: { retain?: boolean } = {}) {
+      sent.push({ topic, payload, retain: opts.retain ?? false });
+    },
+    deliver(topic: string, payload: unknown) {
+      for (const s of subs) if (topicMatches(s.filter, topic)) s.on(s.schema.parse(payload), topic);
+    },
+  };
+}
+
+const online = { component: "cleaner", online: true, at: 1 };
+const sonar = (robot: string | undefined, distance: number | null) => ({
+  origin: "sonar1",
+  value: { distance },
+  ts: 5,
+  ...(robot ? { robot } : {}),
+});
+
+describe("RobotResync", () => {
+  const make = (linkUp: boolean, ownsUnaddressed = false) => {
+    const bus = fakeBus();
+    const resync = new RobotResync({
+      robotId: "ddr2",
+      bus,
+      linkUp: () => linkUp,
+      ownsUnaddressed,
+      logger: silentLogger,
+    });
+    return { bus, resync };
+  };
+
+  it("tells a cleaner that comes online the link state and this robot's latest sonar readings", async () => {
+    const { bus, resync } = make(true);
+    await resync.start();
+    bus.deliver("ddr/sensors/sonar1", sonar("ddr2", 0.5));
+    bus.deliver("ddr/sensors/sonar1", sonar("ddr3", 4)); // another robot's room
+    bus.deliver("ddr/sensors/sonar1", sonar(undefined, 2)); // a sonar naming no robot: the default robot's
+    expect(bus.sent).toEqual([]);
+    bus.deliver("ddr/ddr2/presence/cleaner", online);
+    expect(bus.sent).toEqual([
+      { topic: "ddr/ddr2/event", payload: { type: "connection", connected: true }, retain: false },
+      { topic: "ddr/sensors/sonar1", payload: sonar("ddr2", 0.5), retain: true },
+    ]);
+  });
+
+  it("says nothing of a link that is down, nor when the cleaner goes offline or another robot's comes", async () => {
+    const { bus, resync } = make(false);
+    await resync.start();
+    bus.deliver("ddr/ddr2/presence/cleaner", online);
+    bus.deliver("ddr/ddr2/presence/cleaner", { ...online, online: false });
+    bus.deliver("ddr/ddr3/presence/cleaner", online);
+    expect(bus.sent).toEqual([]);
+  });
+
+  it("takes sonars naming no robot as its own when it is the default robot", async () => {
+    const { bus, resync } = make(false, true);
+    await resync.start();
+    bus.deliver("ddr/sensors/sonar1", sonar(undefined, 0.3));
+    bus.deliver("ddr/ddr2/presence/cleaner", online);
+    expect(bus.sent).toEqual([{ topic: "ddr/sensors/sonar1", payload: sonar(undefined, 0.3), retain: true }]);
+  });
+});
+
+describe("addressedTo", () => {
+  it.each([
+    ["ddr2", "ddr2", false, true],
+    ["ddr3", "ddr2", true, false],
+    [undefined, "ddr", true, true],
+    [undefined, "ddr2", false, false],
+  ] as const)("robot %s for %s (default robot: %s) → %s", (robot, me, owns, expected) => {
+    expect(addressedTo(robot, me, owns)).toBe(expected);
+  });
+});
