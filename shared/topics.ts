@@ -20,6 +20,9 @@ export function assertRobotId(id: string): string {
 
 export const SENSOR_NAMES = ["sonar1", "sonar2", "thermometer", "clock"] as const;
 export type SensorName = (typeof SENSOR_NAMES)[number];
+/** The room's sonars, which are per robot in a fleet (each robot has a room of its own). */
+export const SONAR_NAMES = ["sonar1", "sonar2"] as const;
+export type SonarName = (typeof SONAR_NAMES)[number];
 
 export const CTRL_TARGETS = ["blinker", "hueLamp", "robotLed"] as const;
 export type CtrlTarget = (typeof CTRL_TARGETS)[number];
@@ -50,10 +53,28 @@ export const topics = {
   scene: (robot: string) => `ddr/${assertRobotId(robot)}/scene`,
   /** sim → browsers: ground-truth snapshots for the 3D view, ~20 per second while anything moves */
   sim: (robot: string) => `ddr/${assertRobotId(robot)}/sim`,
+  /**
+   * The house-wide sensor topics, the 2018 names: the thermometer and the clock (everyone's), and the sonars
+   * of the default robot's room. Publish or subscribe a robot's sonars through `roomSonar`.
+   */
   sensor: (name: SensorName) => `ddr/sensors/${name}`,
+  /**
+   * Robot `robot`'s room sonar: the default robot's (ROBOT_ID) on the 2018 name `ddr/sensors/sonarN`, every
+   * other robot's on `ddr/{robot}/sensors/sonarN`, so in a fleet a reading reaches only its own robot's
+   * cleaner and resync, not every robot's (docs/fleet.md). Same payload either way, `robot` set.
+   */
+  roomSonar: (robot: string, defaultRobot: string, name: SonarName) =>
+    assertRobotId(robot) === assertRobotId(defaultRobot) ? `ddr/sensors/${name}` : `ddr/${robot}/sensors/${name}`,
   /** console → a virtual device: set its value (the simulated-devices panel) */
   deviceSet: (device: "thermometer" | "clock") => `ddr/devices/${device}/set`,
+  /** The house-wide ctrl topics, the 2018 names, which the default robot's blinker and lamp use: see `robotCtrl`. */
   ctrl: (target: CtrlTarget) => `ddr/ctrl/${target}`,
+  /**
+   * Robot `robot`'s ctrlMsg / ctrlEvent: the default robot's on the 2018 name `ddr/ctrl/{target}`, every other
+   * robot's on `ddr/{robot}/ctrl/{target}` (why: `roomSonar`).
+   */
+  robotCtrl: (robot: string, defaultRobot: string, target: CtrlTarget) =>
+    assertRobotId(robot) === assertRobotId(defaultRobot) ? `ddr/ctrl/${target}` : `ddr/${robot}/ctrl/${target}`,
   /** Hue adapter → cleaner, console (retained): whether the bridge answers for the lamp, its state, the last error */
   hueLampStatus: () => "ddr/devices/hueLamp/status",
   /** a robot's component → everyone (retained, and its last will): online or not (shared/messages Presence) */
@@ -74,6 +95,8 @@ export const BROWSER_SUBSCRIBE_FILTERS = [
   "ddr/+/sim",
   "ddr/sensors/+",
   "ddr/ctrl/+",
+  "ddr/+/sensors/+",
+  "ddr/+/ctrl/+",
   "ddr/devices/hueLamp/status",
   "ddr/+/presence/+",
   "ddr/presence/+",

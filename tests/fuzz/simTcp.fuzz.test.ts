@@ -34,6 +34,7 @@ let bystander: SimTestClient;
 let commands: MockInstance<SimRunner["command"]>;
 let initialWorld: unknown;
 let probe = 0;
+let port: number;
 
 beforeAll(async () => {
   clock = new VirtualClock(0);
@@ -41,7 +42,7 @@ beforeAll(async () => {
   commands = vi.spyOn(runner, "command");
   server = new SimTcpServer({ runner, port: 0, logger: new RecordingLogger() });
   runner.start();
-  const port = await server.start();
+  port = await server.start();
   sender = await SimTestClient.connect(port);
   bystander = await SimTestClient.connect(port);
   await eventually(
@@ -123,6 +124,9 @@ const withProbe = (chunks: Buffer[], marker: string) =>
 const writeBytes = (c: SimTestClient, bytes: Buffer) =>
   new Promise<void>((resolve, reject) => c.socket.write(bytes, (err) => (err ? reject(err) : resolve())));
 
+/** Only bad input: a valid command would change the world (the first test's last step sends one). */
+const badWrites = writes.filter((w) => badFramesIn(withProbe(w, "fuzz-probe-0")).valid === 0);
+
 const errors = (c: SimTestClient) => c.of("error").map((f: Extract<SimFrame, { type: "error" }>) => f.arg);
 
 describe("sim TCP frames, fuzzed", () => {
@@ -130,35 +134,31 @@ describe("sim TCP frames, fuzzed", () => {
     "any bytes in any chunks: one error per bad frame to the sender, counted; the world unchanged",
     async () => {
       await fc.assert(
-        fc.asyncProperty(
-          // Only bad input here: a valid command would change the world (the last step checks one).
-          writes.filter((w) => badFramesIn(withProbe(w, "fuzz-probe-0")).valid === 0),
-          async (chunks) => {
-            // The probe is a bad frame too: its error says every byte before it has been read.
-            const marker = `fuzz-probe-${++probe}`;
-            const markerFrame = frame({ type: marker });
-            const expected = badFramesIn(withProbe(chunks, marker));
-            const before = { counted: rejectedInput.snapshot().simTcp, errors: sender.of("error").length };
-            for (const chunk of chunks) await writeBytes(sender, chunk);
-            await sender.send(markerFrame);
-            await eventually(
-              () => errors(sender).some((e) => e.reason.includes(marker)),
-              `the error for ${marker}`,
-              15_000,
-            );
+        fc.asyncProperty(badWrites, async (chunks) => {
+          // The probe is a bad frame too: its error says every byte before it has been read.
+          const marker = `fuzz-probe-${++probe}`;
+          const markerFrame = frame({ type: marker });
+          const expected = badFramesIn(withProbe(chunks, marker));
+          const before = { counted: rejectedInput.snapshot().simTcp, errors: sender.of("error").length };
+          for (const chunk of chunks) await writeBytes(sender, chunk);
+          await sender.send(markerFrame);
+          await eventually(
+            () => errors(sender).some((e) => e.reason.includes(marker)),
+            `the error for ${marker}`,
+            15_000,
+          );
 
-            const mine = errors(sender).slice(before.errors);
-            expect(mine).toHaveLength(expected.bad);
-            for (const e of mine) expect(e.reason.length).toBeGreaterThan(0);
-            for (const e of mine) expect(e.reason.length).toBeLessThanOrEqual(300);
-            expect(rejectedInput.snapshot().simTcp - before.counted).toBe(expected.bad);
-            expect(sender.bad).toEqual([]); // every frame the server wrote is well formed
-            expect(sender.closed).toBe(false);
-            expect(commands).not.toHaveBeenCalled();
-            expect(runner.world.snapshot()).toEqual(initialWorld);
-            expect(bystander.of("error")).toEqual([]);
-          },
-        ),
+          const mine = errors(sender).slice(before.errors);
+          expect(mine).toHaveLength(expected.bad);
+          for (const e of mine) expect(e.reason.length).toBeGreaterThan(0);
+          for (const e of mine) expect(e.reason.length).toBeLessThanOrEqual(300);
+          expect(rejectedInput.snapshot().simTcp - before.counted).toBe(expected.bad);
+          expect(sender.bad).toEqual([]); // every frame the server wrote is well formed
+          expect(sender.closed).toBe(false);
+          expect(commands).not.toHaveBeenCalled();
+          expect(runner.world.snapshot()).toEqual(initialWorld);
+          expect(bystander.of("error")).toEqual([]);
+        }),
         fuzzParams(150),
       );
 
@@ -171,5 +171,31 @@ describe("sim TCP frames, fuzzed", () => {
       expect(runner.world.pose()).toMatchObject({ x: 0.5, y: 1.5 });
     },
     fuzzTimeout(150, 200),
+  );
+
+  it(
+    "clients that send garbage and hang up mid-frame leave the server serving the others",
+    async () => {
+      const calls = commands.mock.calls.length;
+      const world = runner.world.snapshot();
+      await fc.assert(
+        fc.asyncProperty(badWrites, fc.boolean(), async (chunks, waitForGreeting) => {
+          const rude = await SimTestClient.connect(port);
+          if (waitForGreeting) await rude.waitFor("webpage-ready");
+          for (const chunk of chunks) rude.socket.write(chunk);
+          rude.socket.destroy();
+          await eventually(() => server.clientCount() === 2, "the rude client gone", 15_000);
+        }),
+        fuzzParams(50),
+      );
+      const marker = `fuzz-probe-${++probe}`;
+      await sender.send(frame({ type: marker }));
+      await eventually(() => errors(sender).some((e) => e.reason.includes(marker)), marker, 15_000);
+      expect(sender.closed).toBe(false);
+      expect(bystander.closed).toBe(false);
+      expect(commands.mock.calls.length).toBe(calls);
+      expect(runner.world.snapshot()).toEqual(world);
+    },
+    fuzzTimeout(50, 200),
   );
 });

@@ -94,8 +94,11 @@ export async function startMosquitto(opts: MosquittoOptions = {}): Promise<Runni
     // Its log may sit in a pipe buffer until it exits: it is up when its port answers.
     const outcome = await new Promise<"up" | "in-use" | "failed">((resolve) => {
       let exited = false;
+      // never left running when it does not come up (a hook timeout would not stop it)
+      const deadline = setTimeout(() => child.kill("SIGKILL"), 20_000);
       child.once("exit", () => {
         exited = true;
+        clearTimeout(deadline);
         resolve(/Address already in use/.test(output) ? "in-use" : "failed");
       });
       const probe = () => {
@@ -103,6 +106,7 @@ export async function startMosquitto(opts: MosquittoOptions = {}): Promise<Runni
         const socket = net.connect(port, "127.0.0.1");
         socket.once("connect", () => {
           socket.destroy();
+          clearTimeout(deadline);
           if (!exited) resolve("up");
         });
         socket.once("error", () => {

@@ -11,7 +11,6 @@ import {
 import { plan } from "../astar.js";
 import { nearest } from "../nearest.js";
 import { DEFAULT_COSTS, type MoveCosts } from "../Path.js";
-import type { TileMap } from "../TileMap.js";
 import { reachable } from "../reachable.js";
 import type {
   EndOutcome,
@@ -50,42 +49,16 @@ export interface DefaultStrategyOptions {
    * found cut off early spares coming back to prove it)
    */
   endBonus?: number;
-  /** obstacles up to this many tiles long in a lane are driven round, to go on along it (default 2; 0: never) */
-  detourTiles?: number;
+  /**
+   * extra cost of the end-point itself as a goal (default 6): the robot ends the run there, so the sweep
+   * leaves it for last rather than turning into it and having to sweep away from it
+   */
+  endTilePenalty?: number;
 }
 
-/** moves a way round an obstacle in a lane may cost beyond the straight way (wayRound) */
-const DETOUR_EXTRA = Number(process.env.DX ?? 6);
 const ZERO = "0".charCodeAt(0);
 const CLEAN = "1".charCodeAt(0);
 const SUSPECT = "p".charCodeAt(0);
-
-/**
- * The lane goes on beyond an obstacle a few tiles long: the way round it to the lane's next 0 (with no
- * more than DETOUR_EXTRA moves more than driving straight there), so the sweep keeps its order instead of
- * leaving the rest of the lane for later. Null when there is no such 0 or the way round is long.
- */
-function wayRound(
-  map: TileMap,
-  pose: Pose,
-  known: Uint8Array,
-  skip: number,
-  costs: MoveCosts,
-): StrategyDecision | null {
-  const { dc, dr } = FACING_DELTA[pose.facing];
-  for (let k = 2; k <= skip + 1; k++) {
-    const c = { col: pose.col + k * dc, row: pose.row + k * dr };
-    if (!map.contains(c)) return null;
-    const state = map.get(c);
-    if (state === "1") return null;
-    if (state !== "0") continue;
-    if (known[map.index(c)] !== 1) return null;
-    const path = plan(map, pose, c, costs);
-    if (path === null || path.cost > k * costs.forward + DETOUR_EXTRA) return null;
-    return { kind: "goal", goal: c, path };
-  }
-  return null;
-}
 
 /** One move forward onto `ahead`, the tile in front of the robot. */
 function straightOn(pose: Pose, ahead: Cell, cost: number): StrategyDecision {
@@ -181,7 +154,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   const crossPenalty = options.crossPenalty ?? 1;
   const recheckPenalty = options.recheckPenalty ?? 1;
   const endBonus = options.endBonus ?? 2;
-  const detourTiles = options.detourTiles ?? Number(process.env.DT ?? 2);
+  const endTilePenalty = options.endTilePenalty ?? 6;
   return {
     name: "default",
     costs,
@@ -252,11 +225,6 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         if (known[i] === 1) firstLane = Math.min(firstLane, rank[i] as number);
       const aheadDue = aheadState === "t" ? rechecks.dueAt(memory.ledger, map.index(ahead)) : Infinity;
       if (firstLane === Infinity && aheadDue < Infinity) return out({ kind: "wait", until: aheadDue });
-      const round =
-        alongLane && (aheadState === "x" || aheadState === "t") && detourTiles > 0
-          ? wayRound(map, pose, known, detourTiles, costs)
-          : null;
-      if (round) return out(round);
 
       const path = nearest(
         map,
@@ -279,7 +247,8 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
             edgePenalty * open +
             lanePenalty * (lane - firstLane) +
             (across ? crossPenalty : 0) +
-            (g <= costs.forward + costs.turn && nextToEnd(col, row) ? 0 : endBonus)
+            (g <= costs.forward + costs.turn && nextToEnd(col, row) ? 0 : endBonus) +
+            (col === end.col && row === end.row ? endTilePenalty : 0)
           );
         },
         costs,
