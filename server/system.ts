@@ -276,7 +276,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
   }
 }
 
-/** Each robot of ROBOTS with its scene (SCENES, loaded once per file) and whether it is the default robot. */
+/** Each robot of ROBOTS with its scene (SCENES, loaded once per file). */
 async function planFleet(config: Config, log: Logger): Promise<RobotPlan[]> {
   const scenes = new Map<string, Scene>();
   const plans: RobotPlan[] = [];
@@ -289,7 +289,7 @@ async function planFleet(config: Config, log: Logger): Promise<RobotPlan[]> {
       scene = loaded.scene;
       scenes.set(file, scene);
     }
-    plans.push({ robot, scene, isDefault: robot === config.robotId });
+    plans.push({ robot, scene });
   }
   return plans;
 }

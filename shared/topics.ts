@@ -64,7 +64,9 @@ export const topics = {
    * cleaner and resync, not every robot's (docs/fleet.md). Same payload either way, `robot` set.
    */
   roomSonar: (robot: string, defaultRobot: string, name: SonarName) =>
-    assertRobotId(robot) === assertRobotId(defaultRobot) ? `ddr/sensors/${name}` : `ddr/${robot}/sensors/${name}`,
+    assertRobotId(robot) === assertRobotId(defaultRobot)
+      ? `ddr/sensors/${name}`
+      : `ddr/${robot}/sensors/${name}`,
   /** console → a virtual device: set its value (the simulated-devices panel) */
   deviceSet: (device: "thermometer" | "clock") => `ddr/devices/${device}/set`,
   /** The house-wide ctrl topics, the 2018 names, which the default robot's blinker and lamp use: see `robotCtrl`. */
@@ -74,7 +76,9 @@ export const topics = {
    * robot's on `ddr/{robot}/ctrl/{target}` (why: `roomSonar`).
    */
   robotCtrl: (robot: string, defaultRobot: string, target: CtrlTarget) =>
-    assertRobotId(robot) === assertRobotId(defaultRobot) ? `ddr/ctrl/${target}` : `ddr/${robot}/ctrl/${target}`,
+    assertRobotId(robot) === assertRobotId(defaultRobot)
+      ? `ddr/ctrl/${target}`
+      : `ddr/${robot}/ctrl/${target}`,
   /** Hue adapter → cleaner, console (retained): whether the bridge answers for the lamp, its state, the last error */
   hueLampStatus: () => "ddr/devices/hueLamp/status",
   /** a robot's component → everyone (retained, and its last will): online or not (shared/messages Presence) */

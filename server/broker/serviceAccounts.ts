@@ -3,8 +3,10 @@
  * topics (ARCHITECTURE §3 "from → to"). The broker refuses any other publish and closes the connection, so a
  * leaked device password cannot, say, send moves to the robot: only the cleaner publishes `ddr/+/move`,
  * only the console `ddr/+/cmd` and `ddr/+/settings`. Each role may say only its own components' presence
- * (`ddr/{robot}/presence/{component}`, `ddr/presence/{component}`), also as a last will. Filters use MQTT
- * syntax (`+` one level).
+ * (`ddr/{robot}/presence/{component}`, `ddr/presence/{component}`), also as a last will. The sonars and
+ * the ctrl messages are the default robot's on the 2018 names and every other robot's under its id
+ * (`ddr/{robot}/sensors/sonarN`, `ddr/{robot}/ctrl/…`, shared/topics.ts), so a role gets both. Filters use
+ * MQTT syntax (`+` one level).
  */
 export const SERVICE_ROLES = ["console", "cleaner", "robot", "sim", "devices"] as const;
 export type ServiceRole = (typeof SERVICE_ROLES)[number];
@@ -27,11 +29,21 @@ export const SERVICE_PUBLISH: Record<ServiceRole, readonly string[]> = {
     "ddr/ctrl/blinker",
     "ddr/ctrl/hueLamp",
     "ddr/ctrl/robotLed",
+    "ddr/+/ctrl/blinker",
+    "ddr/+/ctrl/hueLamp",
+    "ddr/+/ctrl/robotLed",
     "ddr/+/presence/cleaner",
     "ddr/+/presence/blinker",
   ],
   // the robot adapter (or a physical robot) and the room's sonars it reports
-  robot: ["ddr/+/event", "ddr/sensors/sonar1", "ddr/sensors/sonar2", "ddr/+/presence/robot"],
+  robot: [
+    "ddr/+/event",
+    "ddr/sensors/sonar1",
+    "ddr/sensors/sonar2",
+    "ddr/+/sensors/sonar1",
+    "ddr/+/sensors/sonar2",
+    "ddr/+/presence/robot",
+  ],
   sim: ["ddr/+/scene", "ddr/+/sim", "ddr/+/presence/sim"],
   devices: [
     "ddr/sensors/thermometer",

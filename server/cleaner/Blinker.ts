@@ -16,10 +16,11 @@ export interface BlinkerOptions {
   /** hueLamp for the virtual robot (R-BlinkHue), robotLed for a physical one (R-BlinkLed) */
   lamp: "hueLamp" | "robotLed";
   /**
-   * With robotId: whether ctrlMsg(blinker) naming no robot is this blinker's (the default robot's, see
-   * server/fleet/addressedTo.ts); default true. Its lamp events then name robotId.
+   * With robotId: the deployment's default robot (ROBOT_ID; unset: robotId itself). The default robot's
+   * blinker keeps the 2018 topics `ddr/ctrl/blinker|{lamp}`, any other's uses `ddr/{robotId}/ctrl/…`
+   * (shared/topics.ts `robotCtrl`). Its lamp events name robotId.
    */
-  ownsUnaddressed?: boolean;
+  defaultRobot?: string;
 }
 
 /**
@@ -36,10 +37,10 @@ export class Blinker {
   }
 
   async start(): Promise<void> {
-    await this.opts.bus.subscribe(topics.ctrl("blinker"), CtrlSchema, (msg) => {
+    await this.opts.bus.subscribe(this.ctrlTopic("blinker"), CtrlSchema, (msg) => {
       if (msg.target !== "blinker") return;
       const { robotId } = this.opts;
-      if (robotId && !addressedTo(msg.robot, robotId, this.opts.ownsUnaddressed ?? true)) return;
+      if (robotId && !addressedTo(msg.robot, robotId)) return;
       if (msg.payload === "on") this.on();
       else this.off();
     });
@@ -76,6 +77,12 @@ export class Blinker {
     this.lit = payload === "on";
     const { robotId } = this.opts;
     const msg: Ctrl = { target: this.opts.lamp, payload, ...(robotId ? { robot: robotId } : {}) };
-    this.opts.bus.send(topics.ctrl(this.opts.lamp), msg);
+    this.opts.bus.send(this.ctrlTopic(this.opts.lamp), msg);
+  }
+
+  /** without robotId the one blinker of 2018, on the house-wide names */
+  private ctrlTopic(target: "blinker" | "hueLamp" | "robotLed"): string {
+    const { robotId, defaultRobot } = this.opts;
+    return robotId ? topics.robotCtrl(robotId, defaultRobot ?? robotId, target) : topics.ctrl(target);
   }
 }

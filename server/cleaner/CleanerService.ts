@@ -44,10 +44,10 @@ export interface CleanerServiceOptions {
   /** the lamp the blinker drives: its ctrlEvents are mirrored in the state (default hueLamp) */
   lamp?: "hueLamp" | "robotLed";
   /**
-   * Whether sonar readings and ctrl messages naming no robot are this robot's: true for the deployment's
-   * default robot (the only one outside a fleet), false for the others (server/fleet/addressedTo.ts).
+   * The deployment's default robot (ROBOT_ID; unset: this one, as outside a fleet). It keeps the 2018
+   * house-wide sonar and ctrl topics; every other robot has its own (shared/topics.ts `roomSonar`).
    */
-  ownsUnaddressed?: boolean;
+  defaultRobot?: string;
   /** how often the session checks its timers (sensor timeout, move timeout), ms of clock time */
   tickMs?: number;
   /**
@@ -97,16 +97,21 @@ export class CleanerService {
       this.enqueue(() => ({ type: "robot", event, now: now() })),
     );
     for (const sonar of ["sonar1", "sonar2"] as const)
-      await bus.subscribe(topics.sensor(sonar), SonarReadingSchema, (reading) => {
-        if (this.isMine(reading.robot)) this.enqueue(() => ({ type: "sensor", reading, now: now() }));
-      });
+      await bus.subscribe(
+        topics.roomSonar(robotId, this.defaultRobot, sonar),
+        SonarReadingSchema,
+        (reading) => {
+          if (this.isMine(reading.robot)) this.enqueue(() => ({ type: "sensor", reading, now: now() }));
+        },
+      );
     await bus.subscribe(topics.sensor("thermometer"), ThermometerReadingSchema, (reading) =>
       this.enqueue(() => ({ type: "sensor", reading, now: now() })),
     );
     await bus.subscribe(topics.sensor("clock"), ClockReadingSchema, (reading) =>
       this.enqueue(() => ({ type: "sensor", reading, now: now() })),
     );
-    await bus.subscribe(topics.ctrl(this.opts.lamp ?? "hueLamp"), CtrlSchema, (msg: Ctrl) => {
+    const lamp = topics.robotCtrl(robotId, this.defaultRobot, this.opts.lamp ?? "hueLamp");
+    await bus.subscribe(lamp, CtrlSchema, (msg: Ctrl) => {
       if (this.isMine(msg.robot)) this.enqueue(() => ({ type: "lamp", payload: msg.payload, now: now() }));
     });
     await bus.subscribe(topics.settings(robotId), RuntimeSettingsSchema, (settings) => {
@@ -223,7 +228,7 @@ export class CleanerService {
         bus.send(topics.cmdReply(robotId), effect.reply);
         return;
       case "blinker":
-        bus.send(topics.ctrl("blinker"), {
+        bus.send(topics.robotCtrl(robotId, this.defaultRobot, "blinker"), {
           target: "blinker",
           payload: effect.payload,
           robot: robotId,
@@ -257,9 +262,13 @@ export class CleanerService {
     }
   }
 
-  /** a sonar reading or ctrl message for this robot (fleet) */
+  /** a sonar reading or ctrl message on this robot's topics that is this robot's (server/fleet/addressedTo.ts) */
   private isMine(robot: string | undefined): boolean {
-    return addressedTo(robot, this.opts.robotId, this.opts.ownsUnaddressed ?? true);
+    return addressedTo(robot, this.opts.robotId);
+  }
+
+  private get defaultRobot(): string {
+    return this.opts.defaultRobot ?? this.opts.robotId;
   }
 
   private onLampStatus(status: HueLampStatus): void {

@@ -3,13 +3,13 @@
  * system with ROBOT=physical, then this: it connects to the broker as the robot, to the sim as its body, and
  * prints its LED as the blinker drives it. A process entry like server/main.ts: it reads the environment
  * (the same variables as the system: MQTT_URL or MQTT_HOST/MQTT_PORT, MQTT_USERNAME/MQTT_PASSWORD or
- * DATA_DIR's generated secrets, SIM_HOST, SIM_PORT, ROBOT_ID) and its flags, which win.
+ * DATA_DIR's generated secrets, SIM_HOST, SIM_PORT, ROBOT_ID, ROBOTS) and its flags, which win.
  */
 import { existsSync } from "node:fs";
 import path from "node:path";
 import { parseArgs } from "node:util";
 import { RealClock } from "../../shared/clock.js";
-import { topics } from "../../shared/topics.js";
+import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
 import { ConfigError, loadConfig } from "../config.js";
 import { loadOrCreateSecrets } from "../credentials.js";
 import { createLogger } from "../logger.js";
@@ -46,7 +46,6 @@ async function main(): Promise<number> {
   try {
     config = loadConfig({
       ...process.env,
-      ...(flags.robot ? { ROBOT_ID: flags.robot } : {}),
       ...(flags["mqtt-url"] ? { MQTT_URL: flags["mqtt-url"] } : {}),
       ...(flags["sim-host"] ? { SIM_HOST: flags["sim-host"] } : {}),
       ...(flags["sim-port"] ? { SIM_PORT: flags["sim-port"] } : {}),
@@ -72,7 +71,24 @@ async function main(): Promise<number> {
 
   const log = createLogger(config.logLevel).child({ component: "robot-emulator" });
   const clock = new RealClock(config.simSpeed);
-  const robotId = config.robotId;
+  // --robot names the robot emulated. In the system's fleet (ROBOTS) it must be one of it, and only the
+  // default robot (ROBOT_ID) keeps the 2018 LED and sonar topics; alone, it is its own default robot (the
+  // system it serves runs with ROBOT_ID set to it), as before fleets.
+  const robotId = flags.robot ?? config.robotId;
+  if (!ROBOT_ID_RE.test(robotId)) {
+    process.stderr.write(
+      `robot:emulate: --robot: "${robotId.slice(0, 40)}" must match ${ROBOT_ID_RE.source}\n`,
+    );
+    return 2;
+  }
+  const inFleet = config.robots.includes(robotId);
+  if (!inFleet && config.robots.length > 1) {
+    process.stderr.write(
+      `robot:emulate: --robot: "${robotId}" is not one of ROBOTS (${config.robots.join(", ")})\n`,
+    );
+    return 2;
+  }
+  const defaultRobot = inFleet ? config.robotId : robotId;
   const mqttUrl =
     config.mqttUrl ??
     `mqtt://${config.mqttHost === "0.0.0.0" ? "127.0.0.1" : config.mqttHost}:${config.mqttPort}`;
@@ -92,6 +108,7 @@ async function main(): Promise<number> {
   const simHost = config.simHost === "0.0.0.0" ? "127.0.0.1" : config.simHost;
   const emulator = new PhysicalRobotEmulator({
     robotId,
+    defaultRobot,
     simHost,
     simPort: config.simPort,
     bus,

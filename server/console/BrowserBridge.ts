@@ -15,6 +15,7 @@ export const RETAINED_BROWSER_FILTERS = [
   "ddr/+/scene",
   "ddr/+/sim",
   "ddr/sensors/+",
+  "ddr/+/sensors/+",
   "ddr/devices/hueLamp/status",
 ] as const;
 

@@ -153,7 +153,7 @@ async function startLamp(
       minIntervalMs: real(HUE_MIN_INTERVAL_MS),
       retryMs: real(250),
       maxRetryMs: real(5000),
-      follows: { robot, ownsUnaddressed: robot === config.robotId },
+      follows: { robot, defaultRobot: config.robotId },
       ownLamp,
     });
     deps.traffic?.addProbe(() => client.pending);

@@ -33,12 +33,13 @@ export interface PartsContext {
   onCleanerStep?: CleanerServiceOptions["onStep"];
 }
 
-/** One robot of the fleet: its id, its room, and whether it is the deployment's default robot. */
+/**
+ * One robot of the fleet: its id and its room. The deployment's default robot is `config.robotId`: it keeps
+ * the 2018 sonar and ctrl topics, the others have their own (shared/topics.ts `roomSonar`, `robotCtrl`).
+ */
 export interface RobotPlan {
   robot: string;
   scene: Scene;
-  /** ROBOT_ID: readings and ctrl naming no robot are its own (server/fleet/addressedTo.ts) */
-  isDefault: boolean;
 }
 
 /**
@@ -84,7 +85,8 @@ export async function startSim(
  */
 export async function startCleaner(ctx: PartsContext, plan: RobotPlan): Promise<CleanerService> {
   const { config, clock, log } = ctx;
-  const { robot, scene, isDefault } = plan;
+  const { robot, scene } = plan;
+  const defaultRobot = config.robotId;
   // R-BlinkHue with the virtual robot, R-BlinkLed (the robot's own LED) with a physical one
   const lamp = config.robot === "physical" ? "robotLed" : "hueLamp";
 
@@ -97,7 +99,7 @@ export async function startCleaner(ctx: PartsContext, plan: RobotPlan): Promise<
     blinkMs: config.blinkMs,
     robotId: robot,
     lamp,
-    ownsUnaddressed: isDefault,
+    defaultRobot,
   });
   await blinker.start();
   ctx.onStop(`blinker-${robot}`, () => blinker.stop());
@@ -123,7 +125,7 @@ export async function startCleaner(ctx: PartsContext, plan: RobotPlan): Promise<
     // a run in progress is noted in DATA_DIR, so a cleaner restarted after a crash halts the robot
     journal: new RunJournal(path.resolve(config.dataDir), robot, log.child({ component: "journal", robot })),
     lamp,
-    ownsUnaddressed: isDefault,
+    defaultRobot,
     ...(ctx.cleanerTickMs !== undefined ? { tickMs: ctx.cleanerTickMs } : {}),
     ...(ctx.onCleanerStep ? { onStep: ctx.onCleanerStep } : {}),
   });
@@ -146,18 +148,28 @@ export async function startRobotLink(
   port: number,
 ): Promise<void> {
   const { clock, log, traffic } = ctx;
-  const { robot, isDefault } = plan;
+  const { robot } = plan;
+  const defaultRobot = ctx.config.robotId;
   const presence = Presence.ofRobot(robot, "robot", clock);
   const bus = await ctx.connect(`robot-${robot}`, "robot", presence);
   const logger = log.child({ component: "robot", robot });
-  const adapter = new VirtualRobotAdapter({ robotId: robot, host, port, bus, clock, logger, traffic });
+  const adapter = new VirtualRobotAdapter({
+    robotId: robot,
+    defaultRobot,
+    host,
+    port,
+    bus,
+    clock,
+    logger,
+    traffic,
+  });
   await adapter.start();
   ctx.onStop(`robot-${robot}`, () => adapter.stop());
   const resync = new RobotResync({
     robotId: robot,
     bus,
+    defaultRobot,
     linkUp: () => adapter.connected,
-    ownsUnaddressed: isDefault,
     logger,
   });
   await resync.start();

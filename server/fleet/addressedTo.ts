@@ -1,8 +1,10 @@
 /**
- * Whether a sonar reading or ctrl message is about robot `me`. Payloads carry an optional `robot`; one
- * without (a 2018 sonar in the room, an older cleaner) is the deployment's default robot's (ROBOT_ID), so
- * in a fleet the other robots, each in a room of its own, never act on a sensor that is not in their room.
+ * Whether a sonar reading or ctrl message heard on one of robot `me`'s topics is about `me`. Those topics are
+ * `ddr/{me}/sensors|ctrl/…`, or the house-wide 2018 names when `me` is the default robot (shared/topics.ts
+ * `roomSonar`, `robotCtrl`), so a payload naming no robot (a 2018 sonar in the room, an older cleaner) is
+ * `me`'s, and one naming another robot is not: someone published on the house-wide names for a robot that
+ * has topics of its own, and a sensor in the hall must not start or end a run in the kitchen.
  */
-export function addressedTo(robot: string | undefined, me: string, ownsUnaddressed: boolean): boolean {
-  return robot === undefined ? ownsUnaddressed : robot === me;
+export function addressedTo(robot: string | undefined, me: string): boolean {
+  return robot === undefined || robot === me;
 }

@@ -6,6 +6,9 @@
 const FIXED: ReadonlyArray<readonly [RegExp, string]> = [
   [/^ddr\/sensors\/[^/]+$/, "sensors"],
   [/^ddr\/ctrl\/[^/]+$/, "ctrl"],
+  // a fleet robot's own sonars and ctrl (shared/topics.ts roomSonar, robotCtrl)
+  [/^ddr\/[^/]+\/sensors\/[^/]+$/, "sensors"],
+  [/^ddr\/[^/]+\/ctrl\/[^/]+$/, "ctrl"],
   [/^ddr\/devices\/(thermometer|clock|\+)\/set$/, "deviceSet"],
   [/^ddr\/devices\/hueLamp\/status$/, "hueLampStatus"],
   [/^ddr\/devices\/hueMock\/lights$/, "hueMockLights"],

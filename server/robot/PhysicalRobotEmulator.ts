@@ -2,12 +2,19 @@ import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import { CtrlSchema, type RobotEvent } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
+import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import type { Traffic } from "../mqtt/Traffic.js";
 import { VirtualRobotAdapter } from "./VirtualRobotAdapter.js";
 
 export interface PhysicalRobotEmulatorOptions {
   robotId: string;
+  /**
+   * The deployment's default robot (ROBOT_ID; unset: robotId). The default robot's LED listens on
+   * `ddr/ctrl/robotLed` and its room's sonars report on `ddr/sensors/sonarN`; any other robot's on
+   * `ddr/{robotId}/ctrl/robotLed` and `ddr/{robotId}/sensors/sonarN` (shared/topics.ts).
+   */
+  defaultRobot?: string;
   /** the simulated room standing in for the real one */
   simHost: string;
   simPort: number;
@@ -45,6 +52,7 @@ export class PhysicalRobotEmulator {
   constructor(private readonly opts: PhysicalRobotEmulatorOptions) {
     this.body = new VirtualRobotAdapter({
       robotId: opts.robotId,
+      ...(opts.defaultRobot ? { defaultRobot: opts.defaultRobot } : {}),
       host: opts.simHost,
       port: opts.simPort,
       bus: opts.bus,
@@ -64,9 +72,14 @@ export class PhysicalRobotEmulator {
   }
 
   async start(): Promise<void> {
-    await this.opts.bus.subscribe(topics.ctrl("robotLed"), CtrlSchema, (msg) => {
-      if (msg.target === "robotLed") this.setLed(msg.payload === "on");
-    });
+    const { robotId, defaultRobot } = this.opts;
+    await this.opts.bus.subscribe(
+      topics.robotCtrl(robotId, defaultRobot ?? robotId, "robotLed"),
+      CtrlSchema,
+      (msg) => {
+        if (msg.target === "robotLed" && addressedTo(msg.robot, robotId)) this.setLed(msg.payload === "on");
+      },
+    );
     await this.body.start();
     this.announcer = this.opts.clock.interval(this.opts.announceMs ?? 2000, () => {
       if (this.body.connected) this.emit({ type: "connection", connected: true });

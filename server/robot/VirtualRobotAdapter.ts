@@ -11,6 +11,11 @@ import type { RobotAdapter } from "./RobotAdapter.js";
 
 export interface VirtualRobotAdapterOptions {
   robotId: string;
+  /**
+   * The deployment's default robot (ROBOT_ID; unset: robotId): its room's sonars keep the 2018 names
+   * `ddr/sensors/sonarN`, any other robot's go to `ddr/{robotId}/sensors/sonarN` (shared/topics.ts `roomSonar`).
+   */
+  defaultRobot?: string;
   host: string;
   port: number;
   bus: MqttBus;
@@ -24,8 +29,8 @@ export interface VirtualRobotAdapterOptions {
 
 /**
  * The seed's robot adapter: translates `ddr/{robot}/move` into the 2018 virtual-robot TCP protocol and the
- * sim's events into `ddr/{robot}/event` and `ddr/sensors/sonarN`. The move's seq travels as the command's
- * `id`, which the sim echoes in move-done and collision. Reconnects with backoff when the sim goes away:
+ * sim's events into `ddr/{robot}/event` and its room's sonar topics (`topics.roomSonar`). The move's seq
+ * travels as the command's `id`, which the sim echoes in move-done and collision. Reconnects with backoff when the sim goes away:
  * 250 ms, doubled after every failed try up to 5 s, back to 250 ms once the sim has said `webpage-ready`
  * (a TCP connect alone proves little: a sim that accepts and hangs up must not make the adapter spin).
  * The link's changes go out as `connection` events, so the cleaner stops a run at once (`robot-lost`).
@@ -192,10 +197,11 @@ export class VirtualRobotAdapter implements RobotAdapter {
       origin: name,
       value: { distance: distance === null ? null : Math.abs(distance) },
       ts: Math.round(this.opts.clock.now()),
-      // the sonars are the sim's room's: in a fleet every robot's share the topic, so they say whose
+      // the sonars are the sim's room's; the default robot's share the 2018 topic with any 2018 sonar, so say whose
       robot: this.opts.robotId,
     };
-    this.opts.bus.send(topics.sensor(name), reading, { retain: true });
+    const { robotId, defaultRobot } = this.opts;
+    this.opts.bus.send(topics.roomSonar(robotId, defaultRobot ?? robotId, name), reading, { retain: true });
   }
 
   private emit(event: RobotEvent): void {

@@ -111,8 +111,9 @@ describe("a fleet of robots in one deployment", () => {
       const on = (id: string) => m.lights.find((l) => l.id === id)?.on ?? false;
       lights.push({ on1: on("1"), on2: on("2") });
     });
-    const sonars: SonarReading[] = [];
-    await probe.subscribe("ddr/sensors/+", SonarReadingSchema, (r) => sonars.push(r));
+    const sonars: Array<{ topic: string; reading: SonarReading }> = [];
+    for (const filter of ["ddr/sensors/+", "ddr/+/sensors/+"])
+      await probe.subscribe(filter, SonarReadingSchema, (reading, topic) => sonars.push({ topic, reading }));
     const ddrPose = () => sys.system.sims.get("ddr")?.world.pose();
     const before = ddrPose();
 
@@ -124,9 +125,14 @@ describe("a fleet of robots in one deployment", () => {
     expect(sys.latest("ddr")).toMatchObject({ phase: "idle", moves: 0 });
     expect(sys.latest("ddr").lamp).not.toBe("on");
     expect(ddrPose()).toEqual(before); // ddr's sim robot never moved
-    // Every sonar reading names its robot; ddr2's left its sonar1 beam, ddr's still sees its robot at start.
-    expect(sonars.length).toBeGreaterThan(0);
-    expect(sonars.every((r) => r.robot === "ddr" || r.robot === "ddr2")).toBe(true);
+    // Every sonar reading names its robot, on its robot's topic: ddr (the default robot) keeps the 2018 name.
+    // ddr2's left its sonar1 beam, ddr's still sees its robot at start.
+    expect(sonars.some((s) => s.reading.robot === "ddr2")).toBe(true);
+    for (const { topic, reading } of sonars)
+      expect(topic).toBe(
+        reading.robot === "ddr" ? `ddr/sensors/${reading.origin}` : `ddr/ddr2/sensors/${reading.origin}`,
+      );
+    expect(sonars.every((s) => s.reading.robot === "ddr" || s.reading.robot === "ddr2")).toBe(true);
     expect(sys.latest("ddr").conditions.sonar1).not.toBeNull();
 
     expect((await sys.api.json("POST", "/api/robots/ddr/start")).status).toBe(202);

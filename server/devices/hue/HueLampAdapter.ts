@@ -24,10 +24,11 @@ export interface HueLampAdapterOptions {
   /** consecutive failed attempts before the lamp is reported unreachable */
   unreachableAfter?: number;
   /**
-   * The robot whose blinker drives this light (a fleet): ctrl naming another robot is ignored, ctrl naming
-   * none counts when `ownsUnaddressed` (the default robot). Unset: every ctrlEvent(hueLamp) drives it.
+   * The robot whose blinker drives this light (a fleet; `defaultRobot` is ROBOT_ID): it listens on that
+   * robot's `topics.robotCtrl(robot, defaultRobot, "hueLamp")` only and ignores ctrl there naming another
+   * robot. Unset: every ctrlEvent(hueLamp) on the 2018 topic `ddr/ctrl/hueLamp` drives it.
    */
-  follows?: { robot: string; ownsUnaddressed: boolean };
+  follows?: { robot: string; defaultRobot: string };
   /** the light is `follows.robot`'s own (HUE_LIGHTS), so its status names that robot; else the house's lamp */
   ownLamp?: boolean;
 }
@@ -64,9 +65,12 @@ export class HueLampAdapter {
 
   async start(): Promise<void> {
     this.stopped = false;
-    await this.opts.bus.subscribe(topics.ctrl("hueLamp"), CtrlSchema, (msg) => {
-      const { follows } = this.opts;
-      if (follows && !addressedTo(msg.robot, follows.robot, follows.ownsUnaddressed)) return;
+    const { follows } = this.opts;
+    const topic = follows
+      ? topics.robotCtrl(follows.robot, follows.defaultRobot, "hueLamp")
+      : topics.ctrl("hueLamp");
+    await this.opts.bus.subscribe(topic, CtrlSchema, (msg) => {
+      if (follows && !addressedTo(msg.robot, follows.robot)) return;
       if (msg.target === "hueLamp") this.command(msg.payload === "on");
     });
     // Learn the lamp's state and surface a wrong user or light at boot, not at the first START.

@@ -64,7 +64,15 @@ describe("the broker in the system", () => {
     const api = await t.login();
     const browser = keep(await browserMqtt(t, api));
     const state = new Promise<string>((resolve) => browser.once("message", (topic) => resolve(topic)));
-    for (const allowed of ["ddr/ddr/state", "ddr/+/log", "ddr/sensors/+", "ddr/ctrl/hueLamp"])
+    const allowedFilters = [
+      "ddr/ddr/state",
+      "ddr/+/log",
+      "ddr/sensors/+",
+      "ddr/ctrl/hueLamp",
+      "ddr/+/sensors/+", // a fleet robot's own sonars and ctrl
+      "ddr/ddr2/ctrl/hueLamp",
+    ];
+    for (const allowed of allowedFilters)
       expect(
         (await browser.subscribeAsync(allowed)).map((g) => g.qos),
         allowed,
@@ -105,6 +113,11 @@ describe("the broker in the system", () => {
       ["robot", "ddr/ddr/cmd", false],
       ["sim", "ddr/ddr/state", false],
       ["cleaner", "ddr/ctrl/blinker", true],
+      ["cleaner", "ddr/ddr2/ctrl/hueLamp", true], // a fleet robot's own ctrl
+      ["robot", "ddr/ddr2/sensors/sonar1", true], // and its room's sonar
+      ["robot", "ddr/ddr2/ctrl/robotLed", false],
+      ["devices", "ddr/ddr2/sensors/sonar2", false],
+      ["cleaner", "ddr/ddr2/sensors/sonar1", false],
       ["cleaner", "ddr/ddr/settings", false],
       ["devices", "ddr/ddr/settings", false],
     ];

@@ -114,4 +114,29 @@ describe("npm run robot:emulate", () => {
     expect(stdout).toMatch(/LED: 2 changes, last off\n$/);
     await until(() => events.some((e) => e.type === "connection" && !e.connected), "connection: false");
   }, 30_000);
+
+  it("refuses a --robot that is no robot id, or not one of the fleet's ROBOTS, with exit code 2", async () => {
+    const run = (args: string[], env: Record<string, string>) =>
+      new Promise<{ code: number | null; stderr: string }>((resolve) => {
+        let stderr = "";
+        const c = spawn(
+          process.execPath,
+          [path.join(ROOT, "node_modules/tsx/dist/cli.mjs"), "server/cli/robotEmulate.ts", ...args],
+          {
+            cwd: ROOT,
+            env: { ...process.env, MQTT_USERNAME: "u", MQTT_PASSWORD: "p", LOG_LEVEL: "silent", ...env },
+          },
+        );
+        c.stderr?.on("data", (chunk: Buffer) => (stderr += chunk.toString()));
+        c.once("close", (code) => resolve({ code, stderr }));
+      });
+    const outsider = await run(["--robot", "ddr3"], { ROBOTS: "ddr,ddr2" });
+    expect(outsider).toEqual({
+      code: 2,
+      stderr: 'robot:emulate: --robot: "ddr3" is not one of ROBOTS (ddr, ddr2)\n',
+    });
+    const bad = await run(["--robot", "DDR/#"], {});
+    expect(bad.code).toBe(2);
+    expect(bad.stderr).toMatch(/--robot: "DDR\/#" must match/);
+  }, 30_000);
 });

@@ -41,7 +41,10 @@ describe("topics", () => {
       expect(houseWide, topic).toBe(robot === "ddr");
       expect(topicMatches("ddr/sensors/thermometer", topic)).toBe(false);
       // and a browser may read every one of them
-      expect(BROWSER_SUBSCRIBE_FILTERS.some((f) => topicMatches(f, topic)), topic).toBe(true);
+      expect(
+        BROWSER_SUBSCRIBE_FILTERS.some((f) => topicMatches(f, topic)),
+        topic,
+      ).toBe(true);
     }
   });
 
@@ -50,8 +53,5 @@ describe("topics", () => {
     expect(() => topics.move(id)).toThrow(/must match/);
     expect(() => topics.roomSonar(id, "ddr", "sonar1")).toThrow(/must match/);
     expect(() => topics.robotCtrl("ddr", id, "blinker")).toThrow(/must match/);
-  });, "a/b", "+", "#", "x".repeat(33), "ddr/#", "ddr\u0000"])("refuses robot id %j", (id) => {
-    expect(() => assertRobotId(id)).toThrow(InvalidRobotIdError);
-    expect(() => topics.move(id)).toThrow(/must match/);
   });
 });

@@ -126,7 +126,7 @@ export class RecheckPolicy {
     if (known.fixed) return this.fillBox({ map: map.confirm(cell), ledger: next }, o, now);
     // met on the tile border at two places (two tiles, or one tile from two sides): the edges of furniture
     // standing on the grid. A ball stops the robot right on a border only by chance, twice hardly ever.
-    if (!known.moving && next.alignedSides(o) >= 2)
+    if (!known.moving && this.onGrid(next, o))
       return this.fillBox(this.fixed({ map: map.confirm(cell), ledger: next }, o), o, now);
     const sameStory = wasRecheck && ledger.objectIndexAt(index) === o && !ledger.inferred(index);
     if (!known.moving && sameStory) {
@@ -206,6 +206,11 @@ export class RecheckPolicy {
    */
   private rechecksToFix(ledger: ObstacleLedger, index: number): number {
     return ledger.aligned(index) ? 1 : this.maxRechecks;
+  }
+
+  /** `object` was met on the tile border at two places: furniture standing on the grid. */
+  private onGrid(ledger: ObstacleLedger, object: number): boolean {
+    return ledger.alignedSides(object) >= 2;
   }
 
   /** `object` is fixed: every tile put down to it is x. */

@@ -52,10 +52,17 @@ function drive(
   const dL = along - from.along;
   const legA = dA > 0 ? dirs.acrossPlus : dirs.acrossMinus;
   const legL = dL > 0 ? dirs.alongPlus : dirs.alongMinus;
-  const legs: number[][] = dA === 0 && dL === 0 ? [[]] : dA === 0 ? [[legL]] : dL === 0 ? [[legA]] : [
-    [legA, legL],
-    [legL, legA],
-  ];
+  const legs: number[][] =
+    dA === 0 && dL === 0
+      ? [[]]
+      : dA === 0
+        ? [[legL]]
+        : dL === 0
+          ? [[legA]]
+          : [
+              [legA, legL],
+              [legL, legA],
+            ];
   let best = { cost: Infinity, heading: from.heading };
   for (const order of legs) {
     let h = from.heading;
@@ -90,7 +97,12 @@ const DIRS: Record<LanePlan["axis"], Dirs> = {
  * The moves to sweep `segments` in order on the empty room from `start`, each one entered at the end that
  * is cheaper to reach from where the last one ended, then the way to `end`.
  */
-function sweepCost(start: LanePose, segments: readonly Segment[], end: { across: number; along: number }, dirs: Dirs): number {
+function sweepCost(
+  start: LanePose,
+  segments: readonly Segment[],
+  end: { across: number; along: number },
+  dirs: Dirs,
+): number {
   let at = start;
   let cost = 0;
   for (const s of segments) {
@@ -115,7 +127,11 @@ function sweepCost(start: LanePose, segments: readonly Segment[], end: { across:
 /** The candidate sweeps along one axis: the robot's lane (split where it stands) and the lanes either side. */
 function candidates(lane: number, along: number, lanes: number, length: number): Segment[][] {
   const below = Array.from({ length: lane }, (_, i) => ({ lane: lane - 1 - i, lo: 0, hi: length - 1 }));
-  const above = Array.from({ length: lanes - lane - 1 }, (_, i) => ({ lane: lane + 1 + i, lo: 0, hi: length - 1 }));
+  const above = Array.from({ length: lanes - lane - 1 }, (_, i) => ({
+    lane: lane + 1 + i,
+    lo: 0,
+    hi: length - 1,
+  }));
   const whole: Segment = { lane, lo: 0, hi: length - 1 };
   const toLow: Segment = { lane, lo: 0, hi: along };
   const toHigh: Segment = { lane, lo: along, hi: length - 1 };

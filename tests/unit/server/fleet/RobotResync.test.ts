@@ -33,13 +33,14 @@ const sonar = (robot: string | undefined, distance: number | null) => ({
 });
 
 describe("RobotResync", () => {
-  const make = (linkUp: boolean, ownsUnaddressed = false) => {
+  /** ddr2's resync; the default robot is `defaultRobot` (ddr: ddr2 has topics of its own) */
+  const make = (linkUp: boolean, defaultRobot = "ddr") => {
     const bus = fakeBus();
     const resync = new RobotResync({
       robotId: "ddr2",
+      defaultRobot,
       bus,
       linkUp: () => linkUp,
-      ownsUnaddressed,
       logger: silentLogger,
     });
     return { bus, resync };
@@ -48,14 +49,21 @@ describe("RobotResync", () => {
   it("tells a cleaner that comes online the link state and this robot's latest sonar readings", async () => {
     const { bus, resync } = make(true);
     await resync.start();
-    bus.deliver("ddr/sensors/sonar1", sonar("ddr2", 0.5));
-    bus.deliver("ddr/sensors/sonar1", sonar("ddr3", 4)); // another robot's room
-    bus.deliver("ddr/sensors/sonar1", sonar(undefined, 2)); // a sonar naming no robot: the default robot's
+    bus.deliver("ddr/ddr2/sensors/sonar1", sonar("ddr2", 0.5));
+    bus.deliver("ddr/ddr2/sensors/sonar2", { ...sonar(undefined, 3), origin: "sonar2" }); // on ddr2's topic: ddr2's
+    bus.deliver("ddr/ddr2/sensors/sonar1", sonar("ddr3", 4)); // names another robot: not ddr2's
+    bus.deliver("ddr/sensors/sonar1", sonar("ddr2", 1)); // the default robot's topic: not listened to
+    bus.deliver("ddr/ddr3/sensors/sonar1", sonar("ddr3", 4)); // another robot's room
     expect(bus.sent).toEqual([]);
     bus.deliver("ddr/ddr2/presence/cleaner", online);
     expect(bus.sent).toEqual([
       { topic: "ddr/ddr2/event", payload: { type: "connection", connected: true }, retain: false },
-      { topic: "ddr/sensors/sonar1", payload: sonar("ddr2", 0.5), retain: true },
+      { topic: "ddr/ddr2/sensors/sonar1", payload: sonar("ddr2", 0.5), retain: true },
+      {
+        topic: "ddr/ddr2/sensors/sonar2",
+        payload: { ...sonar(undefined, 3), origin: "sonar2" },
+        retain: true,
+      },
     ]);
   });
 
@@ -68,10 +76,12 @@ describe("RobotResync", () => {
     expect(bus.sent).toEqual([]);
   });
 
-  it("takes sonars naming no robot as its own when it is the default robot", async () => {
-    const { bus, resync } = make(false, true);
+  it("as the default robot, keeps the 2018 topics and takes sonars naming no robot as its own", async () => {
+    const { bus, resync } = make(false, "ddr2");
     await resync.start();
-    bus.deliver("ddr/sensors/sonar1", sonar(undefined, 0.3));
+    bus.deliver("ddr/sensors/sonar1", sonar(undefined, 0.3)); // a 2018 sonar in the room
+    bus.deliver("ddr/sensors/sonar2", { ...sonar("ddr3", 1), origin: "sonar2" }); // another robot's: ignored
+    bus.deliver("ddr/ddr2/sensors/sonar2", { ...sonar("ddr2", 1), origin: "sonar2" }); // not its topic
     bus.deliver("ddr/ddr2/presence/cleaner", online);
     expect(bus.sent).toEqual([{ topic: "ddr/sensors/sonar1", payload: sonar(undefined, 0.3), retain: true }]);
   });
@@ -79,11 +89,11 @@ describe("RobotResync", () => {
 
 describe("addressedTo", () => {
   it.each([
-    ["ddr2", "ddr2", false, true],
-    ["ddr3", "ddr2", true, false],
-    [undefined, "ddr", true, true],
-    [undefined, "ddr2", false, false],
-  ] as const)("robot %s for %s (default robot: %s) → %s", (robot, me, owns, expected) => {
-    expect(addressedTo(robot, me, owns)).toBe(expected);
+    ["ddr2", "ddr2", true],
+    ["ddr3", "ddr2", false],
+    [undefined, "ddr", true],
+    [undefined, "ddr2", true],
+  ] as const)("a payload naming %s on %s's topic → %s", (robot, me, expected) => {
+    expect(addressedTo(robot, me)).toBe(expected);
   });
 });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { Cell, Facing, Pose } from "../../../../../shared/tiles.js";
-import { minTurns, plan } from "../../../../../server/cleaner/planner/astar.js";
+import { minAxisTurns, minTurns, plan } from "../../../../../server/cleaner/planner/astar.js";
 import type { MoveCosts } from "../../../../../server/cleaner/planner/Path.js";
 import { TileMap } from "../../../../../server/cleaner/planner/TileMap.js";
 import { ALL_FACINGS, bruteForceCost, lcg, replay } from "./bruteForce.js";
@@ -47,10 +47,16 @@ describe("plan (A* over tile and heading)", () => {
     ["free turns", { forward: 1, turn: 0 }],
     ["fractional costs", { forward: 1.5, turn: 0.7 }],
     ["suspected tiles cost extra", { forward: 1, turn: 1, suspect: 3 }],
+    ["backward over cleaned tiles", { forward: 1, turn: 1, backward: 1 }],
+    ["backward, dearer onto 0 tiles", { forward: 1, turn: 1, suspect: 2, backward: 1, backwardUnknown: 1 }],
+    [
+      "backward dearer than forward, cheap turns",
+      { forward: 1, turn: 0.5, backward: 1.5, backwardUnknown: 0 },
+    ],
   ];
 
   it.each(costTable)("stays optimal on 60 random maps when %s", (_name, costs) => {
-    const rnd = lcg(costs.forward * 100 + costs.turn * 10 + (costs.suspect ?? 0));
+    const rnd = lcg(costs.forward * 100 + costs.turn * 10 + (costs.suspect ?? 0) + (costs.backward ?? 0) * 7);
     for (let k = 0; k < 60; k++) {
       const cols = 3 + Math.floor(rnd() * 5);
       const rows = 2 + Math.floor(rnd() * 4);
@@ -93,6 +99,44 @@ describe("plan (A* over tile and heading)", () => {
     expect(() => plan(map, at(5, 0), { col: 0, row: 0 })).toThrow(RangeError);
     expect(() => plan(map, at(0, 0), { col: 1, row: 1 }, { forward: 0, turn: 1 })).toThrow(/forward/);
     expect(() => plan(map, at(0, 0), { col: 1, row: 1 }, { forward: 1, turn: -1 })).toThrow(/turn/);
+    expect(() => plan(map, at(0, 0), { col: 1, row: 1 }, { forward: 1, turn: 1, backward: 0 })).toThrow(
+      /backward move/,
+    );
+    const badUnknown = { forward: 1, turn: 1, backward: 1, backwardUnknown: -1 };
+    expect(() => plan(map, at(0, 0), { col: 1, row: 1 }, badUnknown)).toThrow(/unknown tile/);
+  });
+
+  it("drives backward only when it has a cost, and only onto cleaned tiles (0 too when allowed)", () => {
+    // (0,0) is behind the robot: two turns and a move forward (cost 3), or one backward
+    const cleaned = TileMap.fromRows(["111"]);
+    const unknown = TileMap.fromRows(["011"]);
+    const from = at(1, 0, "e");
+    const goal = { col: 0, row: 0 };
+    const turningRound = (p: ReturnType<typeof plan>) => [p?.cost, p?.moves.includes("s")];
+    expect(turningRound(plan(cleaned, from, goal))).toEqual([3, false]);
+    expect(plan(cleaned, from, goal, { forward: 1, turn: 1, backward: 1 })?.moves).toEqual(["s"]);
+    expect(turningRound(plan(unknown, from, goal, { forward: 1, turn: 1, backward: 1 }))).toEqual([3, false]);
+    const into = plan(unknown, from, goal, { forward: 1, turn: 1, backward: 1, backwardUnknown: 1 });
+    expect([into?.moves, into?.cost, into?.poses]).toEqual([["s"], 2, [{ col: 0, row: 0, facing: "e" }]]);
+    // never backward onto a suspect: it is re-checked head on
+    const suspect = TileMap.fromRows(["p11"]);
+    const costs = { forward: 1, turn: 1, backward: 1, backwardUnknown: 0 };
+    expect(turningRound(plan(suspect, from, goal, costs))).toEqual([3, false]);
+  });
+
+  it("has a heuristic that never overestimates with backward moves (axis turns vs brute force)", () => {
+    const map = TileMap.fromRows(Array<string>(5).fill("11111"));
+    const costs = { forward: 1, turn: 1, backward: 1 };
+    for (const f of ALL_FACINGS)
+      for (let dc = -2; dc <= 2; dc++)
+        for (let dr = -2; dr <= 2; dr++) {
+          const from = at(2, 2, f);
+          const exact = bruteForceCost(map, from, (c) => c.col === 2 + dc && c.row === 2 + dr, costs)!;
+          const fi = ALL_FACINGS.indexOf(f);
+          const estimate = Math.abs(dc) + Math.abs(dr) + minAxisTurns(fi, dc, dr);
+          expect(estimate, `${f} ${dc},${dr}`).toBeLessThanOrEqual(exact);
+          expect(plan(map, from, { col: 2 + dc, row: 2 + dr }, costs)?.cost).toBe(exact);
+        }
   });
 
   it("has a heuristic that never overestimates (min turns vs brute force on an open floor)", () => {

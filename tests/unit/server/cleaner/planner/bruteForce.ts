@@ -39,6 +39,12 @@ export function bruteForceCost(
     ];
     if (map.isWalkable(ahead))
       next.push([{ ...p, ...ahead }, costs.forward + (map.get(ahead) === "p" ? (costs.suspect ?? 0) : 0)]);
+    // backward (when it has a cost): onto a cleaned tile, or onto a 0 when backwardUnknown is set
+    const behind = { col: p.col - dc, row: p.row - dr };
+    const back = map.contains(behind) ? map.get(behind) : null;
+    if (costs.backward !== undefined && back === "1") next.push([{ ...p, ...behind }, costs.backward]);
+    if (costs.backward !== undefined && costs.backwardUnknown !== undefined && back === "0")
+      next.push([{ ...p, ...behind }, costs.backward + costs.backwardUnknown]);
     for (const [q, c] of next) {
       if (done.has(key(q))) continue;
       if (!dist.has(key(q)) || d + c < dist.get(key(q))!) {

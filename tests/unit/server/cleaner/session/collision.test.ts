@@ -11,7 +11,7 @@ const tickAt = (s: Session, t: number) =>
 const bumped = (elapsedMs?: number): Session => step(cleaning(), ev.hit(0, 300, elapsedMs)).session;
 
 describe("collisions", () => {
-  it("mark the tile ahead, count the bump, log it and back up for the time the move ran", () => {
+  it("mark the tile ahead, count the bump, log it, and stay part-way in: no backing up yet (default)", () => {
     const out = step(cleaning(), ev.hit(0, 300, 200));
     expect(out.session.map.get({ col: 0, row: 1 })).toBe("t");
     expect(out.session.bumps).toBe(1);
@@ -21,66 +21,103 @@ describe("collisions", () => {
       message: "bumped into table at (0,1)",
       data: { object: "table", col: 0, row: 1, tile: "t" },
     });
-    expect(movesOf(out.effects)).toEqual([{ move: "s", ms: 200, seq: 1 }]);
+    // an object just met: the robot waits where it stopped for its recheck
+    expect(movesOf(out.effects)).toEqual([]);
+    expect(out.session.partway).toBe(200);
+    expect(out.session.backing).toBeNull();
     expect(out.session.pose).toEqual({ col: 0, row: 0, facing: "s" });
   });
 
-  it("back up for the time elapsed since the move was sent when the robot does not say", () => {
-    expect(movesOf(step(cleaning(), ev.hit(0, 420)).effects)).toEqual([{ move: "s", ms: 320, seq: 1 }]);
+  it("seed: back up at once for the time the move ran, 2018's realigning", () => {
+    const out = step(cleaning({ strategy: "seed" }), ev.hit(0, 300, 200));
+    expect(movesOf(out.effects)).toEqual([{ move: "s", ms: 200, seq: 1 }]);
+    expect(out.session.backing).toEqual({ move: "s", remainingMs: 200, failures: 0, retryAt: null });
+    expect(out.session.partway).toBe(0);
+  });
+
+  it("seed: back up even when the bump stopped the robot on its tile, for 0 ms (2018 always did)", () => {
+    const out = step(cleaning({ strategy: "seed" }), ev.hit(0, 300, 0));
+    expect(movesOf(out.effects)).toEqual([{ move: "s", ms: 0, seq: 1 }]);
+    const back = step(out.session, ev.done(1, 300));
+    expect(back.session.backing).toBeNull();
+    expect(back.session.pose).toEqual({ col: 0, row: 0, facing: "s" });
+    // planned again from the tile: round the suspect, not into it
+    expect(movesOf(back.effects)[0]?.move).not.toBe("w");
+  });
+
+  it("take the time since the move was sent as how far it went when the robot does not say", () => {
+    expect(step(cleaning(), ev.hit(0, 420)).session.partway).toBe(320);
+    expect(movesOf(step(cleaning({ strategy: "seed" }), ev.hit(0, 420)).effects)).toEqual([
+      { move: "s", ms: 320, seq: 1 },
+    ]);
   });
 
   it("skip backing up when the move did not get going", () => {
     const out = step(cleaning(), ev.hit(0, 300, 0));
     expect(movesOf(out.effects)).toEqual([]);
     expect(out.session.backing).toBeNull();
+    expect(out.session.partway).toBe(0);
     expect(out.session.inFlight).toBeNull();
   });
 
   it("wait where the robot stands for the recheck of an object just met, then try it again", () => {
-    // a table on the tile grid (the bump came before the robot moved): rechecked twice over 20 s, the
-    // first time after 20 s × (1/2)^1.5 = 7.07 s
+    // a table on the tile grid (the bump came before the robot moved): rechecked once, 20 s after
     const first = step(cleaning(), ev.hit(0, 300, 0));
-    expect(first.session.waitUntil).toBeCloseTo(300 + 7071.07, 1);
-    expect(tickAt(first.session, 7250).all).toEqual([]);
-    const retry = tickAt(first.session, 7500);
+    expect(first.session.waitUntil).toBe(20_300);
+    expect(tickAt(first.session, 20_250).all).toEqual([]);
+    const retry = tickAt(first.session, 20_500);
     expect(movesOf(retry.all)).toEqual([{ move: "w", ms: 500, seq: 1 }]);
     expect(retry.session.map.get({ col: 0, row: 1 })).toBe("p");
-    // still there: t again, and the last recheck, 20 s after the first bump, makes it x
-    const again = step(retry.session, ev.hit(1, 7510, 0));
-    expect(again.session.map.get({ col: 0, row: 1 })).toBe("t");
-    expect(again.session.waitUntil).toBe(20_300);
-    const last = step(tickAt(again.session, 20_300).session, ev.hit(2, 20_310, 0));
-    expect(last.session.map.get({ col: 0, row: 1 })).toBe("x");
-    expect(last.session.memory.ledger.objects).toEqual([
+    // still there, on the tile border: x, fixed, planned round
+    const again = step(retry.session, ev.hit(1, 20_510, 0));
+    expect(again.session.map.get({ col: 0, row: 1 })).toBe("x");
+    expect(again.session.memory.ledger.objects).toEqual([
       { name: "table", moving: false, fixed: true, box: { minCol: 0, maxCol: 0, minRow: 1, maxRow: 1 } },
     ]);
-    expect(movesOf(last.effects)).toHaveLength(1);
+    expect(movesOf(again.effects)).toHaveLength(1);
   });
 
-  it("plan on once the backing is done (a ball that has rolled away is found gone)", () => {
-    const backed = step(bumped(200), ev.done(1, 600));
-    expect(backed.session.backing).toBeNull();
+  it("resume the move for the rest of its time once what stopped it has gone (a ball rolled away)", () => {
+    const stopped = bumped(200);
     // the object was just met: wait for its recheck (off the grid: three over 20 s, the first at 3.85 s)
-    expect(movesOf(backed.effects)).toEqual([]);
     const due = 300 + 20_000 * (1 / 3) ** 1.5;
-    expect(backed.session.waitUntil).toBeCloseTo(due, 6);
-    const retry = tickAt(backed.session, Math.ceil(due));
-    expect(movesOf(retry.all)).toEqual([{ move: "w", ms: 500, seq: 2 }]);
-    // the tile is free now: the object moved, the tile is clean
-    const through = step(retry.session, ev.done(2, Math.ceil(due) + 500));
+    expect(stopped.waitUntil).toBeCloseTo(due, 6);
+    const retry = tickAt(stopped, Math.ceil(due));
+    expect(movesOf(retry.all)).toEqual([{ move: "w", ms: 300, seq: 1 }]);
+    // the tile is free now: the object moved, the tile is clean, the robot on it and aligned
+    const through = step(retry.session, ev.done(1, Math.ceil(due) + 300));
     expect(through.session.map.get({ col: 0, row: 1 })).toBe("1");
+    expect(through.session.pose).toMatchObject({ col: 0, row: 1 });
+    expect(through.session.partway).toBe(0);
     expect(through.session.memory.ledger.objects[0]).toMatchObject({ name: "table", moving: true });
   });
 
+  it("back up before any other move from part-way into a tile, then plan again from the tile", () => {
+    // 200 ms into (0,1), which is now known blocked: the next move is no resume, so first back onto (0,0)
+    const stopped = bumped(200);
+    const blocked: Session = { ...stopped, map: stopped.map.confirm({ col: 0, row: 1 }), waitUntil: 400 };
+    const realign = tickAt(blocked, 500);
+    expect(movesOf(realign.all)).toEqual([{ move: "s", ms: 200, seq: 1 }]);
+    expect(realign.session.backing).toEqual({ move: "s", remainingMs: 200, failures: 0, retryAt: null });
+    expect(realign.session.partway).toBe(0);
+    const back = step(realign.session, ev.done(1, 700));
+    expect(back.session.backing).toBeNull();
+    expect(back.session.pose).toEqual({ col: 0, row: 0, facing: "s" });
+    expect(movesOf(back.effects)).toHaveLength(1);
+    expect(movesOf(back.effects)[0]?.move).toMatch(/^[ad]$/);
+    // something in the way backing up came after the robot, where it had just been: it moves
+    const cat = step(realign.session, ev.hit(1, 600, 50, "cat"));
+    expect(cat.session.memory.ledger.objects.find((o) => o.name === "cat")?.moving).toBe(true);
+    expect(cat.session.backing).toMatchObject({ move: "s", remainingMs: 150, failures: 1 });
+  });
+
   it("while backing up: wait longer after each blocked try (at most 4 s); lost after 16 tries", () => {
-    let s = bumped(200);
+    let s = step(cleaning({ strategy: "seed" }), ev.hit(0, 300, 200)).session;
     const first = step(s, ev.hit(1, 380, 80, "cat"));
     expect(first.effects).toEqual([
       { type: "log", level: "warn", message: "bumped into cat while backing up" },
     ]);
-    expect(first.session.backing).toEqual({ remainingMs: 120, failures: 1, retryAt: 630 });
-    // something came after the robot, where it had just been: it moves
-    expect(first.session.memory.ledger.objects.find((o) => o.name === "cat")?.moving).toBe(true);
+    expect(first.session.backing).toEqual({ move: "s", remainingMs: 120, failures: 1, retryAt: 630 });
     expect(step(first.session, ev.tick(500)).effects).toEqual([]);
     const retry = step(first.session, ev.tick(750));
     expect(movesOf(retry.effects)).toEqual([{ move: "s", ms: 120, seq: 2 }]);
@@ -99,7 +136,7 @@ describe("collisions", () => {
     expect([lost.session.phase, lost.session.reason, lost.session.message]).toEqual([
       "stopped",
       "robot-lost",
-      "the robot cannot back away: cat blocked it 16 times",
+      "the robot cannot move back onto its tile: cat blocked it 16 times",
     ]);
   });
 
@@ -136,7 +173,9 @@ describe("collisions", () => {
     const states: string[] = [];
     const tile = { col: 0, row: 1 };
     for (const t of at) {
-      s = { ...s, map: s.map.recheck(tile), inFlight: { seq: s.nextSeq, move: "w", ms: 500, sentAt: t - 1 } };
+      // the robot back on its tile before each try
+      const inFlight = { seq: s.nextSeq, move: "w", ms: 500, sentAt: t - 1 } as const;
+      s = { ...s, map: s.map.recheck(tile), partway: 0, backing: null, inFlight };
       s = feed(s, [ev.hit(s.nextSeq, t, elapsedMs, object)]).session;
       states.push(s.map.get(tile));
     }
@@ -144,7 +183,7 @@ describe("collisions", () => {
   };
 
   it.each([
-    ["on the grid: x after two rechecks spread over 20 s", [1000, 11_000, 21_000], 0, ["t", "t", "x"]],
+    ["on the grid: x after one recheck, 20 s after it was met", [1000, 11_000, 21_000], 0, ["t", "t", "x"]],
     ["off the grid: x after three", [1000, 8000, 14_000, 21_000], 120, ["t", "t", "t", "x"]],
     [
       "never x before 20 s, however often it is tried",

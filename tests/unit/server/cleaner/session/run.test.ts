@@ -34,13 +34,25 @@ describe("a whole run with a scripted robot", () => {
     },
   );
 
-  it("backs up as far as the bumped move went, then plans again", () => {
+  /** backing up to realign: a backward shorter than a tile (a planned backward is a whole tile) */
+  const backings = (r: ReturnType<typeof runScripted>) =>
+    r.moves.filter((m) => m.move === "s" && m.ms < SETTINGS.tileMs);
+
+  it("re-checks from where the bump stopped it, then backs up as far as it went, and plans again", () => {
     const r = runScripted({ room: roomOf(4, 3), world, bumpElapsedMs: 180 });
-    const i = r.moves.findIndex((m) => m.move === "s");
-    expect(r.moves[i]).toMatchObject({ move: "s", ms: 180 });
-    expect(r.moves[i - 1]!.move).toBe("w");
+    // off the grid: three rechecks resumed from 180 ms in (the rest of the move each), then one backing
+    const i = r.moves.findIndex((m) => m.move === "s" && m.ms < SETTINGS.tileMs);
+    expect(r.moves.slice(i - 3, i + 1).map((m) => `${m.move}${m.ms}`)).toEqual([
+      "w320",
+      "w320",
+      "w320",
+      "s180",
+    ]);
+    expect(backings(r)).toHaveLength(1);
+    expect(r.session.phase).toBe("done");
+    expect(r.session.pose).toEqual(r.truth);
     const none = runScripted({ room: roomOf(4, 3), world, bumpElapsedMs: 0 });
-    expect(none.moves.some((m) => m.move === "s")).toBe(false);
+    expect(backings(none)).toEqual([]);
     expect(none.session.phase).toBe("done");
   });
 

@@ -6,8 +6,9 @@ import { runScripted, roomOf, type ScriptResult } from "./scriptedRobot.js";
 /**
  * Moves of the 2018 seed strategy and ours with the scripted robot, on the shapes of the shared scenes
  * (../shared/scenes, robot at (0,0) facing s unless told, end at the bottom right). Two kinds of bump: the
- * robot stops at once (elapsedMs 0, what our sim reports for furniture on the tile grid, no backing up),
- * or half a tile in (250 ms, then it backs up, as 2018's robot always did). The 2018 replay of astar.pl:
+ * robot stops at once (elapsedMs 0, what our sim reports for furniture on the tile grid) or half a tile in
+ * (250 ms). The seed backs up after every bump, for the time the move ran (0 ms when it stopped at once),
+ * as 2018's cleaner did; ours only when it must, from part-way into a tile. The 2018 replay of astar.pl:
  * 86 moves on empty-8x8, 88 on seed-empty-8x8, 197 moves and 16 bumps on fixed-8x8, 79 moves to give up on
  * unreachable-end-6x6.
  */
@@ -76,23 +77,19 @@ describe("moves per strategy on the shared scenes", () => {
     expect(reachable.filter((c) => r.session.map.get(c) === "x")).toEqual([]);
   });
 
-  it("seed reproduces the 2018 figures exactly when it backs up after each bump, as 2018's robot did", () => {
-    expect(driving(find("empty-8x8", "seed", 250))).toBe(86);
-    expect(driving(find("seed-empty-8x8", "seed", 250))).toBe(88);
-    expect([driving(find("fixed-8x8", "seed", 250)), find("fixed-8x8", "seed", 250).session.bumps]).toEqual([
-      197, 16,
-    ]);
-    expect(driving(find("unreachable-end-6x6", "seed", 250))).toBe(79);
-  });
-
-  it("seed stays within 10% of 2018 when bumps stop the robot at once (no backing move per bump)", () => {
-    const fixed = find("fixed-8x8", "seed", 0);
-    expect([driving(fixed), fixed.session.bumps]).toEqual([181, 16]);
-    expect(driving(fixed)).toBeGreaterThanOrEqual(197 * 0.9);
-    expect(driving(find("unreachable-end-6x6", "seed", 0))).toBe(73);
-    expect(driving(find("unreachable-end-6x6", "seed", 0))).toBeGreaterThanOrEqual(79 * 0.9);
-    expect(driving(find("empty-8x8", "seed", 0))).toBe(86);
-  });
+  it.each([0, 250])(
+    "seed reproduces the 2018 figures exactly, a backing move after each bump (bumps %i ms in)",
+    (ms) => {
+      expect(driving(find("empty-8x8", "seed", ms))).toBe(86);
+      expect(driving(find("seed-empty-8x8", "seed", ms))).toBe(88);
+      const fixed = find("fixed-8x8", "seed", ms);
+      expect([driving(fixed), fixed.session.bumps]).toEqual([197, 16]);
+      // one backward per bump, sent even when the robot never left its tile (0 ms)
+      expect(fixed.moves.filter((m) => m.move === "s")).toHaveLength(16);
+      expect(fixed.moves.filter((m) => m.move === "s").every((m) => m.ms === ms)).toBe(true);
+      expect(driving(find("unreachable-end-6x6", "seed", ms))).toBe(79);
+    },
+  );
 
   it.each([0, 250])("default is never worse than the seed on an empty room (bumps %i ms in)", (ms) => {
     for (const scene of ["empty-8x8", "seed-empty-8x8"])
@@ -103,7 +100,7 @@ describe("moves per strategy on the shared scenes", () => {
     expect(driving(find("fixed-8x8", "default", ms))).toBeLessThanOrEqual(
       0.6 * driving(find("fixed-8x8", "seed", ms)),
     );
-    expect(driving(find("fixed-8x8", "default", 0))).toBeLessThanOrEqual(118);
+    expect(driving(find("fixed-8x8", "default", ms))).toBeLessThanOrEqual(118);
     // one round of rechecks per object, not per tile: fewer bumps than 2018's two per furniture tile
     expect(find("fixed-8x8", "default", ms).session.bumps).toBeLessThan(
       find("fixed-8x8", "seed", ms).session.bumps,
@@ -114,11 +111,19 @@ describe("moves per strategy on the shared scenes", () => {
     "default beats the seed with a ball rolling through, and where the end is cut off (bumps %i ms in)",
     (ms) => {
       expect(driving(find("mobile-8x8", "default", ms))).toBeLessThan(
-        0.9 * driving(find("mobile-8x8", "seed", ms)),
+        0.75 * driving(find("mobile-8x8", "seed", ms)),
       );
-      expect(driving(find("unreachable-end-6x6", "default", ms))).toBeLessThan(
-        driving(find("unreachable-end-6x6", "seed", ms)),
+      expect(driving(find("unreachable-end-6x6", "default", ms))).toBeLessThanOrEqual(
+        (ms === 0 ? 0.6 : 0.7) * driving(find("unreachable-end-6x6", "seed", ms)),
       );
     },
   );
+
+  it("default sweeps unreachable-end-6x6 looking at the end-point's neighbours on the way: no trip back", () => {
+    // 2018: 79. Ours bumps wall-b from (3,5) on its way up column 3 and re-checks it there, meets wall-a on
+    // the grid at (4,4) and (5,4) (fixed: no recheck), and sweeps the rest of column 5 backward: 46
+    const r = find("unreachable-end-6x6", "default", 0);
+    expect(driving(r)).toBeLessThanOrEqual(47);
+    expect(r.session.bumps).toBeLessThanOrEqual(5);
+  });
 });

@@ -94,30 +94,70 @@ describe("RecheckPolicy, learning per object (default strategy)", () => {
     return { map, ledger };
   };
 
-  it("re-checks an object on the grid twice over fixedAfterMs, then makes all its tiles x at once", () => {
-    let { map, ledger } = bumpAll(
+  it("makes furniture met on the tile grid at two places x at once: two tiles, no recheck", () => {
+    const { map, ledger } = bumpAll(
       ["0000", "0000"],
       [
         [0, 1, 0, grid],
         [1, 1, 100, grid],
       ],
     );
-    expect(map.toRows()).toEqual(["0000", "tt00"]);
-    const first = ledger.firstBumpAt(map.index({ col: 0, row: 1 }));
-    // the first recheck at F × (1/2)^1.5, the second at F
-    expect(policy.dueAt(ledger, 4)).toBeCloseTo(first + F * 0.5 ** 1.5, 6);
-    map = map.recheck({ col: 0, row: 1 });
-    ({ map, ledger } = policy.bump(map, ledger, { col: 0, row: 1 }, 8000, grid));
-    expect(map.toRows()).toEqual(["0000", "tt00"]);
-    expect(policy.dueAt(ledger, 4)).toBe(F);
-    map = map.recheck({ col: 0, row: 1 });
-    ({ map, ledger } = policy.bump(map, ledger, { col: 0, row: 1 }, F, grid));
-    // one recheck round for the table, not one per tile: (1,1) is x without being re-checked
     expect(map.toRows()).toEqual(["0000", "xx00"]);
     expect(ledger.objects[0]).toMatchObject({ name: "table", fixed: true, moving: false });
     // a later bump at a new tile of the fixed table: x at once
-    ({ map } = policy.bump(map, ledger, { col: 2, row: 1 }, F + 100, grid));
-    expect(map.get({ col: 2, row: 1 })).toBe("x");
+    expect(policy.bump(map, ledger, { col: 2, row: 1 }, 200, grid).map.get({ col: 2, row: 1 })).toBe("x");
+    // one tile met from two sides is two places on the grid too
+    const sides = bumpAll(["000"], [[1, 0, 0, grid]]);
+    const other = policy.bump(sides.map, sides.ledger, { col: 1, row: 0 }, 50, { ...grid, facing: "w" });
+    expect(other.map.toRows()).toEqual(["0x0"]);
+  });
+
+  it("re-checks furniture met on the grid at one place once, fixedAfterMs after, then makes it x", () => {
+    let { map, ledger } = bumpAll(["000"], [[1, 0, 0, grid]]);
+    expect(map.toRows()).toEqual(["0t0"]);
+    expect(policy.dueAt(ledger, 1)).toBe(F);
+    // a recheck before its time (met on the way) does not fix it: it may be a bag about to be taken away
+    map = map.recheck({ col: 1, row: 0 });
+    ({ map, ledger } = policy.bump(map, ledger, { col: 1, row: 0 }, 5000, grid));
+    expect(map.toRows()).toEqual(["0t0"]);
+    map = map.recheck({ col: 1, row: 0 });
+    ({ map, ledger } = policy.bump(map, ledger, { col: 1, row: 0 }, F, grid));
+    expect(map.toRows()).toEqual(["0x0"]);
+    expect(ledger.objects[0]).toMatchObject({ name: "table", fixed: true });
+  });
+
+  it("does not count bumps off the grid as met on the grid, nor one that was off it once", () => {
+    const off = { ...grid, elapsedMs: 120 };
+    const { map } = bumpAll(
+      ["0000"],
+      [
+        [1, 0, 0, grid],
+        [1, 0, 10, off],
+        [2, 0, 20, grid],
+      ],
+    );
+    expect(map.toRows()).toEqual(["0tt0"]);
+  });
+
+  it("re-checks an object off the grid maxRechecks times over fixedAfterMs, then makes all its tiles x at once", () => {
+    const off = { object: "table", elapsedMs: 120, facing: "s" } as const;
+    let { map, ledger } = bumpAll(
+      ["0000", "0000"],
+      [
+        [0, 1, 0, off],
+        [1, 1, 100, off],
+      ],
+    );
+    expect(map.toRows()).toEqual(["0000", "tt00"]);
+    for (const k of [1, 2, 3]) {
+      const due = policy.dueAt(ledger, 4);
+      expect(due).toBeCloseTo(F * (k / 3) ** 1.5, 6);
+      map = map.recheck({ col: 0, row: 1 });
+      ({ map, ledger } = policy.bump(map, ledger, { col: 0, row: 1 }, due, off));
+    }
+    // one recheck round for the table, not one per tile: (1,1) is x without being re-checked
+    expect(map.toRows()).toEqual(["0000", "xx00"]);
+    expect(ledger.objects[0]).toMatchObject({ name: "table", fixed: true, moving: false });
   });
 
   it("needs maxRechecks rechecks for an object off the grid (it may be a ball that keeps coming back)", () => {
@@ -138,28 +178,39 @@ describe("RecheckPolicy, learning per object (default strategy)", () => {
   });
 
   it("fills the box between the tiles where one object was bumped: suspects with no bump, x with it", () => {
+    const off = { ...grid, elapsedMs: 120 };
     let { map, ledger } = bumpAll(
       ["00000", "00000"],
       [
-        [1, 0, 0, grid],
-        [3, 0, 10, grid],
+        [1, 0, 0, off],
+        [3, 0, 10, off],
       ],
     );
     expect(map.toRows()).toEqual(["0ttt0", "00000"]);
     expect(ledger.inferred(2)).toBe(true);
     expect(ledger.inferred(1)).toBe(false);
     // found fixed on a bumped tile: the inferred one goes with it
-    map = map.recheck({ col: 1, row: 0 });
-    ({ map, ledger } = policy.bump(map, ledger, { col: 1, row: 0 }, 8000, grid));
-    map = map.recheck({ col: 1, row: 0 });
-    ({ map } = policy.bump(map, ledger, { col: 1, row: 0 }, F, grid));
+    for (const k of [1, 2, 3]) {
+      map = map.recheck({ col: 1, row: 0 });
+      ({ map, ledger } = policy.bump(map, ledger, { col: 1, row: 0 }, F * (k / 3) ** 1.5, off));
+    }
     expect(map.toRows()).toEqual(["0xxx0", "00000"]);
+    // on the grid at both ends: x at once, the tile between too
+    expect(
+      bumpAll(
+        ["00000"],
+        [
+          [1, 0, 0, grid],
+          [3, 0, 10, grid],
+        ],
+      ).map.toRows(),
+    ).toEqual(["0xxx0"]);
     // without filling boxes the tile between stays unknown
     const plain = new RecheckPolicy(3, 1000, { fixedAfterMs: F, fillBoxes: false });
     let m = TileMap.fromRows(["00000"]);
     let l = ObstacleLedger.empty(5);
-    ({ map: m, ledger: l } = plain.bump(m, l, { col: 1, row: 0 }, 0, grid));
-    ({ map: m } = plain.bump(m, l, { col: 3, row: 0 }, 10, grid));
+    ({ map: m, ledger: l } = plain.bump(m, l, { col: 1, row: 0 }, 0, off));
+    ({ map: m } = plain.bump(m, l, { col: 3, row: 0 }, 10, off));
     expect(m.toRows()).toEqual(["0t0t0"]);
   });
 

@@ -2,12 +2,20 @@ import { describe, expect, it } from "vitest";
 import type { RoomInfo } from "../../../../../../shared/scene.js";
 import type { Facing } from "../../../../../../shared/tiles.js";
 import { ObstacleLedger } from "../../../../../../server/cleaner/planner/ObstacleLedger.js";
-import { defaultStrategy, laneAxis } from "../../../../../../server/cleaner/planner/strategies/default.js";
+import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
+import type { StrategyInput } from "../../../../../../server/cleaner/planner/strategies/GoalStrategy.js";
+import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
 import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
 import { replay } from "../bruteForce.js";
 import { goalsInOrder, inputFor } from "./drive.js";
 
 const strategy = defaultStrategy();
+
+/** The input with the run's lanes planned from (0,0) facing s (columns), not from where the robot is now. */
+const columns = (input: StrategyInput): StrategyInput => ({
+  ...input,
+  memory: { ...input.memory, lanes: planLanes(input.room, { col: 0, row: 0, facing: "s" }) },
+});
 
 const room = (cols: number, rows: number, col = 0, row = 0, facing: Facing = "s"): RoomInfo => ({
   name: "r",
@@ -16,21 +24,6 @@ const room = (cols: number, rows: number, col = 0, row = 0, facing: Facing = "s"
   start: { col, row },
   end: { col: cols - 1, row: rows - 1 },
   robot: { col, row, facing },
-});
-
-describe("laneAxis", () => {
-  // [room, axis, sweep]: the lanes that sweep the empty room the cheapest and end nearest the end-point
-  const table: Array<[string, RoomInfo, "col" | "row", 1 | -1]> = [
-    ["8×8 facing s: columns, no turn first (a tie with rows goes to columns)", room(8, 8), "col", 1],
-    ["8×8 facing e: rows", room(8, 8, 0, 0, "e"), "row", 1],
-    ["15×8: 15 columns end at the bottom right", room(15, 8), "col", 1],
-    ["10×7 facing s: 7 rows end at the bottom right, 10 columns at the top", room(10, 7), "row", 1],
-    ["6×15: 6 long columns beat 15 short rows", room(6, 15), "col", 1],
-    ["from the right edge the sweep goes right to left", room(7, 7, 6, 0), "col", -1],
-  ];
-  it.each(table)("%s", (_name, r, axis, sweep) => {
-    expect(laneAxis(r)).toEqual({ axis, sweep });
-  });
 });
 
 describe("default strategy", () => {
@@ -70,11 +63,26 @@ describe("default strategy", () => {
     ]);
   });
 
-  it("picks the nearest 0 by path cost, turns included, in the first lane with one", () => {
-    // a 1-row room: lanes along the row. (0,0) is one tile away but behind the robot (cost 3), (3,0) two
-    // tiles ahead (cost 2)
-    const out = strategy.next(inputFor(TileMap.fromRows(["0110"]), { col: 1, row: 0, facing: "e" }));
-    expect(out.decision).toMatchObject({ kind: "goal", goal: { col: 3, row: 0 } });
+  it("picks the nearest 0 by path cost, turns and backward moves included", () => {
+    // lanes along the rows. (0,0) is behind the robot: one backward move onto a tile not known to be free
+    // (cost 2); (4,0) is three tiles ahead (cost 3)
+    const out = strategy.next(
+      inputFor(TileMap.fromRows(["01110", "11111"]), { col: 1, row: 0, facing: "e" }),
+    );
+    expect(out.decision).toMatchObject({
+      kind: "goal",
+      goal: { col: 0, row: 0 },
+      path: { moves: ["s"], cost: 2 },
+    });
+    // backward over a cleaned tile costs what forward does: two tiles back (1 + 2) beat turning round (4)
+    const back = strategy.next(
+      inputFor(TileMap.fromRows(["00111", "11111"]), { col: 3, row: 0, facing: "e" }),
+    );
+    expect(back.decision).toMatchObject({
+      kind: "goal",
+      goal: { col: 1, row: 0 },
+      path: { moves: ["s", "s"] },
+    });
   });
 
   const pockets: Array<[string, string[]]> = [
@@ -92,7 +100,7 @@ describe("default strategy", () => {
   });
 
   it("cleans 0s before re-checking a p that is not on its way", () => {
-    const map = TileMap.fromRows(["11111", "11111", "p1110"]);
+    const map = TileMap.fromRows(["11111", "11111", "p1110", "11111"]);
     const goals = goalsInOrder(strategy, inputFor(map, { col: 3, row: 0, facing: "s" }));
     expect(goals).toEqual([
       { col: 4, row: 2 },
@@ -136,15 +144,58 @@ describe("default strategy", () => {
       ...inputFor(map, { col: 0, row: 0, facing: "e" }, 600),
       memory: { ledger, gaveUp: false },
     });
-    // on the grid: two rechecks over 20 s, the first at 20 s × (1/2)^1.5
-    expect(out.decision).toEqual({ kind: "wait", until: 500 + 20_000 * 0.5 ** 1.5 });
-    // a moving object's tile is not waited for: the robot cleans on
+    // on the grid, met at one place: one recheck, 20 s after it was met
+    expect(out.decision).toEqual({ kind: "wait", until: 500 + 20_000 });
+    // a moving object's tile is waited for in the lane (its back-off: time, not a way round) …
     const moving = ledger.withObject(0, { moving: true });
-    const on = strategy.next({
+    const inLane = strategy.next({
       ...inputFor(map, { col: 0, row: 0, facing: "e" }, 600),
       memory: { ledger: moving, gaveUp: false },
     });
+    expect(inLane.decision).toEqual({ kind: "wait", until: 1500 });
+    // … not across it: the robot cleans on
+    const across = TileMap.fromRows(["1000", "t000", "0000"]);
+    const ball = ObstacleLedger.empty(12, 4).record(4, false, 500, "ball").sawMove("ball");
+    const on = strategy.next({
+      ...inputFor(across, { col: 0, row: 0, facing: "s" }, 600),
+      memory: { ledger: ball, gaveUp: false },
+    });
     expect(on.decision.kind).toBe("goal");
+  });
+
+  it("looks at a way to the end-point right ahead, across the lanes, or right behind, backward", () => {
+    // unreachable-end-6x6 half swept (columns): at (3,5) facing e after the lane change, (4,5) is next to
+    // the end-point (5,5): one move tells whether that way is open
+    const map = TileMap.fromRows(["111100", "111100", "111100", "111100", "111100", "111100"]);
+    const ahead = strategy.next(columns(inputFor(map, { col: 3, row: 5, facing: "e" })));
+    expect(ahead.decision).toMatchObject({ kind: "goal", goal: { col: 4, row: 5 }, path: { moves: ["w"] } });
+    // later, at (5,3) facing n with (5,4) behind it, next to the end-point: backward
+    const later = TileMap.fromRows(["111100", "111100", "111100", "111110", "1111t0", "1111x0"]);
+    const behind = strategy.next(columns(inputFor(later, { col: 5, row: 3, facing: "n" })));
+    expect(behind.decision).toMatchObject({ kind: "goal", goal: { col: 5, row: 4 }, path: { moves: ["s"] } });
+  });
+
+  it("re-checks a due suspect beside it with a turn, before it sweeps on", () => {
+    const map = TileMap.fromRows(["1000", "1000", "1p00", "0000"]);
+    const out = strategy.next(inputFor(map, { col: 0, row: 2, facing: "s" }));
+    expect(out.decision).toMatchObject({
+      kind: "goal",
+      goal: { col: 1, row: 2 },
+      path: { moves: ["a", "w"] },
+    });
+  });
+
+  it("leaves the end-point itself for last: the run ends there anyway", () => {
+    // 6×8 swept in columns up to the last one; at (5,6) facing e the end-point (5,7) and (5,5) are both a
+    // turn and a move away: up the last column first, and the end-point on the way back down
+    const rows = ["111110", "111110", "111110", "111110", "111110", "111110", "111111", "111110"];
+    const input = columns(inputFor(TileMap.fromRows(rows), { col: 5, row: 6, facing: "e" }));
+    const next = (s: typeof strategy) => s.next(input).decision;
+    expect(next(strategy)).toMatchObject({ kind: "goal", goal: { col: 5, row: 5 } });
+    expect(next(defaultStrategy({ endTilePenalty: 0 }))).toMatchObject({
+      kind: "goal",
+      goal: { col: 5, row: 7 },
+    });
   });
 
   it("avoids the obstacles of a loaded map from the first move", () => {

@@ -1,0 +1,63 @@
+import type { Cell } from "../../../../shared/tiles.js";
+import type { GoalScore } from "../nearest.js";
+import type { TileMap } from "../TileMap.js";
+import type { LanePlan } from "./lanePlan.js";
+
+const ZERO = "0".charCodeAt(0);
+const SUSPECT = "p".charCodeAt(0);
+
+/** The default strategy's penalties (DefaultStrategyOptions tells what each is for). */
+export interface GoalPenalties {
+  edge: number;
+  lane: number;
+  cross: number;
+  recheck: number;
+  endBonus: number;
+  endTile: number;
+  /** a neighbour of the end-point reached within this cost is spared endBonus */
+  nearby: number;
+}
+
+/**
+ * How the default strategy ranks the tiles it could drive to next (nearest's GoalScore): the path cost
+ * plus penalties. A goal is a 0 that `known` marks (reachable through known free tiles: never one the map
+ * encloses, nor one behind suspects), or a p to re-check.
+ */
+export function goalScore(
+  map: TileMap,
+  known: Uint8Array,
+  lanes: LanePlan,
+  end: Cell,
+  p: GoalPenalties,
+): GoalScore {
+  const { cols, rows, cells } = map;
+  const { rank } = lanes;
+  const vertical = lanes.axis === "col";
+  // the first lane in the sweep's order that still has a reachable 0
+  let firstLane = Infinity;
+  for (let i = cells.indexOf("0"); i >= 0; i = cells.indexOf("0", i + 1))
+    if (known[i] === 1) firstLane = Math.min(firstLane, rank[i] as number);
+  const endIndex = end.row * cols + end.col;
+  return (i, g, f) => {
+    const code = cells.charCodeAt(i);
+    if (code === SUSPECT) return g + p.recheck;
+    if (code !== ZERO || known[i] !== 1) return Infinity;
+    const col = i % cols;
+    const row = (i / cols) | 0;
+    let open = 0;
+    if (col > 0 && cells.charCodeAt(i - 1) === ZERO) open++;
+    if (col < cols - 1 && cells.charCodeAt(i + 1) === ZERO) open++;
+    if (row > 0 && cells.charCodeAt(i - cols) === ZERO) open++;
+    if (row < rows - 1 && cells.charCodeAt(i + cols) === ZERO) open++;
+    const across = vertical !== (f === 0 || f === 2);
+    const byTheEnd = g <= p.nearby && Math.abs(col - end.col) + Math.abs(row - end.row) === 1;
+    return (
+      g +
+      p.edge * open +
+      p.lane * ((rank[i] as number) - firstLane) +
+      (across ? p.cross : 0) +
+      (byTheEnd ? 0 : p.endBonus) +
+      (i === endIndex ? p.endTile : 0)
+    );
+  };
+}

@@ -1,0 +1,86 @@
+import {
+  FACING_DELTA,
+  turnLeft,
+  turnRight,
+  type Cell,
+  type Facing,
+  type Pose,
+} from "../../../../shared/tiles.js";
+import type { ObstacleLedger } from "../ObstacleLedger.js";
+import type { MoveCosts, Path } from "../Path.js";
+import type { TileMap } from "../TileMap.js";
+import type { StrategyDecision } from "./GoalStrategy.js";
+import type { RecheckPolicy } from "./RecheckPolicy.js";
+
+/** What the rules about the robot's own neighbourhood look at. */
+export interface Surroundings {
+  readonly map: TileMap;
+  readonly ledger: ObstacleLedger;
+  readonly pose: Pose;
+  readonly end: Cell;
+  /** whether the robot faces along the sweep's lanes */
+  readonly alongLane: boolean;
+  readonly costs: MoveCosts;
+  readonly rechecks: RecheckPolicy;
+}
+
+/** The tile next to `c` in heading `f`, `k` tiles on (negative: behind). */
+function step(c: Cell, f: Facing, k = 1): Cell {
+  const { dc, dr } = FACING_DELTA[f];
+  return { col: c.col + k * dc, row: c.row + k * dr };
+}
+
+function stateOf(map: TileMap, c: Cell): string | null {
+  return map.contains(c) ? map.get(c) : null;
+}
+
+function goal(to: Cell, path: Path): StrategyDecision {
+  return { kind: "goal", goal: { col: to.col, row: to.row }, path };
+}
+
+export function isNextTo(a: Cell, b: Cell): boolean {
+  return Math.abs(a.col - b.col) + Math.abs(a.row - b.row) === 1;
+}
+
+/**
+ * The default strategy's decisions that need no search, about the tiles right next to the robot, in this
+ * order (null: none applies, search):
+ * 1. a due suspect (p) ahead is re-checked at once, and one beside the robot with a turn: where the robot
+ *    stands it costs one or two moves, once it has swept on, a trip back;
+ * 2. an uncleaned neighbour of the end-point right ahead or behind is looked at (forward, or backward): one
+ *    move tells whether that way to the end-point is open (R-Obstacle), where finding out later costs a
+ *    trip;
+ * 3. straight on along the lane while the tile ahead is uncleaned (the boustrophedon);
+ * 4. facing a suspect (t) of an object just met, or of a moving one in the lane: wait where the robot
+ *    stands for its recheck, time and no moves, rather than come back for it.
+ */
+export function nextToRobot(s: Surroundings): StrategyDecision | null {
+  const { map, pose, end, costs } = s;
+  const ahead = step(pose, pose.facing);
+  const aheadState = stateOf(map, ahead);
+  const forward = { moves: ["w" as const], poses: [{ ...pose, ...ahead }], cost: costs.forward };
+  if (aheadState === "p") return goal(ahead, { ...forward, cost: costs.forward + (costs.suspect ?? 0) });
+  for (const turn of ["a", "d"] as const) {
+    const facing = turn === "a" ? turnLeft(pose.facing) : turnRight(pose.facing);
+    const side = step(pose, facing);
+    if (stateOf(map, side) !== "p") continue;
+    const poses = [
+      { ...pose, facing },
+      { ...side, facing },
+    ];
+    return goal(side, { moves: [turn, "w"], poses, cost: costs.turn + costs.forward + (costs.suspect ?? 0) });
+  }
+  const probeAhead = aheadState === "0" && isNextTo(ahead, end);
+  const behind = step(pose, pose.facing, -1);
+  if (!probeAhead && costs.backward !== undefined && stateOf(map, behind) === "0" && isNextTo(behind, end))
+    return goal(behind, { moves: ["s"], poses: [{ ...pose, ...behind }], cost: costs.backward });
+  if (aheadState === "0" && (s.alongLane || probeAhead)) return goal(ahead, forward);
+  if (aheadState === "t") {
+    const index = map.index(ahead);
+    const obj = s.ledger.objectAtTile(index);
+    const due = s.rechecks.dueAt(s.ledger, index);
+    if (obj && !obj.fixed && (!obj.moving || (s.alongLane && due < Infinity)))
+      return { kind: "wait", until: due };
+  }
+  return null;
+}
