@@ -20,9 +20,9 @@ export interface CleanerSettings {
   /** ms: no moveDone or collision within a move's own duration plus this means the robot is lost */
   moveTimeoutMs: number;
   /**
-   * default strategy: rechecks of a tile before it is given up (default 3): an object met there is fixed
-   * after that many (2 when it sits on the tile grid); a moving object's tile gets twice that many and is
-   * never marked x (RecheckPolicy)
+   * default strategy: rechecks of a tile before it is given up (default 3): an object met there off the
+   * tile grid is fixed after that many (on the grid after one, or none when met there at two places); a
+   * moving object's tile gets twice that many and is never marked x (RecheckPolicy)
    */
   maxRechecks?: number;
   /** default strategy: back-off before a moving object's tile is re-checked, doubled each time (default 1000 ms) */

@@ -1,5 +1,5 @@
 import type { RobotEvent } from "../../../shared/messages.js";
-import { FACING_DELTA, turnLeft, turnRight, type Facing } from "../../../shared/tiles.js";
+import { FACING_DELTA, turnLeft, type Facing } from "../../../shared/tiles.js";
 import { driveOn } from "./driveOn.js";
 import type { Effect } from "./Effect.js";
 import { sendMove } from "./sendMove.js";
@@ -60,8 +60,7 @@ export function bumped(session: Session, hit: Collision, move: InFlight, now: nu
   // the strategy's realign rule: after every bump (2018, seed.ts), or only off the tile and only before a
   // move that is not the same move resumed (driveOn)
   const back = forward ? "s" : "w";
-  const backNow =
-    session.strategy.realign === "always" || (depth > 0 && (!forward || !map.contains(cell)));
+  const backNow = session.strategy.realign === "always" || (depth > 0 && (!forward || !map.contains(cell)));
   const backing = { move: back, remainingMs: depth, failures: 0, retryAt: null } as const;
   const after = backNow
     ? sendMove({ ...next, backing }, back, depth, now)

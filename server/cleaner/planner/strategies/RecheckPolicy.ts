@@ -22,10 +22,12 @@ const SPREAD = 1.5;
 export interface RecheckOptions {
   /**
    * Learn per object (the collision names it), not only per tile (null, the default: every tile on its
-   * own, as in 2018). An object that stays where it was met is fixed once a tile of it has been re-checked
-   * over this many ms: twice when every bump there stopped the robot on the tile border (a box on the
-   * grid), else `maxRechecks` times (an off-grid box, or a ball that happens to be back each time), at
-   * growing intervals, the last one this long after it was met. Then all its t and p tiles become x at
+   * own, as in 2018). An object met on the tile border (the bump stopped the robot before it moved) at two
+   * places, two tiles or one tile from two sides, is furniture on the grid: fixed at once, no recheck (a
+   * ball stops the robot right on a border only by chance). Else an object that stays where it was met is
+   * fixed once a tile of it has been re-checked over this many ms: once when the bumps there were on the
+   * tile border, else `maxRechecks` times (an off-grid box, or a ball that happens to be back each time),
+   * at growing intervals, the last one this long after it was met. Then all its t and p tiles become x at
    * once and it is not re-checked again: one round of rechecks per object, not per tile. Long enough for a
    * slow cat to walk on and a bag to be picked up. An object seen to move (a tile of it found free, bumps
    * no fixed box can span, its edge met elsewhere from the same side, a touch where nothing fixed can)

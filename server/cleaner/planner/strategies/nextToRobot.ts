@@ -38,7 +38,7 @@ function goal(to: Cell, path: Path): StrategyDecision {
   return { kind: "goal", goal: { col: to.col, row: to.row }, path };
 }
 
-export function isNextTo(a: Cell, b: Cell): boolean {
+function isNextTo(a: Cell, b: Cell): boolean {
   return Math.abs(a.col - b.col) + Math.abs(a.row - b.row) === 1;
 }
 

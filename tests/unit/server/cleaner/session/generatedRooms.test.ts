@@ -8,8 +8,8 @@ import { runScripted, roomOf, type ScriptResult } from "./scriptedRobot.js";
  * or half a tile in (then it backs up): so that the gains hold for rooms nobody tuned for, not only for
  * the public scenes. The seed (2018) runs the same rooms for comparison.
  */
-const FURNISHED = Array.from({ length: 30 }, (_, i) => generateRoom(i + 1));
-const WITH_BALL = Array.from({ length: 40 }, (_, i) => generateRoom(i + 1, true)).filter(
+const FURNISHED = Array.from({ length: 60 }, (_, i) => generateRoom(i + 1));
+const WITH_BALL = Array.from({ length: 80 }, (_, i) => generateRoom(i + 1, true)).filter(
   (g) => g.ball !== null,
 );
 

@@ -96,7 +96,8 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
       truth = { ...truth, facing: move.move === "a" ? turnLeft(truth.facing) : turnRight(truth.facing) };
     } else if ((move.move === "s" && into > 0) || (move.move === "w" && into < 0)) {
       // back onto the tile from part-way into the next one, never beyond
-      if (move.ms > Math.abs(into)) throw new Error(`move ${move.seq} goes ${move.ms} ms back, ${into} ms in`);
+      if (move.ms > Math.abs(into))
+        throw new Error(`move ${move.seq} goes ${move.ms} ms back, ${into} ms in`);
       into += move.move === "s" ? -move.ms : move.ms;
     } else if (move.move === "s" && move.ms === 0) {
       // a backward of no time (the seed's realigning after a bump that stopped the robot on its tile)

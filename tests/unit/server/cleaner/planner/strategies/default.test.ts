@@ -1,6 +1,4 @@
 import { describe, expect, it } from "vitest";
-import type { RoomInfo } from "../../../../../../shared/scene.js";
-import type { Facing } from "../../../../../../shared/tiles.js";
 import { ObstacleLedger } from "../../../../../../server/cleaner/planner/ObstacleLedger.js";
 import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
 import type { StrategyInput } from "../../../../../../server/cleaner/planner/strategies/GoalStrategy.js";
@@ -15,15 +13,6 @@ const strategy = defaultStrategy();
 const columns = (input: StrategyInput): StrategyInput => ({
   ...input,
   memory: { ...input.memory, lanes: planLanes(input.room, { col: 0, row: 0, facing: "s" }) },
-});
-
-const room = (cols: number, rows: number, col = 0, row = 0, facing: Facing = "s"): RoomInfo => ({
-  name: "r",
-  cols,
-  rows,
-  start: { col, row },
-  end: { col: cols - 1, row: rows - 1 },
-  robot: { col, row, facing },
 });
 
 describe("default strategy", () => {
