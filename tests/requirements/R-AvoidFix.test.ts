@@ -1,11 +1,5 @@
-import { afterEach, describe, expect, it } from "vitest";
-import {
-  publicScene,
-  reqScene,
-  startRequirementSystem,
-  tilesWith,
-  type RequirementSystem,
-} from "./support.js";
+import { describe, expect, it } from "vitest";
+import { publicScene, reqScene, systemPerTest, tilesWith } from "./support.js";
 
 /**
  * R-AvoidFix: avoid fixed obstacles. The cleaner does not know the furniture: it bumps into it, backs up to
@@ -13,24 +7,17 @@ import {
  * tile. Asserted on the sim's ground truth: where the robot's centre went, where it ended, what it hit.
  */
 describe("R-AvoidFix", () => {
-  let sys: RequirementSystem | undefined;
-  afterEach(async () => {
-    await sys?.stop();
-    sys = undefined;
-  });
+  const boot = systemPerTest();
 
   it("bumps into furniture it does not know, marks only real obstacles, and cleans around them", async () => {
-    sys = await startRequirementSystem({ scene: publicScene("fixed-8x8") });
+    const sys = await boot({ scene: publicScene("fixed-8x8") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end.phase, end.message ?? "").toBe("done");
     const truth = sys.truth();
     expect(truth.cleaned).toBe(56);
     // the robot's centre never entered a tile the furniture stands on (whole-tile obstacles here)
-    const intoFurniture = tilesWith(truth.visited, "1").filter((k) => {
-      const [c, r] = k.split(",").map(Number) as [number, number];
-      return truth.blocked(c, r);
-    });
+    const intoFurniture = tilesWith(truth.visited, "1", (c, r) => truth.blocked(c, r));
     expect(intoFurniture).toEqual([]);
     // it learnt the furniture by bumping into it; no tile it believes blocked is free
     expect(sys.rec.collisions.length).toBeGreaterThan(0);
@@ -47,7 +34,7 @@ describe("R-AvoidFix", () => {
   it("backs up after a bump into furniture off the tile grid, and stays aligned to the end", async () => {
     // a chair, a stool and a table at fractional positions: the robot gets part-way into a tile before the
     // bump, so it must back up exactly as far as it went
-    sys = await startRequirementSystem({ scene: reqScene("chairs-6x6") });
+    const sys = await boot({ scene: reqScene("chairs-6x6") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end.phase, end.message ?? "").toBe("done");
@@ -60,9 +47,9 @@ describe("R-AvoidFix", () => {
     expect(truth.pose).toMatchObject({ x: 5.5, y: 5.5, col: 5, row: 5 });
     expect(truth.pose.heading % 90).toBe(0);
     expect(end.pose).toMatchObject({ col: 5, row: 5, facing: truth.pose.facing });
-    for (const k of tilesWith(end.map, "x")) {
-      const [c, r] = k.split(",").map(Number) as [number, number];
-      expect(truth.blocked(c, r), `(${k}) marked x`).toBe(true);
-    }
+    expect(
+      tilesWith(end.map, "x", (c, r) => !truth.blocked(c, r)),
+      "marked x, but free floor",
+    ).toEqual([]);
   });
 });

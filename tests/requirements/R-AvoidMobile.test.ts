@@ -1,14 +1,8 @@
 import { readFile } from "node:fs/promises";
 import path from "node:path";
-import { afterEach, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import type { RobotState } from "../../shared/state.js";
-import {
-  publicScene,
-  reqScene,
-  startRequirementSystem,
-  tilesWith,
-  type RequirementSystem,
-} from "./support.js";
+import { publicScene, reqScene, systemPerTest, tilesWith } from "./support.js";
 
 /**
  * R-AvoidMobile: avoid mobile obstacles (balls, cats, a bag left on the floor), re-checking suspected tiles:
@@ -17,11 +11,7 @@ import {
  * visited grid covers every reachable tile, also the ones an obstacle stood on for a while.
  */
 describe("R-AvoidMobile", () => {
-  let sys: RequirementSystem | undefined;
-  afterEach(async () => {
-    await sys?.stop();
-    sys = undefined;
-  });
+  const boot = systemPerTest();
 
   /** the states of tile (col,row) in the published maps, in order, repeats dropped */
   const history = (states: RobotState[], col: number, row: number): string => {
@@ -36,7 +26,7 @@ describe("R-AvoidMobile", () => {
   it("bumps into a cat, marks the tile t, re-checks it as p once the cat walked on, and cleans it", async () => {
     // the cat strolls along row 3 from the left wall at 0.2 tiles/s: it is still on (0,3) when the first lane
     // gets there (1.5 s), and off it after 4.5 s
-    sys = await startRequirementSystem({ scene: reqScene("cat-6x6") });
+    const sys = await boot({ scene: reqScene("cat-6x6") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end.phase, end.message ?? "").toBe("done");
@@ -51,7 +41,7 @@ describe("R-AvoidMobile", () => {
   });
 
   it("cleans the tile of a bag left on the floor for 20 s once it is taken away", async () => {
-    sys = await startRequirementSystem({ scene: reqScene("bag-6x6") });
+    const sys = await boot({ scene: reqScene("bag-6x6") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end.phase, end.message ?? "").toBe("done");
@@ -69,7 +59,7 @@ describe("R-AvoidMobile", () => {
   // in the saved map, or the next run (R-Map) would never clean it again.
   it("cleans every tile of the 2018 example room, and saves no obstacle where only its ball goes", async () => {
     // the 2018 player starts 4.3 tiles down sonar1's beam: that is this room's start point
-    sys = await startRequirementSystem({ scene: "sim/scenes/legacy/example-2018.js", startDistance: 5 });
+    const sys = await boot({ scene: "sim/scenes/legacy/example-2018.js", startDistance: 5 });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end.phase, end.message ?? "").toBe("done");
@@ -79,15 +69,12 @@ describe("R-AvoidMobile", () => {
     const saved = JSON.parse(await readFile(path.join(sys.t.mapsDir, "example-2018.json"), "utf8")) as {
       cells: string[];
     };
-    const phantom = tilesWith(saved.cells, "x").filter((k) => {
-      const [c, r] = k.split(",").map(Number) as [number, number];
-      return !truth.blocked(c, r);
-    });
+    const phantom = tilesWith(saved.cells, "x", (c, r) => !truth.blocked(c, r));
     expect(phantom, "saved as obstacles, but free floor").toEqual([]);
   });
 
   it("cleans all 62 reachable tiles of mobile-8x8, the ball rolling through row 5", async () => {
-    sys = await startRequirementSystem({ scene: publicScene("mobile-8x8") });
+    const sys = await boot({ scene: publicScene("mobile-8x8") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end.phase, end.message ?? "").toBe("done");
@@ -95,9 +82,9 @@ describe("R-AvoidMobile", () => {
     expect(truth.reachable.count).toBe(62);
     expect(truth.cleaned).toBe(62);
     // no tile is believed blocked but the table's
-    for (const k of tilesWith(end.map, "x")) {
-      const [c, r] = k.split(",").map(Number) as [number, number];
-      expect(truth.blocked(c, r), `(${k}) marked x`).toBe(true);
-    }
+    expect(
+      tilesWith(end.map, "x", (c, r) => !truth.blocked(c, r)),
+      "marked x, but free floor",
+    ).toEqual([]);
   });
 });

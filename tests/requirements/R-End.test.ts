@@ -1,7 +1,7 @@
 import { existsSync } from "node:fs";
 import path from "node:path";
-import { afterEach, describe, expect, it } from "vitest";
-import { publicScene, reqScene, startRequirementSystem, type RequirementSystem } from "./support.js";
+import { describe, expect, it } from "vitest";
+import { publicScene, reqScene, systemPerTest } from "./support.js";
 
 /**
  * R-End: stop at the end-point, detected by sonar2, when the room is clean. The run is done only with every
@@ -9,14 +9,10 @@ import { publicScene, reqScene, startRequirementSystem, type RequirementSystem }
  * START_DISTANCE; passing the end-point earlier ends nothing, and an end-point sonar2 cannot see is no end.
  */
 describe("R-End", () => {
-  let sys: RequirementSystem | undefined;
-  afterEach(async () => {
-    await sys?.stop();
-    sys = undefined;
-  });
+  const boot = systemPerTest();
 
   it("is done on the end tile, seen by sonar2, with the room clean; the lamp off and the robot still", async () => {
-    sys = await startRequirementSystem({ scene: publicScene("empty-8x8") });
+    const sys = await boot({ scene: publicScene("empty-8x8") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end).toMatchObject({ phase: "done", reason: null, progress: 1, pose: { col: 7, row: 7 } });
@@ -38,7 +34,7 @@ describe("R-End", () => {
   it("drives through an end-point it meets early, and comes back to it once the room is clean", async () => {
     // the end-point (3,0) is the only way between the two halves of a 7×2 room: the robot must pass it to
     // clean the far half, long before the room is clean; sonar2 looks down column 3 from the top wall
-    sys = await startRequirementSystem({ scene: reqScene("door-end-7x2") });
+    const sys = await boot({ scene: reqScene("door-end-7x2") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end).toMatchObject({ phase: "done", pose: { col: 3, row: 0 } });
@@ -53,7 +49,7 @@ describe("R-End", () => {
 
   it("is not done at an end-point sonar2 does not see: it waits, then stops", async () => {
     // sonar2 looks along row 0, the end-point is (4,4)
-    sys = await startRequirementSystem({ scene: reqScene("blind-end-5x5") });
+    const sys = await boot({ scene: reqScene("blind-end-5x5") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end).toMatchObject({

@@ -1,11 +1,5 @@
-import { afterEach, describe, expect, it } from "vitest";
-import {
-  publicScene,
-  reqScene,
-  startRequirementSystem,
-  tilesWith,
-  type RequirementSystem,
-} from "./support.js";
+import { describe, expect, it } from "vitest";
+import { publicScene, reqScene, systemPerTest, tilesWith } from "./support.js";
 
 /**
  * R-FloorClean: clean every reachable tile of the room. Whole runs to done; "reachable" is the sim's
@@ -13,40 +7,30 @@ import {
  * went (the sim's visited grid), not what the cleaner believes.
  */
 describe("R-FloorClean", () => {
-  let sys: RequirementSystem | undefined;
-  afterEach(async () => {
-    await sys?.stop();
-    sys = undefined;
-  });
+  const boot = systemPerTest();
 
   it.each([
     ["an empty room", publicScene("empty-8x8")],
     ["a furnished room", "sim/scenes/furnished-10x10.json"],
     ["an L-shaped room", "sim/scenes/l-shaped-10x8.json"],
   ])("cleans every reachable tile of %s, then is done", async (_what, scene) => {
-    sys = await startRequirementSystem({ scene });
+    const sys = await boot({ scene });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end.phase, end.message ?? "").toBe("done");
     expect(end.message).toMatch(/^the room is clean/);
     expect(end.progress).toBe(1);
     const truth = sys.truth();
-    const missed = tilesWith(truth.reachable.rows, "1").filter((k) => {
-      const [c, r] = k.split(",").map(Number) as [number, number];
-      return truth.visited[r]?.[c] !== "1";
-    });
+    const missed = tilesWith(truth.reachable.rows, "1", (c, r) => truth.visited[r]?.[c] !== "1");
     expect(missed, "reachable tiles the robot never entered").toEqual([]);
     expect(truth.cleaned).toBe(truth.reachable.count);
     // the cleaner's belief agrees: every reachable tile is clean on the published map
-    const believed = tilesWith(truth.reachable.rows, "1").filter((k) => {
-      const [c, r] = k.split(",").map(Number) as [number, number];
-      return end.map[r]?.[c] !== "1";
-    });
+    const believed = tilesWith(truth.reachable.rows, "1", (c, r) => end.map[r]?.[c] !== "1");
     expect(believed, "reachable tiles not clean on the cleaner's map").toEqual([]);
   });
 
   it("leaves the tiles of a closet nobody can enter, cleans the rest, and is done", async () => {
-    sys = await startRequirementSystem({ scene: reqScene("pocket-8x8") });
+    const sys = await boot({ scene: reqScene("pocket-8x8") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end.phase, end.message ?? "").toBe("done");

@@ -1,7 +1,7 @@
 import { existsSync } from "node:fs";
 import path from "node:path";
-import { afterEach, describe, expect, it } from "vitest";
-import { publicScene, startRequirementSystem, tilesWith, type RequirementSystem } from "./support.js";
+import { describe, expect, it } from "vitest";
+import { publicScene, systemPerTest, tilesWith } from "./support.js";
 
 /**
  * R-Obstacle: stop when an obstacle makes the end-point unreachable. In unreachable-end-6x6 two thin walls
@@ -9,14 +9,10 @@ import { publicScene, startRequirementSystem, tilesWith, type RequirementSystem 
  * end-point blocked (after re-checking the tiles it bumped), and stops with the reason; no map is saved.
  */
 describe("R-Obstacle", () => {
-  let sys: RequirementSystem | undefined;
-  afterEach(async () => {
-    await sys?.stop();
-    sys = undefined;
-  });
+  const boot = systemPerTest();
 
   it("cleans what it can reach, then stops: the end-point cannot be reached", async () => {
-    sys = await startRequirementSystem({ scene: publicScene("unreachable-end-6x6") });
+    const sys = await boot({ scene: publicScene("unreachable-end-6x6") });
     await sys.ready();
     const end = await sys.runToEnd();
     expect(end).toMatchObject({

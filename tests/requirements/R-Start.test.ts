@@ -1,6 +1,6 @@
-import { afterEach, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import { ApiClient } from "../helpers/ApiClient.js";
-import { reqScene, startRequirementSystem, type RequirementSystem } from "./support.js";
+import { reqScene, systemPerTest, type RequirementSystem } from "./support.js";
 
 /**
  * R-Start: start cleaning only on START from an authenticated console user, and only if sonar1 detects the
@@ -8,11 +8,7 @@ import { reqScene, startRequirementSystem, type RequirementSystem } from "./supp
  * moves (sim ground truth) and no move is ever sent.
  */
 describe("R-Start", () => {
-  let sys: RequirementSystem | undefined;
-  afterEach(async () => {
-    await sys?.stop();
-    sys = undefined;
-  });
+  const boot = systemPerTest();
 
   const staysPut = async (s: RequirementSystem) => {
     const before = s.world().pose();
@@ -24,7 +20,7 @@ describe("R-Start", () => {
   };
 
   it("starts on a logged-in user's START with the robot at the start point, and the robot cleans", async () => {
-    sys = await startRequirementSystem();
+    const sys = await boot();
     await sys.ready();
     expect(sys.now()?.conditions.sonar1).toBe(0.5);
     const start = await sys.command("start");
@@ -39,7 +35,7 @@ describe("R-Start", () => {
   });
 
   it("refuses a START from someone not logged in, or without the CSRF token: nothing reaches the cleaner", async () => {
-    sys = await startRequirementSystem();
+    const sys = await boot();
     await sys.ready();
     const stranger = new ApiClient(sys.t.system.url);
     expect((await stranger.request("POST", "/api/robots/ddr/start")).status).toBe(401);
@@ -53,7 +49,7 @@ describe("R-Start", () => {
   });
 
   it("refuses a START when sonar1 does not see the robot, with the reason", async () => {
-    sys = await startRequirementSystem({ scene: reqScene("away-from-start-5x5") });
+    const sys = await boot({ scene: reqScene("away-from-start-5x5") });
     await sys.t.runUntil(() => sys?.now()?.robotConnected === true && sys.now()?.conditions.clock !== null);
     expect(sys.now()?.conditions.sonar1).toBeNull();
     const start = await sys.command("start");
@@ -67,21 +63,24 @@ describe("R-Start", () => {
   });
 
   it("refuses a START when sonar1 sees the robot farther than START_DISTANCE, and accepts it within", async () => {
-    sys = await startRequirementSystem({ scene: reqScene("far-in-beam-5x5") });
-    await sys.ready();
-    expect(sys.now()?.conditions.sonar1).toBe(3.5);
-    const start = await sys.command("start");
-    expect(start).toEqual({
-      status: 409,
-      body: {
-        accepted: false,
-        reason: "the robot is not at the start point: sonar1 sees it 3.5 tiles away, more than 1",
-      },
-    });
-    await staysPut(sys);
-    await sys.stop();
+    {
+      // refused first, in a system of its own
+      const sys = await boot({ scene: reqScene("far-in-beam-5x5") });
+      await sys.ready();
+      expect(sys.now()?.conditions.sonar1).toBe(3.5);
+      const start = await sys.command("start");
+      expect(start).toEqual({
+        status: 409,
+        body: {
+          accepted: false,
+          reason: "the robot is not at the start point: sonar1 sees it 3.5 tiles away, more than 1",
+        },
+      });
+      await staysPut(sys);
+      await sys.stop();
+    }
 
-    sys = await startRequirementSystem({ scene: reqScene("far-in-beam-5x5"), startDistance: 4 });
+    const sys = await boot({ scene: reqScene("far-in-beam-5x5"), startDistance: 4 });
     await sys.ready();
     expect((await sys.command("start")).status).toBe(202);
     await sys.untilPhase("cleaning");

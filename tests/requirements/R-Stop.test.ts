@@ -1,22 +1,18 @@
 import { existsSync } from "node:fs";
 import path from "node:path";
-import { afterEach, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import { ApiClient } from "../helpers/ApiClient.js";
-import { publicScene, startRequirementSystem, type RequirementSystem } from "./support.js";
+import { publicScene, systemPerTest } from "./support.js";
 
 /**
  * R-Stop: stop on STOP from the console. The robot halts where it is and stays there (sim ground truth), no
  * move follows the halt, the lamp goes off, and the map of an unfinished run is not saved (R-Map).
  */
 describe("R-Stop", () => {
-  let sys: RequirementSystem | undefined;
-  afterEach(async () => {
-    await sys?.stop();
-    sys = undefined;
-  });
+  const boot = systemPerTest();
 
   it("halts the robot mid-run on STOP, for good, and saves no map", async () => {
-    sys = await startRequirementSystem({ scene: publicScene("empty-8x8") });
+    const sys = await boot({ scene: publicScene("empty-8x8") });
     await sys.ready();
     expect((await sys.command("start")).status).toBe(202);
     await sys.untilPhase("cleaning");
@@ -42,7 +38,7 @@ describe("R-Stop", () => {
   });
 
   it("ignores a STOP from someone not logged in: the robot cleans on", async () => {
-    sys = await startRequirementSystem({ scene: publicScene("empty-8x8") });
+    const sys = await boot({ scene: publicScene("empty-8x8") });
     await sys.ready();
     expect((await sys.command("start")).status).toBe(202);
     await sys.untilPhase("cleaning");
@@ -55,7 +51,7 @@ describe("R-Stop", () => {
   });
 
   it("answers a STOP when idle and changes nothing", async () => {
-    sys = await startRequirementSystem();
+    const sys = await boot();
     await sys.ready();
     expect(await sys.command("stop")).toEqual({ status: 202, body: { accepted: true } });
     await sys.t.runFor(2000);

@@ -1,5 +1,5 @@
-import { afterEach, describe, expect, it } from "vitest";
-import { fakeDevices, startRequirementSystem, WITHOUT_DEVICES, type RequirementSystem } from "./support.js";
+import { describe, expect, it } from "vitest";
+import { fakeDevices, systemPerTest, WITHOUT_DEVICES, type RequirementSystem } from "./support.js";
 
 /**
  * R-TempOk: start only if the temperature is not above the threshold (MAX_TEMPERATURE, 25 °C by default).
@@ -7,11 +7,7 @@ import { fakeDevices, startRequirementSystem, WITHOUT_DEVICES, type RequirementS
  * PUT /api/devices/thermometer), or one the test plays; a START without a fresh reading is refused too.
  */
 describe("R-TempOk", () => {
-  let sys: RequirementSystem | undefined;
-  afterEach(async () => {
-    await sys?.stop();
-    sys = undefined;
-  });
+  const boot = systemPerTest();
 
   const refused = async (s: RequirementSystem, reason: string | RegExp) => {
     const start = await s.command("start");
@@ -27,7 +23,7 @@ describe("R-TempOk", () => {
   };
 
   it("refuses a START when it is too hot, then cleans the room to done once it is not", async () => {
-    sys = await startRequirementSystem({ temperature: 27 });
+    const sys = await boot({ temperature: 27 });
     await sys.ready();
     expect(sys.now()?.conditions).toMatchObject({
       temperature: 27,
@@ -45,7 +41,7 @@ describe("R-TempOk", () => {
   });
 
   it("starts at exactly the threshold (not above it)", async () => {
-    sys = await startRequirementSystem({ temperature: 25 });
+    const sys = await boot({ temperature: 25 });
     await sys.ready();
     expect((await sys.command("start")).status).toBe(202);
     await sys.untilPhase("cleaning");
@@ -54,20 +50,20 @@ describe("R-TempOk", () => {
   });
 
   it("judges by the configured MAX_TEMPERATURE", async () => {
-    sys = await startRequirementSystem({ temperature: 21.5, maxTemperature: 20 });
+    const sys = await boot({ temperature: 21.5, maxTemperature: 20 });
     await sys.ready();
     await refused(sys, "temperature 21.5 °C is above the 20.0 °C limit");
   });
 
   it("refuses a START when no thermometer has been heard", async () => {
-    sys = await startRequirementSystem({ roles: WITHOUT_DEVICES });
+    const sys = await boot({ roles: WITHOUT_DEVICES });
     await sys.ready({ sensors: false });
     expect(sys.now()?.conditions.temperature).toBeNull();
     await refused(sys, "no reading from the thermometer yet");
   });
 
   it("refuses a START when the thermometer has gone silent (a stale reading)", async () => {
-    sys = await startRequirementSystem({ roles: WITHOUT_DEVICES, sensorTimeoutMs: 5000 });
+    const sys = await boot({ roles: WITHOUT_DEVICES, sensorTimeoutMs: 5000 });
     const devices = await fakeDevices(sys, { temperature: 20 });
     await sys.ready();
     devices.stopThermometer();

@@ -1,5 +1,5 @@
-import { afterEach, describe, expect, it } from "vitest";
-import { fakeDevices, startRequirementSystem, WITHOUT_DEVICES, type RequirementSystem } from "./support.js";
+import { describe, expect, it } from "vitest";
+import { fakeDevices, systemPerTest, WITHOUT_DEVICES, type RequirementSystem } from "./support.js";
 
 /**
  * R-TimeOk: start only if the clock is inside the time window (WINDOW_FROM–WINDOW_TO, 06:00–23:00 by
@@ -7,11 +7,7 @@ import { fakeDevices, startRequirementSystem, WITHOUT_DEVICES, type RequirementS
  * role's virtual one (CLOCK_START, running on virtual time), or one the test plays.
  */
 describe("R-TimeOk", () => {
-  let sys: RequirementSystem | undefined;
-  afterEach(async () => {
-    await sys?.stop();
-    sys = undefined;
-  });
+  const boot = systemPerTest();
 
   const refused = async (s: RequirementSystem, reason: RegExp) => {
     const start = await s.command("start");
@@ -24,7 +20,7 @@ describe("R-TimeOk", () => {
   };
 
   it("refuses a START before the window opens, then cleans the room to done once it is open", async () => {
-    sys = await startRequirementSystem({ clockStart: "05:59" });
+    const sys = await boot({ clockStart: "05:59" });
     await sys.ready();
     expect(sys.now()?.conditions).toMatchObject({ timeOk: false, window: { from: "06:00", to: "23:00" } });
     await refused(sys, /^the time 05:59:0\d is outside the 06:00–23:00 window$/);
@@ -36,12 +32,15 @@ describe("R-TimeOk", () => {
   });
 
   it("follows the configured window, also across midnight", async () => {
-    sys = await startRequirementSystem({ clockStart: "10:00", windowFrom: "22:00", windowTo: "06:00" });
-    await sys.ready();
-    await refused(sys, /^the time 10:00:0\d is outside the 22:00–06:00 window$/);
-    await sys.stop();
+    {
+      // refused first, in a system of its own
+      const sys = await boot({ clockStart: "10:00", windowFrom: "22:00", windowTo: "06:00" });
+      await sys.ready();
+      await refused(sys, /^the time 10:00:0\d is outside the 22:00–06:00 window$/);
+      await sys.stop();
+    }
 
-    sys = await startRequirementSystem({ clockStart: "23:30", windowFrom: "22:00", windowTo: "06:00" });
+    const sys = await boot({ clockStart: "23:30", windowFrom: "22:00", windowTo: "06:00" });
     await sys.ready();
     expect((await sys.command("start")).status).toBe(202);
     await sys.untilPhase("cleaning");
@@ -50,7 +49,7 @@ describe("R-TimeOk", () => {
   });
 
   it("refuses a START when no clock has been heard", async () => {
-    sys = await startRequirementSystem({ roles: WITHOUT_DEVICES });
+    const sys = await boot({ roles: WITHOUT_DEVICES });
     await fakeDevices(sys, { clock: null });
     await sys.ready({ sensors: false });
     await sys.t.runUntil(() => sys?.now()?.conditions.temperature === 21.5);
@@ -59,7 +58,7 @@ describe("R-TimeOk", () => {
   });
 
   it("refuses a START when the clock has gone silent (a stale reading)", async () => {
-    sys = await startRequirementSystem({ roles: WITHOUT_DEVICES, sensorTimeoutMs: 5000 });
+    const sys = await boot({ roles: WITHOUT_DEVICES, sensorTimeoutMs: 5000 });
     const devices = await fakeDevices(sys, { clock: "10:00:00" });
     await sys.ready();
     devices.stopClock();

@@ -1,8 +1,9 @@
+import { existsSync } from "node:fs";
 import { cp, mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { afterAll, expect } from "vitest";
+import { afterAll, afterEach, expect } from "vitest";
 import type { StartReply } from "../../shared/api.js";
 import type { Config } from "../../server/config.js";
 import { countCleaned, reachableTiles, type ReachableTiles } from "../../server/tools/groundTruth.js";
@@ -203,11 +204,56 @@ export async function startRequirementSystem(
   };
 }
 
-/** Every tile of `rows` (0/1 strings) that holds `ch`, as "col,row". */
-export function tilesWith(rows: readonly string[], ch: string): string[] {
+/** Every tile of `rows` (0/1 strings) that holds `ch` (and passes `where`, if given), as "col,row". */
+export function tilesWith(
+  rows: readonly string[],
+  ch: string,
+  where: (col: number, row: number) => boolean = () => true,
+): string[] {
   const out: string[] = [];
-  rows.forEach((row, r) => [...row].forEach((c, col) => c === ch && out.push(`${col},${r}`)));
+  rows.forEach((row, r) =>
+    [...row].forEach((c, col) => c === ch && where(col, r) && out.push(`${col},${r}`)),
+  );
   return out;
+}
+
+/**
+ * `startRequirementSystem` for the tests of one describe block: every system a test boots is stopped
+ * after that test, also when it fails. Call it in the describe's body.
+ */
+export function systemPerTest(): typeof startRequirementSystem {
+  const booted: RequirementSystem[] = [];
+  afterEach(async () => {
+    for (const s of booted.splice(0)) await s.stop();
+  });
+  return async (overrides, options) => {
+    const s = await startRequirementSystem(overrides, options);
+    booted.push(s);
+    return s;
+  };
+}
+
+/** START through the REST API and wait until the cleaner cleans. */
+export async function startCleaning(s: RequirementSystem): Promise<void> {
+  expect((await s.command("start")).status).toBe(202);
+  await s.untilPhase("cleaning");
+}
+
+/**
+ * After a stop: the robot stays where it halted (sim ground truth), no move follows the halt, the lamp is
+ * off, the room is not clean and no map was saved.
+ */
+export async function expectHaltedForGood(s: RequirementSystem): Promise<void> {
+  await s.t.runFor(1000);
+  const pose = s.world().pose();
+  const moves = s.rec.moves.length;
+  await s.t.runFor(5000);
+  expect(s.world().pose()).toEqual(pose);
+  expect(s.rec.moves.length).toBe(moves);
+  expect(s.rec.moves.at(-1)?.move).toBe("h");
+  expect(s.now()?.lamp).toBe("off");
+  expect(s.truth().cleaned).toBeLessThan(s.truth().reachable.count);
+  expect(existsSync(path.join(s.t.mapsDir, `${s.scene.name}.json`))).toBe(false);
 }
 
 /** The roles of the system without the devices role: the test plays thermometer and clock itself. */
