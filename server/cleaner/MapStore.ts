@@ -1,10 +1,10 @@
-import { randomBytes } from "node:crypto";
 import { promises as fs } from "node:fs";
 import path from "node:path";
 import { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
 import { rejectedInput } from "../../shared/rejectedInput.js";
 import { describeZodError } from "../../shared/validation.js";
+import { removeStrayTemps, writeFileAtomic } from "../atomicWrite.js";
 
 /** maps/{room}.json (ARCHITECTURE §5): obstacles only, `x`, everything else `0`. */
 export const SavedMapSchema = z
@@ -46,7 +46,7 @@ export class MapStore {
 
   async load(room: string, cols: number, rows: number): Promise<SavedMap | null> {
     const file = this.fileOf(room);
-    await this.removeStrayTemps(room);
+    await this.removeStrayTemps(file);
     let text: string;
     try {
       text = await fs.readFile(file, "utf8");
@@ -71,43 +71,14 @@ export class MapStore {
     if (!parsed.success)
       throw new Error(`refusing to save an invalid map: ${describeZodError(parsed.error)}`);
     const file = this.fileOf(map.room);
-    await fs.mkdir(this.dir, { recursive: true });
-    await this.removeStrayTemps(map.room);
-    const tmp = path.join(this.dir, `.${map.room}.json.${process.pid}.${randomBytes(4).toString("hex")}.tmp`);
-    const handle = await fs.open(tmp, "wx", 0o644);
-    try {
-      await handle.writeFile(`${JSON.stringify(map, null, 2)}\n`, "utf8");
-      await handle.sync();
-    } finally {
-      await handle.close();
-    }
-    try {
-      await fs.rename(tmp, file);
-    } catch (err) {
-      await fs.rm(tmp, { force: true });
-      throw err;
-    }
-    await syncDir(this.dir);
+    await this.removeStrayTemps(file);
+    await writeFileAtomic(file, `${JSON.stringify(map, null, 2)}\n`);
     this.logger.info({ room: map.room, file }, "map saved");
   }
 
-  /** Temp files of `room` whose writer is dead (killed mid-save): nobody will rename them any more. */
-  private async removeStrayTemps(room: string): Promise<void> {
-    let names: string[];
-    try {
-      names = await fs.readdir(this.dir);
-    } catch {
-      return; // no folder yet: nothing stray
-    }
-    const prefix = `.${room}.json.`;
-    for (const name of names) {
-      if (!name.startsWith(prefix) || !name.endsWith(".tmp")) continue;
-      // `.{room}.json.{pid}.{hex}.tmp`; the older `.{room}.json.{hex}.tmp` names no writer: stray
-      const pid = /^(\d+)\.[0-9a-f]+\.tmp$/.exec(name.slice(prefix.length))?.[1];
-      if (pid !== undefined && isAlive(Number(pid))) continue;
-      await fs.rm(path.join(this.dir, name), { force: true });
+  private async removeStrayTemps(file: string): Promise<void> {
+    for (const name of await removeStrayTemps(file))
       this.logger.info({ file: name }, "removed a temp file left by an interrupted map save");
-    }
   }
 
   private check(text: string, room: string, cols: number, rows: number): SavedMap | string {
@@ -123,33 +94,5 @@ export class MapStore {
     if (m.room !== room || m.cols !== cols || m.rows !== rows)
       return `it is for ${m.room} ${m.cols}×${m.rows}, not ${room} ${cols}×${rows}`;
     return m;
-  }
-}
-
-/** fsync a folder, so a rename in it is on disk; a platform that cannot open folders (Windows) skips it. */
-async function syncDir(dir: string): Promise<void> {
-  let handle: fs.FileHandle;
-  try {
-    handle = await fs.open(dir, "r");
-  } catch {
-    return;
-  }
-  try {
-    await handle.sync();
-  } catch (err) {
-    const code = (err as NodeJS.ErrnoException).code;
-    if (code !== "EINVAL" && code !== "EISDIR" && code !== "EPERM") throw err;
-  } finally {
-    await handle.close();
-  }
-}
-
-function isAlive(pid: number): boolean {
-  if (pid === process.pid) return true;
-  try {
-    process.kill(pid, 0); // signal 0: only asks whether the process exists
-    return true;
-  } catch (err) {
-    return (err as NodeJS.ErrnoException).code === "EPERM"; // exists, someone else's
   }
 }
