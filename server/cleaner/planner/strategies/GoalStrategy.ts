@@ -67,9 +67,10 @@ export interface GoalStrategy {
   readonly costs: MoveCosts;
   readonly rechecks: RecheckPolicy;
   /**
-   * After a bump: "always" backs up even when the robot never left its tile (a backward for the time the
-   * forward move ran, 0 ms: the sim answers it at once without moving), as the 2018 cleaner did; "moved"
-   * backs up only when the robot left its tile (session/onRobotEvent.ts).
+   * After a bump: "always" backs up at once, for the time the forward move ran, 0 ms when the robot never
+   * left its tile (the sim answers a 0 ms move at once, without moving), as the 2018 cleaner did; "moved"
+   * backs up only when the robot left its tile, and only before a move other than the same move resumed
+   * (session/onCollision.ts, driveOn.ts).
    */
   readonly realign: "always" | "moved";
   next(input: StrategyInput): StrategyOutcome;

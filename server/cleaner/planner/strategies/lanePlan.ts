@@ -16,7 +16,7 @@ export interface LanePlan {
   readonly cost: number;
 }
 
-/** A stretch of one lane, swept in one go: along positions `from` to `to` (either order) of lane `lane`. */
+/** A stretch of one lane, swept in one go, either way: along positions `lo` to `hi` of lane `lane`. */
 interface Segment {
   lane: number;
   lo: number;
