@@ -117,6 +117,8 @@ export async function startCleaner(ctx: PartsContext, plan: RobotPlan): Promise<
       sensorTimeoutMs: config.sensorTimeoutMs,
       strategy: config.strategy,
       useMap: config.useMap,
+      // a physical robot has a front bumper only: it never backs onto a tile nobody has seen
+      reverseIntoUnknown: config.robot === "virtual",
     },
     bus,
     clock,

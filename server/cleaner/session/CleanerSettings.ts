@@ -27,6 +27,12 @@ export interface CleanerSettings {
   maxRechecks?: number;
   /** default strategy: back-off before a moving object's tile is re-checked, doubled each time (default 1000 ms) */
   recheckBackoffMs?: number;
+  /**
+   * default strategy: may the robot back onto a tile nobody has seen yet (default true)? The virtual robot
+   * reports a collision whichever way it moves; a physical robot with only a front bumper must not
+   * (docs/physical-robot.md), so it backs up only over tiles it has already cleaned.
+   */
+  reverseIntoUnknown?: boolean;
 }
 
 export const DEFAULT_CLEANER_SETTINGS: CleanerSettings = {

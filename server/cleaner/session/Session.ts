@@ -108,6 +108,7 @@ function strategyFor(settings: CleanerSettings): GoalStrategy {
   return defaultStrategy({
     ...(settings.maxRechecks !== undefined ? { maxRechecks: settings.maxRechecks } : {}),
     ...(settings.recheckBackoffMs !== undefined ? { recheckBackoffMs: settings.recheckBackoffMs } : {}),
+    ...(settings.reverseIntoUnknown !== undefined ? { reverseIntoUnknown: settings.reverseIntoUnknown } : {}),
   });
 }
 

@@ -23,6 +23,8 @@ export interface DefaultStrategyOptions {
    * moves (a way back along a lane needs no turning round)
    */
   costs?: MoveCosts;
+  /** backward moves onto uncleaned tiles (default true); false keeps reversing to cleaned tiles */
+  reverseIntoUnknown?: boolean;
   /** failed rechecks a tile may have before it is x for good (default 3) */
   maxRechecks?: number;
   /** wait before a bumped tile is re-checked, doubled at each failed recheck (default 1000 ms) */
@@ -83,7 +85,12 @@ function hasKnownZero(map: TileMap, known: Uint8Array): boolean {
  *    suspects are left and one is ahead (wait for it where the robot stands: a move saved).
  */
 export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrategy {
-  const costs = options.costs ?? { ...DEFAULT_COSTS, suspect: 2, backward: 1, backwardUnknown: 1 };
+  const costs = options.costs ?? {
+    ...DEFAULT_COSTS,
+    suspect: 2,
+    backward: 1,
+    ...(options.reverseIntoUnknown === false ? {} : { backwardUnknown: 1 }),
+  };
   const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000, {
     fixedAfterMs: options.fixedAfterMs ?? 20_000,
   });

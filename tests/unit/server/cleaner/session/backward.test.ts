@@ -33,6 +33,22 @@ describe("backward moves", () => {
     expect(back.session.phase).toBe("returning");
   });
 
+  it("never back onto an uncleaned tile with reverseIntoUnknown false (a robot with a front bumper only)", () => {
+    const frontOnly = { ...facingAway(), ...cleaning({ reverseIntoUnknown: false }) };
+    const session = { ...facingAway(), strategy: frontOnly.strategy, settings: frontOnly.settings };
+    const turned = step(session, ev.done(0, 400));
+    expect(turned.session.pose).toEqual({ col: 1, row: 0, facing: "e" });
+    // the uncleaned (0,0) is behind: turn round to it instead of reversing into what nobody has seen
+    expect(movesOf(turned.effects)).toEqual([{ move: expect.stringMatching(/^[ad]$/), ms: 300, seq: 1 }]);
+  });
+
+  it("keep backing over cleaned tiles with reverseIntoUnknown false", () => {
+    const world = ["......", "..x...", "......", "....x.", "......"];
+    const r = runScripted({ room: roomOf(6, 5), world, settings: { reverseIntoUnknown: false } });
+    expect(r.session.phase).toBe("done");
+    expect(r.session.pose).toEqual(r.truth);
+  });
+
   it("mark the tile behind when going backward hits something, and move forward onto the tile again", () => {
     const turned = step(facingAway(), ev.done(0, 400)).session;
     const hit = step(turned, ev.hit(1, 520, 120, "cat"));
