@@ -74,7 +74,14 @@ export const RobotEventSchema = z.discriminatedUnion("type", [
       elapsedMs: z.number().min(0).optional(),
     })
     .strict(),
-  z.object({ type: z.literal("moveDone"), seq: z.number().int().min(0) }).strict(),
+  z
+    .object({
+      type: z.literal("moveDone"),
+      seq: z.number().int().min(0),
+      /** the move was cut short (a halt, a newer move): how long it ran, so the cleaner knows where it stopped */
+      elapsedMs: z.number().min(0).optional(),
+    })
+    .strict(),
   /** the adapter's link to the robot came up (true) or went down (false) */
   z.object({ type: z.literal("connection"), connected: z.boolean() }).strict(),
 ]);

@@ -183,7 +183,14 @@ export class VirtualRobotAdapter implements RobotAdapter {
           ...(event.arg.elapsedMs !== undefined ? { elapsedMs: event.arg.elapsedMs } : {}),
         });
       case "move-done":
-        if (event.arg.id !== undefined) this.emit({ type: "moveDone", seq: event.arg.id });
+        if (event.arg.id !== undefined)
+          this.emit({
+            type: "moveDone",
+            seq: event.arg.id,
+            ...(event.arg.interrupted && event.arg.elapsedMs !== undefined
+              ? { elapsedMs: event.arg.elapsedMs }
+              : {}),
+          });
         return;
       case "error":
         this.opts.logger.warn({ reason: event.arg.reason }, "the sim refused a command");

@@ -2,7 +2,7 @@ import { existsSync } from "node:fs";
 import path from "node:path";
 import { describe, expect, it } from "vitest";
 import { ApiClient } from "../helpers/ApiClient.js";
-import { publicScene, systemPerTest } from "./support.js";
+import { publicScene, reqScene, systemPerTest } from "./support.js";
 
 /**
  * R-Stop: stop on STOP from the console. The robot halts where it is and stays there (sim ground truth), no
@@ -35,6 +35,28 @@ describe("R-Stop", () => {
     expect(sys.now()).toMatchObject({ phase: "stopped", reason: "user", lamp: "off" });
     expect(sys.truth().cleaned).toBeLessThan(64);
     expect(existsSync(path.join(sys.t.mapsDir, "empty-8x8.json"))).toBe(false);
+  });
+
+  it("starts again from where a STOP left the robot part-way between two tiles", async () => {
+    // a corridor, its first row in sonar1's beam: START is accepted wherever the robot stopped (START_DISTANCE 10)
+    const sys = await boot({ scene: reqScene("corridor-10x2"), startDistance: 10 });
+    await sys.ready();
+    for (const runMs of [1130, 1020, 1310]) {
+      expect((await sys.command("start")).status).toBe(202);
+      await sys.untilPhase("cleaning");
+      await sys.t.runFor(runMs);
+      expect((await sys.command("stop")).status).toBe(202);
+      await sys.untilPhase("stopped");
+      await sys.t.runFor(1000);
+      // the halt caught the robot between two tile centres (the case dead reckoning must follow)
+      const { x } = sys.world().pose();
+      expect(Math.abs(x - Math.floor(x) - 0.5), `x ${x}`).toBeGreaterThan(0.05);
+    }
+    const end = await sys.runToEnd();
+    expect(end.phase, end.message ?? "").toBe("done");
+    expect(sys.rec.collisions, "bumps: the cleaner lost track of where the robot is").toEqual([]);
+    expect(sys.world().pose()).toMatchObject({ x: 9.5, y: 1.5, col: 9, row: 1 });
+    expect(end.pose).toMatchObject({ col: 9, row: 1 });
   });
 
   it("ignores a STOP from someone not logged in: the robot cleans on", async () => {

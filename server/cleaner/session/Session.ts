@@ -67,6 +67,11 @@ export interface Session {
    * move for the rest of its time, or backs up this far before any other move.
    */
   readonly partway: number;
+  /**
+   * the move a stop cut short, until its answer says where it left the robot (settleHalted), and how far
+   * into the tile ahead the robot stood when it began (ms; < 0: into the tile behind)
+   */
+  readonly halted: { readonly move: InFlight; readonly fromMs: number } | null;
   /** the strategy waits for a recheck back-off until then */
   readonly waitUntil: number | null;
   /** when the robot reached the end tile, waiting for sonar2 (R-End) */
@@ -133,6 +138,7 @@ export function createSession(room: RoomInfo, settings: CleanerSettings): Sessio
     nextSeq: 0,
     backing: null,
     partway: 0,
+    halted: null,
     waitUntil: null,
     arrivedAt: null,
     readings: { temperature: null, clock: null, sonar1: null, sonar2: null },

@@ -3,6 +3,7 @@ import { FACING_DELTA, turnLeft, turnRight } from "../../../shared/tiles.js";
 import { driveOn } from "./driveOn.js";
 import { blockedBacking, bumped } from "./onCollision.js";
 import { isRunning, type InFlight, type Session, type Transition } from "./Session.js";
+import { settleHalted } from "./settleHalted.js";
 import { stopRun } from "./stopRun.js";
 
 function unchanged(session: Session): Transition {
@@ -45,6 +46,7 @@ export function onRobotEvent(session: Session, event: RobotEvent, now: number): 
       ? stopRun(next, "robot-lost", "the robot disconnected", now)
       : unchanged(next);
   }
+  if (session.halted && event.seq === session.halted.move.seq) return settleHalted(session, event, now);
   const move = session.inFlight;
   if (!move || event.seq !== move.seq) return unchanged(session);
   if (event.type === "moveDone") return moveDone(session, move, now);

@@ -14,6 +14,10 @@ export function stopRun(
   after: Effect[] = [],
 ): Transition {
   const seq = session.nextSeq;
+  const { inFlight, backing, partway } = session;
+  // where the robot stood when the move the halt cuts short began: part-way into the tile ahead, or
+  // backing up (a backward backing starts that far into the tile ahead, a forward one that far behind)
+  const fromMs = backing ? (backing.move === "s" ? backing.remainingMs : -backing.remainingMs) : partway;
   return {
     session: {
       ...session,
@@ -23,7 +27,9 @@ export function stopRun(
       endedAt: now,
       plan: [],
       inFlight: null,
+      halted: inFlight ? { move: inFlight, fromMs } : null,
       backing: null,
+      partway: 0,
       waitUntil: null,
       arrivedAt: null,
       nextSeq: seq + 1,

@@ -34,12 +34,15 @@ describe("backward moves", () => {
   });
 
   it("never back onto an uncleaned tile with reverseIntoUnknown false (a robot with a front bumper only)", () => {
-    const frontOnly = { ...facingAway(), ...cleaning({ reverseIntoUnknown: false }) };
+    const frontOnly = cleaning({ reverseIntoUnknown: false });
     const session = { ...facingAway(), strategy: frontOnly.strategy, settings: frontOnly.settings };
     const turned = step(session, ev.done(0, 400));
     expect(turned.session.pose).toEqual({ col: 1, row: 0, facing: "e" });
     // the uncleaned (0,0) is behind: turn round to it instead of reversing into what nobody has seen
-    expect(movesOf(turned.effects)).toEqual([{ move: expect.stringMatching(/^[ad]$/), ms: 300, seq: 1 }]);
+    const moves = movesOf(turned.effects);
+    expect(moves).toHaveLength(1);
+    expect(["a", "d"]).toContain(moves[0]?.move);
+    expect(moves[0]).toMatchObject({ ms: 300, seq: 1 });
   });
 
   it("keep backing over cleaned tiles with reverseIntoUnknown false", () => {

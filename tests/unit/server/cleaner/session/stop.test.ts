@@ -53,8 +53,12 @@ describe("a running session stops", () => {
     expect(replies).toEqual(reason === "user" ? [{ type: "reply", reply: { id: "c2", ok: true } }] : []);
     expect(s.endedAt).toBe(events.at(-1)!.now);
     expect(s.inFlight).toBeNull();
-    // the robot's late answer to the old move changes nothing
-    expect(step(s, ev.done(0, 9000))).toEqual({ session: s, effects: [] });
+    // the answer to the move the stop cut short only says where the robot stopped (here: the move had
+    // ended, a tile on); it sends nothing, and a second answer changes nothing
+    const settled = step(s, ev.done(0, 9000));
+    expect(settled.effects).toEqual([]);
+    expect(settled.session).toEqual({ ...s, halted: null, pose: { col: 0, row: 1, facing: "s" } });
+    expect(step(settled.session, ev.done(0, 9100))).toEqual({ session: settled.session, effects: [] });
   });
 
   it("keeps running while the readings stay fresh and inside the limits", () => {
