@@ -156,6 +156,34 @@ const ready = (s: RobotState | undefined) =>
   s.conditions.temperature !== null &&
   s.conditions.clock !== null;
 
+/**
+ * A Mosquitto, a temp folder and the processes of the tests of one describe block: started before them,
+ * everything killed and removed after them, also when a test fails.
+ */
+function siteForTheseTests(label: string) {
+  let root = "";
+  let mosquitto: RunningMosquitto | undefined;
+  const processes: RoleProcess[] = [];
+  const watch = new BrokerWatch();
+  beforeAll(async () => {
+    root = await mkdtemp(path.join(os.tmpdir(), `ddr-${label}-`));
+    mosquitto = await startMosquitto({ users: [SITE] });
+    await watch.start(mosquitto);
+  }, 60_000);
+  afterAll(async () => {
+    await watch.stop();
+    for (const p of processes.reverse()) await p.kill();
+    await mosquitto?.stop();
+    if (root) await rm(root, { recursive: true, force: true });
+  }, 60_000);
+  return {
+    get: () => {
+      if (!mosquitto) throw new Error("no mosquitto");
+      return { mosquitto, root, processes, watch };
+    },
+  };
+}
+
 describe("roles split across processes on Mosquitto", () => {
   beforeAll(() => {
     // Fails, never skips, without the broker: .ci/run installs it.
@@ -163,27 +191,12 @@ describe("roles split across processes on Mosquitto", () => {
   });
 
   describe("console+devices, cleaner, robot+sim: three processes", () => {
-    let root = "";
-    let mosquitto: RunningMosquitto | undefined;
-    const processes: RoleProcess[] = [];
-    const watch = new BrokerWatch();
-
-    beforeAll(async () => {
-      root = await mkdtemp(path.join(os.tmpdir(), "ddr-distributed-"));
-      mosquitto = await startMosquitto({ users: [SITE] });
-      await watch.start(mosquitto);
-    }, 60_000);
-    afterAll(async () => {
-      await watch.stop();
-      for (const p of processes.reverse()) await p.kill();
-      await mosquitto?.stop();
-      if (root) await rm(root, { recursive: true, force: true });
-    }, 60_000);
+    const site = siteForTheseTests("distributed");
 
     it(
       "cleans a room to done with the map saved, and shows the cleaner offline when its process dies",
       async () => {
-        if (!mosquitto) throw new Error("no mosquitto");
+        const { mosquitto, root, processes, watch } = site.get();
         const { api, mapsDir } = await startDeployment(mosquitto, root, ["ddr"], processes);
         const wait = (check: () => boolean, what: string, ms = 60_000) =>
           watch.until(check, what, ms, processes);
@@ -248,28 +261,13 @@ describe("roles split across processes on Mosquitto", () => {
   });
 
   describe("a fleet of three robots across the same three processes", () => {
-    let root = "";
-    let mosquitto: RunningMosquitto | undefined;
-    const processes: RoleProcess[] = [];
-    const watch = new BrokerWatch();
+    const site = siteForTheseTests("fleet");
     const fleet: Robot[] = ["ddr", "ddr2", "ddr3"];
-
-    beforeAll(async () => {
-      root = await mkdtemp(path.join(os.tmpdir(), "ddr-fleet-"));
-      mosquitto = await startMosquitto({ users: [SITE] });
-      await watch.start(mosquitto);
-    }, 60_000);
-    afterAll(async () => {
-      await watch.stop();
-      for (const p of processes.reverse()) await p.kill();
-      await mosquitto?.stop();
-      if (root) await rm(root, { recursive: true, force: true });
-    }, 60_000);
 
     it(
       "cleans three rooms at once to done and saves three maps",
       async () => {
-        if (!mosquitto) throw new Error("no mosquitto");
+        const { mosquitto, root, processes, watch } = site.get();
         const { api, mapsDir } = await startDeployment(mosquitto, root, fleet, processes);
         const wait = (check: () => boolean, what: string, ms = 60_000) =>
           watch.until(check, what, ms, processes);
