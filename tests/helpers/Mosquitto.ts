@@ -29,6 +29,10 @@ export interface MosquittoOptions {
   users?: Array<{ username: string; password: string }>;
   /** PEM files: the listener speaks TLS only (mqtts://) with this server certificate */
   tls?: { cafile: string; certfile: string; keyfile: string };
+  /** listen on this port (to come back where a killed one was); default a free one */
+  port?: number;
+  /** send each message at once (set_tcp_nodelay): no Nagle delay between its copies to the subscribers */
+  noDelay?: boolean;
 }
 
 export interface RunningMosquitto {
@@ -39,6 +43,8 @@ export interface RunningMosquitto {
   /** what it printed, for failure messages */
   output(): string;
   stop(): Promise<void>;
+  /** SIGKILL, as a crash: no goodbye to the clients, nothing kept; resolves once it has exited */
+  kill(): Promise<void>;
 }
 
 /**
@@ -72,7 +78,7 @@ export async function startMosquitto(opts: MosquittoOptions = {}): Promise<Runni
     tlsLines.push(`${key} ${copy}`);
   }
   for (let attempt = 1; ; attempt++) {
-    const port = await freePort();
+    const port = opts.port ?? (await freePort());
     const conf = path.join(dir, "mosquitto.conf");
     await writeFile(
       conf,
@@ -82,6 +88,7 @@ export async function startMosquitto(opts: MosquittoOptions = {}): Promise<Runni
         ...(authenticated ? [`password_file ${passwordFile}`] : []),
         ...tlsLines,
         "persistence false",
+        ...(opts.noDelay ? ["set_tcp_nodelay true"] : []),
         "log_dest stderr",
         "",
       ].join("\n"),
@@ -118,7 +125,7 @@ export async function startMosquitto(opts: MosquittoOptions = {}): Promise<Runni
     });
     if (outcome === "up")
       return running(child, port, authenticated, () => output, dir, opts.tls !== undefined);
-    if (outcome === "in-use" && attempt < 5) continue;
+    if (outcome === "in-use" && attempt < 5 && opts.port === undefined) continue;
     await rm(dir, { recursive: true, force: true });
     throw new Error(`mosquitto did not start on port ${port}:\n${output}`);
   }
@@ -139,6 +146,14 @@ function running(
     output,
     stop: async () => {
       await stopProcess(child);
+      await rm(dir, { recursive: true, force: true });
+    },
+    kill: async () => {
+      if (child.exitCode === null && child.signalCode === null) {
+        const gone = new Promise((resolve) => child.once("exit", resolve));
+        child.kill("SIGKILL");
+        await gone;
+      }
       await rm(dir, { recursive: true, force: true });
     },
   };

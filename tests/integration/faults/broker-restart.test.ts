@@ -16,16 +16,7 @@ import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import { TEST_PASSWORD } from "../../helpers/testSystem.js";
-import { FaultRecorder } from "./faultSupport.js";
-
-/** Wait (real time, polling) for something that happens over real sockets on their own timers. */
-async function eventually(check: () => boolean, what: string, timeoutMs = 20_000): Promise<void> {
-  const deadline = performance.now() + timeoutMs;
-  while (!check()) {
-    if (performance.now() > deadline) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((resolve) => setTimeout(resolve, 10));
-  }
-}
+import { eventually, FaultRecorder } from "./faultSupport.js";
 
 /**
  * Issue 7, fault "the broker restarts": the whole system (console, cleaner, robot, sim, devices) runs on an

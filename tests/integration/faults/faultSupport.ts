@@ -1,4 +1,6 @@
+import mqtt, { type MqttClient } from "mqtt";
 import type { MqttBus } from "../../../server/mqtt/MqttBus.js";
+import type { Traffic } from "../../../server/mqtt/Traffic.js";
 import {
   CtrlSchema,
   HueMockLightsSchema,
@@ -70,5 +72,82 @@ export class FaultRecorder {
 
   connections(): boolean[] {
     return this.events.flatMap((e) => (e.type === "connection" ? [e.connected] : []));
+  }
+}
+
+/** Wait (real time, polling) for something that happens over real sockets on their own timers. */
+export async function eventually(
+  check: () => boolean,
+  /** what is awaited, for the error; a function to say how far it got */
+  what: string | (() => string),
+  timeoutMs = 20_000,
+): Promise<void> {
+  const deadline = performance.now() + timeoutMs;
+  while (!check()) {
+    if (performance.now() > deadline)
+      throw new Error(`timed out waiting for ${typeof what === "string" ? what : what()}`);
+    await new Promise((resolve) => setTimeout(resolve, 10));
+  }
+}
+
+/**
+ * how long after the witness has a message it counts as delivered everywhere (real time): generous, so a
+ * busy machine delivering late never lets virtual time run ahead of a message (a false sensor timeout)
+ */
+const WITNESS_GRACE_MS = 50;
+
+/**
+ * Everything an external broker routes, heard by one client of the test's own subscribed to `#`. A broker
+ * that counts nothing for the process (Mosquitto, unlike MqttBroker) has routed a publish once the witness
+ * has it. The witness retries every 10 ms where the components retry every second (MqttBus), so after a
+ * broker restart it has subscribed again before any component is back to publish.
+ */
+export class BrokerWitness {
+  /** messages received since it first connected */
+  heard = 0;
+  /** subscribed to `#` on the current connection */
+  subscribed = false;
+
+  private constructor(private readonly client: MqttClient) {}
+
+  static async connect(url: string, auth: { username?: string; password?: string }): Promise<BrokerWitness> {
+    const client = mqtt.connect(url, {
+      ...auth,
+      clientId: `ddr-test-witness-${process.pid}`,
+      protocolVersion: 4,
+      reconnectPeriod: 10,
+      resubscribe: false, // subscribed in "connect" below, at once
+    });
+    const witness = new BrokerWitness(client);
+    // Mosquitto writes its copies to the other subscribers in the same turn of its loop as the witness's:
+    // counted a moment later (real time), for a busy machine to read those sockets too. Nothing counts the
+    // system's own deliveries, so this is the one approximation of the count.
+    client.on("message", () => setTimeout(() => witness.heard++, WITNESS_GRACE_MS));
+    client.on("close", () => (witness.subscribed = false));
+    client.on("error", () => undefined); // refused while the broker is down: it retries
+    client.on("connect", () => {
+      client.subscribe("#", { qos: 1 }, (err) => (witness.subscribed = !err));
+    });
+    await eventually(() => witness.subscribed, `the witness subscribed on ${url}`);
+    return witness;
+  }
+
+  /**
+   * What VirtualTimeDriver reads for a system on an external broker: the system's own count (sim link,
+   * queues) with its MQTT part made whole by the witness. A publish sent again because its PUBACK was lost
+   * in a broker crash is heard twice, hence the floor at 0.
+   */
+  traffic(counts: Traffic): Pick<Traffic, "inFlight" | "total"> {
+    return {
+      inFlight: () => {
+        const mqttPart = counts.published - counts.routed + (counts.delivered - counts.received);
+        return counts.inFlight() - mqttPart + Math.max(0, counts.published - this.heard);
+      },
+      total: () => counts.total() + this.heard,
+    };
+  }
+
+  async stop(): Promise<void> {
+    await this.client.endAsync(true);
   }
 }
