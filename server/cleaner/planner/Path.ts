@@ -1,5 +1,5 @@
 import type { MoveKind } from "../../../shared/messages.js";
-import type { Cell, Pose } from "../../../shared/tiles.js";
+import { FACING_DELTA, turnLeft, turnRight, type Cell, type Pose } from "../../../shared/tiles.js";
 
 /** The moves a plan is made of: one tile forward or backward, turn 90° left, turn 90° right. */
 export type DriveMove = Extract<MoveKind, "w" | "s" | "a" | "d">;
@@ -26,6 +26,23 @@ export interface Path {
   moves: DriveMove[];
   poses: Pose[];
   cost: number;
+}
+
+/** The pose after each of `moves`, driven from `from` (a search's path, reconstructed move by move). */
+export function posesAlong(from: Pose, moves: readonly DriveMove[]): Pose[] {
+  const poses: Pose[] = [];
+  let pose = from;
+  for (const m of moves) {
+    if (m === "a" || m === "d")
+      pose = { ...pose, facing: m === "a" ? turnLeft(pose.facing) : turnRight(pose.facing) };
+    else {
+      const sign = m === "w" ? 1 : -1;
+      const { dc, dr } = FACING_DELTA[pose.facing];
+      pose = { ...pose, col: pose.col + sign * dc, row: pose.row + sign * dr };
+    }
+    poses.push({ col: pose.col, row: pose.row, facing: pose.facing });
+  }
+  return poses;
 }
 
 /** The tiles a path enters, in order (the pose's tile after each forward or backward move). */

@@ -1,7 +1,7 @@
 import { FACINGS, type Facing, type Pose } from "../../../shared/tiles.js";
 import { BinaryHeap } from "./BinaryHeap.js";
 import { BucketQueue } from "./BucketQueue.js";
-import type { DriveMove, MoveCosts, Path } from "./Path.js";
+import { posesAlong, type DriveMove, type MoveCosts, type Path } from "./Path.js";
 import { isWalkableCode, type TileMap } from "./TileMap.js";
 
 /** Facing index i is FACINGS[i] (n e s w): turning right is +1, left is +3 (mod 4). */
@@ -142,19 +142,7 @@ export class StateSearch {
     for (let s = state; (this.parent[s] as number) >= 0; s = this.parent[s] as number)
       moves.push(VIA_MOVE[this.via[s] as number] as DriveMove);
     moves.reverse();
-    const poses: Pose[] = [];
-    let col = from.col;
-    let row = from.row;
-    let f = facingIndex(from.facing);
-    for (const m of moves) {
-      if (m === "w" || m === "s") {
-        const sign = m === "w" ? 1 : -1;
-        col += sign * (DC[f] as number);
-        row += sign * (DR[f] as number);
-      } else f = (f + (m === "a" ? 3 : 1)) & 3;
-      poses.push({ col, row, facing: FACINGS[f] as Facing });
-    }
-    return { moves, poses, cost: this.g[state] as number };
+    return { moves, poses: posesAlong(from, moves), cost: this.g[state] as number };
   }
 
   /**

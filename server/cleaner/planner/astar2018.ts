@@ -1,6 +1,6 @@
-import { FACINGS, type Cell, type Facing, type Pose } from "../../../shared/tiles.js";
+import type { Cell, Pose } from "../../../shared/tiles.js";
 import { BinaryHeap } from "./BinaryHeap.js";
-import type { DriveMove, Path } from "./Path.js";
+import { posesAlong, type DriveMove, type Path } from "./Path.js";
 import { facingIndex } from "./StateSearch.js";
 import { isWalkableCode, type TileMap } from "./TileMap.js";
 
@@ -137,16 +137,5 @@ function pathTo(goalState: number, from: Pose): Path {
   for (let st = goalState; (s.parent[st] as number) >= 0; st = s.parent[st] as number)
     moves.push(MOVE_OF[s.via[st] as number] as DriveMove);
   moves.reverse();
-  const poses: Pose[] = [];
-  let col = from.col;
-  let row = from.row;
-  let f = facingIndex(from.facing);
-  for (const m of moves) {
-    if (m === "w") {
-      col += DC[f] as number;
-      row += DR[f] as number;
-    } else f = (f + (m === "a" ? 3 : 1)) & 3;
-    poses.push({ col, row, facing: FACINGS[f] as Facing });
-  }
-  return { moves, poses, cost: moves.length };
+  return { moves, poses: posesAlong(from, moves), cost: moves.length };
 }
