@@ -17,7 +17,7 @@ import {
   type RunningMosquitto,
 } from "../../helpers/Mosquitto.js";
 import { TEST_PASSWORD } from "../../helpers/testSystem.js";
-import { BrokerWitness, eventually, FaultRecorder } from "./faultSupport.js";
+import { BrokerWitness, eventually, FaultRecorder, faultSystemConfig } from "./faultSupport.js";
 
 const COMPONENTS = [
   "ddr/ddr/presence/blinker",
@@ -59,24 +59,15 @@ describe("fault: Mosquitto restarts", () => {
     witness = await BrokerWitness.connect(url, auth);
     const clock = new VirtualClock(0);
     system = await startSystem(
-      {
+      faultSystemConfig(root, {
         roles: ["console", "cleaner", "robot", "sim", "devices"],
         mqttUrl: url,
         ...(mosquitto.authenticated
           ? { mqttUsername: account.username, mqttPassword: account.password }
           : {}),
-        port: 0,
-        host: "127.0.0.1",
-        simPort: 0,
-        hueMockPort: 0,
-        dataDir: path.join(root, "data"),
-        mapsDir: path.join(root, "maps"),
-        adminPassword: TEST_PASSWORD,
-        clockStart: "10:00",
-        logLevel: "silent",
         scene: "tests/requirements/scenes/room-4x4.json",
         blinkMs: 2000,
-      },
+      }),
       { clock, simTickMs: 250 },
     );
     const sys = system;

@@ -16,7 +16,7 @@ import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import { TEST_PASSWORD } from "../../helpers/testSystem.js";
-import { eventually, FaultRecorder } from "./faultSupport.js";
+import { eventually, FaultRecorder, faultSystemConfig } from "./faultSupport.js";
 
 /**
  * Issue 7, fault "the broker restarts": the whole system (console, cleaner, robot, sim, devices) runs on an
@@ -53,23 +53,14 @@ describe("fault: the MQTT broker restarts", () => {
     const port = await broker.start();
     const clock = new VirtualClock(0);
     system = await startSystem(
-      {
+      faultSystemConfig(root, {
         roles: ["console", "cleaner", "robot", "sim", "devices"],
         mqttUrl: `mqtt://127.0.0.1:${port}`,
         mqttUsername: account.username,
         mqttPassword: account.password,
-        port: 0,
-        host: "127.0.0.1",
-        simPort: 0,
-        hueMockPort: 0,
-        dataDir: path.join(root, "data"),
-        mapsDir: path.join(root, "maps"),
-        adminPassword: TEST_PASSWORD,
-        clockStart: "10:00",
-        logLevel: "silent",
         scene: "tests/requirements/scenes/room-4x4.json",
         blinkMs: 2000,
-      },
+      }),
       { clock, simTickMs: 250 },
     );
     const sys = system;

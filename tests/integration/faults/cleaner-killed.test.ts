@@ -12,7 +12,7 @@ import type { SimEvent } from "../../../sim/simTypes.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import { RecordingLogger } from "../../helpers/RecordingLogger.js";
 import { startTestSystem, TEST_PASSWORD } from "../../helpers/testSystem.js";
-import { FaultRecorder } from "./faultSupport.js";
+import { FaultRecorder, faultSystemConfig } from "./faultSupport.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const SCENE = "sim/scenes/empty-8x8.json";
@@ -57,24 +57,17 @@ describe("fault: the cleaner process is killed mid-run", () => {
     root = await mkdtemp(path.join(os.tmpdir(), "ddr-cleaner-killed-"));
     const account = { username: "ddr-fault-cleaner", password: randomBytes(18).toString("base64url") };
     const cleanerData = path.join(root, "cleaner-data");
-    system = await startSystem({
-      roles: ["broker", "console", "devices", "robot", "sim"],
-      mqttUsername: account.username,
-      mqttPassword: account.password,
-      port: 0,
-      host: "127.0.0.1",
-      mqttPort: 0,
-      simPort: 0,
-      hueMockPort: 0,
-      dataDir: path.join(root, "data"),
-      mapsDir: path.join(root, "maps"),
-      adminPassword: TEST_PASSWORD,
-      clockStart: "10:00",
-      logLevel: "silent",
-      scene: SCENE,
-      simSpeed: SIM_SPEED,
-      blinkMs: 1000,
-    });
+    system = await startSystem(
+      faultSystemConfig(root, {
+        roles: ["broker", "console", "devices", "robot", "sim"],
+        mqttUsername: account.username,
+        mqttPassword: account.password,
+        mqttPort: 0,
+        scene: SCENE,
+        simSpeed: SIM_SPEED,
+        blinkMs: 1000,
+      }),
+    );
     const sys = system;
     const sim = sys.sim;
     if (!sim) throw new Error("the system runs no sim");

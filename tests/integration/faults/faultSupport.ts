@@ -1,4 +1,8 @@
+import path from "node:path";
 import mqtt, { type MqttClient } from "mqtt";
+import type { Config } from "../../../server/config.js";
+import { expect } from "vitest";
+import { TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
 import type { MqttBus } from "../../../server/mqtt/MqttBus.js";
 import type { Traffic } from "../../../server/mqtt/Traffic.js";
 import {
@@ -18,6 +22,38 @@ import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
 
 /** What the fault tests watch on MQTT, in arrival order, from one extra connection (as a console is). */
+/**
+ * The config every fault test's system shares: random ports on loopback, its data and maps in `root`, the
+ * test admin, 10:00 on the clock (inside the window), no logs. The test adds its roles, broker and scene.
+ */
+export function faultSystemConfig(root: string, config: Partial<Config>): Partial<Config> {
+  return {
+    port: 0,
+    host: "127.0.0.1",
+    simPort: 0,
+    hueMockPort: 0,
+    dataDir: path.join(root, "data"),
+    mapsDir: path.join(root, "maps"),
+    adminPassword: TEST_PASSWORD,
+    clockStart: "10:00",
+    logLevel: "silent",
+    ...config,
+  };
+}
+
+/**
+ * Log in as the test admin, wait until the robot and the sensors are ready, START, and wait until the
+ * cleaner cleans with the bridge's light on: where a fault test breaks something mid-run.
+ */
+export async function cleaningWithTheLampOn(sys: TestSystem, rec: FaultRecorder): Promise<void> {
+  expect((await sys.api.login("admin", TEST_PASSWORD)).status).toBe(200);
+  await sys.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
+  expect((await sys.api.json("POST", "/api/robots/ddr/start")).status).toBe(202);
+  await sys.runUntil(() => rec.state?.phase === "cleaning" && rec.bridgeLightOn === true, {
+    what: "cleaning, the bridge's light on",
+  });
+}
+
 export class FaultRecorder {
   readonly moves: Move[] = [];
   readonly events: RobotEvent[] = [];

@@ -1,8 +1,8 @@
 import { afterEach, describe, expect, it } from "vitest";
 import { startDevicesRole, type DevicesRole } from "../../../server/devices/DevicesRole.js";
 import { silentLogger } from "../../../shared/logger.js";
-import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
-import { FaultRecorder } from "./faultSupport.js";
+import { startTestSystem, type TestSystem } from "../../helpers/testSystem.js";
+import { cleaningWithTheLampOn, FaultRecorder } from "./faultSupport.js";
 
 const SENSOR_TIMEOUT_MS = 5000;
 
@@ -46,13 +46,7 @@ describe("fault: a sensor goes silent mid-run", () => {
         traffic: sys.system.traffic,
       });
       const rec = await FaultRecorder.on(await sys.system.connectBus("recorder"));
-      expect((await sys.api.login("admin", TEST_PASSWORD)).status).toBe(200);
-      await sys.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
-
-      expect((await sys.api.json("POST", "/api/robots/ddr/start")).status).toBe(202);
-      await sys.runUntil(() => rec.state?.phase === "cleaning" && rec.bridgeLightOn === true, {
-        what: "cleaning, the bridge's light on",
-      });
+      await cleaningWithTheLampOn(sys, rec);
       await sys.runFor(3000);
       expect(rec.state?.phase).toBe("cleaning");
 

@@ -9,8 +9,8 @@ import { SimTcpServer } from "../../../sim/SimTcpServer.js";
 import type { SimEvent } from "../../../sim/simTypes.js";
 import { World } from "../../../sim/World.js";
 import { RecordingLogger } from "../../helpers/RecordingLogger.js";
-import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
-import { FaultRecorder } from "./faultSupport.js";
+import { startTestSystem, type TestSystem } from "../../helpers/testSystem.js";
+import { cleaningWithTheLampOn, FaultRecorder } from "./faultSupport.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const SCENE = "sim/scenes/empty-8x8.json";
@@ -71,13 +71,7 @@ describe("fault: the robot adapter loses the sim", () => {
     await adapter.start();
     closers.push(() => adapter.stop());
     const rec = await FaultRecorder.on(await sys.system.connectBus("recorder"));
-    expect((await sys.api.login("admin", TEST_PASSWORD)).status).toBe(200);
-    await sys.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
-
-    expect((await sys.api.json("POST", "/api/robots/ddr/start")).status).toBe(202);
-    await sys.runUntil(() => rec.state?.phase === "cleaning" && rec.bridgeLightOn === true, {
-      what: "cleaning, the bridge's light on",
-    });
+    await cleaningWithTheLampOn(sys, rec);
     await sys.runFor(1500);
     expect(rec.state?.phase).toBe("cleaning");
 
