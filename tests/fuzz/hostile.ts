@@ -10,6 +10,17 @@ import { formatPath } from "../../shared/validation.js";
 
 export type JsonPath = Array<string | number>;
 
+/** Valid runtime settings (PUT /api/settings, ddr/{robot}/settings): the base of their near misses. */
+export const VALID_SETTINGS = {
+  maxTemperature: 25,
+  window: { from: "07:00", to: "22:00" },
+  startDistance: 1,
+  sensorTimeoutMs: 10_000,
+  blinkMs: 500,
+  strategy: "default",
+  useMap: true,
+};
+
 /** 60 KB: well over any field limit, under MQTT's and the sim's frame limits. */
 export const BIG = 60 * 1024;
 

@@ -17,6 +17,7 @@ import {
   nearMiss,
   prototypePolluted,
   type NearMiss,
+  VALID_SETTINGS,
 } from "./hostile.js";
 
 /**
@@ -31,15 +32,6 @@ import {
  * they use: a subscription added later without a payload here fails the first test.
  */
 const ROBOT = "ddr";
-const SETTINGS = {
-  maxTemperature: 25,
-  window: { from: "07:00", to: "22:00" },
-  startDistance: 1,
-  sensorTimeoutMs: 10_000,
-  blinkMs: 500,
-  strategy: "default",
-  useMap: true,
-};
 
 /** One valid payload per topic a component subscribes to: the base of its near misses. */
 const VALID: Array<{ topic: string; payload: () => unknown }> = [
@@ -50,7 +42,7 @@ const VALID: Array<{ topic: string; payload: () => unknown }> = [
     topic: topics.event(ROBOT),
     payload: () => ({ type: "collision", object: "table", seq: 3, elapsedMs: 40 }),
   },
-  { topic: topics.settings(ROBOT), payload: () => SETTINGS },
+  { topic: topics.settings(ROBOT), payload: () => VALID_SETTINGS },
   { topic: topics.state(ROBOT), payload: () => t.latest(ROBOT) },
   { topic: topics.log(ROBOT), payload: () => ({ ts: 1, level: "info", message: "hello", data: { a: 1 } }) },
   {

@@ -22,6 +22,7 @@ import {
   nearMiss,
   prototypePolluted,
   type NearMiss,
+  VALID_SETTINGS,
 } from "./hostile.js";
 
 /**
@@ -155,16 +156,6 @@ async function refusedAndUnchanged(
   expect(prototypePolluted()).toBe(false);
   expect(await visibleState()).toEqual(before);
 }
-
-const VALID_SETTINGS = {
-  maxTemperature: 25,
-  window: { from: "07:00", to: "22:00" },
-  startDistance: 1,
-  sensorTimeoutMs: 10_000,
-  blinkMs: 500,
-  strategy: "default",
-  useMap: true,
-};
 
 /** A path parameter that is not a valid name/id: URL-encoded as a browser would, or badly percent-encoded. */
 const badSegment = (valid: RegExp) =>
