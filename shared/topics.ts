@@ -105,3 +105,19 @@ export const BROWSER_SUBSCRIBE_FILTERS = [
   "ddr/+/presence/+",
   "ddr/presence/+",
 ] as const;
+
+/**
+ * The browser topics (of BROWSER_SUBSCRIBE_FILTERS) whose publishers retain them: state, scene, sim
+ * snapshots, sensor readings, the Hue lamp's status (the log and ctrl events are not retained). The
+ * console's browser bridge (server/console/BrowserBridge.ts) cannot read this off the wire: a broker clears
+ * RETAIN on what it forwards to an established subscription (MQTT 3.1.1 §3.3.1.3), so it keeps the latest
+ * message of these topics as retained, as the external broker does.
+ */
+export const BROWSER_RETAINED_FILTERS = [
+  "ddr/+/state",
+  "ddr/+/scene",
+  "ddr/+/sim",
+  "ddr/sensors/+",
+  "ddr/+/sensors/+",
+  "ddr/devices/hueLamp/status",
+] as const;

@@ -1,26 +1,11 @@
 import { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
-import { BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
+import { BROWSER_RETAINED_FILTERS, BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
 import { MqttBroker } from "../broker/MqttBroker.js";
 import { topicMatches, type MqttBus } from "../mqtt/MqttBus.js";
 
-/**
- * The browser topics whose publishers retain them (state, scene, sim snapshots, sensor readings, the Hue
- * lamp's status; the log and ctrl events are not retained). The bridge cannot read this off the wire: a broker
- * clears RETAIN on what it forwards to an established subscription (MQTT 3.1.1 §3.3.1.3), so it keeps
- * the latest message of these topics as retained, as the external broker does.
- */
-export const RETAINED_BROWSER_FILTERS = [
-  "ddr/+/state",
-  "ddr/+/scene",
-  "ddr/+/sim",
-  "ddr/sensors/+",
-  "ddr/+/sensors/+",
-  "ddr/devices/hueLamp/status",
-] as const;
-
 export function retainedForBrowsers(topic: string): boolean {
-  return RETAINED_BROWSER_FILTERS.some((f) => topicMatches(f, topic));
+  return BROWSER_RETAINED_FILTERS.some((f) => topicMatches(f, topic));
 }
 
 /** The first browser filter a topic matches: the one whose subscription passes it on (no duplicates). */
