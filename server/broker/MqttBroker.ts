@@ -4,10 +4,13 @@ import net from "node:net";
 import type { Duplex } from "node:stream";
 import { Aedes, type Client } from "aedes";
 import { WebSocketServer, createWebSocketStream, type WebSocket } from "ws";
+import { RealClock, type Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
+import { rejectedInput, type BrokerRefusal, type RejectedInput } from "../../shared/rejectedInput.js";
 import { BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
 import { topicMatches } from "../mqtt/MqttBus.js";
 import type { Traffic } from "../mqtt/Traffic.js";
+import { ConnectionGate } from "./ConnectionGate.js";
 
 export interface Credential {
   username: string;
@@ -41,6 +44,16 @@ export interface MqttBrokerOptions {
   maxTopicLevels?: number;
   /** counts routing to and from the clients for which `tracked(clientId)` holds (see Traffic) */
   traffic?: { traffic: Traffic; tracked: (clientId: string) => boolean };
+  /** the pre-authentication deadline runs on it (default the real clock) */
+  clock?: Clock;
+  /** where refusals are counted (default this process's registry, shown by /api/health) */
+  rejected?: RejectedInput;
+  /** a connection must be authenticated this long after it opened, ms (default 10 s) */
+  preAuthMs?: number;
+  /** unauthenticated connections one address may hold at once (default 16) */
+  maxPendingPerAddress?: number;
+  /** unauthenticated connections in all; past it the oldest is closed (default 256) */
+  maxPending?: number;
 }
 
 /** MQTT 3.1.1 §3.2.2.3 CONNACK return codes */
@@ -64,9 +77,26 @@ export class MqttBroker {
   /** last wills being published: routed by the broker, but never sent (so never counted) by their client */
   private readonly wills = new WeakSet<object>();
   private boundPort = 0;
+  private readonly gate: ConnectionGate;
 
   constructor(private readonly opts: MqttBrokerOptions) {
     this.maxPayload = opts.maxPayloadBytes ?? 64 * 1024;
+    // A packet is its payload plus a topic (ours have at most 8 short levels) and a few header bytes; a
+    // CONNECT carries ids, credentials and a last will of at most one payload.
+    const envelope = 4096;
+    this.gate = new ConnectionGate({
+      clock: opts.clock ?? new RealClock(1),
+      logger: opts.logger,
+      rejected: opts.rejected ?? rejectedInput,
+      limits: {
+        maxConnectBytes: this.maxPayload + envelope,
+        maxPacketBytes: this.maxPayload + envelope,
+        maxPreAuthBytes: 2 * (this.maxPayload + envelope),
+      },
+      preAuthMs: opts.preAuthMs ?? 10_000,
+      maxPendingPerAddress: opts.maxPendingPerAddress ?? 16,
+      maxPending: opts.maxPending ?? 256,
+    });
   }
 
   get port(): number {
@@ -81,13 +111,17 @@ export class MqttBroker {
       maxTopicLevels: this.opts.maxTopicLevels ?? 8,
       // A refused publish makes aedes drop the message and close the client (MQTT 3.1.1 §3.3.5).
       authorizePublish: (client, packet, done) => {
-        const refuse = (why: string) => {
+        const refuse = (why: string, counted: BrokerRefusal = "publish-denied") => {
           log.warn({ client: client?.id ?? null, topic: packet.topic.slice(0, 100) }, why);
+          this.gate.count(counted);
           done(new Error(why));
         };
         if (client && this.browserOf(client)) return refuse("browsers may not publish");
         if (packet.payload.length > this.maxPayload)
-          return refuse(`payload of ${packet.payload.length} bytes exceeds ${this.maxPayload}`);
+          return refuse(
+            `payload of ${packet.payload.length} bytes exceeds ${this.maxPayload}`,
+            "packet-too-large",
+          );
         if (packet.topic.startsWith("$")) return refuse("$-topics are the broker's");
         const allowed = client ? this.accounts.get(client)?.publish : undefined;
         if (client && allowed && !allowed.some((f) => topicMatches(f, packet.topic)))
@@ -101,7 +135,10 @@ export class MqttBroker {
         const allowed = BROWSER_SUBSCRIBE_FILTERS.some(
           (f) => f === sub.topic || (!/[+#]/.test(sub.topic) && topicMatches(f, sub.topic)),
         );
-        if (!allowed) log.warn({ topic: sub.topic }, "refused a browser subscription");
+        if (!allowed) {
+          log.warn({ topic: sub.topic }, "refused a browser subscription");
+          this.gate.count("subscribe-denied");
+        }
         // A null subscription makes aedes answer SUBACK 0x80 (failure) for this filter (§3.9.3).
         done(null, allowed ? sub : null);
       },
@@ -128,7 +165,8 @@ export class MqttBroker {
     }
     const tcp = net.createServer((socket) => {
       socket.setNoDelay(true); // commands and events are small; never hold them back for Nagle
-      aedes.handle(socket);
+      if (!this.gate.admit(socket, socket.remoteAddress)) return;
+      this.gate.track(socket, aedes.handle(socket));
     });
     this.tcp = tcp;
     await new Promise<void>((resolve, reject) => {
@@ -173,7 +211,9 @@ export class MqttBroker {
             });
             const stream = createWebSocketStream(ws);
             stream.on("error", () => ws.terminate());
-            this.requireAedes().handle(stream, req); // the current one: restart() replaces it
+            // the same pre-authentication bounds as TCP: a session cookie is no licence to flood
+            if (!this.gate.admit(stream, req.socket.remoteAddress)) return;
+            this.gate.track(stream, this.requireAedes().handle(stream, req)); // the current one: restart() replaces it
           });
         })
         .catch((err: unknown) => {
@@ -204,6 +244,16 @@ export class MqttBroker {
     return this.aedes?.connectedClients ?? 0;
   }
 
+  /** connections open and not yet authenticated */
+  pendingCount(): number {
+    return this.gate.pendingCount();
+  }
+
+  /** bytes received from clients and not yet parsed into packets (ConnectionGate.bufferedBytes) */
+  bufferedBytes(): number {
+    return this.gate.bufferedBytes();
+  }
+
   /** the console sessions that have MQTT-over-WebSocket connections open */
   sessionIds(): string[] {
     return [...this.sockets.keys()];
@@ -219,6 +269,7 @@ export class MqttBroker {
   }
 
   async stop(): Promise<void> {
+    this.gate.stop();
     for (const set of this.sockets.values()) for (const ws of set) ws.terminate();
     this.sockets.clear();
     this.wss?.close();
@@ -256,15 +307,20 @@ export class MqttBroker {
     password: Buffer | undefined,
     done: (error: (Error & { returnCode: number }) | null, success: boolean | null) => void,
   ): void {
-    if (this.browserOf(client)) return done(null, true);
+    if (this.browserOf(client)) {
+      this.gate.authenticated(client.conn);
+      return done(null, true);
+    }
     const account =
       username !== undefined && password !== undefined
         ? this.opts.credentials.find((c) => c.username === username && safeEqual(c.password, password))
         : undefined;
     if (account) {
       this.accounts.set(client, account);
+      this.gate.authenticated(client.conn);
       return done(null, true);
     }
+    this.gate.count("bad-credentials");
     this.opts.logger.warn({ client: client.id, username: username ?? null }, "refused an MQTT client");
     const err = Object.assign(new Error("bad username or password"), {
       returnCode: username === undefined ? NOT_AUTHORIZED : BAD_USERNAME_OR_PASSWORD,

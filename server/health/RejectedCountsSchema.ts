@@ -1,5 +1,5 @@
 import { z } from "zod";
-import type { RejectedCounts } from "../../shared/rejectedInput.js";
+import { BROKER_REFUSALS, type RejectedCounts } from "../../shared/rejectedInput.js";
 
 const count = z.number().int().min(0);
 
@@ -13,5 +13,16 @@ export const RejectedCountsSchema: z.ZodType<RejectedCounts> = z
     rest: count.describe("REST requests answered 400, 413 or 415 (bad body, parameter or content type)"),
     scene: count.describe("scene files refused"),
     map: count.describe("corrupt map files set aside"),
+    broker: z
+      .object(
+        Object.fromEntries(BROKER_REFUSALS.map((why) => [why, count])) as Record<
+          (typeof BROKER_REFUSALS)[number],
+          typeof count
+        >,
+      )
+      .strict()
+      .describe(
+        "connections, packets and subscriptions the embedded broker refused, by reason (pre-auth limits, sizes, credentials, ACL)",
+      ),
   })
   .strict();

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { topicFamily } from "../../../../server/health/topicFamily.js";
-import { RejectedInput } from "../../../../shared/rejectedInput.js";
+import { BROKER_REFUSALS, RejectedInput } from "../../../../shared/rejectedInput.js";
 import { topics } from "../../../../shared/topics.js";
 
 describe("topicFamily", () => {
@@ -40,14 +40,23 @@ describe("topicFamily", () => {
 describe("RejectedInput", () => {
   it("counts MQTT payloads by family and the rest by kind, and sums them", () => {
     const r = new RejectedInput();
-    expect(r.snapshot()).toEqual({ mqtt: {}, simTcp: 0, rest: 0, scene: 0, map: 0 });
+    const noBroker = Object.fromEntries(BROKER_REFUSALS.map((why) => [why, 0]));
+    expect(r.snapshot()).toEqual({ mqtt: {}, simTcp: 0, rest: 0, scene: 0, map: 0, broker: noBroker });
     r.countMqtt("sensors");
     r.countMqtt("cmd");
     r.countMqtt("sensors");
     r.count("simTcp");
     r.count("map");
-    expect(r.snapshot()).toEqual({ mqtt: { cmd: 1, sensors: 2 }, simTcp: 1, rest: 0, scene: 0, map: 1 });
+    r.countBroker("pre-auth-bytes");
+    expect(r.snapshot()).toEqual({
+      mqtt: { cmd: 1, sensors: 2 },
+      simTcp: 1,
+      rest: 0,
+      scene: 0,
+      map: 1,
+      broker: { ...noBroker, "pre-auth-bytes": 1 },
+    });
     expect(Object.keys(r.snapshot().mqtt)).toEqual(["cmd", "sensors"]);
-    expect(r.total()).toBe(5);
+    expect(r.total()).toBe(6);
   });
 });
