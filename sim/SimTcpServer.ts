@@ -1,8 +1,10 @@
 import net from "node:net";
 import type { Logger } from "../shared/logger.js";
 import { rejectedInput, type RejectedInput } from "../shared/rejectedInput.js";
-import { encodeFrame, FrameDecoder } from "./FrameCodec.js";
-import { eventToFrame, parseCommand, type SimFrame } from "./protocol.js";
+import { encodeFrame, FrameDecoder } from "../shared/protocol/FrameCodec.js";
+import type { SimFrame } from "../shared/protocol/frames.js";
+import { eventToFrame } from "./eventToFrame.js";
+import { parseCommand } from "./parseCommand.js";
 import type { SimRunner } from "./SimRunner.js";
 import type { WorldCommand } from "./simTypes.js";
 

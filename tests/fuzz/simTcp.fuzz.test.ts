@@ -3,8 +3,10 @@ import { afterAll, beforeAll, describe, expect, it, vi, type MockInstance } from
 import { VirtualClock } from "../../shared/clock.js";
 import { rejectedInput } from "../../shared/rejectedInput.js";
 import { parseScene } from "../../shared/scene.js";
-import { FrameDecoder, MAX_FRAME_CHARS } from "../../sim/FrameCodec.js";
-import { encodeCommand, parseCommand, type SimFrame } from "../../sim/protocol.js";
+import { encodeCommand } from "../../shared/protocol/commands.js";
+import { FrameDecoder, MAX_FRAME_CHARS } from "../../shared/protocol/FrameCodec.js";
+import type { SimFrame } from "../../shared/protocol/frames.js";
+import { parseCommand } from "../../sim/parseCommand.js";
 import { SimRunner } from "../../sim/SimRunner.js";
 import { SimTcpServer } from "../../sim/SimTcpServer.js";
 import { World } from "../../sim/World.js";

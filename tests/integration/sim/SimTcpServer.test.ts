@@ -3,7 +3,7 @@ import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
 import { parseScene } from "../../../shared/scene.js";
-import { encodeCommand } from "../../../sim/protocol.js";
+import { encodeCommand } from "../../../shared/protocol/commands.js";
 import { SimRunner } from "../../../sim/SimRunner.js";
 import { SimTcpServer } from "../../../sim/SimTcpServer.js";
 import { World } from "../../../sim/World.js";

@@ -1,6 +1,6 @@
 import net from "node:net";
-import { FrameDecoder } from "../../../sim/FrameCodec.js";
-import { parseSimEvent, type SimFrame } from "../../../sim/protocol.js";
+import { FrameDecoder } from "../../../shared/protocol/FrameCodec.js";
+import { parseSimEvent, type SimFrame } from "../../../shared/protocol/frames.js";
 
 /** Resolve once `check` holds, polling on real time; fails after `ms` with `what` (I/O waits, not sleeps). */
 export async function eventually(check: () => boolean, what: string, ms = 3000): Promise<void> {

@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
-import { FrameDecoder } from "../../../sim/FrameCodec.js";
-import { encodeCommand, moveToCommand, parseCommand } from "../../../sim/protocol.js";
+import { encodeCommand, moveToCommand } from "../../../shared/protocol/commands.js";
+import { FrameDecoder } from "../../../shared/protocol/FrameCodec.js";
+import { parseCommand } from "../../../sim/parseCommand.js";
 
 const EXPECTED = "expected moveForward, moveBackward, turnLeft, turnRight or alarm";
 

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { eventToFrame, parseSimEvent } from "../../../sim/protocol.js";
+import { parseSimEvent } from "../../../shared/protocol/frames.js";
+import { eventToFrame } from "../../../sim/eventToFrame.js";
 import type { SimEvent } from "../../../sim/simTypes.js";
 
 describe("protocol: server frames", () => {

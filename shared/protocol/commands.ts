@@ -1,14 +1,14 @@
 import { z } from "zod";
-import type { Move } from "../shared/messages.js";
-import { TURN_MS } from "../shared/robot.js";
-import { describeZodError, type Parsed } from "../shared/validation.js";
+import type { Move } from "../messages.js";
+import { TURN_MS } from "../robot.js";
+import { describeZodError, type Parsed } from "../validation.js";
 import { encodeFrame } from "./FrameCodec.js";
-import type { WorldCommand } from "./simTypes.js";
 
 /**
  * The client → server commands of the 2018 virtual-robot protocol (spec/virtual-robot-2018.md §1.3), as zod
- * schemas, with their translation to World commands. Unknown extra keys are tolerated (2018 clients send
- * some); `arg` is in ms; an optional integer `id` is echoed by the events that end the motion.
+ * schemas: the contract between the sim (which reads them) and the robot adapter (which writes them). Unknown
+ * extra keys are tolerated (2018 clients send some); `arg` is in ms; an optional integer `id` is echoed by
+ * the events that end the motion.
  */
 export const COMMAND_TYPES = ["moveForward", "moveBackward", "turnLeft", "turnRight", "alarm"] as const;
 export type CommandType = (typeof COMMAND_TYPES)[number];
@@ -51,18 +51,14 @@ export type ProtocolCommand =
   | { type: "turnLeft" | "turnRight"; arg?: number; id?: number }
   | { type: "alarm"; id?: number };
 
-const KIND_OF_COMMAND = {
-  moveForward: "forward",
-  moveBackward: "backward",
-  turnLeft: "turnLeft",
-  turnRight: "turnRight",
-} as const;
+/** A command as the server reads it: validated, a turn's default duration filled in. */
+export type ValidCommand = z.output<(typeof CommandSchemas)[CommandType]>;
 
 /**
- * Validate one decoded frame and translate it to a World command, or say what is wrong:
+ * Validate one decoded frame as a command, or say what is wrong:
  * `unknown type "fly" (expected …)`, `moveForward: arg: must be a number (…)`.
  */
-export function parseCommand(value: unknown): Parsed<WorldCommand> {
+export function parseProtocolCommand(value: unknown): Parsed<ValidCommand> {
   if (typeof value !== "object" || value === null || Array.isArray(value)) {
     return { ok: false, error: 'a command must be a JSON object like {"type":"moveForward","arg":300}' };
   }
@@ -79,10 +75,7 @@ export function parseCommand(value: unknown): Parsed<WorldCommand> {
   }
   const parsed = CommandSchemas[type as CommandType].safeParse(value);
   if (!parsed.success) return { ok: false, error: `${type}: ${describeZodError(parsed.error)}` };
-  const cmd = parsed.data;
-  const idPart = cmd.id === undefined ? {} : { id: cmd.id };
-  if (cmd.type === "alarm") return { ok: true, value: { kind: "halt", ...idPart } };
-  return { ok: true, value: { kind: KIND_OF_COMMAND[cmd.type], ms: cmd.arg, ...idPart } };
+  return { ok: true, value: parsed.data };
 }
 
 /** One command frame, ready to write to the socket: `;{"type":"moveForward","arg":300,"id":4};\n`. */
@@ -97,5 +90,3 @@ export function moveToCommand(m: Move): ProtocolCommand {
   if (m.move === "h") return { type: "alarm", id: m.seq };
   return { type: MOVE_COMMAND[m.move], arg: m.ms, id: m.seq };
 }
-
-export { COMMAND_OF_KIND, eventToFrame, parseSimEvent, SimFrameSchema, type SimFrame } from "./simFrames.js";

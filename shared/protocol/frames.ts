@@ -1,15 +1,6 @@
 import { z } from "zod";
-import { describeZodError, type Parsed } from "../shared/validation.js";
-import type { SimEvent } from "./simTypes.js";
-
-/** The protocol name of each command kind, as move-done reports it. */
-export const COMMAND_OF_KIND = {
-  forward: "moveForward",
-  backward: "moveBackward",
-  turnLeft: "turnLeft",
-  turnRight: "turnRight",
-  halt: "alarm",
-} as const;
+import { describeZodError, type Parsed } from "../validation.js";
+import { COMMAND_TYPES } from "./commands.js";
 
 const id = z.number().int().min(0);
 
@@ -38,7 +29,7 @@ export const SimFrameSchema = z.discriminatedUnion("type", [
     type: z.literal("move-done"),
     arg: z.looseObject({
       id: id.optional(),
-      move: z.enum(["moveForward", "moveBackward", "turnLeft", "turnRight", "alarm"]),
+      move: z.enum(COMMAND_TYPES),
       interrupted: z.enum(["halt", "replaced"]).optional(),
       elapsedMs: z.number().min(0).optional(),
     }),
@@ -51,23 +42,4 @@ export type SimFrame = z.infer<typeof SimFrameSchema>;
 export function parseSimEvent(value: unknown): Parsed<SimFrame> {
   const r = SimFrameSchema.safeParse(value);
   return r.success ? { ok: true, value: r.data } : { ok: false, error: describeZodError(r.error) };
-}
-
-/** The frame a World event goes out as. Pure, so adapters and tests can share the mapping. */
-export function eventToFrame(e: SimEvent): SimFrame {
-  const idPart = e.type !== "sonar" && e.id !== undefined ? { id: e.id } : {};
-  switch (e.type) {
-    case "sonar":
-      return e.distance === null
-        ? { type: "sonar-deactivated", arg: { sonarName: e.name } }
-        : { type: "sonar-activated", arg: { sonarName: e.name, distance: e.distance, axis: e.axis } };
-    case "collision":
-      return { type: "collision", arg: { objectName: e.objectName, ...idPart, elapsedMs: e.elapsedMs } };
-    case "moveDone": {
-      const cut = e.interrupted ? { interrupted: e.interrupted, elapsedMs: e.elapsedMs } : {};
-      return { type: "move-done", arg: { ...idPart, move: COMMAND_OF_KIND[e.kind], ...cut } };
-    }
-    case "ignored":
-      return { type: "error", arg: { reason: `${COMMAND_OF_KIND[e.kind]} ignored: ${e.reason}`, ...idPart } };
-  }
 }

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { encodeFrame, FrameDecoder } from "../../../sim/FrameCodec.js";
+import { encodeFrame, FrameDecoder } from "../../../../shared/protocol/FrameCodec.js";
 
 const a = { type: "moveForward", arg: 300, id: 1 };
 const b = { type: "alarm" };

@@ -1,4 +1,4 @@
-import type { Parsed } from "../shared/validation.js";
+import type { Parsed } from "../validation.js";
 
 /** The 2018 separator: every message is `;` + JSON + `;` (spec/virtual-robot-2018.md §1.2). */
 const SEPARATOR = ";";
