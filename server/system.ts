@@ -12,6 +12,7 @@ import type { CleanerServiceOptions } from "./cleaner/CleanerService.js";
 import { ConfigError, loadConfig, type Config, type Role } from "./config.js";
 import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "./broker/serviceAccounts.js";
 import { startConsoleRole } from "./console/ConsoleRole.js";
+import type { ScryptCost } from "./console/passwords.js";
 import { loadOrCreateSecrets } from "./credentials.js";
 import { startDevicesRole } from "./devices/DevicesRole.js";
 import { Presence } from "./fleet/Presence.js";
@@ -46,6 +47,8 @@ export interface SystemOptions {
   cleanerTickMs?: number;
   /** told how long each cleaner session step took (npm run simulate's planner timings) */
   onCleanerStep?: CleanerServiceOptions["onStep"];
+  /** the console's scrypt cost for new password hashes; default the strong STRONG_SCRYPT (tests: cheap) */
+  passwordCost?: ScryptCost;
 }
 
 export interface System {
@@ -251,6 +254,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
           useMap: config.useMap,
         },
         clientDir: path.join(ROOT, "client", "dist"),
+        ...(options.passwordCost ? { passwordCost: options.passwordCost } : {}),
         health: (directory) => ({
           roles: config.roles,
           robots: directory

@@ -15,6 +15,7 @@ import { RobotDirectory } from "./RobotDirectory.js";
 import { RunHistory } from "./RunHistory.js";
 import { SettingsStore } from "./SettingsStore.js";
 import { SqliteSessionStore } from "./SqliteSessionStore.js";
+import type { ScryptCost } from "./passwords.js";
 import { UserStore } from "./UserStore.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
@@ -45,6 +46,8 @@ export interface ConsoleRoleOptions {
   clientDir: string;
   health: (directory: RobotDirectory) => Record<string, unknown>;
   replyTimeoutMs?: number;
+  /** scrypt cost of new password hashes; default the strong one (tests pass a cheap one) */
+  passwordCost?: ScryptCost;
   loginLimits?: ConsoleAppDeps["loginLimits"];
 }
 
@@ -75,7 +78,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
   let server: http.Server | null = null;
   const { broker, bridge } = browserBroker(opts);
   try {
-    const users = new UserStore(db, now);
+    const users = new UserStore(db, now, opts.passwordCost);
     const imported = users.importLegacyFile(path.join(opts.dataDir, "users.json"));
     if (imported > 0) log.info({ users: imported }, "imported users.json into console.db");
     const created = await users.ensureAdmin(opts.adminPassword);

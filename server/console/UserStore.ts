@@ -3,7 +3,7 @@ import { z } from "zod";
 import type { PublicUser, RoleName, UserRecord } from "../../shared/api.js";
 import { ROLE_NAMES, USER_NAME_RE } from "../../shared/api.js";
 import type { Db } from "./ConsoleDatabase.js";
-import { dummyHash, hashPassword, randomPassword, verifyPassword } from "./passwords.js";
+import { hashPassword, randomPassword, STRONG_SCRYPT, verifyPassword, type ScryptCost } from "./passwords.js";
 
 /** A refusal a person caused (unknown user, the last admin): the CLI prints it, the API answers 409/404. */
 export class UserError extends Error {
@@ -31,12 +31,17 @@ const LegacyFileSchema = z.array(
 /**
  * Console users in SQLite: names, roles and scrypt hashes only, never a password. Every read goes to the
  * database, so a change made with `npm run user` while the server runs applies at the next request.
- * Names are compared without case ("Admin" is "admin").
+ * Names are compared without case ("Admin" is "admin"). New hashes are made at `cost` (production: the
+ * strong default; tests pass a cheap one).
  */
 export class UserStore {
+  /** A hash of nothing at this store's cost, verified against when a name is unknown (see `verify`). */
+  private dummy: Promise<string> | null = null;
+
   constructor(
     private readonly db: Db,
     private readonly now: () => number,
+    private readonly cost: ScryptCost = STRONG_SCRYPT,
   ) {}
 
   get size(): number {
@@ -73,7 +78,7 @@ export class UserStore {
     if (!USER_NAME_RE.test(name))
       throw new UserError(`user name must be 1-64 letters, digits, '.', '_' or '-'`, "invalid");
     if (this.row(name)) throw new UserError(`user ${name} already exists`, "exists");
-    const hash = await hashPassword(password);
+    const hash = await hashPassword(password, this.cost);
     const result = this.db
       .prepare("INSERT OR IGNORE INTO users (name, role, hash, created_at) VALUES (?, ?, ?, ?)")
       .run(name, role, hash, this.now());
@@ -82,7 +87,7 @@ export class UserStore {
 
   async setPassword(name: string, password: string): Promise<void> {
     this.require(name);
-    const hash = await hashPassword(password);
+    const hash = await hashPassword(password, this.cost);
     this.db.prepare("UPDATE users SET hash = ? WHERE name = ?").run(hash, name);
   }
 
@@ -101,7 +106,8 @@ export class UserStore {
   /** The user when the password is right, else null; unknown names cost the same time as known ones. */
   async verify(name: string, password: string): Promise<PublicUser | null> {
     const user = this.row(name);
-    const ok = await verifyPassword(password, user?.hash ?? (await dummyHash()));
+    this.dummy ??= hashPassword(randomPassword(), this.cost);
+    const ok = await verifyPassword(password, user?.hash ?? (await this.dummy));
     return user && ok ? { name: user.name, role: user.role } : null;
   }
 

@@ -1,26 +1,40 @@
-import { randomBytes, scrypt as scryptCb, timingSafeEqual, type ScryptOptions } from "node:crypto";
+import { randomBytes, scrypt as scryptCb, timingSafeEqual } from "node:crypto";
+
+/** scrypt's work factors: N (CPU/memory cost, a power of two), r (block size), p (parallelism). */
+export interface ScryptCost {
+  N: number;
+  r: number;
+  p: number;
+}
 
 /**
- * Password hashes: scrypt with OWASP's recommended cost (N=2^17, r=8, p=1), a 16-byte random salt, stored as
- * `scrypt$N$r$p$salt$hash` (base64) so the parameters can be raised later without breaking old hashes.
+ * OWASP's recommended scrypt cost (N=2^17, r=8, p=1: ~128 MiB and about a second per hash on a small
+ * machine). Every production path uses it; only tests pass a cheaper one, so a suite does not pay a second
+ * per login.
  */
-const PARAMS = { N: 2 ** 17, r: 8, p: 1 };
+export const STRONG_SCRYPT: ScryptCost = { N: 2 ** 17, r: 8, p: 1 };
+
 const KEY_LEN = 32;
 
-function scrypt(password: string, salt: Buffer, opts: ScryptOptions): Promise<Buffer> {
+function scrypt(password: string, salt: Buffer, cost: ScryptCost): Promise<Buffer> {
+  // maxmem above the strong cost's 128·N·r bytes, so Node does not refuse it.
+  const maxmem = Math.max(32 * 1024 * 1024, 256 * cost.N * cost.r);
   return new Promise((resolve, reject) =>
-    scryptCb(password, salt, KEY_LEN, { ...opts, maxmem: 256 * 1024 * 1024 }, (err, key) =>
-      err ? reject(err) : resolve(key),
-    ),
+    scryptCb(password, salt, KEY_LEN, { ...cost, maxmem }, (err, key) => (err ? reject(err) : resolve(key))),
   );
 }
 
-export async function hashPassword(password: string): Promise<string> {
+/**
+ * A password hash: scrypt with a 16-byte random salt, stored as `scrypt$N$r$p$salt$hash` (base64), so the
+ * cost can be raised later without breaking old hashes.
+ */
+export async function hashPassword(password: string, cost: ScryptCost = STRONG_SCRYPT): Promise<string> {
   const salt = randomBytes(16);
-  const key = await scrypt(password, salt, PARAMS);
-  return ["scrypt", PARAMS.N, PARAMS.r, PARAMS.p, salt.toString("base64"), key.toString("base64")].join("$");
+  const key = await scrypt(password, salt, cost);
+  return ["scrypt", cost.N, cost.r, cost.p, salt.toString("base64"), key.toString("base64")].join("$");
 }
 
+/** Whether `password` matches `stored`, at the cost written in `stored`. */
 export async function verifyPassword(password: string, stored: string): Promise<boolean> {
   const parts = stored.split("$");
   if (parts.length !== 6 || parts[0] !== "scrypt") return false;
@@ -32,13 +46,6 @@ export async function verifyPassword(password: string, stored: string): Promise<
     p: Number(p),
   });
   return key.length === expected.length && timingSafeEqual(key, expected);
-}
-
-/** A hash of nothing, verified against when a username is unknown, so timing does not reveal which exist. */
-let dummy: Promise<string> | null = null;
-export function dummyHash(): Promise<string> {
-  dummy ??= hashPassword(randomBytes(12).toString("hex"));
-  return dummy;
 }
 
 export function randomPassword(): string {

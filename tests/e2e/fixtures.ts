@@ -3,6 +3,7 @@ import os from "node:os";
 import path from "node:path";
 import { test as base, expect } from "@playwright/test";
 import { startSystem, type System } from "../../server/system.js";
+import { CHEAP_SCRYPT } from "../helpers/cheapScrypt.js";
 
 /** The console user the e2e system is booted with. */
 export const ADMIN = { username: "admin", password: "e2e-password-1" } as const;
@@ -27,19 +28,22 @@ export const test = base.extend<object, WorkerFixtures>({
       const mapsDir = path.join(tmp, "maps");
       await fs.mkdir(dataDir);
       await fs.mkdir(mapsDir);
-      const system = await startSystem({
-        host: "127.0.0.1",
-        port: 0,
-        mqttPort: 0,
-        simPort: 0,
-        hueMockPort: 0,
-        dataDir,
-        mapsDir,
-        adminPassword: ADMIN.password,
-        simSpeed: 4,
-        clockStart: "10:00",
-        logLevel: "silent",
-      });
+      const system = await startSystem(
+        {
+          host: "127.0.0.1",
+          port: 0,
+          mqttPort: 0,
+          simPort: 0,
+          hueMockPort: 0,
+          dataDir,
+          mapsDir,
+          adminPassword: ADMIN.password,
+          simSpeed: 4,
+          clockStart: "10:00",
+          logLevel: "silent",
+        },
+        { passwordCost: CHEAP_SCRYPT },
+      );
       try {
         await use(system);
       } finally {

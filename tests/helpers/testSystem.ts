@@ -7,6 +7,7 @@ import type { Config } from "../../server/config.js";
 import { startSystem, type System, type SystemOptions } from "../../server/system.js";
 import { VirtualTimeDriver } from "../../server/tools/VirtualTimeDriver.js";
 import { ApiClient } from "./ApiClient.js";
+import { CHEAP_SCRYPT } from "./cheapScrypt.js";
 
 export const TEST_PASSWORD = "test-password-1";
 
@@ -65,7 +66,7 @@ export async function startTestSystem(
       scene: "sim/scenes/empty-8x8.json",
       ...overrides,
     },
-    { clock, ...options },
+    { clock, passwordCost: CHEAP_SCRYPT, ...options },
   );
   const api = new ApiClient(system.url);
   const states = new Map<string, RobotState>();

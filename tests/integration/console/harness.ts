@@ -8,6 +8,7 @@ import { VirtualClock } from "../../../shared/clock.js";
 import type { Config } from "../../../server/config.js";
 import { startSystem, type System } from "../../../server/system.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
+import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
 
 export const ADMIN_PASSWORD = "console-admin-pw";
 
@@ -58,7 +59,15 @@ export async function startConsoleSystem(overrides: Partial<Config> = {}): Promi
   const mapsDir = path.join(root, "maps");
   const wall = new VirtualClock(WALL_START);
   const clock = new VirtualClock(0);
-  const boot = () => startSystem({ ...base(dataDir, mapsDir), ...overrides }, { clock, wallClock: wall });
+  const boot = () =>
+    startSystem(
+      { ...base(dataDir, mapsDir), ...overrides },
+      {
+        clock,
+        wallClock: wall,
+        passwordCost: CHEAP_SCRYPT,
+      },
+    );
   let system = await boot();
   const t: ConsoleSystem = {
     get system() {

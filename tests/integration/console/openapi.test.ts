@@ -12,6 +12,7 @@ import { SettingsStore } from "../../../server/console/SettingsStore.js";
 import { SqliteSessionStore } from "../../../server/console/SqliteSessionStore.js";
 import { UserStore } from "../../../server/console/UserStore.js";
 import { startConsoleSystem, type ConsoleSystem } from "./harness.js";
+import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
 
 interface RouteLayer {
   route?: { path: string; methods: Record<string, boolean> };
@@ -46,7 +47,7 @@ function buildApp(): ConsoleApp {
     log: () => [],
   } as unknown as RobotDirectory;
   return createConsoleApp({
-    users: new UserStore(db, () => 0),
+    users: new UserStore(db, () => 0, CHEAP_SCRYPT),
     sessions: new SqliteSessionStore(db, clock, 60_000),
     directory,
     history: new RunHistory(db, () => 0, silentLogger),

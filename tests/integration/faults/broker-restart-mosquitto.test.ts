@@ -18,6 +18,7 @@ import {
 } from "../../helpers/Mosquitto.js";
 import { TEST_PASSWORD } from "../../helpers/testSystem.js";
 import { BrokerWitness, eventually, FaultRecorder, faultSystemConfig } from "./faultSupport.js";
+import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
 
 const COMPONENTS = [
   "ddr/ddr/presence/blinker",
@@ -68,7 +69,7 @@ describe("fault: Mosquitto restarts", () => {
         scene: "tests/requirements/scenes/room-4x4.json",
         blinkMs: 2000,
       }),
-      { clock, simTickMs: 250 },
+      { clock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
     );
     const sys = system;
     const heard = witness;

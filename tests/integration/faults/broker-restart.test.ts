@@ -17,6 +17,7 @@ import { topics } from "../../../shared/topics.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import { TEST_PASSWORD } from "../../helpers/testSystem.js";
 import { eventually, FaultRecorder, faultSystemConfig } from "./faultSupport.js";
+import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
 
 /**
  * Issue 7, fault "the broker restarts": the whole system (console, cleaner, robot, sim, devices) runs on an
@@ -61,7 +62,7 @@ describe("fault: the MQTT broker restarts", () => {
         scene: "tests/requirements/scenes/room-4x4.json",
         blinkMs: 2000,
       }),
-      { clock, simTickMs: 250 },
+      { clock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
     );
     const sys = system;
     const counts = sys.traffic;

@@ -13,6 +13,7 @@ import { ApiClient } from "../../helpers/ApiClient.js";
 import { RecordingLogger } from "../../helpers/RecordingLogger.js";
 import { startTestSystem, TEST_PASSWORD } from "../../helpers/testSystem.js";
 import { FaultRecorder, faultSystemConfig } from "./faultSupport.js";
+import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const SCENE = "sim/scenes/empty-8x8.json";
@@ -67,6 +68,7 @@ describe("fault: the cleaner process is killed mid-run", () => {
         simSpeed: SIM_SPEED,
         blinkMs: 1000,
       }),
+      { passwordCost: CHEAP_SCRYPT },
     );
     const sys = system;
     const sim = sys.sim;

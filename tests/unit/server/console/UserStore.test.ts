@@ -5,11 +5,12 @@ import { describe, expect, it } from "vitest";
 import { openConsoleDatabase } from "../../../../server/console/ConsoleDatabase.js";
 import { hashPassword } from "../../../../server/console/passwords.js";
 import { UserStore } from "../../../../server/console/UserStore.js";
+import { CHEAP_SCRYPT } from "../../../helpers/cheapScrypt.js";
 
 describe("UserStore", () => {
   it("stores scrypt hashes only, verifies, and compares names without case", async () => {
     const db = openConsoleDatabase(":memory:");
-    const users = new UserStore(db, () => 42);
+    const users = new UserStore(db, () => 42, CHEAP_SCRYPT);
     expect(await users.ensureAdmin("first-admin-pw")).toEqual({
       password: "first-admin-pw",
       generated: false,
@@ -21,7 +22,7 @@ describe("UserStore", () => {
     expect(await users.verify("olga", "wrong")).toBeNull();
     expect(await users.verify("nobody", "wrong")).toBeNull();
     const row = db.prepare("SELECT hash FROM users WHERE name = 'Olga'").get() as { hash: string };
-    expect(row.hash).toMatch(/^scrypt\$131072\$8\$1\$/); // OWASP: N=2^17, r=8, p=1
+    expect(row.hash).toMatch(/^scrypt\$1024\$8\$1\$/); // the cost it was given
     expect(row.hash).not.toContain("olga-password");
     expect(users.list()).toEqual([
       { name: "admin", role: "admin", createdAt: 42 },
@@ -30,7 +31,7 @@ describe("UserStore", () => {
   });
 
   it("always keeps an admin", async () => {
-    const users = new UserStore(openConsoleDatabase(":memory:"), () => 0);
+    const users = new UserStore(openConsoleDatabase(":memory:"), () => 0, CHEAP_SCRYPT);
     await users.ensureAdmin("first-admin-pw");
     expect(() => users.remove("admin")).toThrow(/last admin/);
     expect(() => users.setRole("admin", "operator")).toThrow(/last admin/);
@@ -42,9 +43,11 @@ describe("UserStore", () => {
     const file = path.join(dir, "users.json");
     writeFileSync(
       file,
-      JSON.stringify([{ name: "admin", role: "admin", hash: await hashPassword("old-pw-123") }]),
+      JSON.stringify([
+        { name: "admin", role: "admin", hash: await hashPassword("old-pw-123", CHEAP_SCRYPT) },
+      ]),
     );
-    const users = new UserStore(openConsoleDatabase(":memory:"), () => 0);
+    const users = new UserStore(openConsoleDatabase(":memory:"), () => 0, CHEAP_SCRYPT);
     expect(users.importLegacyFile(file)).toBe(1);
     expect(existsSync(file)).toBe(false);
     expect(existsSync(`${file}.imported`)).toBe(true);
