@@ -1,5 +1,5 @@
 /**
- * `npm run simulate -- --scene FILE [--strategy default|seed] [--map FILE|--no-map] [--json]`: one whole
+ * `npm run simulate -- --scene FILE [--strategy default|seed] [--map FILE|--no-map] [--start-distance N] [--json]`: one whole
  * cleaning run of the real system (broker, devices, sim, robot adapter, cleaner, blinker) in this process on
  * a virtual clock, as fast as the machine allows (server/tools/runSimulation.ts). With --json, exactly one
  * JSON object on stdout (issue 4's shape); else a short summary. Bad arguments: a message naming the flag
@@ -14,12 +14,15 @@ import {
 } from "../tools/runSimulation.js";
 
 const USAGE = `usage: npm run simulate -- --scene FILE [--strategy default|seed] [--map FILE | --no-map] [--json]
-                             [--max-sim-ms N]
+                             [--start-distance N] [--max-sim-ms N]
 
   --scene FILE     the room: a scene file (sim/scenes/*.json) or a 2018 sceneConfig.js
   --strategy S     the cleaner's goal strategy: default (ours) or seed (the 2018 rule); default: default
   --map FILE       start from this saved map (maps/{room}.json format); default: a fresh empty MAPS_DIR
   --no-map         no map at all: none loaded, none saved (USE_MAP=false)
+  --start-distance N
+                   sonar1 must see the robot within N tiles for START (START_DISTANCE; default 1): the
+                   2018 scenes of sim/scenes/legacy/ start the robot 2 to 4.3 tiles down sonar1's beam
   --json           print one JSON object instead of the summary
   --max-sim-ms N   give up after N ms of sim time from START (default: 5 s per tile, 30 min to 12 h)
 `;
@@ -39,6 +42,7 @@ function parseSimulateArgs(argv: string[]): { options: SimulationOptions; json: 
         "no-map": { type: "boolean" },
         json: { type: "boolean" },
         "max-sim-ms": { type: "string" },
+        "start-distance": { type: "string" },
         help: { type: "boolean", short: "h" },
       },
       strict: true,
@@ -69,6 +73,16 @@ function parseSimulateArgs(argv: string[]): { options: SimulationOptions; json: 
     if (!/^\d+$/.test(cap) || !(ms > 0))
       throw new UsageError(`--max-sim-ms must be a whole number of ms > 0 (got ${JSON.stringify(cap)})`);
     options.maxSimMs = ms;
+  }
+  const distance = values["start-distance"];
+  if (distance !== undefined) {
+    const tiles = Number(distance);
+    // the same bounds as the console's settings (shared/settings.ts), so a run here is one a user can set up
+    if (distance.trim() === "" || !Number.isFinite(tiles) || !(tiles > 0) || tiles > 10)
+      throw new UsageError(
+        `--start-distance must be a number of tiles > 0 and <= 10 (got ${JSON.stringify(distance)})`,
+      );
+    options.config = { startDistance: tiles };
   }
   return { options, json: values.json ?? false };
 }

@@ -74,10 +74,11 @@ describe("npm run simulate", () => {
   }, 60_000);
 
   it("refuses bad arguments with the flag's name and exit code 2", async () => {
-    const [strategy, unknown, missing] = await Promise.all([
+    const [strategy, unknown, missing, distance] = await Promise.all([
       simulate(["--scene", `${SCENES}/empty-8x8.json`, "--strategy", "fast"]),
       simulate(["--scene", `${SCENES}/empty-8x8.json`, "--speed", "2"]),
       simulate(["--json"]),
+      simulate(["--scene", `${SCENES}/empty-8x8.json`, "--start-distance", "0"]),
     ]);
     expect(strategy).toMatchObject({ code: 2, stdout: "" });
     expect(strategy.stderr).toMatch(/^simulate: --strategy must be default or seed \(got "fast"\)/);
@@ -85,6 +86,22 @@ describe("npm run simulate", () => {
     expect(unknown.stderr).toMatch(/--speed/);
     expect(missing.code).toBe(2);
     expect(missing.stderr).toMatch(/^simulate: --scene FILE is required/);
+    expect(distance).toMatchObject({ code: 2, stdout: "" });
+    expect(distance.stderr).toMatch(
+      /^simulate: --start-distance must be a number of tiles > 0 and <= 10 \(got "0"\)/,
+    );
+  }, 60_000);
+
+  it("--start-distance sets how far sonar1 may see the robot at START ([BR] starts it 2 tiles away)", async () => {
+    const br = ["--scene", "sim/scenes/legacy/br-2018.js", "--json"];
+    const [near, far] = await Promise.all([simulate(br), simulate([...br, "--start-distance", "2"])]);
+    expect(near.code, near.stderr).toBe(0);
+    expect(JSON.parse(near.stdout)).toMatchObject({
+      outcome: "refused",
+      reason: "the robot is not at the start point: sonar1 sees it 2 tiles away, more than 1",
+    });
+    expect(far.code, far.stderr).toBe(0);
+    expect(JSON.parse(far.stdout)).toMatchObject({ outcome: "done", cells: { reachable: 60, cleaned: 60 } });
   }, 60_000);
 });
 
