@@ -31,7 +31,7 @@ type Token =
 
 /** Deeper nesting than this is no scene; refusing it keeps the recursion far from the stack limit. */
 const MAX_DEPTH = 64;
-const PUNCT = new Set<string>(["{", "}", "[", "]", ":", ",", ";", "=", "-", "+"]);
+const PUNCT: ReadonlySet<string> = new Set<string>(["{", "}", "[", "]", ":", ",", ";", "=", "-", "+"]);
 const IDENT_START = /[A-Za-z_$]/;
 const IDENT_PART = /[A-Za-z0-9_$]/;
 const DIGIT = /[0-9]/;

@@ -34,13 +34,10 @@ export type Estimate = ((cell: number, facing: number) => number) | null;
 /**
  * Best-first search over robot states (tile, facing): state = tile * 4 + facing. All bookkeeping lives in
  * typed arrays owned by the search, never on the map (PathFinding.js's flaw), and is reused between
- * searches: a generation stamp marks which entries belong to the current search, so starting a search
+ * searches (a SearchScratch keeps the instance): a generation stamp marks which entries belong to the current search, so starting a search
  * costs nothing however big the room is.
  */
 export class StateSearch {
-  private static shared: StateSearch | null = null;
-  private static sharedBusy = false;
-
   private g = new Float64Array(0);
   private parent = new Int32Array(0);
   private via = new Uint8Array(0);
@@ -49,18 +46,6 @@ export class StateSearch {
   private gen = 0;
   private readonly heap = new BinaryHeap();
   private readonly buckets = new Map<number, BucketQueue>();
-
-  /** Run `fn` with a search sized for `tiles` tiles: one shared instance, a fresh one when it is busy. */
-  static with<T>(tiles: number, fn: (search: StateSearch) => T): T {
-    if (StateSearch.sharedBusy) return fn(new StateSearch().ensure(tiles));
-    StateSearch.shared ??= new StateSearch();
-    StateSearch.sharedBusy = true;
-    try {
-      return fn(StateSearch.shared.ensure(tiles));
-    } finally {
-      StateSearch.sharedBusy = false;
-    }
-  }
 
   /**
    * Search from `from` for the goal state with the lowest score. `score(tile, g, facing)` is Infinity when the tile
@@ -164,7 +149,8 @@ export class StateSearch {
     return queue;
   }
 
-  private ensure(tiles: number): this {
+  /** Grows the arrays to `tiles` tiles (they are reused by later searches, see SearchScratch). */
+  ensure(tiles: number): this {
     const n = tiles * 4;
     if (this.g.length < n) {
       this.g = new Float64Array(n);

@@ -1,6 +1,7 @@
 import type { Cell, Pose } from "../../../shared/tiles.js";
 import { assertCosts, DEFAULT_COSTS, type MoveCosts, type Path } from "./Path.js";
-import { StateSearch, type Estimate } from "./StateSearch.js";
+import { SearchScratch } from "./SearchScratch.js";
+import type { Estimate } from "./StateSearch.js";
 import type { TileMap } from "./TileMap.js";
 
 /**
@@ -46,12 +47,14 @@ function towards(map: TileMap, goal: Cell, costs: MoveCosts): Estimate {
  * A* over (tile, facing) with the moves w (one tile forward, only onto a walkable tile of the room),
  * a and d (90° turns in place), and s (one tile backward onto a 0 or 1 tile) when `costs.backward` is set. `goal` is a tile, or any tile a predicate accepts (then it is Dijkstra,
  * nearest by path cost). Never mutates `map`. Returns the cheapest path, or null when there is none.
+ * `scratch`: the caller's reusable search memory (a fresh one when not given).
  */
 export function plan(
   map: TileMap,
   from: Pose,
   goal: Cell | ((c: Cell) => boolean),
   costs: MoveCosts = DEFAULT_COSTS,
+  scratch: SearchScratch = new SearchScratch(),
 ): Path | null {
   assertCosts(costs);
   let score: (tile: number, g: number) => number;
@@ -64,7 +67,7 @@ export function plan(
     score = (tile, g) => (tile === target ? g : Infinity);
     estimate = towards(map, goal, costs);
   }
-  return StateSearch.with(map.size, (search) => {
+  return scratch.withSearch(map.size, (search) => {
     const state = search.run(map, from, score, estimate, costs);
     return state < 0 ? null : search.path(map, from, state);
   });

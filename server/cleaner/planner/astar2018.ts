@@ -1,6 +1,6 @@
 import type { Cell, Pose } from "../../../shared/tiles.js";
-import { BinaryHeap } from "./BinaryHeap.js";
 import { posesAlong, type DriveMove, type Path } from "./Path.js";
+import { SearchScratch, type Scratch2018 } from "./SearchScratch.js";
 import { facingIndex } from "./StateSearch.js";
 import { isWalkableCode, type TileMap } from "./TileMap.js";
 
@@ -8,41 +8,6 @@ import { isWalkableCode, type TileMap } from "./TileMap.js";
 const DC = [0, 1, 0, -1] as const;
 const DR = [-1, 0, 1, 0] as const;
 const MOVE_OF: readonly DriveMove[] = ["w", "a", "d"];
-
-/** The search's bookkeeping, reused between calls (the seed plans after every goal and every bump). */
-interface Scratch {
-  size: number;
-  /** per state (tile × 4 + facing): the state it was generated from, -1 for the start */
-  parent: Int32Array;
-  /** per state: the move that generated it (index into MOVE_OF) */
-  via: Uint8Array;
-  /** per state: the moves from the start (g; a state is never re-opened, so it is set once) */
-  depth: Int32Array;
-  /** per state: generation stamp when the state is on the visited list */
-  state: Uint32Array;
-  /** per tile: generation stamp when some state of the tile is on the visited list */
-  tile: Uint32Array;
-  gen: number;
-}
-
-let scratch: Scratch | null = null;
-
-function scratchFor(tiles: number): Scratch {
-  if (scratch === null || scratch.size < tiles || scratch.gen >= 0xfffffffe)
-    scratch = {
-      size: tiles,
-      parent: new Int32Array(tiles * 4),
-      via: new Uint8Array(tiles * 4),
-      depth: new Int32Array(tiles * 4),
-      state: new Uint32Array(tiles * 4),
-      tile: new Uint32Array(tiles),
-      gen: 0,
-    };
-  scratch.gen++;
-  return scratch;
-}
-
-const heap = new BinaryHeap();
 
 /**
  * The 2018 A* (report §4, astar.pl's findMove/4), reproduced move for move so that the seed strategy plans
@@ -58,12 +23,26 @@ const heap = new BinaryHeap();
  *   expansion, newest first, then by that sort. A heap keyed that way pops what the list had first;
  * - the goal test is on the first open path: its tile is the goal, in any heading.
  * Null when the goal cannot be reached (2018's findMove failed, and establishGoal/1 backtracked).
+ * `scratch`: the caller's reusable search memory (a fresh one when not given).
  */
-export function plan2018(map: TileMap, from: Pose, goal: Cell): Path | null {
+export function plan2018(
+  map: TileMap,
+  from: Pose,
+  goal: Cell,
+  scratch: SearchScratch = new SearchScratch(),
+): Path | null {
   if (!map.contains(goal)) return null;
+  const s = scratch.take2018(map.size);
+  try {
+    return search2018(map, from, goal, s);
+  } finally {
+    scratch.giveBack2018(s);
+  }
+}
+
+function search2018(map: TileMap, from: Pose, goal: Cell, s: Scratch2018): Path | null {
   const { cols, rows, cells } = map;
-  const s = scratchFor(map.size);
-  const { parent, via, depth, state, tile, gen } = s;
+  const { parent, via, depth, state, tile, gen, heap } = s;
   const goalIndex = map.index(goal);
   const h = (t: number): number => Math.abs((t % cols) - goal.col) + Math.abs(((t / cols) | 0) - goal.row);
   const start = map.index(from) * 4 + facingIndex(from.facing);
@@ -80,7 +59,7 @@ export function plan2018(map: TileMap, from: Pose, goal: Cell): Path | null {
   while (heap.size > 0) {
     const cur = heap.pop();
     const t = cur >> 2;
-    if (t === goalIndex) return pathTo(cur, from);
+    if (t === goalIndex) return pathTo(s, cur, from);
     const f = cur & 3;
     const g = (depth[cur] as number) + 1;
     expansion++;
@@ -131,8 +110,7 @@ export function plan2018(map: TileMap, from: Pose, goal: Cell): Path | null {
   return null;
 }
 
-function pathTo(goalState: number, from: Pose): Path {
-  const s = scratch as Scratch;
+function pathTo(s: Scratch2018, goalState: number, from: Pose): Path {
   const moves: DriveMove[] = [];
   for (let st = goalState; (s.parent[st] as number) >= 0; st = s.parent[st] as number)
     moves.push(MOVE_OF[s.via[st] as number] as DriveMove);

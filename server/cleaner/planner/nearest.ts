@@ -1,6 +1,6 @@
 import type { Pose } from "../../../shared/tiles.js";
 import { assertCosts, DEFAULT_COSTS, type MoveCosts, type Path } from "./Path.js";
-import { StateSearch } from "./StateSearch.js";
+import { SearchScratch } from "./SearchScratch.js";
 import type { TileMap } from "./TileMap.js";
 
 /**
@@ -13,16 +13,18 @@ export type GoalScore = (tile: number, g: number, facing: number) => number;
 /**
  * The multi-target search the strategies use: Dijkstra from `from` to the goal with the lowest score (by
  * default the nearest by path cost, turns included). Tiles are only reached through walkable ones, so a
- * goal the known map encloses is never returned. Null when no goal can be reached.
+ * goal the known map encloses is never returned. Null when no goal can be reached. `scratch`: the caller's
+ * reusable search memory (a fresh one when not given).
  */
 export function nearest(
   map: TileMap,
   from: Pose,
   score: GoalScore,
   costs: MoveCosts = DEFAULT_COSTS,
+  scratch: SearchScratch = new SearchScratch(),
 ): Path | null {
   assertCosts(costs);
-  return StateSearch.with(map.size, (search) => {
+  return scratch.withSearch(map.size, (search) => {
     const state = search.run(map, from, score, null, costs);
     return state < 0 ? null : search.path(map, from, state);
   });

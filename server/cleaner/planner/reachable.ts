@@ -1,23 +1,21 @@
 import type { Cell } from "../../../shared/tiles.js";
+import { SearchScratch } from "./SearchScratch.js";
 import { isWalkableCode, type TileMap } from "./TileMap.js";
-
-/** The flood fill's queue, kept between calls (the planner runs after every move); null while in use. */
-let spare: Int32Array | null = null;
 
 /**
  * The tiles connected to `from` through walkable tiles (0, 1, p; or those `passable` accepts), by
  * 4-neighbour flood fill: 1 in the returned mask where reachable. `from` itself always counts, whatever
- * its state (the robot stands there).
+ * its state (the robot stands there). `scratch` lends the queue (the planner runs after every move).
  */
 export function reachable(
   map: TileMap,
   from: Cell,
   passable: (code: number) => boolean = isWalkableCode,
+  scratch: SearchScratch = new SearchScratch(),
 ): Uint8Array {
   const { cols, rows, cells } = map;
   const mask = new Uint8Array(map.size);
-  const queue = spare !== null && spare.length >= map.size ? spare : new Int32Array(map.size);
-  spare = null;
+  const queue = scratch.takeFlood(map.size);
   const start = map.index(from);
   mask[start] = 1;
   queue[0] = start;
@@ -37,6 +35,6 @@ export function reachable(
     if (i >= cols) visit(i - cols);
     if (i < (rows - 1) * cols) visit(i + cols);
   }
-  spare = queue;
+  scratch.giveBackFlood(queue);
   return mask;
 }

@@ -109,7 +109,7 @@ function checkSettings(s: CleanerSettings): void {
 }
 
 function strategyFor(settings: CleanerSettings): GoalStrategy {
-  if (settings.strategy === "seed") return seedStrategy;
+  if (settings.strategy === "seed") return seedStrategy();
   return defaultStrategy({
     ...(settings.maxRechecks !== undefined ? { maxRechecks: settings.maxRechecks } : {}),
     ...(settings.recheckBackoffMs !== undefined ? { recheckBackoffMs: settings.recheckBackoffMs } : {}),

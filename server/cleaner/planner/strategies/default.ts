@@ -3,6 +3,7 @@ import { plan } from "../astar.js";
 import { nearest } from "../nearest.js";
 import { DEFAULT_COSTS, type MoveCosts } from "../Path.js";
 import { reachable } from "../reachable.js";
+import { SearchScratch } from "../SearchScratch.js";
 import type { TileMap } from "../TileMap.js";
 import type {
   EndOutcome,
@@ -91,6 +92,8 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
     backward: 1,
     ...(options.reverseIntoUnknown === false ? {} : { backwardUnknown: 1 }),
   };
+  // the searches' memory, reused from one decision to the next of this strategy's session
+  const scratch = new SearchScratch();
   const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000, {
     fixedAfterMs: options.fixedAfterMs ?? 20_000,
   });
@@ -122,7 +125,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const near = nextToRobot({ map, ledger, pose, end, alongLane, costs, rechecks });
       if (near) return out(near);
       // a 0 behind suspected tiles is not known to be reachable: it waits for their rechecks
-      const known = reachable(map, pose, (code) => code === ZERO || code === CLEAN);
+      const known = reachable(map, pose, (code) => code === ZERO || code === CLEAN, scratch);
       // only suspects are left: one ahead is waited for where the robot stands, not driven away from
       const { dc, dr } = FACING_DELTA[pose.facing];
       const ahead = { col: pose.col + dc, row: pose.row + dr };
@@ -130,7 +133,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         const due = rechecks.dueAt(ledger, map.index(ahead));
         if (due < Infinity) return out({ kind: "wait", until: due });
       }
-      const path = nearest(map, pose, goalScore(map, known, lanes, end, penalties), costs);
+      const path = nearest(map, pose, goalScore(map, known, lanes, end, penalties), costs, scratch);
       const last = path?.poses[path.poses.length - 1];
       if (path && last) return out({ kind: "goal", goal: { col: last.col, row: last.row }, path });
       return out(nextDue === null ? { kind: "done" } : { kind: "wait", until: nextDue });
@@ -139,7 +142,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const seen = rechecks.observe(input.map, input.memory.ledger, input.pose);
       const memory = { ...input.memory, ledger: seen.ledger };
       const out = routeToEnd(rechecks, { ...input, map: seen.map, memory }, (map, from, goal) =>
-        plan(map, from, goal, costs),
+        plan(map, from, goal, costs, scratch),
       );
       return { ...out, memory };
     },

@@ -1,8 +1,10 @@
 import { describe, expect, it } from "vitest";
 import { ObstacleLedger } from "../../../../../../server/cleaner/planner/ObstacleLedger.js";
-import { seedStrategy } from "../../../../../../server/cleaner/planner/strategies/seed.js";
+import { seedStrategy as makeSeed } from "../../../../../../server/cleaner/planner/strategies/seed.js";
 import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
 import { goalsInOrder, inputFor } from "./drive.js";
+
+const seedStrategy = makeSeed();
 
 describe("seed strategy (2018, report §4)", () => {
   it("aims at the first 0 in creation order: column by column, top to bottom", () => {
