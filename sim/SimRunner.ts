@@ -1,5 +1,6 @@
 import type { Clock, Timer } from "../shared/clock.js";
 import { silentLogger, type Logger } from "../shared/logger.js";
+import type { Scene } from "../shared/scene.js";
 import type { SimSnapshot } from "../shared/state.js";
 import type { SimEvent, WorldCommand } from "./simTypes.js";
 import type { World } from "./World.js";
@@ -28,7 +29,9 @@ export class SimRunner {
   private readonly log: Logger;
   private readonly eventListeners = new Set<Listener<SimEvent>>();
   private readonly snapshotListeners = new Set<Listener<SimSnapshot>>();
-  private readonly timers = new Set<Timer>();
+  private ticker: Timer | null = null;
+  /** the timeouts at the exact ends of commanded motions */
+  private readonly motionTimers = new Set<Timer>();
   /** clock time that corresponds to sim time 0; null while stopped */
   private origin: number | null = null;
   private wasActive = false;
@@ -64,16 +67,46 @@ export class SimRunner {
     this.origin = this.clock.now() - this.worldRef.time();
     this.lastStatics = this.worldRef.activeStatics().join("\n");
     this.wasActive = true; // so the first tick reports the initial state even in a still room
-    const ticker = this.clock.interval(this.tickMs, () => this.tick());
-    this.timers.add(ticker);
+    this.ticker = this.clock.interval(this.tickMs, () => this.tick());
     this.log.debug({ tickMs: this.tickMs, t: this.worldRef.time() }, "sim runner started");
   }
 
   /** Cancel every timer; the world keeps its state. */
   stop(): void {
-    for (const timer of this.timers) timer.cancel();
-    this.timers.clear();
+    this.ticker?.cancel();
+    this.ticker = null;
+    this.cancelMotionTimers();
     this.origin = null;
+  }
+
+  /**
+   * Carry the robot back (World.carryBack): halted, on the scene's start pose, the room at sim time 0 again.
+   * Works stopped or running; running, the sim clock starts over from now and the halt's answer, the sonar
+   * reports and a snapshot go out before this returns.
+   */
+  carryBack(): void {
+    this.restart(() => this.worldRef.carryBack(), "robot carried back to the start");
+  }
+
+  /** Switch rooms without a restart: a carry-back into `scene` (validated by the caller). */
+  loadScene(scene: Scene): void {
+    this.restart(() => this.worldRef.loadScene(scene), "room switched");
+  }
+
+  private restart(reset: () => void, what: string): void {
+    this.cancelMotionTimers();
+    reset();
+    this.log.info({ scene: this.worldRef.scene.name }, what);
+    if (this.origin === null) return;
+    this.origin = this.clock.now();
+    this.wasActive = true; // the new pose goes out at once, even in a still room
+    this.lastStatics = this.worldRef.activeStatics().join("\n");
+    this.tick();
+  }
+
+  private cancelMotionTimers(): void {
+    for (const timer of this.motionTimers) timer.cancel();
+    this.motionTimers.clear();
   }
 
   /** Apply a command now; its immediate events (ignored, interrupted) are dispatched before this returns. */
@@ -84,10 +117,10 @@ export class SimRunner {
     const end = this.worldRef.motionEndsAt();
     if (end === null) return;
     const timer = this.clock.timeout(end - this.simTime(), () => {
-      this.timers.delete(timer);
+      this.motionTimers.delete(timer);
       this.tick();
     });
-    this.timers.add(timer);
+    this.motionTimers.add(timer);
   }
 
   /** Listen to every World event; returns the function that unsubscribes. */

@@ -22,29 +22,83 @@ export interface WorldOptions {
  * robot, so idle time is skipped in one jump. The event rules are in sim/README.md.
  */
 export class World {
-  readonly scene: Scene;
   private readonly stepMs: number;
-  private readonly robot: RobotKinematics;
-  private readonly colliders: Colliders;
-  private readonly sonars: SonarBank;
-  private readonly visited: VisitedGrid;
+  private readonly speed: number;
   private readonly hitTest: (x0: number, y0: number, x1: number, y1: number, t: number) => string | null;
+  // Replaced as a whole by a carry-back or a new scene (`install`), never changed piecemeal from outside;
+  // assigned by `install` from the constructor.
+  private sceneNow!: Scene;
+  private robot!: RobotKinematics;
+  private colliders!: Colliders;
+  private sonars!: SonarBank;
+  private visited!: VisitedGrid;
   private now = 0;
   private pending: SimEvent[] = [];
 
   constructor(scene: Scene, options: WorldOptions = {}) {
-    const speed = options.robotSpeed ?? ROBOT_SPEED;
+    this.speed = options.robotSpeed ?? ROBOT_SPEED;
     this.stepMs = options.stepMs ?? 10;
-    if (!(speed > 0 && Number.isFinite(speed))) throw new RangeError(`robotSpeed must be > 0, got ${speed}`);
+    if (!(this.speed > 0 && Number.isFinite(this.speed)))
+      throw new RangeError(`robotSpeed must be > 0, got ${this.speed}`);
     if (!(this.stepMs > 0)) throw new RangeError(`stepMs must be > 0, got ${this.stepMs}`);
-    this.scene = scene;
-    this.robot = new RobotKinematics(scene.robot.col, scene.robot.row, scene.robot.facing, speed);
-    this.colliders = new Colliders(scene);
     // `now` is still the previous check point while a check point is being evaluated.
     this.hitTest = (x0, y0, x1, y1, t) => this.colliders.hit(x0, y0, x1, y1, this.now, t);
+    this.install(scene);
+  }
+
+  get scene(): Scene {
+    return this.sceneNow;
+  }
+
+  /**
+   * The person lifting the robot onto its start pose: a running motion is halted (its answer still goes out,
+   * so a client waiting for it is not left hanging), then the room starts over at sim time 0 with the same
+   * scene: the robot on `scene.robot`, moving obstacles at the start of their paths, timed obstacles at time
+   * 0, nothing visited but the start tile. The sonars then report what they see at the new pose.
+   */
+  carryBack(): void {
+    this.reset(this.sceneNow);
+  }
+
+  /** Switch to another room: what a carry-back does, in `scene` (already validated). */
+  loadScene(scene: Scene): void {
+    this.reset(scene);
+  }
+
+  private reset(scene: Scene): void {
+    if (this.robot.isMoving()) this.command({ kind: "halt" }, this.now);
+    const halted = this.pending;
+    const before = this.sonars.readouts();
+    this.install(scene);
+    // Every sonar that sees the robot now reports it (as when it comes to rest in a beam), and one that saw
+    // it before and no longer does (or is gone with the old scene) says so: listeners know at once where the
+    // robot is.
+    const after = this.sonars.readouts();
+    const sawIt = (name: string) => before.some((s) => s.name === name && s.distance !== null);
+    const gone = before.filter((s) => s.distance !== null && !after.some((a) => a.name === s.name));
+    const report = (s: SonarReadout, distance: number | null): SimEvent => ({
+      type: "sonar",
+      at: 0,
+      name: s.name,
+      distance,
+      axis: s.axis,
+    });
+    this.pending = [
+      ...halted,
+      ...after.filter((s) => s.distance !== null || sawIt(s.name)).map((s) => report(s, s.distance)),
+      ...gone.map((s) => report(s, null)),
+    ];
+  }
+
+  /** A fresh room at sim time 0: the robot on the scene's start pose, nothing visited but its tile. */
+  private install(scene: Scene): void {
+    this.sceneNow = scene;
+    this.robot = new RobotKinematics(scene.robot.col, scene.robot.row, scene.robot.facing, this.speed);
+    this.colliders = new Colliders(scene);
     this.sonars = new SonarBank(scene.sonars, this.robot.x, this.robot.y);
     this.visited = new VisitedGrid(scene.room.cols, scene.room.rows);
     this.visited.markPoint(this.robot.x, this.robot.y);
+    this.now = 0;
   }
 
   /** Give the robot a command at sim time `t` (>= time()); its events come with the next `advanceTo`. */

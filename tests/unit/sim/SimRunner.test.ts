@@ -4,7 +4,7 @@ import type { SimSnapshot } from "../../../shared/state.js";
 import { SimRunner } from "../../../sim/SimRunner.js";
 import type { SimEvent } from "../../../sim/simTypes.js";
 import { World } from "../../../sim/World.js";
-import { testScene } from "./simTestScenes.js";
+import { ballBetween, testScene } from "./simTestScenes.js";
 
 function setup(extra: Record<string, unknown> = {}, clockStart = 1_000_000) {
   const clock = new VirtualClock(clockStart);
@@ -64,16 +64,7 @@ describe("SimRunner", () => {
   });
 
   it("snapshots every tick while a moving obstacle moves, with its position", () => {
-    const ball = {
-      name: "ball",
-      w: 1,
-      h: 1,
-      speed: 1,
-      path: [
-        { x: 2, y: 2 },
-        { x: 6, y: 2 },
-      ],
-    };
+    const ball = ballBetween({ x: 2, y: 2 }, { x: 6, y: 2 });
     const { clock, runner, snapshots } = setup({ movingObstacles: [ball] });
     runner.start();
     clock.advance(1000);
@@ -145,6 +136,73 @@ describe("SimRunner", () => {
       "sonar",
       "moveDone#9",
     ]);
+    runner.stop();
+  });
+
+  it("carryBack() halts the robot, puts it on the start pose, cancels its end-of-move timer and starts sim time over", () => {
+    const { clock, runner, events, snapshots } = setup();
+    runner.start();
+    clock.advance(3000);
+    runner.command({ kind: "forward", ms: 5000, id: 1 });
+    clock.advance(1000);
+    expect(clock.pending()).toBe(2);
+    events.length = 0;
+    snapshots.length = 0;
+    runner.carryBack();
+    // delivered before carryBack() returns: the halt where the robot was (sonar1 sees it come to rest down
+    // its beam, the move's answer), then sonar1 seeing it at the start, and a snapshot
+    expect(events.map((e) => [e.type, e.at])).toEqual([
+      ["sonar", 4000],
+      ["moveDone", 4000],
+      ["moveDone", 4000],
+      ["sonar", 0],
+    ]);
+    expect(snapshots).toEqual([
+      expect.objectContaining({ t: 0, robot: { x: 0.5, y: 0.5, heading: 180, moving: false } }),
+    ]);
+    expect(clock.pending()).toBe(1); // the ticker only
+    expect(runner.simTime()).toBe(0);
+    clock.advance(10_000);
+    expect(runner.simTime()).toBe(10_000);
+    expect(events.filter((e) => e.type === "moveDone")).toHaveLength(2);
+    expect(runner.world.pose()).toMatchObject({ col: 0, row: 0, facing: "s" });
+    runner.command({ kind: "forward", ms: 500, id: 2 });
+    clock.advance(1000);
+    expect(events.at(-1)).toMatchObject({ type: "moveDone", id: 2, at: 10_500 });
+    runner.stop();
+  });
+
+  it("carryBack() while stopped resets the world; the reports go out when the runner starts", () => {
+    const { clock, runner, events } = setup();
+    runner.start();
+    runner.command({ kind: "forward", ms: 1000, id: 1 });
+    clock.advance(2000);
+    runner.stop();
+    events.length = 0;
+    runner.carryBack();
+    expect(events).toEqual([]);
+    expect(runner.simTime()).toBe(0);
+    runner.start();
+    clock.advance(50);
+    expect(events).toEqual([
+      expect.objectContaining({ type: "sonar", name: "sonar1", distance: 0.5, at: 0 }),
+    ]);
+    runner.stop();
+  });
+
+  it("loadScene() switches rooms at once, without a restart of the runner", () => {
+    const { clock, runner, snapshots } = setup();
+    runner.start();
+    clock.advance(500);
+    runner.loadScene(
+      testScene({ name: "small", room: { cols: 4, rows: 3 }, robot: { col: 3, row: 2, facing: "w" } }),
+    );
+    expect(runner.world.scene.name).toBe("small");
+    expect(snapshots.at(-1)).toMatchObject({ t: 0, robot: { x: 3.5, y: 2.5, heading: 270 } });
+    expect(snapshots.at(-1)?.visited).toEqual(["0000", "0000", "0001"]);
+    runner.command({ kind: "forward", ms: -1, id: 1 });
+    clock.advance(5000);
+    expect(runner.world.pose()).toMatchObject({ col: 0, row: 2 });
     runner.stop();
   });
 });

@@ -10,6 +10,11 @@ export function testScene(extra: Record<string, unknown> = {}): Scene {
   );
 }
 
+/** A 1×1 ball rolling at 1 tile/s between two top-left corners in the same row. */
+export function ballBetween(from: { x: number; y: number }, to: { x: number; y: number }, name = "ball") {
+  return { name, w: 1, h: 1, speed: 1, path: [from, to] };
+}
+
 export function worldOf(extra: Record<string, unknown> = {}, options?: WorldOptions): World {
   return new World(testScene(extra), options);
 }
