@@ -10,7 +10,12 @@ import type { SimRunner } from "../sim/SimRunner.js";
 import { MqttBroker, type Credential } from "./broker/MqttBroker.js";
 import type { CleanerServiceOptions } from "./cleaner/CleanerService.js";
 import { ConfigError, loadConfig, type Config, type Role } from "./config.js";
-import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "./broker/serviceAccounts.js";
+import {
+  SERVICE_PUBLISH,
+  SERVICE_ROLES,
+  SERVICE_SUBSCRIBE,
+  type ServiceRole,
+} from "./broker/serviceAccounts.js";
 import { startConsoleRole } from "./console/ConsoleRole.js";
 import type { ScryptCost } from "./console/passwords.js";
 import { loadOrCreateSecrets } from "./credentials.js";
@@ -141,7 +146,11 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         logger: log.child({ component: "broker" }),
         credentials: [
           ...(single ? [single] : []),
-          ...SERVICE_ROLES.map((role) => ({ ...secrets.services[role], publish: SERVICE_PUBLISH[role] })),
+          ...SERVICE_ROLES.map((role) => ({
+            ...secrets.services[role],
+            publish: SERVICE_PUBLISH[role],
+            subscribe: SERVICE_SUBSCRIBE[role],
+          })),
           toolsAccount,
         ],
         traffic: { traffic, tracked: (id) => id.endsWith(`-${nonce}`) },

@@ -11,6 +11,7 @@ import { BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
 import { topicMatches } from "../mqtt/MqttBus.js";
 import type { Traffic } from "../mqtt/Traffic.js";
 import { ConnectionGate } from "./ConnectionGate.js";
+import { filterCovers } from "./filterCovers.js";
 
 export interface Credential {
   username: string;
@@ -20,6 +21,8 @@ export interface Credential {
    * MQTT_USERNAME/MQTT_PASSWORD, tools in the same process). See serviceAccounts.ts.
    */
   publish?: readonly string[];
+  /** Topic filters this account may subscribe to; absent: any (the same accounts as `publish`). */
+  subscribe?: readonly string[];
 }
 
 export interface BrowserIdentity {
@@ -131,12 +134,13 @@ export class MqttBroker {
         done(null);
       },
       authorizeSubscribe: (client, sub, done) => {
-        if (!this.browserOf(client)) return done(null, sub);
-        const allowed = BROWSER_SUBSCRIBE_FILTERS.some(
-          (f) => f === sub.topic || (!/[+#]/.test(sub.topic) && topicMatches(f, sub.topic)),
-        );
+        const readable = this.browserOf(client)
+          ? BROWSER_SUBSCRIBE_FILTERS
+          : this.accounts.get(client)?.subscribe;
+        if (!readable) return done(null, sub);
+        const allowed = readable.some((f) => filterCovers(f, sub.topic));
         if (!allowed) {
-          log.warn({ topic: sub.topic }, "refused a browser subscription");
+          log.warn({ client: client.id, topic: sub.topic.slice(0, 100) }, "refused a subscription");
           this.gate.count("subscribe-denied");
         }
         // A null subscription makes aedes answer SUBACK 0x80 (failure) for this filter (§3.9.3).

@@ -1,3 +1,5 @@
+import { BROWSER_SUBSCRIBE_FILTERS, type CtrlTarget } from "../../shared/topics.js";
+
 /**
  * The services' MQTT accounts on the embedded broker: one per role, each allowed to publish only its own
  * topics (ARCHITECTURE §3 "from → to"). The broker refuses any other publish and closes the connection, so a
@@ -10,6 +12,11 @@
  */
 export const SERVICE_ROLES = ["console", "cleaner", "robot", "sim", "devices"] as const;
 export type ServiceRole = (typeof SERVICE_ROLES)[number];
+
+/** the room's sonars: the default robot's on the 2018 names, every other robot's under its id */
+const SONARS = ["ddr/sensors/sonar1", "ddr/sensors/sonar2", "ddr/+/sensors/sonar1", "ddr/+/sensors/sonar2"];
+/** a ctrl target's topics, likewise */
+const ctrlOf = (target: CtrlTarget) => [`ddr/ctrl/${target}`, `ddr/+/ctrl/${target}`];
 
 export const SERVICE_PUBLISH: Record<ServiceRole, readonly string[]> = {
   console: [
@@ -26,24 +33,14 @@ export const SERVICE_PUBLISH: Record<ServiceRole, readonly string[]> = {
     "ddr/+/state",
     "ddr/+/log",
     "ddr/+/cmd/reply",
-    "ddr/ctrl/blinker",
-    "ddr/ctrl/hueLamp",
-    "ddr/ctrl/robotLed",
-    "ddr/+/ctrl/blinker",
-    "ddr/+/ctrl/hueLamp",
-    "ddr/+/ctrl/robotLed",
+    ...ctrlOf("blinker"),
+    ...ctrlOf("hueLamp"),
+    ...ctrlOf("robotLed"),
     "ddr/+/presence/cleaner",
     "ddr/+/presence/blinker",
   ],
   // the robot adapter (or a physical robot) and the room's sonars it reports
-  robot: [
-    "ddr/+/event",
-    "ddr/sensors/sonar1",
-    "ddr/sensors/sonar2",
-    "ddr/+/sensors/sonar1",
-    "ddr/+/sensors/sonar2",
-    "ddr/+/presence/robot",
-  ],
+  robot: ["ddr/+/event", ...SONARS, "ddr/+/presence/robot"],
   sim: ["ddr/+/scene", "ddr/+/sim", "ddr/+/presence/sim"],
   devices: [
     "ddr/sensors/thermometer",
@@ -51,6 +48,50 @@ export const SERVICE_PUBLISH: Record<ServiceRole, readonly string[]> = {
     "ddr/devices/hueLamp/status",
     "ddr/devices/hueMock/lights",
     "ddr/presence/devices",
+  ],
+};
+
+/**
+ * Topic filters each role may subscribe to: what its components read, nothing else (least privilege): a
+ * leaked device password cannot watch the commands, and no account reads `#` or `$SYS/#`. A subscription
+ * outside these is refused (SUBACK 0x80), logged and counted (`rejected.broker["subscribe-denied"]`); a
+ * component that starts to read a new topic must add it here.
+ */
+export const SERVICE_SUBSCRIBE: Record<ServiceRole, readonly string[]> = {
+  // the robot directory, and the browsers' read-only topics it bridges from a broker in another process
+  console: [
+    "ddr/+/state",
+    "ddr/+/log",
+    "ddr/+/cmd/reply",
+    "ddr/+/presence/+",
+    "ddr/presence/+",
+    "ddr/sensors/thermometer",
+    "ddr/sensors/clock",
+    ...BROWSER_SUBSCRIBE_FILTERS,
+  ],
+  // the cleaner and its blinker
+  cleaner: [
+    "ddr/+/cmd",
+    "ddr/+/event",
+    "ddr/+/settings",
+    ...SONARS,
+    "ddr/sensors/thermometer",
+    "ddr/sensors/clock",
+    ...ctrlOf("blinker"),
+    ...ctrlOf("hueLamp"),
+    ...ctrlOf("robotLed"),
+    "ddr/devices/hueLamp/status",
+  ],
+  // the robot adapter and its resync (sonars, the cleaner's presence), or a physical robot and its LED
+  robot: ["ddr/+/move", ...SONARS, "ddr/+/presence/cleaner", ...ctrlOf("robotLed")],
+  // the sim only publishes
+  sim: [],
+  // the virtual thermometer and clock (their set commands), the mock bridge's link button, the Hue adapters
+  devices: [
+    "ddr/devices/thermometer/set",
+    "ddr/devices/clock/set",
+    "ddr/devices/hueMock/linkbutton",
+    ...ctrlOf("hueLamp"),
   ],
 };
 

@@ -5,7 +5,12 @@ import { fileURLToPath } from "node:url";
 import { afterEach, describe, expect, it } from "vitest";
 import { z } from "zod";
 import { MqttBroker } from "../../server/broker/MqttBroker.js";
-import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "../../server/broker/serviceAccounts.js";
+import {
+  SERVICE_PUBLISH,
+  SERVICE_ROLES,
+  SERVICE_SUBSCRIBE,
+  type ServiceRole,
+} from "../../server/broker/serviceAccounts.js";
 import { loadConfig } from "../../server/config.js";
 import type { Presence } from "../../server/fleet/Presence.js";
 import { startCleaner, startRobotLink, startSim, type PartsContext } from "../../server/fleet/RobotParts.js";
@@ -61,6 +66,7 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
       username: `svc-${role}`,
       password: `password-of-${role}-account`,
       publish: SERVICE_PUBLISH[role],
+      subscribe: SERVICE_SUBSCRIBE[role],
     }));
     const tools = { username: "tools", password: "password-of-the-tools-account" };
     const broker = new MqttBroker({

@@ -2,7 +2,7 @@ import type { Socket } from "node:net";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { z } from "zod";
 import { MqttBroker } from "../../server/broker/MqttBroker.js";
-import { SERVICE_PUBLISH } from "../../server/broker/serviceAccounts.js";
+import { SERVICE_PUBLISH, SERVICE_SUBSCRIBE } from "../../server/broker/serviceAccounts.js";
 import { Presence } from "../../server/fleet/Presence.js";
 import { MqttBus } from "../../server/mqtt/MqttBus.js";
 import { Traffic } from "../../server/mqtt/Traffic.js";
@@ -16,8 +16,14 @@ const cleanerAccount = {
   username: "cleaner",
   password: "a-long-cleaner-password",
   publish: SERVICE_PUBLISH.cleaner,
+  subscribe: SERVICE_SUBSCRIBE.cleaner,
 };
-const robotAccount = { username: "robot", password: "a-long-robot-password", publish: SERVICE_PUBLISH.robot };
+const robotAccount = {
+  username: "robot",
+  password: "a-long-robot-password",
+  publish: SERVICE_PUBLISH.robot,
+  subscribe: SERVICE_SUBSCRIBE.robot,
+};
 const observerAccount = { username: "observer", password: "a-long-observer-password" };
 
 /** Resolves once `check` holds, turning the event loop; real time passes (mqtt.js reconnects after 1 s). */
