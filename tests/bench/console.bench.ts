@@ -21,6 +21,8 @@ import { Worker } from "node:worker_threads";
 import { startSystem, type System } from "../../server/system.js";
 import type { Config } from "../../server/config.js";
 import { ApiClient } from "../helpers/ApiClient.js";
+import { eventually } from "../helpers/eventually.js";
+import { seededRandom } from "../helpers/seededRandom.js";
 
 const PASSWORD = "bench-password-1";
 
@@ -54,14 +56,6 @@ async function boot(dataDir: string, mapsDir: string, extra: Partial<Config> = {
   });
 }
 
-async function waitFor(check: () => boolean, what: string, ms: number): Promise<void> {
-  const until = performance.now() + ms;
-  while (!check()) {
-    if (performance.now() > until) throw new Error(`${what}: not within ${ms} ms`);
-    await sleep(5);
-  }
-}
-
 /** Straight motion (forward or back): the heading is a whole quarter; during a turn it is not. */
 function turning(system: System): boolean {
   const heading = system.sim?.world.pose().heading ?? 0;
@@ -72,8 +66,7 @@ async function benchStop(tries: number): Promise<void> {
   const root = await mkdtemp(path.join(os.tmpdir(), "ddr-bench-stop-"));
   const straight: number[] = [];
   const duringTurn: number[] = [];
-  let seed = 2018;
-  const random = () => (seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32;
+  const random = seededRandom(2018);
   try {
     for (let i = 0; i < tries; i++) {
       // A fresh room each time: START needs the robot on its start-point. Users and secrets are kept.
@@ -88,8 +81,8 @@ async function benchStop(tries: number): Promise<void> {
         if (start.status !== 202) throw new Error(`START refused: ${start.body.reason ?? start.status}`);
         await sleep(600 + random() * 3000);
         // Every fifth STOP is pressed during a turn, so that case is measured too (a turn is not halted).
-        if (i % 5 === 4) await waitFor(() => turning(system), "a turn", 20_000);
-        else await waitFor(() => sim.world.isMoving(), "the robot moving", 5000);
+        if (i % 5 === 4) await eventually(() => turning(system), "a turn", 20_000);
+        else await eventually(() => sim.world.isMoving(), "the robot moving", 5000);
         const turn = turning(system);
         // Halted: at rest from that moment on. A move that ends by itself just after the press, followed
         // by the next one, is not a halt: a snapshot showing motion again starts the search over.
@@ -103,7 +96,7 @@ async function benchStop(tries: number): Promise<void> {
         const t0 = performance.now();
         const stop = await api.request("POST", "/api/robots/ddr/stop");
         if (stop.status !== 202) throw new Error("STOP refused");
-        await waitFor(() => halted > 0, "the robot halted", 5000);
+        await eventually(() => halted > 0, "the robot halted", 5000);
         await sleep(400); // still at rest well after the STOP was answered
         offEvent();
         offSnapshot();

@@ -10,21 +10,13 @@ import { VirtualClock } from "../../shared/clock.js";
 import { parseScene } from "../../shared/scene.js";
 import { SimRunner } from "../../sim/SimRunner.js";
 import { World } from "../../sim/World.js";
+import { seededRandom } from "../helpers/seededRandom.js";
 
 const SIZE = 40;
 const TARGET = 1000;
 
-/** A tiny deterministic generator, so every run benchmarks the same room. */
-function lcg(seed: number): () => number {
-  let s = seed >>> 0;
-  return () => {
-    s = (Math.imul(s, 1664525) + 1013904223) >>> 0;
-    return s / 2 ** 32;
-  };
-}
-
 function benchScene() {
-  const rnd = lcg(2018);
+  const rnd = seededRandom(2018);
   const at = (max: number) => 2 + Math.floor(rnd() * (max - 4));
   const movingObstacles = Array.from({ length: 10 }, (_, i) => ({
     name: `ball-${i}`,

@@ -9,7 +9,8 @@ import { SimRunner } from "../../sim/SimRunner.js";
 import { SimTcpServer } from "../../sim/SimTcpServer.js";
 import { World } from "../../sim/World.js";
 import { RecordingLogger } from "../helpers/RecordingLogger.js";
-import { eventually, SimTestClient } from "../integration/sim/SimTestClient.js";
+import { eventually } from "../helpers/eventually.js";
+import { SimTestClient } from "../integration/sim/SimTestClient.js";
 import { fuzzParams, fuzzTimeout } from "./fuzzConfig.js";
 import { hostileBytes, hostileJson, nearMiss, oddValue } from "./hostile.js";
 

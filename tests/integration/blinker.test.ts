@@ -7,7 +7,7 @@ import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
 import { CtrlSchema, type Ctrl } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
-import { waitFor } from "../helpers/waitFor.js";
+import { eventually } from "../helpers/eventually.js";
 
 const account = { username: "svc", password: "a-long-service-password" };
 
@@ -32,7 +32,7 @@ describe("Blinker", () => {
     await probe.subscribe(topics.ctrl("hueLamp"), CtrlSchema, (m) => lamp.push(m.payload));
     blinker = new Blinker({ bus: blinkerBus, clock, logger: silentLogger, blinkMs: 500, lamp: "hueLamp" });
     await blinker.start();
-    await waitFor(() => lamp.length === 1, "the lamp off at start");
+    await eventually(() => lamp.length === 1, "the lamp off at start");
   });
 
   afterAll(async () => {
@@ -53,24 +53,24 @@ describe("Blinker", () => {
 
   it("alternates on and off every blinkMs while on, and leaves the lamp off after off", async () => {
     await send("on");
-    await waitFor(() => blinker.blinking, "the blinker to start");
+    await eventually(() => blinker.blinking, "the blinker to start");
     for (let i = 0; i < 4; i++) clock.advance(500);
-    await waitFor(() => lamp.length === 6, "five lamp events");
+    await eventually(() => lamp.length === 6, "five lamp events");
     expect(lamp).toEqual(["off", "on", "off", "on", "off", "on"]);
     await send("off");
-    await waitFor(() => !blinker.blinking && lamp.length === 7, "the blinker to stop");
+    await eventually(() => !blinker.blinking && lamp.length === 7, "the blinker to stop");
     clock.advance(5000);
     await send("on"); // a marker round trip: nothing else came in between
-    await waitFor(() => lamp.length === 8, "the next on");
+    await eventually(() => lamp.length === 8, "the next on");
     expect(lamp.slice(6)).toEqual(["off", "on"]);
   });
 
   it("ignores a second on while blinking (one timer only)", async () => {
     const before = traffic.received;
     await send("on");
-    await waitFor(() => traffic.received > before, "the blinker to receive the second on");
+    await eventually(() => traffic.received > before, "the blinker to receive the second on");
     clock.advance(500);
-    await waitFor(() => lamp.length === 9, "one blink");
+    await eventually(() => lamp.length === 9, "one blink");
     expect(lamp.at(-1)).toBe("off");
     expect(clock.pending()).toBe(1);
   });

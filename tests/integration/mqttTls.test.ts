@@ -16,7 +16,7 @@ import {
   startMosquitto,
   type RunningMosquitto,
 } from "../helpers/Mosquitto.js";
-import { waitFor } from "../helpers/waitFor.js";
+import { eventually } from "../helpers/eventually.js";
 
 /** A CA and a server certificate for 127.0.0.1 signed by it, made with the openssl CLI. */
 async function makeCertificates(dir: string): Promise<{ ca: string; cert: string; key: string }> {
@@ -139,7 +139,7 @@ describe("TLS to an external broker", () => {
     const watcher = await busWith({ MQTT_CA: certs.ca });
     const states: RobotState[] = [];
     await watcher.subscribe("ddr/ddr/state", RobotStateSchema, (s) => states.push(s));
-    await waitFor(() => states.length > 0, "the cleaner's retained state over TLS");
+    await eventually(() => states.length > 0, "the cleaner's retained state over TLS");
     expect(states[0]).toMatchObject({ robot: "ddr", room: "fleet-hall-5x5", phase: "idle" });
   });
 });

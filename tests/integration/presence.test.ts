@@ -10,7 +10,7 @@ import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
 import { PresenceSchema, type Presence as PresencePayload } from "../../shared/messages.js";
 import { RecordingLogger } from "../helpers/RecordingLogger.js";
-import { waitFor } from "../helpers/waitFor.js";
+import { eventually } from "../helpers/eventually.js";
 
 const cleanerAccount = {
   username: "cleaner",
@@ -19,15 +19,6 @@ const cleanerAccount = {
 };
 const robotAccount = { username: "robot", password: "a-long-robot-password", publish: SERVICE_PUBLISH.robot };
 const observerAccount = { username: "observer", password: "a-long-observer-password" };
-
-/** Resolves once `check` holds, turning the event loop; real time passes (mqtt.js reconnects after 1 s). */
-async function eventually(check: () => boolean, what: string, timeoutMs = 15_000): Promise<void> {
-  const deadline = performance.now() + timeoutMs;
-  while (!check()) {
-    if (performance.now() > deadline) throw new Error(`timed out waiting for ${what}`);
-    await new Promise<void>((resolve) => setImmediate(resolve));
-  }
-}
 
 /**
  * Presence over a real broker: the retained online message, the last will when a connection dies, the
@@ -88,7 +79,7 @@ describe("presence and last will", () => {
     buses.push(observer);
     await observer.start();
     await observer.subscribe("ddr/+/presence/+", PresenceSchema, (p, topic) => heard.push({ topic, p }));
-    await waitFor(() => last("ddr/ddr2/presence/cleaner") !== undefined, "the retained presence");
+    await eventually(() => last("ddr/ddr2/presence/cleaner") !== undefined, "the retained presence");
     expect(last("ddr/ddr2/presence/cleaner")).toEqual({ component: "cleaner", online: true, at: 5000 });
   });
 

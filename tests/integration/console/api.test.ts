@@ -2,7 +2,8 @@ import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import type { RuntimeSettings } from "../../../shared/settings.js";
 import { RuntimeSettingsSchema } from "../../../shared/settings.js";
 import type { ApiClient } from "../../helpers/ApiClient.js";
-import { browserMqtt, closed, eventually, startConsoleSystem, type ConsoleSystem } from "./harness.js";
+import { browserMqtt, closed, startConsoleSystem, type ConsoleSystem } from "./harness.js";
+import { eventually } from "../../helpers/eventually.js";
 
 const SETTINGS: RuntimeSettings = {
   maxTemperature: 24,

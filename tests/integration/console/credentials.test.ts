@@ -2,7 +2,8 @@ import { mkdir, readFile, stat, writeFile } from "node:fs/promises";
 import path from "node:path";
 import { afterEach, describe, expect, it } from "vitest";
 import { RobotStateSchema } from "../../../shared/state.js";
-import { closed, connectMqtt, eventually, startConsoleSystem, type ConsoleSystem } from "./harness.js";
+import { closed, connectMqtt, startConsoleSystem, type ConsoleSystem } from "./harness.js";
+import { eventually } from "../../helpers/eventually.js";
 
 const ACCOUNT_RE = /^[A-Za-z0-9_-]{16,}$/;
 

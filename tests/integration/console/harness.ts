@@ -136,15 +136,6 @@ export function closed(client: MqttClient): Promise<void> {
   });
 }
 
-/** Real time, briefly: for a broker to route what it received (bounded, never a fixed sleep). */
-export async function eventually(check: () => boolean, what: string, ms = 3000): Promise<void> {
-  const until = Date.now() + ms;
-  while (!check()) {
-    if (Date.now() > until) throw new Error(`${what}: not within ${ms} ms`);
-    await new Promise((r) => setTimeout(r, 5));
-  }
-}
-
 /** The HTTP status the WebSocket upgrade at /mqtt gets (101 when accepted). */
 export function upgradeStatus(url: string, headers: Record<string, string>): Promise<number> {
   return new Promise((resolve, reject) => {

@@ -7,11 +7,11 @@ import {
   browserMqtt,
   closed,
   connectMqtt,
-  eventually,
   startConsoleSystem,
   upgradeStatus,
   type ConsoleSystem,
 } from "./harness.js";
+import { eventually } from "../../helpers/eventually.js";
 
 /**
  * The broker of the whole system with its generated per-role accounts: who may connect, subscribe and

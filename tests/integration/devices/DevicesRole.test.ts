@@ -10,6 +10,7 @@ import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
 import type { HueLampStatus, HueMockLights } from "../../../shared/messages.js";
 import { FakeBus } from "../../unit/server/devices/FakeBus.js";
+import { eventually } from "../../helpers/eventually.js";
 
 const LIGHTS = "ddr/devices/hueMock/lights";
 const STATUS = "ddr/devices/hueLamp/status";
@@ -31,14 +32,6 @@ const turns = async (n = 50) => {
   for (let i = 0; i < n; i++) await new Promise<void>((r) => setImmediate(r));
 };
 
-async function until(check: () => boolean, what: string) {
-  for (let i = 0; i < 5000; i++) {
-    if (check()) return;
-    await new Promise<void>((r) => setImmediate(r));
-  }
-  throw new Error(`${what} did not happen`);
-}
-
 describe("the devices role", () => {
   let dir: string;
   beforeAll(async () => {
@@ -52,7 +45,7 @@ describe("the devices role", () => {
     const { clock, bus, role } = await boot({});
     try {
       expect(role.hueMockPort).toBeGreaterThan(0);
-      await until(() => bus.on(STATUS).length > 0, "the lamp's first status");
+      await eventually(() => bus.on(STATUS).length > 0, "the lamp's first status");
       expect(bus.last(STATUS)).toMatchObject({
         reachable: true,
         on: false,
@@ -63,8 +56,11 @@ describe("the devices role", () => {
         linkButton: false,
       });
       bus.deliver("ddr/ctrl/hueLamp", { target: "hueLamp", payload: "on" });
-      await until(() => (bus.last(LIGHTS) as HueMockLights).lights[0]?.on === true, "the mock's lamp on");
-      await until(() => (bus.last(STATUS) as HueLampStatus).on === true, "the adapter's status on");
+      await eventually(
+        () => (bus.last(LIGHTS) as HueMockLights).lights[0]?.on === true,
+        "the mock's lamp on",
+      );
+      await eventually(() => (bus.last(STATUS) as HueLampStatus).on === true, "the adapter's status on");
       expect(bus.sent.filter((s) => s.topic === LIGHTS || s.topic === STATUS).every((s) => s.retain)).toBe(
         true,
       );
@@ -183,7 +179,7 @@ describe("the devices role", () => {
     const url = `http://127.0.0.1:${(server.address() as AddressInfo).port}/v1/forecast`;
     const { bus, role } = await boot({ thermometer: "weather", weatherUrl: url });
     try {
-      await until(() => bus.on(THERMO).length > 0, "a weather reading");
+      await eventually(() => bus.on(THERMO).length > 0, "a weather reading");
       expect(bus.last(THERMO)).toMatchObject({ origin: "thermometer", value: 17.5 });
       await turns();
     } finally {

@@ -17,8 +17,9 @@ import {
   type RunningMosquitto,
 } from "../../helpers/Mosquitto.js";
 import { TEST_PASSWORD } from "../../helpers/testSystem.js";
-import { BrokerWitness, eventually, FaultRecorder, faultSystemConfig } from "./faultSupport.js";
+import { BrokerWitness, FaultRecorder, faultSystemConfig } from "./faultSupport.js";
 import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
+import { eventually } from "../../helpers/eventually.js";
 
 const COMPONENTS = [
   "ddr/ddr/presence/blinker",

@@ -16,8 +16,9 @@ import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import { TEST_PASSWORD } from "../../helpers/testSystem.js";
-import { eventually, FaultRecorder, faultSystemConfig } from "./faultSupport.js";
+import { FaultRecorder, faultSystemConfig } from "./faultSupport.js";
 import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
+import { eventually } from "../../helpers/eventually.js";
 
 /**
  * Issue 7, fault "the broker restarts": the whole system (console, cleaner, robot, sim, devices) runs on an

@@ -14,24 +14,12 @@ import { RecordingLogger } from "../../helpers/RecordingLogger.js";
 import { startTestSystem, TEST_PASSWORD } from "../../helpers/testSystem.js";
 import { FaultRecorder, faultSystemConfig } from "./faultSupport.js";
 import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
+import { eventually } from "../../helpers/eventually.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const SCENE = "sim/scenes/empty-8x8.json";
 /** both processes run on the real clock at this speed: a tile takes 250 ms, a move timeout 2.5 s */
 const SIM_SPEED = 2;
-
-/** Wait (real time, polling) for what two processes do on their own clocks. */
-async function eventually(
-  check: () => boolean | Promise<boolean>,
-  what: string,
-  timeoutMs = 60_000,
-): Promise<void> {
-  const deadline = performance.now() + timeoutMs;
-  while (!(await check())) {
-    if (performance.now() > deadline) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((resolve) => setTimeout(resolve, 20));
-  }
-}
 
 /**
  * Issue 7, fault "the cleaner process is killed mid-run": this process runs broker, console, devices,

@@ -20,6 +20,7 @@ import {
 } from "../../../shared/messages.js";
 import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
+import { eventually } from "../../helpers/eventually.js";
 
 /** What the fault tests watch on MQTT, in arrival order, from one extra connection (as a console is). */
 /**
@@ -108,21 +109,6 @@ export class FaultRecorder {
 
   connections(): boolean[] {
     return this.events.flatMap((e) => (e.type === "connection" ? [e.connected] : []));
-  }
-}
-
-/** Wait (real time, polling) for something that happens over real sockets on their own timers. */
-export async function eventually(
-  check: () => boolean,
-  /** what is awaited, for the error; a function to say how far it got */
-  what: string | (() => string),
-  timeoutMs = 20_000,
-): Promise<void> {
-  const deadline = performance.now() + timeoutMs;
-  while (!check()) {
-    if (performance.now() > deadline)
-      throw new Error(`timed out waiting for ${typeof what === "string" ? what : what()}`);
-    await new Promise((resolve) => setTimeout(resolve, 10));
   }
 }
 

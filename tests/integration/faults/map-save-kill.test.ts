@@ -7,6 +7,7 @@ import { MapStore, SavedMapSchema } from "../../../server/cleaner/MapStore.js";
 import { silentLogger } from "../../../shared/logger.js";
 import { buildChild, type ChildBuild } from "./childBuild.js";
 import { generationMap, generationOf } from "./generationMap.js";
+import { seededRandom } from "../../helpers/seededRandom.js";
 
 /**
  * Issue 7, fault "a kill -9 during a map save never leaves a truncated map": a child process saves ever
@@ -23,18 +24,6 @@ const COLS = 600;
 const ROWS = 600;
 /** children loading while one runs: a child's start-up (~50-300 ms) is longer than its run */
 const WARM = 3;
-
-/** mulberry32: a small seeded PRNG, so the kill points are the same sequence on every run */
-function seeded(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 interface Saver {
   child: ChildProcessWithoutNullStreams;
@@ -102,7 +91,7 @@ describe("fault: kill -9 during a map save", () => {
     }
     const saveMs = took.sort((a, b) => a - b)[1] ?? 10;
     const spreadMs = Math.max(40, 6 * saveMs);
-    const random = seeded(SEED);
+    const random = seededRandom(SEED);
 
     let onDisk = 3;
     let midSave = 0; // kills that left the child's temp file: it was writing

@@ -7,7 +7,8 @@ import { encodeCommand } from "../../../sim/protocol.js";
 import { SimRunner } from "../../../sim/SimRunner.js";
 import { SimTcpServer } from "../../../sim/SimTcpServer.js";
 import { World } from "../../../sim/World.js";
-import { eventually, SimTestClient } from "./SimTestClient.js";
+import { eventually } from "../../helpers/eventually.js";
+import { SimTestClient } from "./SimTestClient.js";
 
 const scene = parseScene({
   name: "room",

@@ -1,15 +1,7 @@
 import net from "node:net";
 import { FrameDecoder } from "../../../sim/FrameCodec.js";
 import { parseSimEvent, type SimFrame } from "../../../sim/protocol.js";
-
-/** Resolve once `check` holds, polling on real time; fails after `ms` with `what` (I/O waits, not sleeps). */
-export async function eventually(check: () => boolean, what: string, ms = 3000): Promise<void> {
-  const deadline = Date.now() + ms;
-  while (!check()) {
-    if (Date.now() > deadline) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((resolve) => setTimeout(resolve, 2));
-  }
-}
+import { eventually } from "../../helpers/eventually.js";
 
 /** A raw TCP client of the sim that records every frame it receives, as a 2018 client would see them. */
 export class SimTestClient {

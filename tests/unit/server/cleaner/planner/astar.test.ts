@@ -3,7 +3,8 @@ import type { Cell, Facing, Pose } from "../../../../../shared/tiles.js";
 import { minAxisTurns, minTurns, plan } from "../../../../../server/cleaner/planner/astar.js";
 import type { MoveCosts } from "../../../../../server/cleaner/planner/Path.js";
 import { TileMap } from "../../../../../server/cleaner/planner/TileMap.js";
-import { ALL_FACINGS, bruteForceCost, lcg, replay } from "./bruteForce.js";
+import { ALL_FACINGS, bruteForceCost, replay } from "./bruteForce.js";
+import { seededRandom } from "../../../../helpers/seededRandom.js";
 
 const at = (col: number, row: number, facing: Facing = "s"): Pose => ({ col, row, facing });
 
@@ -56,7 +57,9 @@ describe("plan (A* over tile and heading)", () => {
   ];
 
   it.each(costTable)("stays optimal on 60 random maps when %s", (_name, costs) => {
-    const rnd = lcg(costs.forward * 100 + costs.turn * 10 + (costs.suspect ?? 0) + (costs.backward ?? 0) * 7);
+    const rnd = seededRandom(
+      costs.forward * 100 + costs.turn * 10 + (costs.suspect ?? 0) + (costs.backward ?? 0) * 7,
+    );
     for (let k = 0; k < 60; k++) {
       const cols = 3 + Math.floor(rnd() * 5);
       const rows = 2 + Math.floor(rnd() * 4);
@@ -154,7 +157,7 @@ describe("plan (A* over tile and heading)", () => {
   });
 
   it("plans across a 200×200 room with furniture", () => {
-    const rnd = lcg(200);
+    const rnd = seededRandom(200);
     const rows = Array.from({ length: 200 }, (_, r) =>
       Array.from({ length: 200 }, (_, c) => (r % 7 === 3 && c % 13 !== 5 && rnd() < 0.9 ? "x" : "0")).join(
         "",

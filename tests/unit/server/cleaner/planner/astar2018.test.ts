@@ -3,7 +3,8 @@ import { FACINGS, type Cell, type Facing, type Pose } from "../../../../../share
 import { plan2018 } from "../../../../../server/cleaner/planner/astar2018.js";
 import type { DriveMove } from "../../../../../server/cleaner/planner/Path.js";
 import { TileMap } from "../../../../../server/cleaner/planner/TileMap.js";
-import { bruteForceCost, lcg, replay } from "./bruteForce.js";
+import { bruteForceCost, replay } from "./bruteForce.js";
+import { seededRandom } from "../../../../helpers/seededRandom.js";
 
 /**
  * A literal, slow model of report §4's findMove/4, written from the report's steps, independent of the
@@ -67,7 +68,7 @@ const at = (col: number, row: number, facing: Facing): Pose => ({ col, row, faci
 
 describe("plan2018 (2018's A*, report §4)", () => {
   it("plans exactly the path of a literal model of findMove/4 on 400 random maps", () => {
-    const rnd = lcg(2018);
+    const rnd = seededRandom(2018);
     let compared = 0;
     for (let k = 0; k < 400; k++) {
       const cols = 2 + Math.floor(rnd() * 6);

@@ -90,13 +90,4 @@ export function replay(
   return cost;
 }
 
-/** A reproducible pseudo-random source for generated maps. */
-export function lcg(seed: number): () => number {
-  let s = seed;
-  return () => {
-    s = (s * 1103515245 + 12345) & 0x7fffffff;
-    return s / 0x7fffffff;
-  };
-}
-
 export const ALL_FACINGS = FACINGS;

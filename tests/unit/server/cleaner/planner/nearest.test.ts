@@ -2,7 +2,8 @@ import { describe, expect, it } from "vitest";
 import { nearest } from "../../../../../server/cleaner/planner/nearest.js";
 import { reachable } from "../../../../../server/cleaner/planner/reachable.js";
 import { TileMap } from "../../../../../server/cleaner/planner/TileMap.js";
-import { bruteForceCost, lcg, replay } from "./bruteForce.js";
+import { bruteForceCost, replay } from "./bruteForce.js";
+import { seededRandom } from "../../../../helpers/seededRandom.js";
 
 const ZERO = "0".charCodeAt(0);
 
@@ -41,7 +42,7 @@ describe("nearest (multi-target Dijkstra)", () => {
   });
 
   it("agrees with brute force on 80 random maps", () => {
-    const rnd = lcg(9);
+    const rnd = seededRandom(9);
     for (let k = 0; k < 80; k++) {
       const cols = 3 + Math.floor(rnd() * 5);
       const rows = 2 + Math.floor(rnd() * 4);

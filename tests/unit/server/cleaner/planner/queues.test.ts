@@ -1,11 +1,11 @@
 import { describe, expect, it } from "vitest";
 import { BinaryHeap } from "../../../../../server/cleaner/planner/BinaryHeap.js";
 import { BucketQueue } from "../../../../../server/cleaner/planner/BucketQueue.js";
-import { lcg } from "./bruteForce.js";
+import { seededRandom } from "../../../../helpers/seededRandom.js";
 
 describe("BinaryHeap", () => {
   it("pops 5 000 random entries in key order, growing past its capacity", () => {
-    const rnd = lcg(1);
+    const rnd = seededRandom(1);
     const heap = new BinaryHeap(16);
     const keys = Array.from({ length: 5000 }, () => Math.floor(rnd() * 1000) / 10);
     keys.forEach((k, i) => heap.push(i, k));
@@ -29,7 +29,7 @@ describe("BinaryHeap", () => {
 
 describe("BucketQueue", () => {
   it("pops in key order while keys stay within the span of the last popped key (Dijkstra's pattern)", () => {
-    const rnd = lcg(2);
+    const rnd = seededRandom(2);
     const q = new BucketQueue(3, 16);
     q.push(0, 0);
     const popped: number[] = [];

@@ -31,30 +31,37 @@ const endReachable = (g: GeneratedRoom) =>
 const cases = [
   ...FURNISHED.flatMap((g) => [0, 250].map((ms) => ({ kind: "furnished", g, ms }))),
   ...WITH_BALL.flatMap((g) => [0, 250].map((ms) => ({ kind: "with a ball", g, ms }))),
-].map((c) => ({ ...c, ours: run(c.g, "default", c.ms), seed: run(c.g, "seed", c.ms) }));
+];
+
+/** Both strategies' runs of a case, made inside the first `it` that needs them (so `-t` picks a room). */
+const runs = new Map<(typeof cases)[number], { ours: ScriptResult; seed: ScriptResult }>();
+function runsOf(c: (typeof cases)[number]): { ours: ScriptResult; seed: ScriptResult } {
+  let r = runs.get(c);
+  if (!r) runs.set(c, (r = { ours: run(c.g, "default", c.ms), seed: run(c.g, "seed", c.ms) }));
+  return r;
+}
 
 describe("generated rooms", () => {
   it.each(
     cases.map((c) => [`${c.g.name} (${c.g.cols}×${c.g.rows}, ${c.kind}), bumps ${c.ms} ms in`, c] as const),
-  )(
-    "%s: every reachable tile cleaned, within the move budget, fewer moves than the seed",
-    (_name, { g, ours, seed }) => {
-      expect(g.reachable.filter((c) => ours.visited[c.row]![c.col] !== "1")).toEqual([]);
-      expect(g.reachable.filter((c) => ours.session.map.get(c) === "x")).toEqual([]);
-      expect(ours.session.phase).toBe(endReachable(g) ? "done" : "stopped");
-      // 2 moves per reachable tile, plus 4 per furniture tile (its bumps and the way round), plus 12 per
-      // object (its rechecks, backing up)
-      const furniture = g.world.join("").replace(/\./g, "").length;
-      const objects = Object.keys(g.names).length + (g.ball ? 1 : 0);
-      expect(driving(ours)).toBeLessThanOrEqual(2 * g.reachable.length + 4 * furniture + 12 * objects);
-      expect(driving(ours)).toBeLessThan(driving(seed));
-    },
-  );
+  )("%s: every reachable tile cleaned, within the move budget, fewer moves than the seed", (_name, c) => {
+    const { g } = c;
+    const { ours, seed } = runsOf(c);
+    expect(g.reachable.filter((c) => ours.visited[c.row]![c.col] !== "1")).toEqual([]);
+    expect(g.reachable.filter((c) => ours.session.map.get(c) === "x")).toEqual([]);
+    expect(ours.session.phase).toBe(endReachable(g) ? "done" : "stopped");
+    // 2 moves per reachable tile, plus 4 per furniture tile (its bumps and the way round), plus 12 per
+    // object (its rechecks, backing up)
+    const furniture = g.world.join("").replace(/\./g, "").length;
+    const objects = Object.keys(g.names).length + (g.ball ? 1 : 0);
+    expect(driving(ours)).toBeLessThanOrEqual(2 * g.reachable.length + 4 * furniture + 12 * objects);
+    expect(driving(ours)).toBeLessThan(driving(seed));
+  });
 
   it.each(["furnished", "with a ball"])("%s: at most 0.6× the seed's moves in all", (kind) => {
     const mine = cases.filter((c) => c.kind === kind);
-    const ours = mine.reduce((n, c) => n + driving(c.ours), 0);
-    const seed = mine.reduce((n, c) => n + driving(c.seed), 0);
+    const ours = mine.reduce((n, c) => n + driving(runsOf(c).ours), 0);
+    const seed = mine.reduce((n, c) => n + driving(runsOf(c).seed), 0);
     expect(mine.length).toBeGreaterThan(40);
     expect(ours).toBeLessThanOrEqual(0.6 * seed);
   });

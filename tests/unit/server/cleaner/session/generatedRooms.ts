@@ -1,13 +1,5 @@
 import type { Cell } from "../../../../../shared/tiles.js";
-
-/** A small deterministic random source (a linear congruential generator), for generated test rooms. */
-export function lcg(seed: number): () => number {
-  let s = seed >>> 0 || 1;
-  return () => {
-    s = (Math.imul(s, 1664525) + 1013904223) >>> 0;
-    return s / 2 ** 32;
-  };
-}
+import { seededRandom } from "../../../../helpers/seededRandom.js";
 
 export interface GeneratedRoom {
   name: string;
@@ -28,7 +20,7 @@ export interface GeneratedRoom {
  * row, across at least 3.5 tiles (a ball rolling through the room, not one rocking on one tile).
  */
 export function generateRoom(seed: number, withBall = false): GeneratedRoom {
-  const rnd = lcg(seed * 7919 + 17);
+  const rnd = seededRandom(seed * 7919 + 17);
   const cols = 6 + Math.floor(rnd() * 9);
   const rows = 6 + Math.floor(rnd() * 9);
   const grid = Array.from({ length: rows }, () => Array<string>(cols).fill("."));

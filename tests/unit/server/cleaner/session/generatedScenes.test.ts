@@ -11,19 +11,25 @@ const KINDS: SceneKind[] = ["grid", "off-grid", "tiny", "ball"];
 const cases = KINDS.flatMap((kind) =>
   Array.from({ length: 20 }, (_, i) => generateScene(i + 1, kind))
     .filter((scene) => kind !== "ball" || scene.movingObstacles.length > 0)
-    .map((scene) => ({
-      kind,
-      scene,
-      ours: runPlannerMicro(scene, "default"),
-      seed: runPlannerMicro(scene, "seed"),
-    })),
+    .map((scene) => ({ kind, scene })),
 );
+type Case = (typeof cases)[number];
+
+/** Both strategies' runs of a scene, made inside the first `it` that needs them (so `-t` picks a scene). */
+const runs = new Map<Case, { ours: MicroResult; seed: MicroResult }>();
+function runsOf(c: Case): { ours: MicroResult; seed: MicroResult } {
+  let r = runs.get(c);
+  if (!r)
+    runs.set(c, (r = { ours: runPlannerMicro(c.scene, "default"), seed: runPlannerMicro(c.scene, "seed") }));
+  return r;
+}
 const total = (rs: MicroResult[]) => rs.reduce((n, r) => n + r.moves, 0);
 
 describe("generated scenes in the simulator", () => {
   it.each(cases.map((c) => [`${c.scene.name} (${c.scene.room.cols}×${c.scene.room.rows})`, c] as const))(
     "%s: every reachable tile cleaned, and the run ends",
-    (_name, { ours, seed }) => {
+    (_name, c) => {
+      const { ours, seed } = runsOf(c);
       expect(ours.cells.cleaned).toBe(ours.cells.reachable);
       expect(["done", "stopped"]).toContain(ours.outcome);
       expect(seed.capped).toBe(false);
@@ -35,8 +41,9 @@ describe("generated scenes in the simulator", () => {
     (kind) => {
       const mine = cases.filter((c) => c.kind === kind);
       expect(mine.length).toBeGreaterThan(12);
-      for (const c of mine) expect(c.ours.moves, c.scene.name).toBeLessThan(c.seed.moves);
-      expect(total(mine.map((c) => c.ours))).toBeLessThanOrEqual(0.6 * total(mine.map((c) => c.seed)));
+      for (const c of mine) expect(runsOf(c).ours.moves, c.scene.name).toBeLessThan(runsOf(c).seed.moves);
+      const [ours, seed] = [total(mine.map((c) => runsOf(c).ours)), total(mine.map((c) => runsOf(c).seed))];
+      expect(ours).toBeLessThanOrEqual(0.6 * seed);
     },
   );
 
@@ -44,7 +51,9 @@ describe("generated scenes in the simulator", () => {
     // the seed meets a tenth-of-a-tile box as cheaply as anything; ours re-checks it three times where it
     // stands and may have to sweep round it. Known: 2 rooms of these 20 come out 0.4% and 4% worse than the seed.
     const mine = cases.filter((c) => c.kind === "tiny");
-    for (const c of mine) expect(c.ours.moves, c.scene.name).toBeLessThanOrEqual(1.05 * c.seed.moves);
-    expect(total(mine.map((c) => c.ours))).toBeLessThanOrEqual(0.9 * total(mine.map((c) => c.seed)));
+    for (const c of mine)
+      expect(runsOf(c).ours.moves, c.scene.name).toBeLessThanOrEqual(1.05 * runsOf(c).seed.moves);
+    const [ours, seed] = [total(mine.map((c) => runsOf(c).ours)), total(mine.map((c) => runsOf(c).seed))];
+    expect(ours).toBeLessThanOrEqual(0.9 * seed);
   });
 });

@@ -1,5 +1,5 @@
 import { parseScene, type Scene } from "../../../../../shared/scene.js";
-import { lcg } from "./generatedRooms.js";
+import { seededRandom } from "../../../../helpers/seededRandom.js";
 
 export type SceneKind = "grid" | "off-grid" | "tiny" | "ball";
 
@@ -14,7 +14,7 @@ export type SceneKind = "grid" | "off-grid" | "tiny" | "ball";
  *   least 3.5 tiles.
  */
 export function generateScene(seed: number, kind: SceneKind): Scene {
-  const rnd = lcg(seed * 7919 + 17 + kind.length * 1_000_003);
+  const rnd = seededRandom(seed * 7919 + 17 + kind.length * 1_000_003);
   const cols = 6 + Math.floor(rnd() * 9);
   const rows = 6 + Math.floor(rnd() * 9);
   const taken = Array.from({ length: rows }, () => Array<boolean>(cols).fill(false));
