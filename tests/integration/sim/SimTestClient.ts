@@ -1,6 +1,6 @@
 import net from "node:net";
-import { FrameDecoder } from "../../../sim/FrameCodec.js";
-import { parseSimEvent, type SimFrame } from "../../../sim/protocol.js";
+import { FrameDecoder } from "../../../shared/protocol/FrameCodec.js";
+import { parseSimEvent, type SimFrame } from "../../../shared/protocol/frames.js";
 import { eventually } from "../../helpers/eventually.js";
 
 /** A raw TCP client of the sim that records every frame it receives, as a 2018 client would see them. */
