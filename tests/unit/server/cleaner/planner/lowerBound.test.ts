@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { FACINGS, type Facing } from "../../../../../shared/tiles.js";
 import { lowerBound, type CoverageRoom } from "../../../../../server/cleaner/planner/lowerBound.js";
-import { lcg } from "../session/generatedRooms.js";
+import { seededRandom } from "../../../../helpers/seededRandom.js";
 import { exhaustiveOptimum } from "./exhaustiveCoverage.js";
 
 /** The tiles 4-connected to (col,row) among the "1"s of `grid`, as rows of "1"/".". */
@@ -19,7 +19,7 @@ function component(grid: string[], col: number, row: number): string[] {
 
 /** Tiny rooms with random furniture, a random start pose and a random end (sometimes a cut-off one). */
 function tinyRooms(count: number, seed: number): CoverageRoom[] {
-  const next = lcg(seed);
+  const next = seededRandom(seed);
   const pick = (n: number): number => Math.floor(next() * n);
   const out: CoverageRoom[] = [];
   while (out.length < count) {
