@@ -136,6 +136,23 @@ export const ConfigSchema = z.object({
     .default(30),
   /** a reverse proxy on this host terminates TLS: trust its X-Forwarded-For/-Proto (Secure cookies, HSTS) */
   trustProxy: bool.default(false),
+  /** the host names the console answers to (DNS rebinding); unset: its local names and addresses */
+  allowedHosts: z
+    .string()
+    .transform(commaList)
+    .pipe(
+      z
+        .array(
+          z
+            .string()
+            .regex(
+              /^(?:[A-Za-z0-9.-]{1,253}|\[?[0-9A-Fa-f:.]{2,45}\]?)$/,
+              "each must be a host name or an IP address",
+            ),
+        )
+        .min(1, "names no host"),
+    )
+    .optional(),
   /** the embedded mock Hue bridge's bind address (it runs when HUE_BRIDGE_URL is unset) */
   hueMockHost: z.string().min(1).default("127.0.0.1"),
   /** a real Hue bridge, e.g. http://192.168.1.20; unset: the embedded mock bridge on HUE_MOCK_PORT */
@@ -239,6 +256,7 @@ export const ENV_VARS: Record<string, keyof Config> = {
   USE_MAP: "useMap",
   SESSION_IDLE_MINUTES: "sessionIdleMinutes",
   TRUST_PROXY: "trustProxy",
+  ALLOWED_HOSTS: "allowedHosts",
   HUE_MOCK_HOST: "hueMockHost",
   HUE_BRIDGE_URL: "hueBridgeUrl",
   HUE_USERNAME: "hueUsername",

@@ -248,6 +248,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
         idleMinutes: config.sessionIdleMinutes,
         trustProxy: config.trustProxy,
+        ...(config.allowedHosts ? { allowedHosts: config.allowedHosts } : {}),
         sessionSecret: secrets.sessionSecret,
         bus: consoleBus,
         broker,

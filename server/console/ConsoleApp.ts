@@ -20,6 +20,7 @@ import { csrfProtection, sameOrigin } from "./csrf.js";
 import { deviceRoutes } from "./deviceRoutes.js";
 import { errorHandler, HttpError, notFound } from "./errors.js";
 import { historyRoutes } from "./historyRoutes.js";
+import { HostAllowList } from "./HostAllowList.js";
 import { loginRateLimit } from "./loginRateLimit.js";
 import { buildOpenApi } from "./openapi.js";
 import type { RobotDirectory } from "./RobotDirectory.js";
@@ -58,6 +59,8 @@ export interface ConsoleAppDeps {
   /** a session ended at logout: close its MQTT connections */
   onLogout: (sessionId: string) => void;
   replyTimeoutMs?: number;
+  /** the host names requests may name (DNS rebinding); default the loopback names */
+  allowedHosts?: HostAllowList;
   /** login limits (defaults: 5 failures per username, 20 per address, in 15 minutes) */
   loginLimits?: { perUser?: number; perIp?: number; windowMs?: number };
 }
@@ -105,10 +108,17 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   const app = express();
   app.disable("x-powered-by");
   if (deps.trustProxy) app.set("trust proxy", "loopback");
+  const hosts = deps.allowedHosts ?? new HostAllowList(["localhost", "127.0.0.1", "::1"]);
+  app.use(hosts.middleware());
   app.use(securityHeaders());
   app.use(express.json({ limit: "16kb" }));
 
   const apiRouter = Router();
+  // Answers about users, sessions and robots are never for a cache (a shared proxy's or the browser's).
+  apiRouter.use((_req, res, next) => {
+    res.set("Cache-Control", "no-store");
+    next();
+  });
   apiRouter.use(sessionMiddleware, passport.initialize(), passport.session() as RequestHandler);
   apiRouter.use(sameOrigin);
   const requireUser: RequestHandler = (req, _res, next) =>
@@ -203,7 +213,7 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
 
   const identifyUpgrade = (req: IncomingMessage): Promise<BrowserIdentity | null> =>
     new Promise((resolve) => {
-      if (!sameOriginUpgrade(req)) return resolve(null);
+      if (!hosts.allows(req.headers.host) || !sameOriginUpgrade(req)) return resolve(null);
       const res = {} as ServerResponse;
       sessionMiddleware(req as express.Request, res as express.Response, (err?: unknown) => {
         if (err) return resolve(null);

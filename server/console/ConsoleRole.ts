@@ -1,6 +1,7 @@
 import http from "node:http";
 import { readFileSync } from "node:fs";
 import type { AddressInfo } from "node:net";
+import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import type { Clock, Timer } from "../../shared/clock.js";
@@ -11,6 +12,7 @@ import type { MqttBus } from "../mqtt/MqttBus.js";
 import { BrowserBridge } from "./BrowserBridge.js";
 import { consoleDatabaseFile, openConsoleDatabase, type Db } from "./ConsoleDatabase.js";
 import { createConsoleApp, type ConsoleApp, type ConsoleAppDeps } from "./ConsoleApp.js";
+import { HostAllowList } from "./HostAllowList.js";
 import { RobotDirectory } from "./RobotDirectory.js";
 import { RunHistory } from "./RunHistory.js";
 import { SettingsStore } from "./SettingsStore.js";
@@ -49,6 +51,8 @@ export interface ConsoleRoleOptions {
   /** scrypt cost of new password hashes; default the strong one (tests pass a cheap one) */
   passwordCost?: ScryptCost;
   loginLimits?: ConsoleAppDeps["loginLimits"];
+  /** ALLOWED_HOSTS; unset: the local names and the addresses the console listens on */
+  allowedHosts?: string[];
 }
 
 export interface ConsoleRole {
@@ -117,6 +121,9 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       onLogout: closeSockets,
       ...(opts.replyTimeoutMs !== undefined ? { replyTimeoutMs: opts.replyTimeoutMs } : {}),
       ...(opts.loginLimits ? { loginLimits: opts.loginLimits } : {}),
+      allowedHosts: opts.allowedHosts
+        ? new HostAllowList(opts.allowedHosts)
+        : HostAllowList.forBind(opts.host, { hostname: os.hostname(), interfaces: os.networkInterfaces() }),
     });
 
     const httpServer = http.createServer(app.app);
