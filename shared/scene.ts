@@ -1,4 +1,5 @@
 import { z } from "zod";
+import { beamDistance } from "./sonarBeam.js";
 import { describeZodError } from "./validation.js";
 
 /**
@@ -102,6 +103,12 @@ export interface RoomInfo {
   start: { col: number; row: number };
   end: { col: number; row: number };
   robot: { col: number; row: number; facing: "n" | "e" | "s" | "w" };
+  /**
+   * What sonar1 reads with the robot on its start pose (`robot`), in tiles; null when sonar1 does not see
+   * that pose. At an accepted START the cleaner takes the start pose as its own only when sonar1 reads this
+   * (within half a tile): then the robot is there, whatever the last run believed. Unset: always.
+   */
+  startReading?: number | null;
 }
 
 export class SceneError extends Error {
@@ -197,5 +204,11 @@ export function roomInfo(scene: Scene): RoomInfo {
     start: scene.start,
     end: scene.end,
     robot: scene.robot,
+    startReading: startReadingOf(scene),
   };
+}
+
+function startReadingOf(scene: Scene): number | null {
+  const sonar1 = scene.sonars.find((s) => s.name === "sonar1");
+  return sonar1 ? beamDistance(sonar1, scene.robot.col + 0.5, scene.robot.row + 0.5) : null;
 }

@@ -13,8 +13,16 @@ export const RobotStateSchema = z.object({
   room: z.string(),
   phase: PhaseSchema,
   reason: ReasonSchema.nullable(),
-  /** a sentence for people: why it stopped, or why the last START was refused */
+  /** a sentence for people: why the last run stopped or ended, or what put the robot where it is */
   message: z.string().nullable(),
+  /**
+   * the last START refused since the last accepted one (null: none): every reason that held, and when
+   * (the cleaner's clock, ms); the last run's phase, reason and message stay as they were
+   */
+  refusal: z
+    .object({ reasons: z.array(z.string()), at: z.number() })
+    .nullable()
+    .optional(),
   pose: z.object({ col: z.number().int(), row: z.number().int(), facing }),
   map: z.array(z.string()),
   /** cleaned share of the tiles known to be reachable, 0..1 */

@@ -1,5 +1,5 @@
 import type { SonarSpec } from "../shared/scene.js";
-import { FACING_DELTA } from "../shared/tiles.js";
+import { beamDistance } from "../shared/sonarBeam.js";
 import type { SimEvent, SonarAxis, SonarReadout } from "./simTypes.js";
 
 /** Sonar reports while the distance keeps changing are spaced at least this far apart (sim ms). */
@@ -67,12 +67,4 @@ export class SonarBank {
 }
 
 /** Distance along the beam from the sonar to the robot's centre, or null when the beam misses the robot. */
-export function measure(spec: SonarSpec, x: number, y: number): number | null {
-  const { dc, dr } = FACING_DELTA[spec.facing];
-  const rx = x - spec.x;
-  const ry = y - spec.y;
-  const along = rx * dc + ry * dr;
-  const across = Math.abs(rx * dr - ry * dc);
-  if (along < 0 || across >= 0.5) return null;
-  return Math.round(along * 100) / 100;
-}
+export const measure: (spec: SonarSpec, x: number, y: number) => number | null = beamDistance;

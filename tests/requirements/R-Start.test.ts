@@ -59,7 +59,10 @@ describe("R-Start", () => {
     });
     await staysPut(sys);
     expect(sys.world().pose()).toMatchObject({ col: 3, row: 2 });
-    expect(sys.now()?.message).toBe("the robot is not at the start point: sonar1 does not see it");
+    expect(sys.now()?.refusal?.reasons).toEqual([
+      "the robot is not at the start point: sonar1 does not see it",
+    ]);
+    expect(sys.now()?.message).toBeNull();
   });
 
   it("refuses a START when sonar1 sees the robot farther than START_DISTANCE, and accepts it within", async () => {

@@ -52,6 +52,8 @@ export interface Session {
   readonly phase: Phase;
   readonly reason: StopReason | null;
   readonly message: string | null;
+  /** the last START refused since the last accepted one: every reason that held, and when (null: none) */
+  readonly refusal: { readonly reasons: readonly string[]; readonly at: number } | null;
   /** where the robot is, by dead reckoning from its start pose */
   readonly pose: Pose;
   readonly map: TileMap;
@@ -130,6 +132,7 @@ export function createSession(room: RoomInfo, settings: CleanerSettings): Sessio
     phase: "idle",
     reason: null,
     message: null,
+    refusal: null,
     pose: { ...room.robot },
     map,
     memory: { ledger: ObstacleLedger.empty(map.size, map.cols), gaveUp: false },

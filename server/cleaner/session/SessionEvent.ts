@@ -5,6 +5,7 @@ import type {
   SonarReading,
   ThermometerReading,
 } from "../../../shared/messages.js";
+import type { RoomInfo } from "../../../shared/scene.js";
 
 /** Everything the session reacts to; `now` is the shell's clock (ms) when the event arrived. */
 export type SessionEvent =
@@ -14,5 +15,7 @@ export type SessionEvent =
   | { type: "robot"; event: RobotEvent; now: number }
   /** mirrors ctrlEvent(hueLamp|robotLed) */
   | { type: "lamp"; payload: "on" | "off"; now: number }
+  /** the simulated room put the robot on `room`'s start pose (a carry-back, a room switch); `savedMap` is that room's */
+  | { type: "placed"; room: RoomInfo; user: string; now: number; savedMap: string[] | null }
   /** the shell sends one every 250 ms of clock time: sensor, move and sonar2 timeouts, back-offs */
   | { type: "tick"; now: number };

@@ -8,27 +8,33 @@ function tiles(n: number): string {
 }
 
 /**
- * Why a START must be refused, as a sentence for the person who pressed it, or null to accept. The checks
- * run in a fixed order (R-Start, R-TempOk, R-TimeOk, fresh sensors, robot link), the first failure wins.
+ * Every reason a START must be refused, as sentences for the person who pressed it; none: accept. All that
+ * hold are given (not only the first), in a fixed order (R-Start, R-TempOk, R-TimeOk, fresh sensors, robot
+ * link), so one look says everything to fix.
  */
-export function startRefusal(session: Session, now: number): string | null {
+export function startRefusal(session: Session, now: number): string[] {
   const { phase, readings, settings, robotConnected } = session;
-  if (phase === "cleaning" || phase === "returning") return "already cleaning";
+  if (phase === "cleaning" || phase === "returning") return ["already cleaning"];
+  const reasons: string[] = [];
   const sonar1 = readings.sonar1?.value ?? null;
-  if (sonar1 === null) return "the robot is not at the start point: sonar1 does not see it";
-  if (sonar1 > settings.startDistance)
-    return `the robot is not at the start point: sonar1 sees it ${tiles(sonar1)} tiles away, more than ${tiles(settings.startDistance)}`;
+  if (sonar1 === null) reasons.push("the robot is not at the start point: sonar1 does not see it");
+  else if (sonar1 > settings.startDistance)
+    reasons.push(
+      `the robot is not at the start point: sonar1 sees it ${tiles(sonar1)} tiles away, more than ${tiles(settings.startDistance)}`,
+    );
   const temperature = readings.temperature;
-  if (!temperature) return "no reading from the thermometer yet";
-  if (temperature.value > settings.maxTemperature)
-    return `temperature ${temperature.value.toFixed(1)} °C is above the ${settings.maxTemperature.toFixed(1)} °C limit`;
+  if (!temperature) reasons.push("no reading from the thermometer yet");
+  else if (temperature.value > settings.maxTemperature)
+    reasons.push(
+      `temperature ${temperature.value.toFixed(1)} °C is above the ${settings.maxTemperature.toFixed(1)} °C limit`,
+    );
   const clock = readings.clock;
-  if (!clock) return "no reading from the clock yet";
   const { from, to } = settings.window;
-  if (!insideWindow(clock.value, settings.window))
-    return `the time ${clock.value} is outside the ${from}–${to} window`;
+  if (!clock) reasons.push("no reading from the clock yet");
+  else if (!insideWindow(clock.value, settings.window))
+    reasons.push(`the time ${clock.value} is outside the ${from}–${to} window`);
   const stale = staleReading(session, now);
-  if (stale) return stale;
-  if (!robotConnected) return "the robot is not connected";
-  return null;
+  if (stale) reasons.push(stale);
+  if (!robotConnected) reasons.push("the robot is not connected");
+  return reasons;
 }

@@ -7,7 +7,10 @@ import type { Session, Transition } from "./Session.js";
 import { startRefusal } from "./startRefusal.js";
 
 /** The saved map when it fits the room (R-Map), else the empty map and a warning. */
-function initialMap(session: Session, savedMap: string[] | null): { map: TileMap; log: Effect | null } {
+export function initialMap(
+  session: Session,
+  savedMap: string[] | null,
+): { map: TileMap; log: Effect | null } {
   const { room, settings } = session;
   const empty = TileMap.empty(room.cols, room.rows);
   if (!settings.useMap || savedMap === null) return { map: empty, log: null };
@@ -28,27 +31,48 @@ function initialMap(session: Session, savedMap: string[] | null): { map: TileMap
 }
 
 /**
- * START (R-Start, R-TempOk, R-TimeOk). Refused: reply ok:false with the reason, only `message` changes.
- * Accepted: a new run from the robot's current pose (the room's initial pose on the first run), the
- * blinker on (R-BlinkHue) and the first move.
+ * Where the run begins. sonar1 has just seen the robot (START was accepted): when it reads what it reads with
+ * the robot on the room's start pose, the robot is there, so the run begins from that pose whatever the last
+ * run believed (a carry-back, a 2018 client that drove it, a part-way move: all forgotten). Elsewhere in the
+ * beam (a START_DISTANCE longer than the start's own reading) only dead reckoning knows, so it is kept.
+ */
+function startPose(session: Session): Pick<Session, "pose" | "partway" | "halted"> {
+  const { room, readings, pose, partway, halted } = session;
+  const seen = readings.sonar1?.value ?? null;
+  const expected = room.startReading;
+  const atStart =
+    expected === undefined || (expected !== null && seen !== null && Math.abs(seen - expected) < 0.5);
+  return atStart ? { pose: { ...room.robot }, partway: 0, halted: null } : { pose, partway, halted };
+}
+
+/**
+ * START (R-Start, R-TempOk, R-TimeOk). Refused: reply ok:false with every reason, only `refusal` changes.
+ * Accepted: a new run from the room's start pose (or, away from it, the pose dead reckoning believes:
+ * `startPose`), the blinker on (R-BlinkHue) and the first move.
  */
 export function startRun(session: Session, cmd: Cmd, savedMap: string[] | null, now: number): Transition {
-  const refusal = startRefusal(session, now);
-  if (refusal !== null)
+  const reasons = startRefusal(session, now);
+  if (reasons.length > 0) {
+    // The last run's phase, reason and message stay: a refusal is shown beside them, not over them.
+    const refusal = reasons.join("; ");
     return {
-      session: { ...session, message: refusal },
+      session: { ...session, refusal: { reasons, at: now } },
       effects: [
         { type: "reply", reply: { id: cmd.id, ok: false, reason: refusal } },
         { type: "log", level: "info", message: `START from ${cmd.user} refused: ${refusal}` },
       ],
     };
+  }
   const { map, log } = initialMap(session, savedMap);
+  const from = startPose(session);
   const run: Session = {
     ...session,
+    ...from,
     phase: "cleaning",
     reason: null,
     message: null,
-    map: map.visit(session.pose),
+    refusal: null,
+    map: map.visit(from.pose),
     memory: { ledger: ObstacleLedger.empty(map.size, map.cols), gaveUp: false },
     plan: [],
     inFlight: null,

@@ -1,3 +1,4 @@
+import { carriedBack } from "./carriedBack.js";
 import { onRobotEvent } from "./onRobotEvent.js";
 import { onSensor } from "./onSensor.js";
 import { onTick } from "./onTick.js";
@@ -27,5 +28,7 @@ export function step(session: Session, event: SessionEvent): Transition {
       return { session: { ...session, lamp: event.payload }, effects: [] };
     case "tick":
       return onTick(session, event.now);
+    case "placed":
+      return carriedBack(session, event.room, event.user, event.savedMap);
   }
 }

@@ -31,6 +31,7 @@ export function toRobotState(session: Session, robotId: string, now: number): Ro
     phase: session.phase,
     reason: session.reason,
     message: session.message,
+    refusal: session.refusal ? { reasons: [...session.refusal.reasons], at: session.refusal.at } : null,
     pose: { col: pose.col, row: pose.row, facing: pose.facing },
     map: session.map.toRows(),
     progress: progress(session),

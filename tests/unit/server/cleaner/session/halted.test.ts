@@ -2,7 +2,7 @@ import { describe, expect, it } from "vitest";
 import type { RobotEvent } from "../../../../../shared/messages.js";
 import type { Session } from "../../../../../server/cleaner/session/Session.js";
 import { step } from "../../../../../server/cleaner/session/step.js";
-import { cleaning, ev, movesOf } from "./fixtures.js";
+import { cleaning, ev, feed, movesOf } from "./fixtures.js";
 
 /**
  * A STOP cuts the move in flight short. Its answer says where the robot stopped; dead reckoning follows, so
@@ -20,9 +20,31 @@ describe("a move a stop cut short", () => {
     expect(settled.pose).toEqual({ col: 0, row: 0, facing: "s" });
     expect(settled.partway).toBe(300);
     expect(settled.halted).toBeNull();
-    const again = step(settled, ev.start(1000, null, "c3"));
+    // sonar1 sees it 1.1 tiles away, not at the start pose's 0.5: only dead reckoning knows where it is
+    const inBeam = feed(
+      {
+        ...settled,
+        room: { ...settled.room, startReading: 0.5 },
+        settings: { ...settled.settings, startDistance: 2 },
+      },
+      [ev.sonar("sonar1", 1.1, 900)],
+    ).session;
+    const again = step(inBeam, ev.start(1000, null, "c3"));
     expect(again.session.phase).toBe("cleaning");
     expect(movesOf(again.effects)).toEqual([{ move: "w", ms: 200, seq: 2 }]);
+  });
+
+  it("forgets a part-way move when sonar1 sees the robot on the start pose at START (it was carried back)", () => {
+    const settled = answer(stoppedAt(400), { type: "moveDone", seq: 0, elapsedMs: 300 }, 410);
+    const turned = {
+      ...settled,
+      pose: { col: 0, row: 1, facing: "e" as const },
+      room: { ...settled.room, startReading: 0.5 },
+    };
+    const again = step(feed(turned, [ev.sonar("sonar1", 0.5, 900)]).session, ev.start(1000, null, "c3"));
+    expect(again.session.partway).toBe(0);
+    expect(movesOf(again.effects)).toEqual([{ move: "w", ms: 500, seq: 2 }]);
+    expect(again.session.pose).toEqual({ col: 0, row: 0, facing: "s" });
   });
 
   it("moves the pose on a tile when the move had (nearly) ended", () => {

@@ -172,9 +172,12 @@ describe("the end of a run", () => {
     expect(s.session.phase).toBe("returning");
   });
 
-  it("starts the next run from where the last one ended", () => {
-    const r = runScripted({ room: roomOf(3, 2), world: ["...", "..."] });
+  it("starts the next run from the start pose, not from the end-point where the last one ended", () => {
+    // the robot was carried back (or driven back by someone else): sonar1 sees it on the start pose again
+    const room = { ...roomOf(3, 2), startReading: 0.5 };
+    const r = runScripted({ room, world: ["...", "..."] });
     expect(r.session.phase).toBe("done");
+    expect(r.session.pose).toMatchObject({ col: 2, row: 1 });
     const next = feed(r.session, [
       ev.sonar("sonar1", 0.5, 90_000),
       ev.temperature(20, 90_000),
@@ -182,7 +185,7 @@ describe("the end of a run", () => {
       ev.start(90_000, null, "again"),
     ]);
     expect(next.session.phase).toBe("cleaning");
-    expect(next.session.pose).toMatchObject({ col: 2, row: 1 });
+    expect(next.session.pose).toEqual({ col: 0, row: 0, facing: "s" });
     expect([next.session.moves, next.session.bumps, next.session.user]).toEqual([1, 0, "alice"]);
     expect(movesOf(next.effects)[0]!.seq).toBeGreaterThan(r.moves.at(-1)!.seq);
   });

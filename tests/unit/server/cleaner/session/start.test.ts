@@ -8,8 +8,8 @@ import { SETTINGS } from "./scriptedRobot.js";
 
 const fresh = () => createSession(ROOM, SETTINGS);
 
-/** name, the session before START (built from events), START's time, the sentence of the refusal */
-const refusals: Array<[string, () => Session, number, string]> = [
+/** name, the session before START (built from events), START's time, the sentence(s) of the refusal */
+const refusals: Array<[string, () => Session, number, string | string[]]> = [
   ["already cleaning", () => cleaning(), 200, "already cleaning"],
   [
     "sonar1 never heard",
@@ -79,21 +79,37 @@ const refusals: Array<[string, () => Session, number, string]> = [
   ],
   ["disconnected", () => step(ready(), ev.connected(false, 50)).session, 100, "the robot is not connected"],
   [
-    "several failures: the first check wins",
+    "several failures: every one is given, in the order of the checks",
     () =>
-      feed(ready(), [ev.sonar("sonar1", null, 50), ev.temperature(30, 50), ev.connected(false, 50)]).session,
+      feed(ready(), [ev.sonar("sonar1", null, 50), ev.temperature(40, 50), ev.connected(false, 50)]).session,
     100,
-    "the robot is not at the start point: sonar1 does not see it",
+    [
+      "the robot is not at the start point: sonar1 does not see it",
+      "temperature 40.0 °C is above the 25.0 °C limit",
+      "the robot is not connected",
+    ],
   ],
 ];
 
 describe("START", () => {
-  it.each(refusals)("is refused: %s", (_name, before, now, reason) => {
+  it.each(refusals)("is refused: %s", (_name, before, now, expected) => {
     const session = before();
+    const reasons = typeof expected === "string" ? [expected] : expected;
     const out = step(session, ev.start(now, null, "s9"));
+    const reason = reasons.join("; ");
     expect(out.effects[0]).toEqual({ type: "reply", reply: { id: "s9", ok: false, reason } });
     expect(typesOf(out.effects)).toEqual(["reply", "log"]);
-    expect(out.session).toEqual({ ...session, message: reason });
+    // the last run's phase, reason and message stay: the refusal is beside them
+    expect(out.session).toEqual({ ...session, refusal: { reasons, at: now } });
+  });
+
+  it("keeps the last run's outcome when a START is refused, and forgets the refusal at the next accepted one", () => {
+    const done: Session = { ...ready(), phase: "done", message: "the room is clean", endedAt: 40 };
+    const refused = step(step(done, ev.temperature(30, 50)).session, ev.start(100)).session;
+    expect([refused.phase, refused.message]).toEqual(["done", "the room is clean"]);
+    expect(refused.refusal?.reasons).toEqual(["temperature 30.0 °C is above the 25.0 °C limit"]);
+    const accepted = step(step(refused, ev.temperature(20, 150)).session, ev.start(200)).session;
+    expect([accepted.phase, accepted.message, accepted.refusal]).toEqual(["cleaning", null, null]);
   });
 
   it("is accepted when every condition holds: reply, blinker on, the first move", () => {
@@ -123,9 +139,9 @@ describe("START", () => {
     expect(step(step(ready(night), ev.clock("05:59:59", 50)).session, ev.start(100)).session.phase).toBe(
       "cleaning",
     );
-    expect(step(ready(night), ev.start(100)).session.message).toBe(
+    expect(step(ready(night), ev.start(100)).session.refusal?.reasons).toEqual([
       "the time 10:00:00 is outside the 22:00–06:00 window",
-    );
+    ]);
   });
 
   it("starts from the saved map when useMap is on, and ignores one that does not fit the room", () => {
