@@ -16,7 +16,7 @@ import {
   SERVICE_SUBSCRIBE,
   type ServiceRole,
 } from "./broker/serviceAccounts.js";
-import { startConsoleRole } from "./console/ConsoleRole.js";
+import { startConsoleRole, type ConsoleRoleOptions } from "./console/ConsoleRole.js";
 import type { ScryptCost } from "./console/passwords.js";
 import { loadOrCreateSecrets } from "./credentials.js";
 import { startDevicesRole } from "./devices/DevicesRole.js";
@@ -54,6 +54,8 @@ export interface SystemOptions {
   onCleanerStep?: CleanerServiceOptions["onStep"];
   /** the console's scrypt cost for new password hashes; default the strong STRONG_SCRYPT (tests: cheap) */
   passwordCost?: ScryptCost;
+  /** wraps the console's login password check (tests hold hashes to control how many run at once) */
+  wrapLoginCheck?: ConsoleRoleOptions["wrapLoginCheck"];
 }
 
 export interface System {
@@ -265,6 +267,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         },
         clientDir: path.join(ROOT, "client", "dist"),
         ...(options.passwordCost ? { passwordCost: options.passwordCost } : {}),
+        ...(options.wrapLoginCheck ? { wrapLoginCheck: options.wrapLoginCheck } : {}),
         health: (directory) => ({
           roles: config.roles,
           robots: directory

@@ -19,6 +19,8 @@ import { authRoutes } from "./authRoutes.js";
 import { csrfProtection, sameOrigin } from "./csrf.js";
 import { deviceRoutes } from "./deviceRoutes.js";
 import { errorHandler, HttpError, notFound } from "./errors.js";
+import { DeviceCookies } from "./DeviceCookies.js";
+import { HashLimiter, type HashLimiterOptions } from "./HashLimiter.js";
 import { historyRoutes } from "./historyRoutes.js";
 import { HostAllowList } from "./HostAllowList.js";
 import { loginRateLimit } from "./loginRateLimit.js";
@@ -61,9 +63,16 @@ export interface ConsoleAppDeps {
   replyTimeoutMs?: number;
   /** the host names requests may name (DNS rebinding); default the loopback names */
   allowedHosts?: HostAllowList;
-  /** login limits (defaults: 5 failures per username, 20 per address, in 15 minutes) */
-  loginLimits?: { perUser?: number; perIp?: number; windowMs?: number };
+  /** login limits (defaults: 5 failures per username, 20 per address, 10 per device cookie, in 15 minutes) */
+  loginLimits?: { perUser?: number; perIp?: number; perDevice?: number; windowMs?: number };
+  /** the login's hashing bounds (defaults: 2 at once, 8 waiting, Retry-After 5 s) */
+  hashLimits?: Partial<HashLimiterOptions>;
+  /** wraps the password check of a login (tests hold it, to control how many hashes run at once) */
+  wrapLoginCheck?: (check: LoginCheck) => LoginCheck;
 }
+
+/** A login's password check: the user when the password is right, else null (one hash either way). */
+export type LoginCheck = (name: string, password: string) => Promise<PublicUser | null>;
 
 export interface ConsoleApp {
   app: Express;
@@ -82,12 +91,22 @@ const HealthSchema = z.object({ ok: z.literal(true), rejected: RejectedCountsSch
  */
 export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   const passport = new passportPkg.Passport();
+  const hashing = new HashLimiter({
+    maxConcurrent: 2,
+    maxQueued: 8,
+    retryAfterSeconds: 5,
+    ...deps.hashLimits,
+  });
+  const plainCheck: LoginCheck = (name, password) => deps.users.verify(name, password);
+  const check = deps.wrapLoginCheck ? deps.wrapLoginCheck(plainCheck) : plainCheck;
   passport.use(
     new LocalStrategy((username, password, done) => {
-      deps.users.verify(username, password).then(
-        (user) => done(null, user ?? false),
-        (err: unknown) => done(err),
-      );
+      hashing
+        .run(() => check(username, password))
+        .then(
+          (user) => done(null, user ?? false),
+          (err: unknown) => done(err),
+        );
     }),
   );
   passport.serializeUser((user, done) => done(null, (user as PublicUser).name));
@@ -148,8 +167,14 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
       res.json({ ok: true, ...deps.health(), rejected: (deps.rejectedInput ?? rejectedInput).snapshot() });
     },
   );
-  const limiters = loginRateLimit({ clock: deps.wallClock, logger: deps.logger, ...deps.loginLimits });
-  authRoutes(api, { passport, limiters, logger: deps.logger, onLogout: deps.onLogout });
+  const devices = new DeviceCookies(deps.sessionSecret);
+  const limiters = loginRateLimit({
+    clock: deps.wallClock,
+    logger: deps.logger,
+    devices,
+    ...deps.loginLimits,
+  });
+  authRoutes(api, { passport, limiters, devices, logger: deps.logger, onLogout: deps.onLogout });
   const replyTimeoutMs = deps.replyTimeoutMs ?? 5000;
   robotRoutes(api, { bus: deps.bus, directory: deps.directory, replyTimeoutMs });
   historyRoutes(api, { history: deps.history });

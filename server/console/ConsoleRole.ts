@@ -51,6 +51,7 @@ export interface ConsoleRoleOptions {
   /** scrypt cost of new password hashes; default the strong one (tests pass a cheap one) */
   passwordCost?: ScryptCost;
   loginLimits?: ConsoleAppDeps["loginLimits"];
+  wrapLoginCheck?: ConsoleAppDeps["wrapLoginCheck"];
   /** ALLOWED_HOSTS; unset: the local names and the addresses the console listens on */
   allowedHosts?: string[];
 }
@@ -121,6 +122,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       onLogout: closeSockets,
       ...(opts.replyTimeoutMs !== undefined ? { replyTimeoutMs: opts.replyTimeoutMs } : {}),
       ...(opts.loginLimits ? { loginLimits: opts.loginLimits } : {}),
+      ...(opts.wrapLoginCheck ? { wrapLoginCheck: opts.wrapLoginCheck } : {}),
       allowedHosts: opts.allowedHosts
         ? new HostAllowList(opts.allowedHosts)
         : HostAllowList.forBind(opts.host, { hostname: os.hostname(), interfaces: os.networkInterfaces() }),

@@ -5,6 +5,8 @@ import { LoginBodySchema, SessionInfoSchema, type PublicUser, type SessionInfo }
 import type { Logger } from "../../shared/logger.js";
 import type { ApiRegistry } from "./ApiRegistry.js";
 import { issueCsrfToken } from "./csrf.js";
+import type { DeviceCookies } from "./DeviceCookies.js";
+import { HashQueueFullError } from "./HashLimiter.js";
 import { HttpError, parseBody } from "./errors.js";
 
 type Authenticator = InstanceType<typeof passportPkg.Passport>;
@@ -12,8 +14,10 @@ type Authenticator = InstanceType<typeof passportPkg.Passport>;
 export interface AuthRoutesDeps {
   /** with the "local" strategy (passport-local) registered */
   passport: Authenticator;
-  /** the login rate limiters (per address, per username), ahead of the password check */
+  /** the login rate limiters (per address, per username, per device), ahead of the password check */
   limiters: RequestHandler[];
+  /** a successful login marks its browser as the user's known device */
+  devices: DeviceCookies;
   logger: Logger;
   /** called with the old session id at logout, to close that session's MQTT connections */
   onLogout: (sessionId: string) => void;
@@ -51,8 +55,10 @@ export function authRoutes(api: ApiRegistry, deps: AuthRoutesDeps): void {
       tag: "session",
       summary: "Log in; sets the session cookie and gives a fresh CSRF token",
       description:
-        "Failed attempts are limited per client address and per username; past the limit every attempt " +
-        "answers 429 with Retry-After, whether the name exists or not.",
+        "Failed attempts are limited per client address, per username (except from a browser that logged " +
+        "in as that user before: its device cookie) and per device cookie; past a limit every attempt " +
+        "answers 429 with Retry-After, whether the name exists or not. At most 2 passwords are checked at " +
+        "once and 8 wait; past that 503 with Retry-After.",
       access: "public",
       body: LoginBodySchema,
       responses: {
@@ -63,16 +69,26 @@ export function authRoutes(api: ApiRegistry, deps: AuthRoutesDeps): void {
           description: "too many failed logins; see Retry-After",
           schema: z.object({ error: z.string() }),
         },
+        503: {
+          description: "too many logins being checked at once; see Retry-After",
+          schema: z.object({ error: z.string() }),
+        },
       },
     },
     async (req, res) => {
       parseBody(LoginBodySchema, req.body);
-      const user = await authenticate(deps.passport, req, res);
+      const user = await authenticate(deps.passport, req, res).catch((err: unknown) => {
+        if (!(err instanceof HashQueueFullError)) throw err;
+        res.set("Retry-After", String(err.retryAfterSeconds));
+        deps.logger.warn({ ip: req.ip }, "login refused: the hashing queue is full");
+        throw new HttpError(503, err.message);
+      });
       if (!user) {
         deps.logger.warn({ ip: req.ip }, "failed login");
         throw new HttpError(401, "wrong username or password");
       }
       await login(req, user);
+      deps.devices.issue(req, res, user.name);
       const info: SessionInfo = { user, csrfToken: issueCsrfToken(req) };
       deps.logger.info({ user: user.name }, "logged in");
       res.json(info);

@@ -3,6 +3,7 @@ import { rateLimit, type AugmentedRequest } from "express-rate-limit";
 import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import { ClockRateLimitStore } from "./ClockRateLimitStore.js";
+import type { DeviceCookies } from "./DeviceCookies.js";
 import { HttpError } from "./errors.js";
 
 export interface LoginRateLimitOptions {
@@ -13,6 +14,10 @@ export interface LoginRateLimitOptions {
   perUser?: number;
   /** failed logins allowed per client address inside the window (default 20) */
   perIp?: number;
+  /** failed logins allowed per device cookie inside the window (default 10) */
+  perDevice?: number;
+  /** who a request's device cookie says logged in from this browser before */
+  devices: DeviceCookies;
   windowMs?: number;
 }
 
@@ -23,15 +28,26 @@ function userKey(req: Request): string {
 }
 
 /**
- * Login rate limiting (express-rate-limit), one limiter per client address and one per username; only
- * failed attempts count (`skipSuccessfulRequests`). Past the limit every attempt gets 429 with Retry-After,
- * whether the username exists or not and whether the password is right or not, so the answer tells an
- * attacker nothing. Usernames are limited across addresses (guessing one account from many hosts), addresses
- * across usernames (one host trying many accounts).
+ * Login rate limiting (express-rate-limit), ahead of any password hashing (the cheapest checks first); only
+ * failed attempts count (a 503 from a full hashing queue checked no password and does not count). Past a
+ * limit an attempt gets 429 with Retry-After whether the username exists or not and whether the password is
+ * right or not, so the answer tells an attacker nothing. Three counters (OWASP's authentication cheat
+ * sheet, "Blocking Brute Force Attacks"):
+ * - per client address, across usernames (one host trying many accounts);
+ * - per username, across addresses (guessing one account from many hosts), but not for a browser with a
+ *   device cookie of that user (DeviceCookies): the owner's known browser is never locked out by others'
+ *   failures, while everyone else guessing that account is held back;
+ * - per device cookie, so a known browser cannot guess without limit either.
  */
 export function loginRateLimit(opts: LoginRateLimitOptions): RequestHandler[] {
   const windowMs = opts.windowMs ?? 15 * 60 * 1000;
-  const make = (prefix: string, limit: number, key?: (req: Request) => string): RequestHandler => {
+  const trustedFor = (req: Request) => opts.devices.read(req);
+  const make = (
+    prefix: string,
+    limit: number,
+    key?: (req: Request) => string,
+    skip?: (req: Request) => boolean,
+  ): RequestHandler => {
     const property = `loginLimit_${prefix}`;
     const store = new ClockRateLimitStore(opts.clock, windowMs, prefix);
     return rateLimit({
@@ -40,6 +56,8 @@ export function loginRateLimit(opts: LoginRateLimitOptions): RequestHandler[] {
       store,
       requestPropertyName: property,
       skipSuccessfulRequests: true,
+      requestWasSuccessful: (_req, res) => res.statusCode < 400 || res.statusCode === 503,
+      ...(skip ? { skip } : {}),
       standardHeaders: false, // the counts would tell a guesser how many tries are left
       legacyHeaders: false,
       // without keyGenerator: the client address, IPv6 grouped by /56 (the library's default)
@@ -57,5 +75,14 @@ export function loginRateLimit(opts: LoginRateLimitOptions): RequestHandler[] {
       },
     });
   };
-  return [make("ip", opts.perIp ?? 20), make("user", opts.perUser ?? 5, userKey)];
+  return [
+    make("ip", opts.perIp ?? 20),
+    make("user", opts.perUser ?? 5, userKey, (req) => trustedFor(req)?.user === userKey(req).slice(5)),
+    make(
+      "device",
+      opts.perDevice ?? 10,
+      (req) => `device:${trustedFor(req)?.id ?? ""}`,
+      (req) => trustedFor(req) === null,
+    ),
+  ];
 }

@@ -6,7 +6,7 @@ import mqtt, { type MqttClient } from "mqtt";
 import WebSocket from "ws";
 import { VirtualClock } from "../../../shared/clock.js";
 import type { Config } from "../../../server/config.js";
-import { startSystem, type System } from "../../../server/system.js";
+import { startSystem, type System, type SystemOptions } from "../../../server/system.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
 
@@ -53,7 +53,10 @@ const base = (dataDir: string, mapsDir: string): Partial<Config> => ({
  * components on a VirtualClock that these tests never move, and the console's wall clock a VirtualClock
  * they move to expire windows and sessions: no sleeping.
  */
-export async function startConsoleSystem(overrides: Partial<Config> = {}): Promise<ConsoleSystem> {
+export async function startConsoleSystem(
+  overrides: Partial<Config> = {},
+  options: Pick<SystemOptions, "wrapLoginCheck"> = {},
+): Promise<ConsoleSystem> {
   const root = await mkdtemp(path.join(os.tmpdir(), "ddr-console-"));
   const dataDir = path.join(root, "data");
   const mapsDir = path.join(root, "maps");
@@ -66,6 +69,7 @@ export async function startConsoleSystem(overrides: Partial<Config> = {}): Promi
         clock,
         wallClock: wall,
         passwordCost: CHEAP_SCRYPT,
+        ...options,
       },
     );
   let system = await boot();

@@ -4,6 +4,7 @@ import express from "express";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { VirtualClock } from "../../../../shared/clock.js";
 import { silentLogger } from "../../../../shared/logger.js";
+import { DeviceCookies } from "../../../../server/console/DeviceCookies.js";
 import { errorHandler } from "../../../../server/console/errors.js";
 import { loginRateLimit } from "../../../../server/console/loginRateLimit.js";
 
@@ -13,6 +14,7 @@ import { loginRateLimit } from "../../../../server/console/loginRateLimit.js";
  */
 describe("loginRateLimit", () => {
   const clock = new VirtualClock(1_000_000);
+  const devices = new DeviceCookies("a-secret-for-the-unit-test-only-0123456789");
   let server: http.Server;
   let url = "";
 
@@ -20,8 +22,9 @@ describe("loginRateLimit", () => {
     const app = express();
     app.set("trust proxy", true); // lets each request say its address in X-Forwarded-For
     app.use(express.json());
-    app.post("/login", ...loginRateLimit({ clock, logger: silentLogger }), (req, res) => {
-      const { password } = req.body as { password?: string };
+    app.post("/login", ...loginRateLimit({ clock, logger: silentLogger, devices }), (req, res) => {
+      const { username, password } = req.body as { username: string; password?: string };
+      if (password === "right") devices.issue(req, res, username);
       res.status(password === "right" ? 200 : 401).json({});
     });
     app.use(errorHandler(silentLogger));
@@ -33,19 +36,21 @@ describe("loginRateLimit", () => {
     await new Promise((resolve) => server.close(resolve));
   });
 
-  const attempt = async (ip: string, username: string, password = "wrong") => {
+  const attempt = async (ip: string, username: string, password = "wrong", cookie?: string) => {
     const res = await fetch(url, {
       method: "POST",
-      headers: { "content-type": "application/json", "x-forwarded-for": ip },
+      headers: { "content-type": "application/json", "x-forwarded-for": ip, ...(cookie ? { cookie } : {}) },
       body: JSON.stringify({ username, password }),
     });
-    return { status: res.status, retryAfter: res.headers.get("retry-after") };
+    const device = /ddr\.dev=([^;]+)/.exec(res.headers.get("set-cookie") ?? "")?.[1];
+    return { status: res.status, retryAfter: res.headers.get("retry-after"), device };
   };
+  const status = async (...args: Parameters<typeof attempt>) => (await attempt(...args)).status;
 
   it("allows five failures per username from any addresses, then 429 until the window passes", async () => {
     for (let i = 0; i < 5; i++) expect((await attempt(`10.0.0.${i}`, "alice")).status).toBe(401);
     const limited = await attempt("10.0.0.99", "alice", "right");
-    expect(limited).toEqual({ status: 429, retryAfter: "900" });
+    expect(limited).toEqual({ status: 429, retryAfter: "900", device: undefined });
     expect((await attempt("10.0.0.99", "ALICE ")).status).toBe(429); // one account, whatever the case
     expect((await attempt("10.0.0.99", "bob", "right")).status).toBe(200);
     clock.advance(10 * 60_000);
@@ -64,5 +69,22 @@ describe("loginRateLimit", () => {
     for (let i = 0; i < 10; i++) expect((await attempt("198.51.100.1", "carol", "right")).status).toBe(200);
     for (let i = 0; i < 5; i++) expect((await attempt("198.51.100.1", "carol")).status).toBe(401);
     expect((await attempt("198.51.100.1", "carol")).status).toBe(429);
+  });
+
+  it("lets a browser with the user's device cookie past the account's lock, and limits that cookie by itself", async () => {
+    const device = (await attempt("203.0.113.1", "dave", "right")).device;
+    expect(device).toBeDefined();
+    const cookie = `ddr.dev=${device}`;
+    for (let i = 0; i < 5; i++) expect(await status(`203.0.113.${10 + i}`, "dave")).toBe(401);
+    expect(await status("203.0.113.50", "dave", "right")).toBe(429); // a new browser: held back
+    expect(await status("203.0.113.1", "dave", "right", cookie)).toBe(200); // the owner's browser
+    expect(await status("203.0.113.1", "eve", "right", cookie)).toBe(200); // another account: its own rules
+    // a forged or another user's cookie is no device cookie
+    expect(await status("203.0.113.2", "dave", "right", `ddr.dev=${device}x`)).toBe(429);
+    const erin = (await attempt("203.0.113.3", "erin", "right")).device;
+    expect(await status("203.0.113.3", "dave", "right", `ddr.dev=${erin}`)).toBe(429);
+    // the cookie's own failures: 10, then it is limited too (the address has room: 20)
+    for (let i = 0; i < 10; i++) expect(await status("203.0.113.1", "dave", "wrong", cookie)).toBe(401);
+    expect(await status("203.0.113.1", "dave", "right", cookie)).toBe(429);
   });
 });
