@@ -5,16 +5,27 @@
  * (plannerMicro.ts: the pure session against the pure World), which also times the 50×50 room. Prints a
  * table and the targets met or missed, and writes tests/bench/results/cleaner.json (not committed: the
  * README's Performance section holds the figures).
+ * Issue 13 adds the distance to the floor: per scene the lower bound (planner/lowerBound.ts), a run with
+ * the room's true map given (`--map` built from the scene's own obstacles), the first run, seed, all as
+ * ratios to the bound; 100 generated furnished rooms and 100 with a ball (pure session + World, as the
+ * micro-benchmark runs them, the whole system would take an hour); the process exits 1 when a target is
+ * missed.
  *
  *   npm run bench [-- --only SUBSTRING]
  */
-import { mkdir, readdir, writeFile } from "node:fs/promises";
+import { mkdir, mkdtemp, readdir, rm, writeFile } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { parseArgs } from "node:util";
 import * as prettier from "prettier";
 import type { Scene } from "../../shared/scene.js";
+import type { Pose } from "../../shared/tiles.js";
+import { plan } from "../../server/cleaner/planner/astar.js";
+import { lowerBound, type LowerBound } from "../../server/cleaner/planner/lowerBound.js";
+import { TileMap } from "../../server/cleaner/planner/TileMap.js";
+import { reachableTiles } from "../../server/tools/groundTruth.js";
+import { generateBenchScene } from "./generatedBenchRooms.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
 import { runSimulation, type SimulationResult } from "../../server/tools/runSimulation.js";
 import { runPlannerMicro, type MicroResult } from "./plannerMicro.js";
@@ -22,7 +33,9 @@ import { runPlannerMicro, type MicroResult } from "./plannerMicro.js";
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 const SCENE_DIRS = ["sim/scenes", "tests/bench/scenes"];
 const STRATEGIES = ["default", "seed"] as const;
-type Strategy = (typeof STRATEGIES)[number];
+/** "map": the default strategy with the room's true map given, as a second run has it */
+type Strategy = (typeof STRATEGIES)[number] | "map";
+const GENERATED = 100;
 
 /** The 2018 system on the public scenes (issue 4), replayed with one 200 ms command per move. */
 const FIGURES_2018: Record<string, { moves?: number; bumps?: number; cleaned?: number; reachable?: number }> =
@@ -46,6 +59,67 @@ interface Row {
   size: string;
   strategy: Strategy;
   result: Omit<SimulationResult, "visitedGrid" | "map">;
+  bound: LowerBound;
+}
+
+/** One generated room: the bound and the moves/coverage of each way of running it. */
+interface GeneratedRow {
+  scene: string;
+  size: string;
+  ball: boolean;
+  bound: number;
+  runs: Record<Strategy, { moves: number; cleaned: number; reachable: number }>;
+}
+
+/** The bound of the room the scene really is: its reachable tiles, the robot's pose, the end-point. */
+function boundOf(scene: Scene): LowerBound {
+  return lowerBound({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end });
+}
+
+/** The scene's true map as a saved map (x on every tile a robot cannot clean), for `--map`. */
+function truthMap(scene: Scene): { room: string; cols: number; rows: number; cells: string[] } {
+  const cells = reachableTiles(scene).rows.map((l) => l.replace(/0/g, "x").replace(/1/g, "0"));
+  return { room: scene.name, cols: scene.room.cols, rows: scene.room.rows, cells };
+}
+
+/**
+ * The best lane route of an empty room from a corner start (what "within 3 % of the bound's best lane
+ * route" is measured against): lanes along rows or columns, swept to and fro from the start's corner
+ * (turning onto the lane axis first if needed: one turn, backward moves make the direction free), then
+ * the cheapest way from the last lane's end to the end tile. Null when the start is no corner.
+ */
+function bestLaneRoute(scene: Scene): number | null {
+  const { cols, rows } = scene.room;
+  const { col, row, facing } = scene.robot;
+  if ((col !== 0 && col !== cols - 1) || (row !== 0 && row !== rows - 1)) return null;
+  const map = TileMap.empty(cols, rows);
+  const costs = { forward: 1, turn: 1, backward: 1 };
+  let best = Infinity;
+  for (const alongRows of [true, false]) {
+    const lanes = alongRows ? rows : cols;
+    const length = alongRows ? cols : rows;
+    const turnFirst = (facing === "e" || facing === "w") === alongRows ? 0 : 1;
+    // lane i runs away from the start's side when i is even; the last one ends on the far or near side
+    const far = lanes % 2 === 1;
+    const endAlong = far ? length - 1 - (alongRows ? col : row) : alongRows ? col : row;
+    const lastLane = alongRows ? (row === 0 ? rows - 1 : 0) : col === 0 ? cols - 1 : 0;
+    const heading = ((): Pose["facing"] => {
+      const forwardAway = alongRows ? (col === 0 ? "e" : "w") : row === 0 ? "s" : "n";
+      const back = { e: "w", w: "e", n: "s", s: "n" } as const;
+      return far ? forwardAway : back[forwardAway];
+    })();
+    const last: Pose = alongRows
+      ? { col: endAlong, row: lastLane, facing: heading }
+      : { col: lastLane, row: endAlong, facing: heading };
+    const reversed = { e: "w", w: "e", n: "s", s: "n" } as const;
+    const tail = Math.min(
+      ...[last, { ...last, facing: reversed[last.facing] }].map(
+        (p) => plan(map, p, scene.end, costs)?.cost ?? Infinity,
+      ),
+    );
+    best = Math.min(best, turnFirst + cols * rows - 1 + 2 * (lanes - 1) + tail);
+  }
+  return best;
 }
 
 interface Target {
@@ -89,6 +163,8 @@ function table(rows: Row[]): string {
     "wall s",
     "p99 ms",
     "def/seed",
+    "bound",
+    "×bound",
   ];
   const seedMoves = new Map(
     rows.filter((r) => r.strategy === "seed").map((r) => [r.file, r.result.moves.total]),
@@ -110,6 +186,8 @@ function table(rows: Row[]): string {
       fixed(x.wallTimeMs / 1000, 2),
       fixed(x.planner.p99Ms, 3),
       ratio === null ? "" : fixed(ratio),
+      String(r.bound.moves),
+      fixed(x.moves.total / r.bound.moves),
     ];
   });
   const all = [head, ...lines];
@@ -141,14 +219,14 @@ function targets(
         met: d.result.moves.total <= s.result.moves.total,
         detail: `${d.result.moves.total} vs ${s.result.moves.total} (×${fixed(ratio)})`,
       });
-    else
+    else if (d.kind === "furnished")
       out.push({
         what: `${file}: default ≤ 0.6× seed's moves (${d.kind})`,
         met: ratio <= 0.6,
         detail: `${d.result.moves.total} vs ${s.result.moves.total} (×${fixed(ratio)}; limit ${Math.floor(0.6 * s.result.moves.total)})`,
       });
     const old = FIGURES_2018[file];
-    if (d.kind !== "empty" && old?.moves !== undefined)
+    if (d.kind === "furnished" && old?.moves !== undefined)
       out.push({
         what: `${file}: default ≤ 0.6× the 2018 moves`,
         met: d.result.moves.total <= 0.6 * old.moves,
@@ -192,13 +270,143 @@ function targets(
       detail: `p99 ${m.result.planner.p99Ms} ms over ${m.result.planner.calls} calls, max ${m.result.planner.maxMs} ms`,
     });
   }
-  const twenty = rows.filter((r) => r.size === "20x20" && r.kind === "furnished");
+  const twenty = rows.filter((r) => r.size === "20x20" && r.kind === "furnished" && r.strategy === "default");
   for (const r of twenty)
     out.push({
-      what: `${r.file} (${r.strategy}) simulates to the end in ≤ 5 s wall`,
-      met: r.result.wallTimeMs <= 5000 && ["done", "stopped"].includes(r.result.outcome),
+      what: `${r.file} (default, first run) simulates to the end in ≤ 1 s wall`,
+      met: r.result.wallTimeMs <= 1000 && ["done", "stopped"].includes(r.result.outcome),
       detail: `${fixed(r.result.wallTimeMs / 1000)} s (${r.result.outcome})`,
     });
+  return out;
+}
+
+const median = (v: number[]): number => {
+  const s = [...v].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length === 0
+    ? NaN
+    : s.length % 2
+      ? (s[m] as number)
+      : ((s[m - 1] as number) + (s[m] as number)) / 2;
+};
+
+/** Issue 13's targets: the distance to the floor, per scene and over the generated rooms. */
+function floorTargets(rows: Row[], generated: GeneratedRow[], scenes: Map<string, Scene>): Target[] {
+  const out: Target[] = [];
+  const get = (file: string, s: Strategy) => rows.find((r) => r.file === file && r.strategy === s);
+  for (const file of [...new Set(rows.map((r) => r.file))]) {
+    const first = get(file, "default");
+    const known = get(file, "map");
+    const seed = get(file, "seed");
+    if (!first || first.result.outcome === "refused") continue;
+    const bound = first.bound.moves;
+    const moves = first.result.moves.total;
+    if (known)
+      out.push({
+        what: `${file}: with the true map ≤ 1.25× the bound`,
+        met: known.result.moves.total <= 1.25 * bound,
+        detail: `${known.result.moves.total} vs bound ${bound} (×${fixed(known.result.moves.total / bound)})`,
+      });
+    if (first.kind === "mobile") {
+      const { cleaned, reachable } = first.result.cells;
+      out.push({
+        what: `${file}: mobile, first run cleans 100 % and ≤ 1.5× the bound`,
+        met: cleaned === reachable && moves <= 1.5 * bound,
+        detail: `${cleaned}/${reachable}, ${moves} vs bound ${bound} (×${fixed(moves / bound)})`,
+      });
+      if (first.scene === "mobile-8x8")
+        out.push({ what: `${file}: mobile-8x8 ≤ 85 moves`, met: moves <= 85, detail: `${moves}` });
+      continue;
+    }
+    out.push({
+      what: `${file}: first run ≤ 1.45× the bound`,
+      met: moves <= 1.45 * bound,
+      detail: `${moves} vs bound ${bound} (×${fixed(moves / bound)})`,
+    });
+    if (seed)
+      out.push({
+        what: `${file}: first run never worse than seed`,
+        met: moves <= seed.result.moves.total,
+        detail: `${moves} vs ${seed.result.moves.total}`,
+      });
+    const scene = scenes.get(file);
+    const lanes = first.kind === "empty" && scene ? bestLaneRoute(scene) : null;
+    if (lanes !== null)
+      out.push({
+        what: `${file}: empty room within 3 % of the best lane route`,
+        met: moves <= 1.03 * lanes,
+        detail: `${moves} vs ${lanes} (bound ${bound}; ×${fixed(moves / lanes, 3)})`,
+      });
+  }
+  const furnished = generated.filter((g) => !g.ball);
+  const ratio = (g: GeneratedRow, s: Strategy) => g.runs[s].moves / g.bound;
+  if (furnished.length > 0) {
+    const withMap = furnished.map((g) => ratio(g, "map"));
+    const firstRun = furnished.map((g) => ratio(g, "default"));
+    out.push({
+      what: `${furnished.length} generated furnished rooms: with the true map, median ≤ 1.15× the bound`,
+      met: median(withMap) <= 1.15,
+      detail: `median ×${fixed(median(withMap))}, worst ×${fixed(Math.max(...withMap))}`,
+    });
+    out.push({
+      what: `${furnished.length} generated furnished rooms: first run, median ≤ 1.3× the bound`,
+      met: median(firstRun) <= 1.3,
+      detail: `median ×${fixed(median(firstRun))}, worst ×${fixed(Math.max(...firstRun))}`,
+    });
+    const worse = furnished.filter((g) => g.runs.default.moves > g.runs.seed.moves);
+    out.push({
+      what: `${furnished.length} generated furnished rooms: first run never worse than seed`,
+      met: worse.length === 0,
+      detail: worse.length === 0 ? "never" : `worse in ${worse.map((g) => g.scene).join(", ")}`,
+    });
+  }
+  const mobile = generated.filter((g) => g.ball);
+  if (mobile.length > 0) {
+    const cleaned = mobile.reduce((a, g) => a + g.runs.default.cleaned, 0);
+    const reachable = mobile.reduce((a, g) => a + g.runs.default.reachable, 0);
+    const short = mobile.filter((g) => g.runs.default.cleaned < g.runs.default.reachable).length;
+    out.push({
+      what: `${mobile.length} generated rooms with a ball: ≥ 99.5 % of the reachable tiles`,
+      met: cleaned >= 0.995 * reachable,
+      detail: `${cleaned} of ${reachable} (${pct(cleaned, reachable)}); ${short} rooms lose tiles`,
+    });
+    const ratios = mobile.map((g) => ratio(g, "default"));
+    out.push({
+      what: `${mobile.length} generated rooms with a ball: ≤ 1.5× the bound`,
+      met: Math.max(...ratios) <= 1.5,
+      detail: `median ×${fixed(median(ratios))}, worst ×${fixed(Math.max(...ratios))}`,
+    });
+  }
+  // the known-map coverage planner of issue 13 (whole-route plan and repair) is not built yet
+  out.push({
+    what: "a full known-map coverage plan of a 50×50 furnished room ≤ 50 ms, a repair ≤ 5 ms (p99)",
+    met: false,
+    detail: "not built: the default strategy still plans one goal at a time (planner p99 above)",
+  });
+  return out;
+}
+
+/** The generated rooms through the pure session + World: first run, with the true map, seed. */
+function runGenerated(): GeneratedRow[] {
+  const out: GeneratedRow[] = [];
+  for (const ball of [false, true])
+    for (let seed = 1; seed <= GENERATED; seed++) {
+      const scene = generateBenchScene(seed, ball);
+      const bound = boundOf(scene).moves;
+      const one = (s: Strategy) => {
+        const r =
+          s === "map"
+            ? runPlannerMicro(scene, "default", Infinity, truthMap(scene).cells)
+            : runPlannerMicro(scene, s);
+        return { moves: r.moves, cleaned: r.cells.cleaned, reachable: r.cells.reachable };
+      };
+      const runs = {
+        default: one("default"),
+        map: one("map"),
+        seed: ball ? { moves: 0, cleaned: 0, reachable: 0 } : one("seed"),
+      };
+      out.push({ scene: scene.name, size: `${scene.room.cols}x${scene.room.rows}`, ball, bound, runs });
+    }
   return out;
 }
 
@@ -217,49 +425,60 @@ async function main(): Promise<void> {
   );
   const rows: Row[] = [];
   const micro: Array<{ file: string; strategy: Strategy; result: MicroResult }> = [];
+  const scenes = new Map<string, Scene>();
+  const mapsDir = await mkdtemp(path.join(os.tmpdir(), "ddr-bench-maps-"));
   for (const file of await sceneFiles()) {
     if (values.only && !file.includes(values.only)) continue;
     const scene = await loadSceneFile(path.join(ROOT, file));
+    scenes.set(file, scene);
     const size = `${scene.room.cols}x${scene.room.rows}`;
     const microOnly = path.basename(file).startsWith("planner-");
-    for (const strategy of STRATEGIES) {
-      if (microOnly || size === "50x50") {
+    const bound = microOnly ? null : boundOf(scene);
+    const mapFile = path.join(mapsDir, `${scene.name}.json`);
+    if (!microOnly) await writeFile(mapFile, JSON.stringify(truthMap(scene)));
+    for (const strategy of [...STRATEGIES, "map" as const]) {
+      if ((microOnly || size === "50x50") && strategy !== "map") {
         const result = runPlannerMicro(scene, strategy);
         micro.push({ file, strategy, result });
         process.stdout.write(
           `micro ${file} ${strategy}: ${result.outcome}, ${result.cells.cleaned}/${result.cells.reachable} cleaned, ${result.moves} moves, ${result.bumps} bumps, planner p99 ${result.planner.p99Ms} ms (${result.planner.calls} calls), ${fixed(result.wallTimeMs / 1000)} s\n`,
         );
       }
-      if (microOnly) continue;
+      if (microOnly || bound === null) continue;
       const {
         visitedGrid: _v,
         map: _m,
         ...result
       } = await runSimulation({
         scene: path.join(ROOT, file),
-        strategy,
+        strategy: strategy === "map" ? "default" : strategy,
+        ...(strategy === "map" ? { map: { kind: "file" as const, file: mapFile } } : {}),
         // a 2018 scene starts the robot where its player stood, which sonar1 sees a few tiles away
         ...(file.endsWith(".js") ? { config: { startDistance: LEGACY_START_DISTANCE } } : {}),
       });
-      rows.push({ file, scene: scene.name, kind: kindOf(scene), size, strategy, result });
+      rows.push({ file, scene: scene.name, kind: kindOf(scene), size, strategy, result, bound });
       process.stdout.write(
-        `${file} ${strategy}: ${result.outcome}, ${result.moves.total} moves, ${result.cells.cleaned}/${result.cells.reachable}, ${fixed(result.wallTimeMs / 1000)} s\n`,
+        `${file} ${strategy}: ${result.outcome}, ${result.moves.total} moves, ${result.cells.cleaned}/${result.cells.reachable}, bound ${bound.moves}, ${fixed(result.wallTimeMs / 1000)} s\n`,
       );
     }
   }
+  await rm(mapsDir, { recursive: true, force: true });
+  const generated = values.only ? [] : runGenerated();
   process.stdout.write(`\n${table(rows)}\n\n`);
-  const checked = targets(rows, micro);
+  const checked = [...targets(rows, micro), ...floorTargets(rows, generated, scenes)];
   for (const t of checked) process.stdout.write(`${t.met ? "met   " : "MISSED"}  ${t.what}: ${t.detail}\n`);
   const missed = checked.filter((t) => !t.met).length;
   process.stdout.write(`\n${checked.length - missed} targets met, ${missed} missed\n`);
   const dir = path.join(ROOT, "tests/bench/results");
   await mkdir(dir, { recursive: true });
   const file = path.join(dir, "cleaner.json");
-  const json = { date: new Date().toISOString(), machine, rows, micro, targets: checked };
+  const json = { date: new Date().toISOString(), machine, rows, micro, generated, targets: checked };
   // formatted as the repository formats JSON, so `prettier --check .` stays clean while the file is there
   const options = (await prettier.resolveConfig(file)) ?? {};
   await writeFile(file, await prettier.format(JSON.stringify(json), { ...options, parser: "json" }));
   process.stdout.write(`written ${path.relative(ROOT, file)}\n`);
+  // a missed target fails the command, so a regression cannot pass unnoticed
+  if (missed > 0) process.exitCode = 1;
 }
 
 main().catch((err: unknown) => {

@@ -18,6 +18,8 @@ export interface MicroResult {
   planner: PlannerTimings;
   /** whether the run hit `maxMoves` before its end */
   capped: boolean;
+  /** collisions per object name, as the World reported them */
+  bumpsByObject: Record<string, number>;
 }
 
 const KIND: Record<Exclude<Move["move"], "h">, WorldCommand["kind"]> = {
@@ -38,11 +40,14 @@ export function runPlannerMicro(
   scene: Scene,
   strategy: "default" | "seed",
   maxMoves = Number.POSITIVE_INFINITY,
+  /** the saved map START loads (rows of 0 and x), as `npm run simulate -- --map` gives it; null: none */
+  savedMap: string[] | null = null,
 ): MicroResult {
   const began = performance.now();
   const world = new World(scene);
   let session: Session = createSession(roomInfo(scene), { ...DEFAULT_CLEANER_SETTINGS, strategy });
   const samples: number[] = [];
+  const bumpsByObject: Record<string, number> = {};
   let moves = 0;
   let now = 0;
   let pending: Move[] = [];
@@ -61,6 +66,7 @@ export function runPlannerMicro(
       case "moveDone":
         return e.id === undefined ? null : robot({ type: "moveDone", seq: e.id }, e.at);
       case "collision":
+        bumpsByObject[e.objectName] = (bumpsByObject[e.objectName] ?? 0) + 1;
         return robot(
           {
             type: "collision",
@@ -90,7 +96,7 @@ export function runPlannerMicro(
     if (s.name === "sonar1" || s.name === "sonar2")
       feed({ type: "sensor", reading: { origin: s.name, value: { distance: s.distance }, ts: 0 }, now: 0 });
   readings(0);
-  feed({ type: "cmd", cmd: { cmd: "start", id: "bench", user: "bench" }, now: 0, savedMap: null });
+  feed({ type: "cmd", cmd: { cmd: "start", id: "bench", user: "bench" }, now: 0, savedMap });
   let nextTick = 250;
   let nextReading = 1000;
   const running = () => session.phase === "cleaning" || session.phase === "returning";
@@ -138,5 +144,6 @@ export function runPlannerMicro(
       maxMs: round(sorted[sorted.length - 1] ?? 0),
     },
     capped: running(),
+    bumpsByObject,
   };
 }

@@ -41,31 +41,7 @@ export function generateScene(seed: number, kind: SceneKind): Scene {
     statics.push({ name: `box-${k}`, x, y, w, h });
     k++;
   }
-  const moving: Array<{
-    name: string;
-    w: number;
-    h: number;
-    speed: number;
-    path: Array<{ x: number; y: number }>;
-  }> = [];
-  if (kind === "ball") {
-    const free = [...Array(rows).keys()].filter((r) => r > 1 && r < rows - 1 && taken[r]!.every((t) => !t));
-    const row = free[Math.floor(rnd() * free.length)];
-    const from = Math.round((0.5 + rnd()) * 100) / 100;
-    const to = Math.round((cols - 1.6 - rnd()) * 100) / 100;
-    const speed = Math.round((0.2 + rnd() * 0.4) * 100) / 100;
-    if (row !== undefined && to - from >= 3.5)
-      moving.push({
-        name: "ball",
-        w: 0.6,
-        h: 0.6,
-        speed,
-        path: [
-          { x: from, y: row + 0.2 },
-          { x: to, y: row + 0.2 },
-        ],
-      });
-  }
+  const moving = kind === "ball" ? rollingBall(rnd, cols, rows, taken) : [];
   return parseScene({
     name: `${kind}-${seed}`,
     room: { cols, rows, tileSize: 0.3 },
@@ -73,4 +49,35 @@ export function generateScene(seed: number, kind: SceneKind): Scene {
     staticObstacles: statics,
     movingObstacles: moving,
   });
+}
+
+export interface RollingBall {
+  name: string;
+  w: number;
+  h: number;
+  speed: number;
+  path: Array<{ x: number; y: number }>;
+}
+
+/**
+ * A ball 0.6 wide rolling to and fro across at least 3.5 tiles of a row that no furniture (`taken`)
+ * touches, away from the borders; none when no such row is left.
+ */
+export function rollingBall(
+  rnd: () => number,
+  cols: number,
+  rows: number,
+  taken: boolean[][],
+): RollingBall[] {
+  const free = [...Array(rows).keys()].filter((r) => r > 1 && r < rows - 1 && taken[r]!.every((t) => !t));
+  const row = free[Math.floor(rnd() * free.length)];
+  const from = Math.round((0.5 + rnd()) * 100) / 100;
+  const to = Math.round((cols - 1.6 - rnd()) * 100) / 100;
+  const speed = Math.round((0.2 + rnd() * 0.4) * 100) / 100;
+  if (row === undefined || to - from < 3.5) return [];
+  const path = [
+    { x: from, y: row + 0.2 },
+    { x: to, y: row + 0.2 },
+  ];
+  return [{ name: "ball", w: 0.6, h: 0.6, speed, path }];
 }
