@@ -7,7 +7,7 @@ import { MqttBroker } from "../../server/broker/MqttBroker.js";
 import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
 import { RejectedInput, type BrokerRefusal } from "../../shared/rejectedInput.js";
-import { waitFor } from "../helpers/waitFor.js";
+import { eventually } from "../helpers/eventually.js";
 
 const account = { username: "svc", password: "a-long-service-password" };
 const MiB = 1024 * 1024;
@@ -68,7 +68,9 @@ async function flood(socket: Sink, header: Buffer, budget: number, held: () => n
     result.maxHeld = Math.max(result.maxHeld, held());
     if (socket.closed()) break;
   }
-  await waitFor(() => socket.closed(), "the broker to close the flooding connection", 2000).catch(() => {});
+  await eventually(() => socket.closed(), "the broker to close the flooding connection", 2000).catch(
+    () => {},
+  );
   result.closed = socket.closed();
   return result;
 }
@@ -197,7 +199,7 @@ describe("MqttBroker before authentication", () => {
   it("closes a connection that is not authenticated within the deadline (a CONNECT trickled byte by byte)", async () => {
     const s = await tcpClient();
     s.write(fixedHeader(0x10, 200));
-    await waitFor(() => broker.pendingCount() === 1, "the broker to see the connection");
+    await eventually(() => broker.pendingCount() === 1, "the broker to see the connection");
     const closed = new Promise<void>((resolve) => s.once("close", () => resolve()));
     clock.advance(9_999);
     expect(s.destroyed).toBe(false);
@@ -220,14 +222,14 @@ describe("MqttBroker before authentication", () => {
     };
     // 127.0.0.2 opens 6 idle connections: the broker keeps 4 (its share) and refuses 2
     for (let i = 0; i < 6; i++) await attack("127.0.0.2");
-    await waitFor(
+    await eventually(
       () => broker.pendingCount() === 4 && closedOnes.size === 2,
       "the per-address limit to refuse the 5th and 6th",
     );
     expect(rejected.snapshot().broker["unauthenticated-per-address"]).toBe(2);
     // 127.0.0.3 opens 4 more: 8 would be over the total of 6, so the 2 oldest are closed
     for (let i = 0; i < 4; i++) await attack("127.0.0.3");
-    await waitFor(
+    await eventually(
       () => broker.pendingCount() === 6 && closedOnes.size === 4,
       "the total limit to close the oldest",
     );
