@@ -1,5 +1,5 @@
 import { parseScene, type Scene } from "../../shared/scene.js";
-import { lcg } from "../unit/server/cleaner/session/generatedRooms.js";
+import { seededRandom } from "../helpers/seededRandom.js";
 import { rollingBall } from "../unit/server/cleaner/session/generatedScenes.js";
 
 /**
@@ -10,7 +10,7 @@ import { rollingBall } from "../unit/server/cleaner/session/generatedScenes.js";
  * corners there stay free.
  */
 export function generateBenchScene(seed: number, ball: boolean): Scene {
-  const rnd = lcg(seed * 104_729 + (ball ? 7 : 3));
+  const rnd = seededRandom(seed * 104_729 + (ball ? 7 : 3));
   const cols = 6 + Math.floor(rnd() * 25);
   const rows = 6 + Math.floor(rnd() * 25);
   const taken = Array.from({ length: rows }, () => Array<boolean>(cols).fill(false));
