@@ -8,7 +8,17 @@ export default defineConfig({
       {
         test: {
           name: "integration",
-          include: ["tests/integration/**/*.test.ts", "tests/requirements/**/*.test.ts"],
+          include: ["tests/integration/**/*.test.ts"],
+          environment: "node",
+          testTimeout: 60_000,
+          hookTimeout: 60_000,
+        },
+      },
+      {
+        // Whole-system behaviour, one file per requirement; with the unit tests in `npm run test:quick`.
+        test: {
+          name: "requirements",
+          include: ["tests/requirements/**/*.test.ts"],
           environment: "node",
           testTimeout: 60_000,
           hookTimeout: 60_000,

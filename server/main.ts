@@ -4,6 +4,8 @@
  */
 import { bootSystem } from "./system.js";
 import { ConfigError, loadConfig } from "./config.js";
+import { createLogger } from "./logger.js";
+import { buildConsoleClient } from "./tools/consoleClientBuild.js";
 
 async function main(): Promise<void> {
   let config;
@@ -16,6 +18,9 @@ async function main(): Promise<void> {
     }
     throw err;
   }
+  // Only the console serves the client: build it when it is missing or stale, never twice at once.
+  if (config.roles.includes("console"))
+    await buildConsoleClient(createLogger(config.logLevel).child({ component: "client-build" }));
   const system = await bootSystem(config, { announce: (line) => process.stdout.write(`\n  ${line}\n\n`) });
   if (system.url) process.stdout.write(`DDR Cleaner console: http://localhost:${system.ports.http}\n`);
   // One machine-readable line once every role is up (scripts and tests that start the roles as processes).

@@ -42,7 +42,11 @@ export async function fullRound(page: Page, testInfo: TestInfo, prefix: string):
   await page.getByRole("button", { name: "START" }).click();
   await expect(page.locator("#cmd-message")).toHaveText("START accepted");
   await expect(page.locator("#phase")).toHaveText("cleaning");
-  await expect(page.locator("#event-log li").first()).toContainText(/cleaning started by admin/);
+  // In the log exactly once, wherever: on the real clock a bump may be logged right after it (newest first).
+  await expect(page.locator("#event-log li").filter({ hasText: /cleaning started by admin/ })).toHaveCount(1);
+  // Read while the run is surely on: on a busy machine the real-clock run may end during the polls below.
+  await expect(page.locator("#elapsed")).not.toHaveText("—");
+  await expect(page.locator("#time-left")).toHaveText(/about|estimating/);
 
   // The bar grows: two readings, the second larger.
   await expect
@@ -52,8 +56,6 @@ export async function fullRound(page: Page, testInfo: TestInfo, prefix: string):
   await expect
     .poll(() => progress(page), { message: "progress growing", timeout: 20_000 })
     .toBeGreaterThan(early + 0.05);
-  await expect(page.locator("#elapsed")).not.toHaveText("—");
-  await expect(page.locator("#time-left")).toHaveText(/about|estimating/);
 
   // The lamp blinks: on, off and on again while cleaning.
   await expect

@@ -7,16 +7,24 @@ import { MapStore, SavedMapSchema } from "../../../server/cleaner/MapStore.js";
 import { silentLogger } from "../../../shared/logger.js";
 import { buildChild, type ChildBuild } from "./childBuild.js";
 import { generationMap, generationOf } from "./generationMap.js";
+import { eventually } from "../../helpers/eventually.js";
 import { seededRandom } from "../../helpers/seededRandom.js";
 
 /**
  * Issue 7, fault "a kill -9 during a map save never leaves a truncated map": a child process saves ever
  * newer maps of a large room with the product's MapStore in a loop; the test kills it with SIGKILL at a
- * seeded random point, 200 times, and after every kill reads MAPS_DIR/{room}.json as the cleaner would:
+ * seeded random point, KILLS times: in its first or its second save (counted by the child's `saving` lines,
+ * so at least every kill of the second kind leaves a newer map, however slow the machine), a random part of
+ * a save's time into it. After every kill it reads MAPS_DIR/{room}.json as the cleaner would:
  * it must parse, pass the schema, be one save whole (generationOf), and be the last save the child
  * reported or the one it was writing, never older than what was on disk before.
  */
-const KILLS = 200;
+/**
+ * 40 kills in `npm test` (the same proof: kills inside saves and between them, checked at every kill);
+ * `npm run test:map-kills` runs the full 200 (MAP_SAVE_KILLS).
+ */
+const KILLS = Number(process.env.MAP_SAVE_KILLS ?? 40);
+if (!Number.isInteger(KILLS) || KILLS < 10) throw new Error("MAP_SAVE_KILLS: must be a whole number ≥ 10");
 const SEED = 0x5eed_0007;
 const ROOM = "kill-room";
 // 600×600 cells: a 365 KB file, so a save (write, fsync, rename, fsync the folder) takes a while
@@ -29,6 +37,8 @@ interface Saver {
   child: ChildProcessWithoutNullStreams;
   /** the last `saved N` it printed, or null */
   lastSaved(): number | null;
+  /** how many saves it began (`saving N` lines) */
+  began(): number;
   /** resolves once it exited and its output is all read */
   closed: Promise<void>;
 }
@@ -41,13 +51,15 @@ function startSaver(entry: string, dir: string): Promise<Saver> {
   let out = "";
   let err = "";
   let last: number | null = null;
+  let began = 0;
   const closed = new Promise<void>((resolve) => child.once("close", () => resolve()));
   return new Promise((resolve, reject) => {
     child.stderr.on("data", (c: Buffer) => (err += c.toString()));
     child.stdout.on("data", (c: Buffer) => {
       out += c.toString();
       for (const m of out.matchAll(/^saved (\d+)$/gm)) last = Number(m[1]);
-      if (out.startsWith("ready\n")) resolve({ child, lastSaved: () => last, closed });
+      began = out.match(/^saving \d+$/gm)?.length ?? 0;
+      if (out.startsWith("ready\n")) resolve({ child, lastSaved: () => last, began: () => began, closed });
     });
     child.once("exit", (code, signal) => {
       if (!out.startsWith("ready\n")) reject(new Error(`saver died at start (${code ?? signal}): ${err}`));
@@ -90,8 +102,8 @@ describe("fault: kill -9 during a map save", () => {
       took.push(performance.now() - began);
     }
     const saveMs = took.sort((a, b) => a - b)[1] ?? 10;
-    const spreadMs = Math.max(40, 6 * saveMs);
     const random = seededRandom(SEED);
+    let secondSaves = 0; // kills in the child's second save: its first is whole on disk by then
 
     let onDisk = 3;
     let midSave = 0; // kills that left the child's temp file: it was writing
@@ -102,8 +114,11 @@ describe("fault: kill -9 during a map save", () => {
       const saver = await (warming.shift() as Promise<Saver>);
       warming.push(startSaver(build.entry, dir));
       saver.child.stdin.write(`go ${onDisk}\n`);
+      const inSave = random() < 0.5 ? 1 : 2;
+      if (inSave === 2) secondSaves++;
+      await eventually(() => saver.began() >= inSave, `kill ${kill}: the saver's save ${inSave}`);
       // The kill point is random on purpose (real time: where a crash lands); the check below holds for all.
-      await new Promise((resolve) => setTimeout(resolve, random() * spreadMs));
+      await new Promise((resolve) => setTimeout(resolve, random() * saveMs));
       saver.child.kill("SIGKILL");
       await saver.closed;
       const reported = saver.lastSaved();
@@ -124,7 +139,8 @@ describe("fault: kill -9 during a map save", () => {
 
     // The kills did land inside saves (else this test proves nothing), and between them.
     expect(midSave).toBeGreaterThan(0);
-    expect(onDisk).toBeGreaterThan(3 + KILLS / 4);
+    expect(secondSaves).toBeGreaterThan(KILLS / 4);
+    expect(onDisk).toBeGreaterThanOrEqual(3 + secondSaves);
     // A load is what a cleaner does at START: the map is whole, and the dead savers' temp files go.
     expect(generationOf((await store.load(ROOM, COLS, ROWS)) ?? generationMap(ROOM, 1, 1, 0))).toBe(onDisk);
     expect(await readdir(dir)).toEqual([`${ROOM}.json`]);

@@ -1,8 +1,8 @@
 /**
  * The child process of map-save-kill.test.ts: once loaded it prints `ready` and waits for `go N` on stdin
  * (N: the generation on disk), then saves ever newer maps of one room with the product's MapStore as fast as
- * it can, until it is killed, printing `saved N` after each save has resolved (synchronously, so the line is
- * out before the next save begins). Waiting for `go` lets the test load the next child while this one runs.
+ * it can, until it is killed, printing `saving N` before each save begins and `saved N` after it has resolved
+ * (synchronously, so each line is out before the next step). Waiting for `go` lets the test load the next child while this one runs.
  * argv: dir room cols rows
  */
 import { writeSync } from "node:fs";
@@ -24,6 +24,7 @@ let gen = await new Promise<number>((resolve) => {
 });
 for (;;) {
   gen++;
+  writeSync(1, `saving ${gen}\n`);
   await store.save(generationMap(room, Number(cols), Number(rows), gen));
   writeSync(1, `saved ${gen}\n`);
 }
