@@ -67,6 +67,15 @@ export class RobotKinematics {
     return this.translation !== null || this.turn !== null;
   }
 
+  /** Put the robot at rest at (x, y) tiles facing `facing` (a recording's starting state, a carry-back). */
+  place(x: number, y: number, facing: Facing): void {
+    this.translation = null;
+    this.turn = null;
+    this.px = Math.round(x * MICRO);
+    this.py = Math.round(y * MICRO);
+    this.facingNow = facing;
+  }
+
   /** When the running motion ends by itself, or null (nothing running, or a move until collision). */
   endsAt(): number | null {
     const m = this.translation ?? this.turn;

@@ -1,7 +1,7 @@
 import type { Clock, Timer } from "../shared/clock.js";
 import { silentLogger, type Logger } from "../shared/logger.js";
 import type { SimSnapshot } from "../shared/state.js";
-import type { SimEvent, WorldCommand } from "./simTypes.js";
+import type { SimEvent, SimInput, WorldCommand } from "./simTypes.js";
 import type { World } from "./World.js";
 
 export interface SimRunnerOptions {
@@ -28,6 +28,7 @@ export class SimRunner {
   private readonly log: Logger;
   private readonly eventListeners = new Set<Listener<SimEvent>>();
   private readonly snapshotListeners = new Set<Listener<SimSnapshot>>();
+  private readonly inputListeners = new Set<Listener<SimInput>>();
   private readonly timers = new Set<Timer>();
   /** clock time that corresponds to sim time 0; null while stopped */
   private origin: number | null = null;
@@ -79,7 +80,9 @@ export class SimRunner {
   /** Apply a command now; its immediate events (ignored, interrupted) are dispatched before this returns. */
   command(cmd: WorldCommand): void {
     if (this.origin === null) throw new Error("SimRunner.command: the runner is not started");
-    this.worldRef.command(cmd, this.simTime());
+    const t = this.simTime();
+    this.tellInput({ type: "command", t, cmd });
+    this.worldRef.command(cmd, t);
     this.tick();
     const end = this.worldRef.motionEndsAt();
     if (end === null) return;
@@ -90,10 +93,28 @@ export class SimRunner {
     this.timers.add(timer);
   }
 
+  /** Put the robot back on the room's start tile, at rest (a person lifting it; not a robot command). */
+  carryBack(): void {
+    const t = this.simTime();
+    this.tellInput({ type: "carryBack", t });
+    this.worldRef.carryBack(t);
+    this.tick();
+  }
+
   /** Listen to every World event; returns the function that unsubscribes. */
   onEvent(fn: Listener<SimEvent>): () => void {
     this.eventListeners.add(fn);
     return () => this.eventListeners.delete(fn);
+  }
+
+  /**
+   * Listen to what goes into the World, told just before it is applied (the world still as it was): every
+   * command, and every time the World is brought forward. A recorder (server/replay/) keeps them; returns
+   * the function that unsubscribes.
+   */
+  onInput(fn: Listener<SimInput>): () => void {
+    this.inputListeners.add(fn);
+    return () => this.inputListeners.delete(fn);
   }
 
   /** Listen to snapshots for the 3D view; returns the function that unsubscribes. */
@@ -104,7 +125,9 @@ export class SimRunner {
 
   private tick(): void {
     if (this.origin === null) return;
-    for (const e of this.worldRef.advanceTo(this.simTime())) this.outbox.push({ event: e });
+    const t = this.simTime();
+    this.tellInput({ type: "advance", t });
+    for (const e of this.worldRef.advanceTo(t)) this.outbox.push({ event: e });
     const statics = this.worldRef.activeStatics().join("\n");
     const active =
       this.worldRef.isMoving() || this.worldRef.hasMovingObstacles() || statics !== this.lastStatics;
@@ -129,6 +152,10 @@ export class SimRunner {
     } finally {
       this.draining = false;
     }
+  }
+
+  private tellInput(input: SimInput): void {
+    if (this.inputListeners.size > 0) this.emit(this.inputListeners, input);
   }
 
   /** One listener's error is logged and does not keep the others from hearing the event. */

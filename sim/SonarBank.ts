@@ -5,6 +5,12 @@ import type { SimEvent, SonarAxis, SonarReadout } from "./simTypes.js";
 /** Sonar reports while the distance keeps changing are spaced at least this far apart (sim ms). */
 export const SONAR_MIN_INTERVAL_MS = 100;
 
+export interface SonarMemory {
+  name: string;
+  reported: number | null;
+  reportedAt: number | null;
+}
+
 interface Channel {
   spec: SonarSpec;
   axis: SonarAxis;
@@ -58,6 +64,29 @@ export class SonarBank {
       out.push({ type: "sonar", at, name: ch.spec.name, distance: d, axis: ch.axis });
     }
     return out;
+  }
+
+  /**
+   * What each sonar last reported and when (null: never, the initial state): the throttle's memory, which a
+   * world restored from a recording must have too.
+   */
+  memory(): SonarMemory[] {
+    return this.channels.map((ch) => ({
+      name: ch.spec.name,
+      reported: ch.reported,
+      reportedAt: Number.isFinite(ch.reportedAt) ? ch.reportedAt : null,
+    }));
+  }
+
+  /** Take back what memory() gave, and re-measure at (x, y); sonars not listed keep theirs. */
+  restore(memory: readonly SonarMemory[], x: number, y: number): void {
+    for (const ch of this.channels) {
+      ch.current = measure(ch.spec, x, y);
+      const m = memory.find((s) => s.name === ch.spec.name);
+      if (!m) continue;
+      ch.reported = m.reported;
+      ch.reportedAt = m.reportedAt ?? Number.NEGATIVE_INFINITY;
+    }
   }
 
   /** Every sonar with its current distance (null when the beam is empty). */

@@ -39,6 +39,13 @@ export class VisitedGrid {
     }
   }
 
+  /** Mark the `1` tiles of rows as rowsAsStrings() gives them (a recording's starting state). */
+  markRows(rows: readonly string[]): void {
+    rows.forEach((line, r) => {
+      for (let c = 0; c < line.length; c++) if (line[c] === "1") this.markCell(c, r);
+    });
+  }
+
   isVisited(col: number, row: number): boolean {
     return this.cells[row * this.cols + col] === 1;
   }

@@ -3,7 +3,7 @@ import { ROBOT_SPEED } from "../shared/robot.js";
 import type { SimSnapshot } from "../shared/state.js";
 import { Colliders } from "./Colliders.js";
 import { RobotKinematics } from "./RobotKinematics.js";
-import type { SimEvent, SonarReadout, WorldCommand, WorldPose } from "./simTypes.js";
+import type { SimEvent, SonarReadout, WorldCommand, WorldPose, WorldRestState } from "./simTypes.js";
 import { SonarBank } from "./SonarBank.js";
 import { VisitedGrid } from "./VisitedGrid.js";
 
@@ -23,6 +23,8 @@ export interface WorldOptions {
  */
 export class World {
   readonly scene: Scene;
+  /** tiles per second */
+  readonly robotSpeed: number;
   private readonly stepMs: number;
   private readonly robot: RobotKinematics;
   private readonly colliders: Colliders;
@@ -38,6 +40,7 @@ export class World {
     if (!(speed > 0 && Number.isFinite(speed))) throw new RangeError(`robotSpeed must be > 0, got ${speed}`);
     if (!(this.stepMs > 0)) throw new RangeError(`stepMs must be > 0, got ${this.stepMs}`);
     this.scene = scene;
+    this.robotSpeed = speed;
     this.robot = new RobotKinematics(scene.robot.col, scene.robot.row, scene.robot.facing, speed);
     this.colliders = new Colliders(scene);
     // `now` is still the previous check point while a check point is being evaluated.
@@ -47,12 +50,53 @@ export class World {
     this.visited.markPoint(this.robot.x, this.robot.y);
   }
 
+  /** A world that goes on from `state` (World.restState() of a world of the same scene and options). */
+  static fromRestState(scene: Scene, state: WorldRestState, options: WorldOptions = {}): World {
+    const world = new World(scene, options);
+    world.robot.place(state.x, state.y, state.facing);
+    world.visited.markRows(state.visited);
+    world.sonars.restore(state.sonars, world.robot.x, world.robot.y);
+    world.now = state.t;
+    return world;
+  }
+
+  /** The whole state of a world at rest (null while the robot moves, or with events not yet collected). */
+  restState(): WorldRestState | null {
+    if (this.robot.isMoving() || this.pending.length > 0) return null;
+    return {
+      t: this.now,
+      x: this.robot.x,
+      y: this.robot.y,
+      facing: this.robot.facing,
+      visited: this.visited.rowsAsStrings(),
+      sonars: this.sonars.memory(),
+    };
+  }
+
+  /** The physics step, ms of sim time (a recording names it, so its replay steps alike). */
+  get step(): number {
+    return this.stepMs;
+  }
+
   /** Give the robot a command at sim time `t` (>= time()); its events come with the next `advanceTo`. */
   command(cmd: WorldCommand, t: number): void {
     this.stepTo(t);
     const wasMoving = this.robot.isMoving();
     const events = this.robot.apply(cmd, t);
     this.evaluate(t, wasMoving, events); // a zero-length motion ends right here
+  }
+
+  /**
+   * A person lifts the robot at sim time `t` and puts it down at rest on the room's start tile, facing as at
+   * the beginning (a running motion is simply gone: nothing answers it). Its events, the sonars' view of the
+   * new pose, come with the next `advanceTo`.
+   */
+  carryBack(t: number): void {
+    this.stepTo(t);
+    const { col, row } = this.scene.start;
+    this.robot.place(col + 0.5, row + 0.5, this.scene.robot.facing);
+    this.visited.markPoint(this.robot.x, this.robot.y);
+    this.pending.push(...this.sonars.update(t, this.robot.x, this.robot.y, true));
   }
 
   /** Run the physics up to sim time `t` and return every event since the last call, in order. */

@@ -65,3 +65,26 @@ export interface SonarReadout {
   distance: number | null;
   axis: SonarAxis;
 }
+
+/**
+ * A world at rest, whole: what a recording starts from (sim/RunReplayer.ts). Only a robot at rest can be
+ * captured: a running motion's state is not part of it.
+ */
+export interface WorldRestState {
+  /** sim time, ms */
+  t: number;
+  /** robot centre, tiles */
+  x: number;
+  y: number;
+  facing: Facing;
+  /** rows of 0/1 as World.visitedGrid() gives them */
+  visited: string[];
+  /** each sonar's last report and its time (null: the initial state, never reported) */
+  sonars: Array<{ name: string; reported: number | null; reportedAt: number | null }>;
+}
+
+/** What a SimRunner puts into its World at sim time t: a command, bringing it forward to t, a carry-back. */
+export type SimInput =
+  | { type: "command"; t: number; cmd: WorldCommand }
+  | { type: "advance"; t: number }
+  | { type: "carryBack"; t: number };

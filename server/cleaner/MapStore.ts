@@ -1,29 +1,12 @@
 import { promises as fs } from "node:fs";
 import path from "node:path";
-import { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
 import { rejectedInput } from "../../shared/rejectedInput.js";
+import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
 import { describeZodError } from "../../shared/validation.js";
 import { removeStrayTemps, writeFileAtomic } from "../atomicWrite.js";
 
-/** maps/{room}.json (ARCHITECTURE §5): obstacles only, `x`, everything else `0`. */
-export const SavedMapSchema = z
-  .object({
-    room: z.string().regex(/^[a-z0-9-]{1,40}$/),
-    cols: z.number().int().min(1),
-    rows: z.number().int().min(1),
-    cells: z.array(z.string().regex(/^[0x]+$/, "must hold only 0 and x")),
-  })
-  .strict()
-  .superRefine((m, ctx) => {
-    if (m.cells.length !== m.rows)
-      ctx.addIssue({ code: "custom", path: ["cells"], message: `must have ${m.rows} rows` });
-    m.cells.forEach((row, i) => {
-      if (row.length !== m.cols)
-        ctx.addIssue({ code: "custom", path: ["cells", i], message: `must have ${m.cols} columns` });
-    });
-  });
-export type SavedMap = z.infer<typeof SavedMapSchema>;
+export { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
 
 /**
  * Reads and writes room maps (R-Map). A save writes a temp file in the same folder, fsyncs it, renames it

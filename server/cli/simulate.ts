@@ -5,7 +5,10 @@
  * JSON object on stdout (issue 4's shape); else a short summary. Bad arguments: a message naming the flag
  * on stderr, exit code 2.
  */
+import path from "node:path";
 import { parseArgs } from "node:util";
+import type { RunFile } from "../../shared/runFile.js";
+import { writeFileAtomic } from "../atomicWrite.js";
 import {
   runSimulation,
   SimulationInputError,
@@ -22,12 +25,15 @@ const USAGE = `usage: npm run simulate -- --scene FILE [--strategy default|seed]
   --no-map         no map at all: none loaded, none saved (USE_MAP=false)
   --json           print one JSON object instead of the summary
   --max-sim-ms N   give up after N ms of sim time from START (default: 5 s per tile, 30 min to 12 h)
+  --record FILE    write the run file (docs/replay.md; npm run replay -- FILE re-simulates it)
 `;
 
 class UsageError extends Error {}
 
 /** The flags as SimulationOptions plus the output format; a UsageError names the flag that is wrong. */
-function parseSimulateArgs(argv: string[]): { options: SimulationOptions; json: boolean } | "help" {
+function parseSimulateArgs(
+  argv: string[],
+): { options: SimulationOptions; json: boolean; record: string | null } | "help" {
   let values;
   try {
     values = parseArgs({
@@ -39,6 +45,7 @@ function parseSimulateArgs(argv: string[]): { options: SimulationOptions; json: 
         "no-map": { type: "boolean" },
         json: { type: "boolean" },
         "max-sim-ms": { type: "string" },
+        record: { type: "string" },
         help: { type: "boolean", short: "h" },
       },
       strict: true,
@@ -70,7 +77,8 @@ function parseSimulateArgs(argv: string[]): { options: SimulationOptions; json: 
       throw new UsageError(`--max-sim-ms must be a whole number of ms > 0 (got ${JSON.stringify(cap)})`);
     options.maxSimMs = ms;
   }
-  return { options, json: values.json ?? false };
+  if (values.record === "") throw new UsageError("--record needs a FILE");
+  return { options, json: values.json ?? false, record: values.record ?? null };
 }
 
 const seconds = (ms: number) => `${(ms / 1000).toFixed(1)} s`;
@@ -106,12 +114,24 @@ async function main(): Promise<number> {
     return 0;
   }
   let result: SimulationResult;
+  let recording: RunFile | null = null;
+  const record = parsed.record;
+  if (record !== null) {
+    parsed.options.onRecording = (file) => (recording = file);
+    // the entry point, like the composition root, is where the real time of day may enter
+    parsed.options.wallNow = () => Date.now();
+  }
   try {
     result = await runSimulation(parsed.options);
   } catch (err) {
     if (!(err instanceof SimulationInputError)) throw err;
     process.stderr.write(`simulate: ${err.flag}: ${err.message}\n`);
     return 2;
+  }
+  if (record !== null) {
+    const file: RunFile | null = recording;
+    if (file === null) process.stderr.write(`simulate: --record: START was refused, no run to record\n`);
+    else await writeFileAtomic(path.resolve(record), `${JSON.stringify(file)}\n`);
   }
   process.stdout.write(parsed.json ? `${JSON.stringify(result)}\n` : summary(result));
   return result.outcome === "unfinished" ? 1 : 0;

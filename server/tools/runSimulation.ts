@@ -3,6 +3,7 @@ import { mkdir, mkdtemp, readFile, rm, stat, writeFile } from "node:fs/promises"
 import os from "node:os";
 import path from "node:path";
 import { VirtualClock } from "../../shared/clock.js";
+import { silentLogger } from "../../shared/logger.js";
 import {
   CmdReplySchema,
   CmdSchema,
@@ -15,7 +16,9 @@ import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { describeZodError } from "../../shared/validation.js";
 import { topics } from "../../shared/topics.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
+import type { RunFile } from "../../shared/runFile.js";
 import { SavedMapSchema, type SavedMap } from "../cleaner/MapStore.js";
+import { RunRecorder } from "../replay/RunRecorder.js";
 import type { Config } from "../config.js";
 import { startSystem } from "../system.js";
 import { countCleaned, reachableTiles } from "./groundTruth.js";
@@ -42,6 +45,10 @@ export interface SimulationOptions {
   cleanerTickMs?: number;
   /** more configuration (BLINK_MS, TEMPERATURE, …); the simulation's own keys win */
   config?: Partial<Config>;
+  /** record the run (docs/replay.md): told the run file once the run has ended (not for a refused START) */
+  onRecording?: (file: RunFile) => void;
+  /** wall-clock ms (epoch) for a recording's recordedAt; default 0 */
+  wallNow?: () => number;
 }
 
 export interface MoveCounts {
@@ -216,6 +223,23 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
     });
     try {
       const robot = system.config.robotId;
+      const sim = system.sim;
+      if (!sim) throw new Error("the system runs no sim");
+      const onRecording = options.onRecording;
+      const recorder = onRecording
+        ? new RunRecorder({
+            robot,
+            scene: sim.world.scene,
+            runner: sim,
+            bus: await system.connectBus("recorder"),
+            mapsDir,
+            defaults: { strategy, useMap: choice.kind !== "none" },
+            wallNow: options.wallNow ?? (() => 0),
+            sink: (file) => Promise.resolve(onRecording(file)),
+            logger: silentLogger,
+          })
+        : null;
+      await recorder?.start();
       const bus = await system.connectBus("simulate");
       const moves: MoveCounts = { forward: 0, backward: 0, turnLeft: 0, turnRight: 0, total: 0 };
       let bumps = 0;
@@ -269,8 +293,9 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
         reason = outcome === "unfinished" ? `no end within ${maxSimMs} ms of sim time` : (s?.reason ?? null);
       }
       await driver.settle();
-      const world = system.sim?.world;
-      if (!world) throw new Error("the system runs no sim");
+      if (outcome === "unfinished") recorder?.endOpenRun("unfinished", reason ?? "unfinished");
+      await recorder?.stop();
+      const world = sim.world;
       const visitedGrid = world.visitedGrid();
       const reachable = reachableTiles(scene);
       const s = current();

@@ -1,0 +1,253 @@
+import { readFile } from "node:fs/promises";
+import path from "node:path";
+import {
+  ClockReadingSchema,
+  CmdReplySchema,
+  CmdSchema,
+  ThermometerReadingSchema,
+} from "../../shared/messages.js";
+import type { Logger } from "../../shared/logger.js";
+import {
+  RUN_FILE_FORMAT,
+  RUN_FILE_VERSION,
+  type RunFile,
+  type RunResult,
+  type TimelineEntry,
+} from "../../shared/runFile.js";
+import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
+import type { Scene } from "../../shared/scene.js";
+import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
+import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import { topics } from "../../shared/topics.js";
+import type { SimRunner } from "../../sim/SimRunner.js";
+import type { MqttBus } from "../mqtt/MqttBus.js";
+import { SimTape } from "./SimTape.js";
+
+/** Which run a recording is of: the robot and its cleaner's `startedAt` (the history row's run_started). */
+export interface RecordedRun {
+  robot: string;
+  runStarted: number;
+}
+
+export interface RunRecorderOptions {
+  robot: string;
+  scene: Scene;
+  runner: SimRunner;
+  /** an MQTT connection of its own, started (subscriptions only) */
+  bus: MqttBus;
+  /** MAPS_DIR: where the cleaner's saved map is read at START */
+  mapsDir: string;
+  /** the strategy and map use when no settings were ever published */
+  defaults: { strategy: "default" | "seed"; useMap: boolean };
+  /** wall-clock ms (epoch), for the file's recordedAt */
+  wallNow: () => number;
+  /** where a finished run's file goes (RecordingStore.save, or a CLI's file) */
+  sink: (file: RunFile, run: RecordedRun) => Promise<void>;
+  logger: Logger;
+}
+
+interface OpenRun {
+  startT: number;
+  startedAt: number | null;
+  recordedAt: number;
+  settings: RuntimeSettings | null;
+  savedMap: Promise<SavedMap | null>;
+  startId: string;
+  lastMap: string[] | null;
+  lastKey: string;
+  last: RobotState | null;
+}
+
+const ENDED = new Set(["done", "stopped", "idle"]);
+
+/**
+ * Records every run of one simulated robot (issue 12): a SimTape on the robot's SimRunner for the world,
+ * the robot's MQTT topics for what the cleaner was told and believed. A run is recorded from the START the
+ * cleaner accepted to its done, stopped (or idle: interrupted) state; a refused START records nothing.
+ */
+export class RunRecorder {
+  private readonly tape: SimTape;
+  private settings: RuntimeSettings | null = null;
+  private run: OpenRun | null = null;
+  private readonly writes = new Set<Promise<void>>();
+
+  constructor(private readonly opts: RunRecorderOptions) {
+    this.tape = new SimTape(opts.runner);
+  }
+
+  async start(): Promise<void> {
+    const { bus, robot } = this.opts;
+    this.tape.start();
+    await bus.subscribe(topics.settings(robot), RuntimeSettingsSchema, (s) => (this.settings = s));
+    await bus.subscribe(topics.cmd(robot), CmdSchema, (cmd) => this.onCmd(cmd.cmd, cmd.id, cmd.user));
+    await bus.subscribe(topics.cmdReply(robot), CmdReplySchema, (r) =>
+      this.onReply(r.id, r.ok, r.reason ?? null),
+    );
+    await bus.subscribe(topics.state(robot), RobotStateSchema, (s) => this.onState(s));
+    await bus.subscribe(topics.sensor("thermometer"), ThermometerReadingSchema, (r) =>
+      this.tape.note({ type: "sensor", t: this.tape.now(), origin: "thermometer", value: r.value }),
+    );
+    await bus.subscribe(topics.sensor("clock"), ClockReadingSchema, (r) =>
+      this.tape.note({ type: "sensor", t: this.tape.now(), origin: "clock", value: r.value }),
+    );
+  }
+
+  /** Stop listening; a file still being written is awaited. */
+  async stop(): Promise<void> {
+    this.tape.stop();
+    await this.flush();
+  }
+
+  /** Wait until every finished run's file is with the sink. */
+  async flush(): Promise<void> {
+    while (this.writes.size > 0) await Promise.all([...this.writes]);
+  }
+
+  private onCmd(cmd: "start" | "stop", id: string, user: string): void {
+    const t = this.tape.now();
+    if (cmd === "stop") return this.tape.note({ type: "stop", t, user });
+    if (this.run) return this.tape.note({ type: "start", t, user });
+    if (!this.tape.hold()) {
+      this.opts.logger.warn({ robot: this.opts.robot }, "START while the sim never rested: not recorded");
+      return;
+    }
+    const settings = this.settings;
+    this.run = {
+      startT: t,
+      startedAt: null,
+      recordedAt: this.opts.wallNow(),
+      settings,
+      savedMap: (settings?.useMap ?? this.opts.defaults.useMap) ? this.readMap() : Promise.resolve(null),
+      startId: id,
+      lastMap: null,
+      lastKey: "",
+      last: null,
+    };
+    this.tape.note({ type: "start", t, user });
+  }
+
+  private onReply(id: string, ok: boolean, reason: string | null): void {
+    const run = this.run;
+    if (!run || run.startId !== id) return;
+    this.tape.note({ type: "reply", t: this.tape.now(), ok, reason });
+    // A refused START is no run (no history row either): the tape moves on.
+    if (!ok && run.startedAt === null) {
+      this.run = null;
+      this.tape.release();
+    }
+  }
+
+  private onState(s: RobotState): void {
+    const run = this.run;
+    if (!run) return;
+    if (run.startedAt === null) {
+      if (s.phase !== "cleaning" && s.phase !== "returning") return;
+      run.startedAt = s.startedAt;
+    } else if (s.startedAt !== run.startedAt) {
+      return this.finish(run, s, "interrupted");
+    }
+    run.last = s;
+    this.noteCleaner(run, s);
+    if (ENDED.has(s.phase))
+      this.finish(run, s, s.phase === "done" ? "done" : s.phase === "stopped" ? "stopped" : "interrupted");
+  }
+
+  /** End the run being recorded now, as `outcome` (a simulation that hit its sim-time cap: unfinished). */
+  endOpenRun(outcome: RunResult["outcome"], reason: string): void {
+    const run = this.run;
+    if (!run?.last) return;
+    this.finish(run, { ...run.last, reason: null, message: reason }, outcome, reason);
+  }
+
+  /** The cleaner's belief, when it changed: the tiles that changed since the last entry. */
+  private noteCleaner(run: OpenRun, s: RobotState): void {
+    const cells: Array<[number, number, string]> = [];
+    s.map.forEach((line, r) => {
+      const before = run.lastMap?.[r];
+      for (let c = 0; c < line.length; c++)
+        if (before?.[c] !== line[c]) cells.push([r, c, line[c] as string]);
+    });
+    const key = `${s.phase}|${s.progress}|${s.pose.col},${s.pose.row},${s.pose.facing}`;
+    if (cells.length === 0 && key === run.lastKey) return;
+    run.lastMap = s.map;
+    run.lastKey = key;
+    this.tape.note({
+      type: "cleaner",
+      t: this.tape.now(),
+      phase: s.phase,
+      progress: s.progress,
+      pose: s.pose,
+      cells,
+    });
+  }
+
+  private finish(
+    run: OpenRun,
+    s: RobotState,
+    outcome: RunResult["outcome"],
+    reason: string | null = s.reason ?? (outcome === "interrupted" ? s.message : null),
+  ): void {
+    this.run = null;
+    const cut = this.tape.cut();
+    this.tape.release();
+    if (!cut || run.startedAt === null) return;
+    const runStarted = run.startedAt;
+    const { robot, scene } = this.opts;
+    const write = (async () => {
+      const file: RunFile = {
+        format: RUN_FILE_FORMAT,
+        version: RUN_FILE_VERSION,
+        kind: "simulated",
+        robot,
+        recordedAt: run.recordedAt,
+        strategy: run.settings?.strategy ?? this.opts.defaults.strategy,
+        settings: run.settings,
+        scene,
+        savedMap: await run.savedMap,
+        world: cut.world,
+        timeline: cut.timeline,
+        result: {
+          outcome,
+          reason,
+          startT: run.startT,
+          endT: this.tape.now(),
+          ...figures(cut.timeline, run.startT),
+          visitedGrid: cut.visitedGrid,
+          finalPose: cut.finalPose,
+        },
+      };
+      await this.opts.sink(file, { robot, runStarted });
+    })().catch((err: unknown) =>
+      this.opts.logger.error({ robot, err: (err as Error).message }, "the run's recording was not saved"),
+    );
+    this.writes.add(write);
+    void write.finally(() => this.writes.delete(write));
+  }
+
+  private async readMap(): Promise<SavedMap | null> {
+    const file = path.resolve(this.opts.mapsDir, `${this.opts.scene.name}.json`);
+    try {
+      const parsed = SavedMapSchema.safeParse(JSON.parse(await readFile(file, "utf8")));
+      return parsed.success ? parsed.data : null;
+    } catch {
+      return null; // no map yet (or an unreadable one, which the cleaner treats as none too)
+    }
+  }
+}
+
+/** Moves (commands other than halt) and bumps (collisions) from sim time `from` on. */
+export function figures(
+  timeline: readonly TimelineEntry[],
+  from: number,
+): Pick<RunResult, "moves" | "bumps"> {
+  const moves = { forward: 0, backward: 0, turnLeft: 0, turnRight: 0, total: 0 };
+  let bumps = 0;
+  for (const e of timeline) {
+    if (e.type === "command" && e.t >= from && e.cmd.kind !== "halt") {
+      moves[e.cmd.kind]++;
+      moves.total++;
+    }
+    if (e.type === "event" && e.event.type === "collision" && e.event.at >= from) bumps++;
+  }
+  return { moves, bumps };
+}

@@ -1,0 +1,103 @@
+import type { RunFile, TimelineEntry } from "../../shared/runFile.js";
+import type { SimRunner } from "../../sim/SimRunner.js";
+import type { SimInput, WorldRestState } from "../../sim/simTypes.js";
+
+/** The world part of a run file, cut from a tape. */
+export interface TapeCut {
+  world: NonNullable<RunFile["world"]>;
+  timeline: TimelineEntry[];
+  visitedGrid: string[];
+  finalPose: RunFile["result"]["finalPose"];
+}
+
+/**
+ * Everything that goes into one SimRunner's World and comes out of it, from a starting state on: the tape a
+ * run file is cut from. Between runs it keeps only the inputs since the last command given to a world at
+ * rest (taking the world's state there as its new base), so it stays small however long the sim runs;
+ * `hold()` keeps the base while a run is recorded, `release()` lets it move on again.
+ *
+ * Check points matter (the World is evaluated at each one), so each time the runner brings a moving world
+ * forward is kept; while the robot is at rest nothing can happen to it and those are left out.
+ */
+export class SimTape {
+  private base: WorldRestState | null;
+  private entries: TimelineEntry[] = [];
+  private holding = false;
+  private readonly detach: Array<() => void> = [];
+
+  constructor(private readonly runner: SimRunner) {
+    this.base = runner.world.restState();
+  }
+
+  start(): void {
+    this.detach.push(
+      this.runner.onInput((input) => this.onInput(input)),
+      this.runner.onEvent((event) => this.push({ type: "event", t: this.runner.simTime(), event })),
+    );
+  }
+
+  stop(): void {
+    for (const off of this.detach.splice(0)) off();
+  }
+
+  /** Sim time now: the time of an entry noted now. */
+  now(): number {
+    return this.runner.simTime();
+  }
+
+  /** Keep the base from now on (a run begins); false when the tape has none yet (the robot never rested). */
+  hold(): boolean {
+    this.holding = this.base !== null;
+    return this.holding;
+  }
+
+  release(): void {
+    this.holding = false;
+  }
+
+  isHolding(): boolean {
+    return this.holding;
+  }
+
+  /** Note something from outside the world (START, a reading, what the cleaner believes) at sim time now. */
+  note(entry: TimelineEntry): void {
+    if (this.holding) this.push(entry);
+  }
+
+  /** The tape from its base to now, and the world as it is now; null when it has no base. */
+  cut(): TapeCut | null {
+    if (!this.base) return null;
+    const world = this.runner.world;
+    const pose = world.pose();
+    return {
+      world: { stepMs: world.step, robotSpeed: world.robotSpeed, base: this.base },
+      timeline: [...this.entries],
+      visitedGrid: world.visitedGrid(),
+      finalPose: { x: pose.x, y: pose.y, heading: pose.heading, facing: pose.facing },
+    };
+  }
+
+  private onInput(input: SimInput): void {
+    const world = this.runner.world;
+    switch (input.type) {
+      case "command":
+      case "carryBack":
+        if (!this.holding) {
+          const rest = world.restState();
+          if (rest) {
+            this.base = rest;
+            this.entries = [];
+          }
+        }
+        this.push(input.type === "command" ? { type: "command", t: input.t, cmd: input.cmd } : input);
+        return;
+      case "advance":
+        if (world.isMoving() && input.t > world.time()) this.push(input);
+        return;
+    }
+  }
+
+  private push(entry: TimelineEntry): void {
+    if (this.base) this.entries.push(entry);
+  }
+}
