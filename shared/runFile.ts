@@ -198,19 +198,19 @@ export const RunFileSchema = z
         path: ["world"],
         message: "must be given for a simulated run, null for playback",
       });
-    const from = f.world?.base.t ?? 0;
-    let last = from;
+    // Times never go back, except that a carry-back starts the room's sim time over at 0.
+    let last = f.world?.base.t ?? 0;
     for (let i = 0; i < f.timeline.length; i++) {
-      const t = (f.timeline[i] as TimelineEntry).t;
-      if (t < last) {
+      const entry = f.timeline[i] as TimelineEntry;
+      if (entry.t < last) {
         ctx.addIssue({
           code: "custom",
           path: ["timeline", i, "t"],
-          message: `must not go back in time (${t} < ${last}${i === 0 ? ", the world's base time" : ""})`,
+          message: `must not go back in time (${entry.t} < ${last}${i === 0 ? ", the world's base time" : ""})`,
         });
         return;
       }
-      last = t;
+      last = entry.type === "carryBack" ? 0 : entry.t;
     }
   });
 export type RunFile = z.infer<typeof RunFileSchema>;

@@ -42,6 +42,9 @@ export function replayRun(file: RunFile, observe?: ReplayObserver): ReplayReport
   const world = worldOf(file);
   const expected: SimEvent[] = [];
   const got: SimEvent[] = [];
+  // the run's figures count from its START (the entries before it are what the recording began with)
+  let started = !file.timeline.some((e) => e.type === "start");
+  let bumps = 0;
   for (const entry of file.timeline) {
     let events: SimEvent[] = [];
     switch (entry.type) {
@@ -53,13 +56,16 @@ export function replayRun(file: RunFile, observe?: ReplayObserver): ReplayReport
         events = world.advanceTo(entry.t);
         break;
       case "carryBack":
-        world.carryBack(entry.t);
-        events = world.advanceTo(entry.t);
+        // the room starts over at sim time 0 (World.carryBack); the entries after it count from there
+        world.carryBack();
+        events = world.advanceTo(world.time());
+        break;
+      case "start":
+        started ||= true;
         break;
       case "event":
         expected.push(entry.event);
         break;
-      case "start":
       case "stop":
       case "reply":
       case "sensor":
@@ -69,12 +75,12 @@ export function replayRun(file: RunFile, observe?: ReplayObserver): ReplayReport
         break;
     }
     got.push(...events);
+    if (started) bumps += events.filter((e) => e.type === "collision").length;
     observe?.(entry, world, events);
   }
   const pose = world.pose();
   const finalPose = { x: pose.x, y: pose.y, heading: pose.heading, facing: pose.facing };
   const visitedGrid = world.visitedGrid();
-  const bumps = got.filter((e) => e.type === "collision" && e.at >= file.result.startT).length;
   const report = (divergence: Divergence | null): ReplayReport => ({
     ok: divergence === null,
     divergence,

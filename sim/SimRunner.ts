@@ -1,5 +1,6 @@
 import type { Clock, Timer } from "../shared/clock.js";
 import { silentLogger, type Logger } from "../shared/logger.js";
+import type { Scene } from "../shared/scene.js";
 import type { SimSnapshot } from "../shared/state.js";
 import type { SimEvent, SimInput, WorldCommand } from "./simTypes.js";
 import type { World } from "./World.js";
@@ -29,7 +30,9 @@ export class SimRunner {
   private readonly eventListeners = new Set<Listener<SimEvent>>();
   private readonly snapshotListeners = new Set<Listener<SimSnapshot>>();
   private readonly inputListeners = new Set<Listener<SimInput>>();
-  private readonly timers = new Set<Timer>();
+  private ticker: Timer | null = null;
+  /** the timeouts at the exact ends of commanded motions */
+  private readonly motionTimers = new Set<Timer>();
   /** clock time that corresponds to sim time 0; null while stopped */
   private origin: number | null = null;
   private wasActive = false;
@@ -65,16 +68,48 @@ export class SimRunner {
     this.origin = this.clock.now() - this.worldRef.time();
     this.lastStatics = this.worldRef.activeStatics().join("\n");
     this.wasActive = true; // so the first tick reports the initial state even in a still room
-    const ticker = this.clock.interval(this.tickMs, () => this.tick());
-    this.timers.add(ticker);
+    this.ticker = this.clock.interval(this.tickMs, () => this.tick());
     this.log.debug({ tickMs: this.tickMs, t: this.worldRef.time() }, "sim runner started");
   }
 
   /** Cancel every timer; the world keeps its state. */
   stop(): void {
-    for (const timer of this.timers) timer.cancel();
-    this.timers.clear();
+    this.ticker?.cancel();
+    this.ticker = null;
+    this.cancelMotionTimers();
     this.origin = null;
+  }
+
+  /**
+   * Carry the robot back (World.carryBack): halted, on the scene's start pose, the room at sim time 0 again.
+   * Works stopped or running; running, the sim clock starts over from now and the halt's answer, the sonar
+   * reports and a snapshot go out before this returns.
+   */
+  carryBack(): void {
+    this.tellInput({ type: "carryBack", t: this.simTime() });
+    this.restart(() => this.worldRef.carryBack(), "robot carried back to the start");
+  }
+
+  /** Switch rooms without a restart: a carry-back into `scene` (validated by the caller). */
+  loadScene(scene: Scene): void {
+    this.tellInput({ type: "loadScene", t: this.simTime(), scene });
+    this.restart(() => this.worldRef.loadScene(scene), "room switched");
+  }
+
+  private restart(reset: () => void, what: string): void {
+    this.cancelMotionTimers();
+    reset();
+    this.log.info({ scene: this.worldRef.scene.name }, what);
+    if (this.origin === null) return;
+    this.origin = this.clock.now();
+    this.wasActive = true; // the new pose goes out at once, even in a still room
+    this.lastStatics = this.worldRef.activeStatics().join("\n");
+    this.tick();
+  }
+
+  private cancelMotionTimers(): void {
+    for (const timer of this.motionTimers) timer.cancel();
+    this.motionTimers.clear();
   }
 
   /** Apply a command now; its immediate events (ignored, interrupted) are dispatched before this returns. */
@@ -87,18 +122,10 @@ export class SimRunner {
     const end = this.worldRef.motionEndsAt();
     if (end === null) return;
     const timer = this.clock.timeout(end - this.simTime(), () => {
-      this.timers.delete(timer);
+      this.motionTimers.delete(timer);
       this.tick();
     });
-    this.timers.add(timer);
-  }
-
-  /** Put the robot back on the room's start tile, at rest (a person lifting it; not a robot command). */
-  carryBack(): void {
-    const t = this.simTime();
-    this.tellInput({ type: "carryBack", t });
-    this.worldRef.carryBack(t);
-    this.tick();
+    this.motionTimers.add(timer);
   }
 
   /** Listen to every World event; returns the function that unsubscribes. */
@@ -109,8 +136,8 @@ export class SimRunner {
 
   /**
    * Listen to what goes into the World, told just before it is applied (the world still as it was): every
-   * command, and every time the World is brought forward. A recorder (server/replay/) keeps them; returns
-   * the function that unsubscribes.
+   * command, every time the World is brought forward, carry-backs and room switches. A recorder
+   * (server/replay/SimTape.ts) keeps them; returns the function that unsubscribes.
    */
   onInput(fn: Listener<SimInput>): () => void {
     this.inputListeners.add(fn);

@@ -1,3 +1,4 @@
+import type { Scene } from "../shared/scene.js";
 import type { Facing } from "../shared/tiles.js";
 
 /** The four motions of the 2018 robot; a halt is not a motion, it ends one. */
@@ -83,8 +84,12 @@ export interface WorldRestState {
   sonars: Array<{ name: string; reported: number | null; reportedAt: number | null }>;
 }
 
-/** What a SimRunner puts into its World at sim time t: a command, bringing it forward to t, a carry-back. */
+/**
+ * What a SimRunner puts into its World at sim time t: a command, bringing it forward to t, a carry-back or a
+ * room switch (both start the room over at sim time 0).
+ */
 export type SimInput =
   | { type: "command"; t: number; cmd: WorldCommand }
   | { type: "advance"; t: number }
-  | { type: "carryBack"; t: number };
+  | { type: "carryBack"; t: number }
+  | { type: "loadScene"; t: number; scene: Scene };

@@ -15,7 +15,6 @@ import {
   type TimelineEntry,
 } from "../../shared/runFile.js";
 import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
-import type { Scene } from "../../shared/scene.js";
 import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
@@ -31,7 +30,6 @@ export interface RecordedRun {
 
 export interface RunRecorderOptions {
   robot: string;
-  scene: Scene;
   runner: SimRunner;
   /** an MQTT connection of its own, started (subscriptions only) */
   bus: MqttBus;
@@ -192,7 +190,7 @@ export class RunRecorder {
     this.tape.release();
     if (!cut || run.startedAt === null) return;
     const runStarted = run.startedAt;
-    const { robot, scene } = this.opts;
+    const { robot } = this.opts;
     const write = (async () => {
       const file: RunFile = {
         format: RUN_FILE_FORMAT,
@@ -202,7 +200,7 @@ export class RunRecorder {
         recordedAt: run.recordedAt,
         strategy: run.settings?.strategy ?? this.opts.defaults.strategy,
         settings: run.settings,
-        scene,
+        scene: cut.scene,
         savedMap: await run.savedMap,
         world: cut.world,
         timeline: cut.timeline,
@@ -211,7 +209,7 @@ export class RunRecorder {
           reason,
           startT: run.startT,
           endT: this.tape.now(),
-          ...figures(cut.timeline, run.startT),
+          ...figures(cut.timeline),
           visitedGrid: cut.visitedGrid,
           finalPose: cut.finalPose,
         },
@@ -225,7 +223,7 @@ export class RunRecorder {
   }
 
   private async readMap(): Promise<SavedMap | null> {
-    const file = path.resolve(this.opts.mapsDir, `${this.opts.scene.name}.json`);
+    const file = path.resolve(this.opts.mapsDir, `${this.opts.runner.world.scene.name}.json`);
     try {
       const parsed = SavedMapSchema.safeParse(JSON.parse(await readFile(file, "utf8")));
       return parsed.success ? parsed.data : null;
@@ -235,19 +233,23 @@ export class RunRecorder {
   }
 }
 
-/** Moves (commands other than halt) and bumps (collisions) from sim time `from` on. */
-export function figures(
-  timeline: readonly TimelineEntry[],
-  from: number,
-): Pick<RunResult, "moves" | "bumps"> {
+/**
+ * Moves (commands other than halt) and bumps (collisions) of the run: from its (first) START entry on, or
+ * all of them when the timeline has none. By position, not time: a carry-back starts sim time over.
+ */
+export function figures(timeline: readonly TimelineEntry[]): Pick<RunResult, "moves" | "bumps"> {
   const moves = { forward: 0, backward: 0, turnLeft: 0, turnRight: 0, total: 0 };
   let bumps = 0;
-  for (const e of timeline) {
-    if (e.type === "command" && e.t >= from && e.cmd.kind !== "halt") {
+  const from = Math.max(
+    0,
+    timeline.findIndex((e) => e.type === "start"),
+  );
+  for (const e of timeline.slice(from)) {
+    if (e.type === "command" && e.cmd.kind !== "halt") {
       moves[e.cmd.kind]++;
       moves.total++;
     }
-    if (e.type === "event" && e.event.type === "collision" && e.event.at >= from) bumps++;
+    if (e.type === "event" && e.event.type === "collision") bumps++;
   }
   return { moves, bumps };
 }

@@ -1,9 +1,12 @@
 import type { RunFile, TimelineEntry } from "../../shared/runFile.js";
+import type { Scene } from "../../shared/scene.js";
 import type { SimRunner } from "../../sim/SimRunner.js";
 import type { SimInput, WorldRestState } from "../../sim/simTypes.js";
 
 /** The world part of a run file, cut from a tape. */
 export interface TapeCut {
+  /** the room at the tape's base */
+  scene: Scene;
   world: NonNullable<RunFile["world"]>;
   timeline: TimelineEntry[];
   visitedGrid: string[];
@@ -21,12 +24,16 @@ export interface TapeCut {
  */
 export class SimTape {
   private base: WorldRestState | null;
+  private scene: Scene;
   private entries: TimelineEntry[] = [];
   private holding = false;
+  /** a room switch while holding: what follows belongs to another room, this recording cannot be replayed */
+  private broken = false;
   private readonly detach: Array<() => void> = [];
 
   constructor(private readonly runner: SimRunner) {
     this.base = runner.world.restState();
+    this.scene = runner.world.scene;
   }
 
   start(): void {
@@ -48,6 +55,7 @@ export class SimTape {
   /** Keep the base from now on (a run begins); false when the tape has none yet (the robot never rested). */
   hold(): boolean {
     this.holding = this.base !== null;
+    this.broken = false;
     return this.holding;
   }
 
@@ -64,12 +72,13 @@ export class SimTape {
     if (this.holding) this.push(entry);
   }
 
-  /** The tape from its base to now, and the world as it is now; null when it has no base. */
+  /** The tape from its base to now, and the world as it is now; null when it has no base (or lost it). */
   cut(): TapeCut | null {
-    if (!this.base) return null;
+    if (!this.base || this.broken) return null;
     const world = this.runner.world;
     const pose = world.pose();
     return {
+      scene: this.scene,
       world: { stepMs: world.step, robotSpeed: world.robotSpeed, base: this.base },
       timeline: [...this.entries],
       visitedGrid: world.visitedGrid(),
@@ -86,6 +95,7 @@ export class SimTape {
           const rest = world.restState();
           if (rest) {
             this.base = rest;
+            this.scene = world.scene;
             this.entries = [];
           }
         }
@@ -93,6 +103,13 @@ export class SimTape {
         return;
       case "advance":
         if (world.isMoving() && input.t > world.time()) this.push(input);
+        return;
+      case "loadScene":
+        // another room from here on: no base until the next command at rest (Scene switches are refused
+        // while cleaning, so a recording lost this way is one whose START was still on its way)
+        if (this.holding) this.broken = true;
+        this.base = null;
+        this.entries = [];
         return;
     }
   }

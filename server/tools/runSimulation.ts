@@ -229,7 +229,6 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
       const recorder = onRecording
         ? new RunRecorder({
             robot,
-            scene: sim.world.scene,
             runner: sim,
             bus: await system.connectBus("recorder"),
             mapsDir,

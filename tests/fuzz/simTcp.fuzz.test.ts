@@ -3,13 +3,16 @@ import { afterAll, beforeAll, describe, expect, it, vi, type MockInstance } from
 import { VirtualClock } from "../../shared/clock.js";
 import { rejectedInput } from "../../shared/rejectedInput.js";
 import { parseScene } from "../../shared/scene.js";
-import { FrameDecoder, MAX_FRAME_CHARS } from "../../sim/FrameCodec.js";
-import { encodeCommand, parseCommand, type SimFrame } from "../../sim/protocol.js";
+import { encodeCommand } from "../../shared/protocol/commands.js";
+import { FrameDecoder, MAX_FRAME_CHARS } from "../../shared/protocol/FrameCodec.js";
+import type { SimFrame } from "../../shared/protocol/frames.js";
+import { parseCommand } from "../../sim/parseCommand.js";
 import { SimRunner } from "../../sim/SimRunner.js";
 import { SimTcpServer } from "../../sim/SimTcpServer.js";
 import { World } from "../../sim/World.js";
 import { RecordingLogger } from "../helpers/RecordingLogger.js";
-import { eventually, SimTestClient } from "../integration/sim/SimTestClient.js";
+import { eventually } from "../helpers/eventually.js";
+import { SimTestClient } from "../integration/sim/SimTestClient.js";
 import { fuzzParams, fuzzTimeout } from "./fuzzConfig.js";
 import { hostileBytes, hostileJson, nearMiss, oddValue } from "./hostile.js";
 

@@ -8,6 +8,7 @@ import { VirtualClock } from "../../../shared/clock.js";
 import type { Config } from "../../../server/config.js";
 import { startSystem, type System } from "../../../server/system.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
+import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
 
 export const ADMIN_PASSWORD = "console-admin-pw";
 
@@ -58,7 +59,15 @@ export async function startConsoleSystem(overrides: Partial<Config> = {}): Promi
   const mapsDir = path.join(root, "maps");
   const wall = new VirtualClock(WALL_START);
   const clock = new VirtualClock(0);
-  const boot = () => startSystem({ ...base(dataDir, mapsDir), ...overrides }, { clock, wallClock: wall });
+  const boot = () =>
+    startSystem(
+      { ...base(dataDir, mapsDir), ...overrides },
+      {
+        clock,
+        wallClock: wall,
+        passwordCost: CHEAP_SCRYPT,
+      },
+    );
   let system = await boot();
   const t: ConsoleSystem = {
     get system() {
@@ -125,15 +134,6 @@ export function closed(client: MqttClient): Promise<void> {
     if (!client.connected) return resolve();
     client.once("close", () => resolve());
   });
-}
-
-/** Real time, briefly: for a broker to route what it received (bounded, never a fixed sleep). */
-export async function eventually(check: () => boolean, what: string, ms = 3000): Promise<void> {
-  const until = Date.now() + ms;
-  while (!check()) {
-    if (Date.now() > until) throw new Error(`${what}: not within ${ms} ms`);
-    await new Promise((r) => setTimeout(r, 5));
-  }
 }
 
 /** The HTTP status the WebSocket upgrade at /mqtt gets (101 when accepted). */

@@ -119,7 +119,6 @@ describe("STOP, carry-back and START in the middle", () => {
         const files: RunFile[] = [];
         const recorder = new RunRecorder({
           robot,
-          scene: sim.world.scene,
           runner: sim,
           bus: await system.connectBus("recorder"),
           mapsDir: path.join(root, "maps"),
@@ -146,7 +145,7 @@ describe("STOP, carry-back and START in the middle", () => {
         sim.carryBack();
         await driver.runUntil(() => now()?.conditions.sonar1 != null, { what: "sonar1 seeing the robot" });
         await command("start", 2);
-        // a fixed stretch, then STOP again: the replay's business is the world, whatever the cleaner makes of it
+        // a stretch, then STOP again: the replay's business is the world, whatever the cleaner makes of it
         await driver.runUntil(() => (now()?.moves ?? 0) >= 30, { what: "30 moves of the second run" });
         await command("stop", 2);
         await driver.runUntil(() => now()?.phase === "stopped", { what: "stopped again" });

@@ -84,7 +84,7 @@ function drive(seed: number, steps: number): { file: RunFile; runner: SimRunner 
       reason: null,
       startT,
       endT: runner.simTime(),
-      ...figures(cut.timeline, startT),
+      ...figures(cut.timeline),
       visitedGrid: cut.visitedGrid,
       finalPose: cut.finalPose,
     },
