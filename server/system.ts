@@ -244,6 +244,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         host: config.host,
         port: config.port,
         robotId: config.robotId,
+        robotKind: config.robot,
         adminPassword: config.adminPassword,
         announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
         idleMinutes: config.sessionIdleMinutes,

@@ -37,6 +37,24 @@ export const CmdSchema = z
   .strict();
 export type Cmd = z.infer<typeof CmdSchema>;
 
+const roomCmdBase = {
+  id: z.string().regex(/^[A-Za-z0-9-]{1,64}$/),
+  /** the authenticated console user who asked */
+  user: z.string().min(1).max(64),
+};
+
+/**
+ * console → cleaner (`ddr/{robot}/room/cmd`), then cleaner → sim (`ddr/{robot}/sim/ctrl`), only while no
+ * run is going on: carry the robot back onto the start pose (the person lifting it; not a robot command), or
+ * load another room (`scene` is validated by the cleaner and again by the sim, parseScene). Answered on
+ * `ddr/{robot}/cmd/reply` (cleaner → console) and `ddr/{robot}/sim/ctrl/reply` (sim → cleaner).
+ */
+export const RoomCmdSchema = z.discriminatedUnion("action", [
+  z.object({ action: z.literal("carryBack"), ...roomCmdBase }).strict(),
+  z.object({ action: z.literal("load"), ...roomCmdBase, scene: z.unknown() }).strict(),
+]);
+export type RoomCmd = z.infer<typeof RoomCmdSchema>;
+
 /** cleaner → console: the answer to one command */
 export const CmdReplySchema = z
   .object({

@@ -39,6 +39,12 @@ export const topics = {
   cmd: (robot: string) => `ddr/${assertRobotId(robot)}/cmd`,
   /** cleaner → console: the answer to one command, matched by id */
   cmdReply: (robot: string) => `ddr/${assertRobotId(robot)}/cmd/reply`,
+  /** console → cleaner: carry the robot back, load another room (shared/messages RoomCmd); answered on cmdReply */
+  roomCmd: (robot: string) => `ddr/${assertRobotId(robot)}/room/cmd`,
+  /** cleaner → sim: the same RoomCmd, once the cleaner has made sure no run is going on */
+  simCtrl: (robot: string) => `ddr/${assertRobotId(robot)}/sim/ctrl`,
+  /** sim → cleaner: the answer to a simCtrl, matched by id (CmdReply) */
+  simCtrlReply: (robot: string) => `ddr/${assertRobotId(robot)}/sim/ctrl/reply`,
   /** cleaner → robot adapter: one move */
   move: (robot: string) => `ddr/${assertRobotId(robot)}/move`,
   /** robot adapter → cleaner: collisions, move completions, connection changes */

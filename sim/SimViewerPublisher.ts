@@ -15,9 +15,15 @@ export interface Publisher {
 export class SimViewerPublisher {
   constructor(
     private readonly robotId: string,
-    private readonly scene: Scene,
+    private scene: Scene,
     private readonly bus: Publisher,
   ) {}
+
+  /** The room changed (a room switch): publish the new scene, retained, for every viewer to redraw. */
+  publishNewScene(scene: Scene): void {
+    this.scene = scene;
+    this.publishScene();
+  }
 
   publishScene(): void {
     this.bus.send(topics.scene(this.robotId), this.scene, { retain: true });

@@ -21,6 +21,7 @@ const ctrlOf = (target: CtrlTarget) => [`ddr/ctrl/${target}`, `ddr/+/ctrl/${targ
 export const SERVICE_PUBLISH: Record<ServiceRole, readonly string[]> = {
   console: [
     "ddr/+/cmd",
+    "ddr/+/room/cmd",
     "ddr/+/settings",
     "ddr/devices/thermometer/set",
     "ddr/devices/clock/set",
@@ -33,6 +34,7 @@ export const SERVICE_PUBLISH: Record<ServiceRole, readonly string[]> = {
     "ddr/+/state",
     "ddr/+/log",
     "ddr/+/cmd/reply",
+    "ddr/+/sim/ctrl",
     ...ctrlOf("blinker"),
     ...ctrlOf("hueLamp"),
     ...ctrlOf("robotLed"),
@@ -41,7 +43,7 @@ export const SERVICE_PUBLISH: Record<ServiceRole, readonly string[]> = {
   ],
   // the robot adapter (or a physical robot) and the room's sonars it reports
   robot: ["ddr/+/event", ...SONARS, "ddr/+/presence/robot"],
-  sim: ["ddr/+/scene", "ddr/+/sim", "ddr/+/presence/sim"],
+  sim: ["ddr/+/scene", "ddr/+/sim", "ddr/+/sim/ctrl/reply", "ddr/+/presence/sim"],
   devices: [
     "ddr/sensors/thermometer",
     "ddr/sensors/clock",
@@ -72,6 +74,8 @@ export const SERVICE_SUBSCRIBE: Record<ServiceRole, readonly string[]> = {
   // the cleaner and its blinker
   cleaner: [
     "ddr/+/cmd",
+    "ddr/+/room/cmd",
+    "ddr/+/sim/ctrl/reply",
     "ddr/+/event",
     "ddr/+/settings",
     ...SONARS,
@@ -84,8 +88,8 @@ export const SERVICE_SUBSCRIBE: Record<ServiceRole, readonly string[]> = {
   ],
   // the robot adapter and its resync (sonars, the cleaner's presence), or a physical robot and its LED
   robot: ["ddr/+/move", ...SONARS, "ddr/+/presence/cleaner", ...ctrlOf("robotLed")],
-  // the sim only publishes
-  sim: [],
+  // the sim: carry-backs and room switches from the cleaner
+  sim: ["ddr/+/sim/ctrl"],
   // the virtual thermometer and clock (their set commands), the mock bridge's link button, the Hue adapters
   devices: [
     "ddr/devices/thermometer/set",

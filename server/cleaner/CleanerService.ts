@@ -2,20 +2,24 @@ import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import {
   ClockReadingSchema,
+  CmdReplySchema,
   CmdSchema,
   CtrlSchema,
+  RoomCmdSchema,
   RobotEventSchema,
   SonarReadingSchema,
   ThermometerReadingSchema,
   HueLampStatusSchema,
+  type CmdReply,
   type Ctrl,
   type HueLampStatus,
+  type RoomCmd,
   type LogEntry,
 } from "../../shared/messages.js";
 import { TILE_MS, TURN_MS } from "../../shared/robot.js";
 import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
 import type { RobotState } from "../../shared/state.js";
-import type { RoomInfo } from "../../shared/scene.js";
+import { parseScene, roomInfo, SceneError, type RoomInfo } from "../../shared/scene.js";
 import { topics } from "../../shared/topics.js";
 import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -50,6 +54,8 @@ export interface CleanerServiceOptions {
   defaultRobot?: string;
   /** how often the session checks its timers (sensor timeout, move timeout), ms of clock time */
   tickMs?: number;
+  /** how long a carry-back or room switch waits for the sim's answer, ms of clock time; default 5000 */
+  simReplyTimeoutMs?: number;
   /**
    * Told, after each session step, the event, its effects and how long the step took in real ms (the
    * planner runs inside steps): for benchmarks. The session itself is never timed when this is unset.
@@ -72,9 +78,14 @@ export class CleanerService {
   /** settings an admin published during a run: they apply once it has ended */
   private pendingSettings: RuntimeSettings | null = null;
   private settings: CleanerSettings;
+  /** the room the robot runs: the options' at first, then the one the last switch loaded */
+  private room: RoomInfo;
+  /** the carry-backs and room switches waiting for the sim's answer, by id */
+  private readonly simReplies = new Map<string, (reply: CmdReply) => void>();
 
   constructor(private readonly opts: CleanerServiceOptions) {
     this.settings = { tileMs: TILE_MS, turnMs: TURN_MS, moveTimeoutMs: 5000, ...opts.settings };
+    this.room = opts.room;
     this.session = createSession(opts.room, this.settings);
   }
 
@@ -93,6 +104,12 @@ export class CleanerService {
         return { type: "cmd", cmd, now: now(), savedMap };
       }),
     );
+    await bus.subscribe(topics.roomCmd(robotId), RoomCmdSchema, (cmd) =>
+      this.enqueueTask(() => this.placeRobot(cmd)),
+    );
+    await bus.subscribe(topics.simCtrlReply(robotId), CmdReplySchema, (reply) => {
+      this.simReplies.get(reply.id)?.(reply);
+    });
     await bus.subscribe(topics.event(robotId), RobotEventSchema, (event) =>
       this.enqueue(() => ({ type: "robot", event, now: now() })),
     );
@@ -143,11 +160,60 @@ export class CleanerService {
   }
 
   private enqueue(make: () => SessionEvent | Promise<SessionEvent>): void {
+    this.enqueueTask(async () => this.dispatch(await make()));
+  }
+
+  /** Run `task` in the event queue: after every event before it, before every event after it. */
+  private enqueueTask(task: () => Promise<void>): void {
     this.queued++;
     this.queue = this.queue
-      .then(async () => this.dispatch(await make()))
+      .then(task)
       .catch((err: unknown) => this.opts.logger.error({ err: (err as Error).stack }, "cleaner event failed"))
       .finally(() => this.queued--);
+  }
+
+  /**
+   * A carry-back or a room switch (console → here → sim). Only while no run is going on, checked here, in
+   * the event queue, so no START can slip in between the check and the sim's answer (the queue waits for
+   * it). The session then knows the robot is on the start pose (`placed`), the state goes out, and only
+   * then the answer, so the console's reply carries the new state.
+   */
+  private async placeRobot(cmd: RoomCmd): Promise<void> {
+    const reply = (ok: boolean, reason?: string) =>
+      this.run({ type: "reply", reply: { id: cmd.id, ok, ...(reason ? { reason } : {}) } });
+    if (isRunning(this.session)) return reply(false, "the robot is cleaning: press STOP first");
+    let room = this.room;
+    if (cmd.action === "load") {
+      try {
+        room = roomInfo(parseScene(cmd.scene, "room"));
+      } catch (err) {
+        if (err instanceof SceneError) return reply(false, err.message);
+        throw err;
+      }
+    }
+    const answer = await this.askSim(cmd);
+    if (!answer.ok) return reply(false, answer.reason ?? "the simulated room refused");
+    this.room = room;
+    const savedMap = this.settings.useMap ? await this.loadMap() : null;
+    await this.dispatch({ type: "placed", room, user: cmd.user, now: this.opts.clock.now(), savedMap });
+    return reply(true);
+  }
+
+  /** Forward a RoomCmd to the sim and wait for its answer (or say it gave none in time). */
+  private askSim(cmd: RoomCmd): Promise<CmdReply> {
+    const { bus, robotId, clock } = this.opts;
+    return new Promise((resolve) => {
+      const timer = clock.timeout(this.opts.simReplyTimeoutMs ?? 5000, () => {
+        this.simReplies.delete(cmd.id);
+        resolve({ id: cmd.id, ok: false, reason: "the simulated room did not answer" });
+      });
+      this.simReplies.set(cmd.id, (answer) => {
+        timer.cancel();
+        this.simReplies.delete(cmd.id);
+        resolve(answer);
+      });
+      bus.send(topics.simCtrl(robotId), cmd);
+    });
   }
 
   private async dispatch(event: SessionEvent): Promise<void> {
@@ -162,7 +228,7 @@ export class CleanerService {
     if (journal && !isRunning(before) && isRunning(session))
       await journal.begin({
         robot: this.opts.robotId,
-        room: this.opts.room.name,
+        room: this.room.name,
         user: session.user,
         startedAt: session.startedAt ?? this.opts.clock.now(),
       });
@@ -211,7 +277,7 @@ export class CleanerService {
       useMap: next.useMap,
     };
     // createSession validates the settings and builds the strategy they name; the rest of the session stays.
-    const fresh = createSession(this.opts.room, settings);
+    const fresh = createSession(this.room, settings);
     this.session = { ...this.session, settings: fresh.settings, strategy: fresh.strategy };
     this.settings = fresh.settings;
     this.opts.logger.info({ robot: this.opts.robotId, settings: next }, "settings applied");
@@ -235,7 +301,7 @@ export class CleanerService {
         } satisfies Ctrl);
         return;
       case "saveMap": {
-        const { room } = this.opts;
+        const { room } = this;
         try {
           await this.opts.maps.save({
             room: room.name,
@@ -288,7 +354,7 @@ export class CleanerService {
   }
 
   private async loadMap(): Promise<string[] | null> {
-    const { room } = this.opts;
+    const { room } = this;
     try {
       const map = await this.opts.maps.load(room.name, room.cols, room.rows);
       return map ? map.cells : null;

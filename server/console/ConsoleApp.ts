@@ -24,6 +24,7 @@ import { loginRateLimit } from "./loginRateLimit.js";
 import { buildOpenApi } from "./openapi.js";
 import type { RobotDirectory } from "./RobotDirectory.js";
 import { robotRoutes } from "./robotRoutes.js";
+import { roomRoutes } from "./roomRoutes.js";
 import type { RunHistory } from "./RunHistory.js";
 import { docsPagePolicy, securityHeaders } from "./securityHeaders.js";
 import type { SettingsStore } from "./SettingsStore.js";
@@ -58,6 +59,8 @@ export interface ConsoleAppDeps {
   /** a session ended at logout: close its MQTT connections */
   onLogout: (sessionId: string) => void;
   replyTimeoutMs?: number;
+  /** the kind of robot the cleaners drive (config ROBOT): a physical one cannot be carried back; default virtual */
+  robotKind?: "virtual" | "physical";
   /** login limits (defaults: 5 failures per username, 20 per address, in 15 minutes) */
   loginLimits?: { perUser?: number; perIp?: number; windowMs?: number };
 }
@@ -142,6 +145,12 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   authRoutes(api, { passport, limiters, logger: deps.logger, onLogout: deps.onLogout });
   const replyTimeoutMs = deps.replyTimeoutMs ?? 5000;
   robotRoutes(api, { bus: deps.bus, directory: deps.directory, replyTimeoutMs });
+  roomRoutes(api, {
+    bus: deps.bus,
+    directory: deps.directory,
+    replyTimeoutMs,
+    robotKind: deps.robotKind ?? "virtual",
+  });
   historyRoutes(api, { history: deps.history });
   settingsRoutes(api, { settings: deps.settings, robotId: deps.robotId });
   userRoutes(api, {

@@ -46,6 +46,7 @@ export interface ConsoleRoleOptions {
   clientDir: string;
   health: (directory: RobotDirectory) => Record<string, unknown>;
   replyTimeoutMs?: number;
+  robotKind?: ConsoleAppDeps["robotKind"];
   /** scrypt cost of new password hashes; default the strong one (tests pass a cheap one) */
   passwordCost?: ScryptCost;
   loginLimits?: ConsoleAppDeps["loginLimits"];
@@ -116,6 +117,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       health: () => opts.health(directory),
       onLogout: closeSockets,
       ...(opts.replyTimeoutMs !== undefined ? { replyTimeoutMs: opts.replyTimeoutMs } : {}),
+      ...(opts.robotKind ? { robotKind: opts.robotKind } : {}),
       ...(opts.loginLimits ? { loginLimits: opts.loginLimits } : {}),
     });
 

@@ -1,7 +1,9 @@
 import path from "node:path";
 import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { roomInfo, type Scene } from "../../shared/scene.js";
+import { RoomCmdSchema } from "../../shared/messages.js";
+import { parseScene, roomInfo, SceneError, type Scene } from "../../shared/scene.js";
+import { topics } from "../../shared/topics.js";
 import { SimRunner } from "../../sim/SimRunner.js";
 import { SimTcpServer } from "../../sim/SimTcpServer.js";
 import { SimViewerPublisher } from "../../sim/SimViewerPublisher.js";
@@ -71,12 +73,43 @@ export async function startSim(
   });
   runner.start();
   ctx.onStop(`sim-runner-${robot}`, () => runner.stop());
+  await answerRoomCommands(bus, robot, runner, viewer);
   const bound = await server.start();
   ctx.onStop(`sim-tcp-${robot}`, () => server.stop());
   viewer.publishScene();
   viewer.publishSnapshot(runner.world.snapshot());
   await presence.online(bus);
   return { runner, port: bound };
+}
+
+/**
+ * The cleaner's carry-backs and room switches (shared/messages RoomCmd), answered on `ddr/{robot}/sim/ctrl/reply`.
+ * A scene that fails validation is refused with the field and why, and changes nothing.
+ */
+async function answerRoomCommands(
+  bus: MqttBus,
+  robot: string,
+  runner: SimRunner,
+  viewer: SimViewerPublisher,
+): Promise<void> {
+  await bus.subscribe(topics.simCtrl(robot), RoomCmdSchema, (cmd) => {
+    const answer = (ok: boolean, reason?: string) =>
+      bus.send(topics.simCtrlReply(robot), { id: cmd.id, ok, ...(reason ? { reason } : {}) });
+    if (cmd.action === "carryBack") {
+      runner.carryBack();
+      return answer(true);
+    }
+    let scene: Scene;
+    try {
+      scene = parseScene(cmd.scene, "room");
+    } catch (err) {
+      if (err instanceof SceneError) return answer(false, err.message);
+      throw err;
+    }
+    viewer.publishNewScene(scene); // first, so a viewer has the room before the snapshots in it
+    runner.loadScene(scene);
+    return answer(true);
+  });
 }
 
 /**
