@@ -153,6 +153,15 @@ export const ConfigSchema = z.object({
         .min(1, "names no host"),
     )
     .optional(),
+  /** Home Assistant's MQTT discovery (docs/home-assistant.md): off unless asked for */
+  haDiscovery: bool.default(false),
+  haDiscoveryPrefix: z
+    .string()
+    .regex(/^[A-Za-z0-9_-]{1,64}$/, "must be one topic level of letters, digits, '_' or '-'")
+    .default("homeassistant"),
+  /** Home Assistant's account on the embedded broker (command topic only); with an external broker, its own */
+  haMqttUsername: z.string().min(1).optional(),
+  haMqttPassword: z.string().min(12, "must be at least 12 characters").optional(),
   /** the embedded mock Hue bridge's bind address (it runs when HUE_BRIDGE_URL is unset) */
   hueMockHost: z.string().min(1).default("127.0.0.1"),
   /** a real Hue bridge, e.g. http://192.168.1.20; unset: the embedded mock bridge on HUE_MOCK_PORT */
@@ -257,6 +266,10 @@ export const ENV_VARS: Record<string, keyof Config> = {
   SESSION_IDLE_MINUTES: "sessionIdleMinutes",
   TRUST_PROXY: "trustProxy",
   ALLOWED_HOSTS: "allowedHosts",
+  HA_DISCOVERY: "haDiscovery",
+  HA_DISCOVERY_PREFIX: "haDiscoveryPrefix",
+  HA_MQTT_USERNAME: "haMqttUsername",
+  HA_MQTT_PASSWORD: "haMqttPassword",
   HUE_MOCK_HOST: "hueMockHost",
   HUE_BRIDGE_URL: "hueBridgeUrl",
   HUE_USERNAME: "hueUsername",

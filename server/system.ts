@@ -19,6 +19,8 @@ import {
 import { startConsoleRole, type ConsoleRoleOptions } from "./console/ConsoleRole.js";
 import type { ScryptCost } from "./console/passwords.js";
 import { loadOrCreateSecrets } from "./credentials.js";
+import { HomeAssistantBridge } from "./homeassistant/HomeAssistantBridge.js";
+import { haRights } from "./homeassistant/haRights.js";
 import { startDevicesRole } from "./devices/DevicesRole.js";
 import { Presence } from "./fleet/Presence.js";
 import {
@@ -140,6 +142,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
     const plans = await planFleet(config, log);
 
     const nonce = randomBytes(3).toString("hex");
+    const ha = config.haDiscovery ? haRights(config.haDiscoveryPrefix) : null;
     let broker: MqttBroker | null = null;
     if (has("broker") && !config.mqttUrl) {
       broker = new MqttBroker({
@@ -150,9 +153,15 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
           ...(single ? [single] : []),
           ...SERVICE_ROLES.map((role) => ({
             ...secrets.services[role],
-            publish: SERVICE_PUBLISH[role],
-            subscribe: SERVICE_SUBSCRIBE[role],
+            publish: [...SERVICE_PUBLISH[role], ...(role === "console" && ha ? ha.console.publish : [])],
+            subscribe: [
+              ...SERVICE_SUBSCRIBE[role],
+              ...(role === "console" && ha ? ha.console.subscribe : []),
+            ],
           })),
+          ...(ha && config.haMqttUsername && config.haMqttPassword
+            ? [{ username: config.haMqttUsername, password: config.haMqttPassword, ...ha.homeAssistant }]
+            : []),
           toolsAccount,
         ],
         traffic: { traffic, tracked: (id) => id.endsWith(`-${nonce}`) },
@@ -278,6 +287,19 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         }),
       });
       running.push({ name: "console", stop: () => role.stop() });
+      if (config.haDiscovery) {
+        const bridge = new HomeAssistantBridge({
+          bus: consoleBus,
+          directory: role.directory,
+          robots: config.robots,
+          prefix: config.haDiscoveryPrefix,
+          version: role.version,
+          replyTimeoutMs: 5000,
+          logger: consoleLog.child({ part: "home-assistant" }),
+        });
+        await bridge.start();
+        running.push({ name: "home-assistant", stop: () => bridge.stop() });
+      }
       ports.http = role.port;
       url = role.url;
       await presence.online(consoleBus);

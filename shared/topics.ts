@@ -93,6 +93,10 @@ export const topics = {
   housePresence: (component: HouseComponent) => `ddr/presence/${component}`,
   /** embedded mock Hue bridge → console (retained): its lights as the bridge holds them, the live lamp */
   hueMockLights: () => "ddr/devices/hueMock/lights",
+  /** console → Home Assistant (retained): the robot as HA's MQTT vacuum reads it (docs/home-assistant.md) */
+  haState: (robot: string) => `ddr/${assertRobotId(robot)}/ha/state`,
+  /** Home Assistant → console: START / STOP from HA's vacuum entity, `{"cmd":"start"}` */
+  haCmd: (robot: string) => `ddr/${assertRobotId(robot)}/ha/cmd`,
   /** console → embedded mock Hue bridge: press its link button (pairing, `npm run hue:pair`) */
   hueMockLinkButton: () => "ddr/devices/hueMock/linkbutton",
 } as const;

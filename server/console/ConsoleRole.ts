@@ -59,6 +59,8 @@ export interface ConsoleRoleOptions {
 
 export interface ConsoleRole {
   url: string;
+  /** the product's version (package.json) */
+  version: string;
   port: number;
   app: ConsoleApp;
   directory: RobotDirectory;
@@ -165,6 +167,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
     };
     return {
       url: `http://127.0.0.1:${port}`,
+      version: packageVersion(),
       port,
       app,
       directory,

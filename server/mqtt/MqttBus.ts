@@ -179,8 +179,16 @@ export class MqttBus {
         this.opts.logger.error({ topic, err: (err as Error).stack }, "message handler failed");
       }
     };
+    await this.subscribeRaw(filter, handler);
+  }
+
+  /**
+   * Subscribe to payloads that are not ours to validate as JSON: another system's topics (Home Assistant's
+   * `online` on its status topic, an empty retained message that deletes a config). The handler checks them.
+   */
+  async subscribeRaw(filter: string, onMessage: (topic: string, payload: Buffer) => void): Promise<void> {
     const list = this.handlers.get(filter) ?? [];
-    list.push(handler);
+    list.push(onMessage);
     this.handlers.set(filter, list);
     await this.requireClient().subscribeAsync(filter, { qos: 1 });
   }
