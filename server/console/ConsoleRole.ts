@@ -48,9 +48,11 @@ export interface ConsoleRoleOptions {
   clientDir: string;
   health: (directory: RobotDirectory) => Record<string, unknown>;
   replyTimeoutMs?: number;
+  robotKind?: ConsoleAppDeps["robotKind"];
   /** scrypt cost of new password hashes; default the strong one (tests pass a cheap one) */
   passwordCost?: ScryptCost;
   loginLimits?: ConsoleAppDeps["loginLimits"];
+  wrapLoginCheck?: ConsoleAppDeps["wrapLoginCheck"];
   /** ALLOWED_HOSTS; unset: the local names and the addresses the console listens on */
   allowedHosts?: string[];
 }
@@ -120,7 +122,9 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       health: () => opts.health(directory),
       onLogout: closeSockets,
       ...(opts.replyTimeoutMs !== undefined ? { replyTimeoutMs: opts.replyTimeoutMs } : {}),
+      ...(opts.robotKind ? { robotKind: opts.robotKind } : {}),
       ...(opts.loginLimits ? { loginLimits: opts.loginLimits } : {}),
+      ...(opts.wrapLoginCheck ? { wrapLoginCheck: opts.wrapLoginCheck } : {}),
       allowedHosts: opts.allowedHosts
         ? new HostAllowList(opts.allowedHosts)
         : HostAllowList.forBind(opts.host, { hostname: os.hostname(), interfaces: os.networkInterfaces() }),
