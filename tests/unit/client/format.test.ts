@@ -1,0 +1,40 @@
+import { describe, expect, it } from "vitest";
+import { formatClockTime, formatDuration, percent, runTimes } from "../../../client/src/format.js";
+
+describe("the console's formatting", () => {
+  it.each([
+    [0, "0 s"],
+    [4_200, "4 s"],
+    [59_499, "59 s"],
+    [59_500, "1 min 00 s"],
+    [65_000, "1 min 05 s"],
+    [3_599_000, "59 min 59 s"],
+    [3_725_000, "1 h 02 min"],
+    [-5_000, "0 s"],
+  ])("formatDuration(%d) is %s", (ms, text) => {
+    expect(formatDuration(ms)).toBe(text);
+  });
+
+  it("shows a virtual clock's ms since boot as +m:ss", () => {
+    expect(formatClockTime(0)).toBe("+0:00");
+    expect(formatClockTime(125_999)).toBe("+2:05");
+  });
+
+  it("rounds shares to whole percents", () => {
+    expect(percent(0)).toBe("0 %");
+    expect(percent(0.126)).toBe("13 %");
+    expect(percent(1)).toBe("100 %");
+  });
+
+  it("runTimes: nothing before a run, the pace's estimate while it runs, the run's length after", () => {
+    expect(runTimes("idle", 0, null, null, 5_000)).toEqual({ elapsedMs: null, leftMs: null });
+    // a quarter cleaned in 60 s: three quarters left at that pace
+    expect(runTimes("cleaning", 0.25, 10_000, null, 70_000)).toEqual({ elapsedMs: 60_000, leftMs: 180_000 });
+    // under 5 % the pace says nothing yet
+    expect(runTimes("cleaning", 0.04, 10_000, null, 70_000).leftMs).toBeNull();
+    expect(runTimes("returning", 1, 10_000, null, 70_000)).toEqual({ elapsedMs: 60_000, leftMs: null });
+    // stopped: the run's own length, however late it is read
+    expect(runTimes("stopped", 0.5, 10_000, 40_000, 999_000)).toEqual({ elapsedMs: 30_000, leftMs: null });
+    expect(runTimes("done", 1, 10_000, null, 25_000).elapsedMs).toBe(15_000);
+  });
+});
