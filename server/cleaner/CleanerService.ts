@@ -12,7 +12,6 @@ import {
   type HueLampStatus,
   type LogEntry,
 } from "../../shared/messages.js";
-import { TILE_MS, TURN_MS } from "../../shared/robot.js";
 import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
 import type { RobotState } from "../../shared/state.js";
 import type { RoomInfo } from "../../shared/scene.js";
@@ -21,8 +20,10 @@ import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import type { MapStore } from "./MapStore.js";
 import type { RunJournal } from "./RunJournal.js";
+import { withRuntimeSettings } from "./cleanerSettingsFrom.js";
 import {
   createSession,
+  isRunning,
   step,
   toRobotState,
   type CleanerSettings,
@@ -34,7 +35,8 @@ import {
 export interface CleanerServiceOptions {
   robotId: string;
   room: RoomInfo;
-  settings: Omit<CleanerSettings, "tileMs" | "turnMs" | "moveTimeoutMs"> & Partial<CleanerSettings>;
+  /** the settings at boot (cleanerSettingsFrom): runtime settings replace them between runs */
+  settings: CleanerSettings;
   bus: MqttBus;
   clock: Clock;
   logger: Logger;
@@ -74,7 +76,7 @@ export class CleanerService {
   private settings: CleanerSettings;
 
   constructor(private readonly opts: CleanerServiceOptions) {
-    this.settings = { tileMs: TILE_MS, turnMs: TURN_MS, moveTimeoutMs: 5000, ...opts.settings };
+    this.settings = opts.settings;
     this.session = createSession(opts.room, this.settings);
   }
 
@@ -198,18 +200,9 @@ export class CleanerService {
   /** Runtime settings (PUT /api/settings) take effect between runs, never in the middle of one. */
   private applyPendingSettings(): void {
     const next = this.pendingSettings;
-    const phase = this.session.phase;
-    if (!next || phase === "cleaning" || phase === "returning") return;
+    if (!next || isRunning(this.session)) return;
     this.pendingSettings = null;
-    const settings: CleanerSettings = {
-      ...this.session.settings,
-      maxTemperature: next.maxTemperature,
-      window: next.window,
-      startDistance: next.startDistance,
-      sensorTimeoutMs: next.sensorTimeoutMs,
-      strategy: next.strategy,
-      useMap: next.useMap,
-    };
+    const settings = withRuntimeSettings(this.session.settings, next);
     // createSession validates the settings and builds the strategy they name; the rest of the session stays.
     const fresh = createSession(this.opts.room, settings);
     this.session = { ...this.session, settings: fresh.settings, strategy: fresh.strategy };
@@ -306,8 +299,4 @@ export class CleanerService {
     this.lastPublished = key;
     this.opts.bus.send(topics.state(this.opts.robotId), state, { retain: true });
   }
-}
-
-function isRunning(session: Session): boolean {
-  return session.phase === "cleaning" || session.phase === "returning";
 }

@@ -1,4 +1,5 @@
 import type { RunOutcome } from "../../shared/api.js";
+import { isRunningPhase } from "../../shared/isRunningPhase.js";
 import type { RobotState } from "../../shared/state.js";
 
 /** The run the console is watching for one robot: which START it was (the cleaner's `startedAt`). */
@@ -23,7 +24,7 @@ export type RunStep =
  * open means the console missed that run's end (say the cleaner restarted): it is closed as `interrupted`.
  */
 export function runStep(open: OpenRun | null, state: RobotState): RunStep {
-  const active = state.phase === "cleaning" || state.phase === "returning";
+  const active = isRunningPhase(state.phase);
   const sameRun = open !== null && state.startedAt !== null && open.runStarted === state.startedAt;
   if (active) {
     if (state.startedAt === null) return { type: "none" };

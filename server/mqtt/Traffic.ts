@@ -21,9 +21,13 @@ export class Traffic {
   simOut = 0;
   private readonly probes: Array<() => number> = [];
 
-  /** Register a component's own count of queued work (its event queue length, say). */
-  addProbe(probe: () => number): void {
+  /** Register a component's own count of queued work (its event queue length, say); returns its removal. */
+  addProbe(probe: () => number): () => void {
     this.probes.push(probe);
+    return () => {
+      const at = this.probes.indexOf(probe);
+      if (at >= 0) this.probes.splice(at, 1);
+    };
   }
 
   inFlight(): number {

@@ -8,7 +8,9 @@ import { MqttBroker } from "../../server/broker/MqttBroker.js";
 import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "../../server/broker/serviceAccounts.js";
 import { loadConfig } from "../../server/config.js";
 import type { Presence } from "../../server/fleet/Presence.js";
-import { startCleaner, startRobotLink, startSim, type PartsContext } from "../../server/fleet/RobotParts.js";
+import { buildComponents } from "../../server/composition/ComponentList.js";
+import { Composition } from "../../server/composition/Composition.js";
+import type { SystemContext } from "../../server/composition/SystemContext.js";
 import { MqttBus } from "../../server/mqtt/MqttBus.js";
 import { PhysicalRobotEmulator } from "../../server/robot/PhysicalRobotEmulator.js";
 import { Traffic } from "../../server/mqtt/Traffic.js";
@@ -18,6 +20,7 @@ import { silentLogger } from "../../shared/logger.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
+import { SYSTEM } from "../../server/system.js";
 import { startTestSystem, TEST_PASSWORD } from "../helpers/testSystem.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
@@ -39,7 +42,7 @@ const isSonarOrCtrl = (topic: string) => /^ddr\/(?:[^/]+\/)?(?:sensors\/sonar[12
 const robotOf = (payload: unknown) => (payload as { robot?: string }).robot;
 
 /**
- * A fleet of two robots built as the composition root builds it (server/fleet/RobotParts.ts: per robot a
+ * A fleet of two robots built as the composition root builds it (server/system.ts SYSTEM: per robot a
  * sim on its TCP port, the adapter and resync, the cleaner and the blinker, each on its own connection
  * with its role's account and ACL) on a real broker, on virtual time. Every connection's deliveries are
  * recorded on its bus, so the test sees who hears what: the default robot's sonars and ctrl on the 2018
@@ -114,8 +117,10 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
     const config = loadConfig(
       {},
       {
+        roles: ["sim", "cleaner", "robot"],
         robots: ROBOTS,
         scenes: ROBOTS.map((r) => SCENES[r]),
+        simPort: 0,
         dataDir: path.join(root, "data"),
         mapsDir: path.join(root, "maps"),
         blinkMs: 500,
@@ -123,26 +128,44 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
       },
     );
     expect(config.robotId).toBe("ddr"); // the default robot: the first of ROBOTS
+    const ctx: SystemContext = {
+      config,
+      clock,
+      wallClock: clock,
+      log: silentLogger,
+      options: { simTickMs: 250 },
+      traffic,
+      fleet: await Promise.all(
+        ROBOTS.map(async (robot, index) => ({
+          robot,
+          index,
+          scene: await loadSceneFile(path.join(ROOT, SCENES[robot])),
+        })),
+      ),
+      ports: { http: 0, mqtt: 0, sim: 0, sims: {}, hueMock: null },
+      sims: new Map(),
+      broker: null,
+      mqtt: { accounts: [], ownClient: () => true },
+      sessionSecret: "unused: no console here",
+      connect: async (component, role, presence) => {
+        const bus = await open(component, role, presence);
+        return {
+          bus,
+          close: async () => {
+            presence?.offline(bus);
+            await bus.stop();
+          },
+        };
+      },
+    };
+    // the composition root's own list, for the roles above: per robot its sim, blinker, cleaner and adapter
+    const running = new Composition(silentLogger);
+    cleanups.push(() => running.stop());
+    for (const component of buildComponents(SYSTEM, ctx)) await running.add(component);
     const stops: Array<() => Promise<void> | void> = [];
     cleanups.push(async () => {
       for (const s of stops.reverse()) await s();
     });
-    const ctx: PartsContext = {
-      config,
-      clock,
-      log: silentLogger,
-      traffic,
-      connect: (component, role, presence) => open(component, role, presence),
-      onStop: (_name, stop) => stops.push(stop),
-      simTickMs: 250,
-    };
-    const plans = await Promise.all(
-      ROBOTS.map(async (robot) => ({ robot, scene: await loadSceneFile(path.join(ROOT, SCENES[robot])) })),
-    );
-    const simPorts = new Map<string, number>();
-    for (const plan of plans) simPorts.set(plan.robot, (await startSim(ctx, plan, 0)).port);
-    for (const plan of plans) await startCleaner(ctx, plan);
-    for (const plan of plans) await startRobotLink(ctx, plan, "127.0.0.1", simPorts.get(plan.robot) ?? 0);
 
     // The house's thermometer and clock, once a second, on their house-wide topics.
     const devices = await open("devices", "devices");

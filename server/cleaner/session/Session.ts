@@ -1,3 +1,4 @@
+import { isRunningPhase } from "../../../shared/isRunningPhase.js";
 import type { MoveKind, Phase, StopReason } from "../../../shared/messages.js";
 import type { RoomInfo } from "../../../shared/scene.js";
 import type { Cell, Pose } from "../../../shared/tiles.js";
@@ -94,7 +95,7 @@ export interface Transition {
 }
 
 export function isRunning(session: Session): boolean {
-  return session.phase === "cleaning" || session.phase === "returning";
+  return isRunningPhase(session.phase);
 }
 
 function checkSettings(s: CleanerSettings): void {

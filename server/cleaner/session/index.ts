@@ -3,7 +3,7 @@ export type { CleanerSettings } from "./CleanerSettings.js";
 export { DEFAULT_CLEANER_SETTINGS } from "./CleanerSettings.js";
 export type { Effect } from "./Effect.js";
 export type { Session, Transition } from "./Session.js";
-export { createSession } from "./Session.js";
+export { createSession, isRunning } from "./Session.js";
 export type { SessionEvent } from "./SessionEvent.js";
 export { step } from "./step.js";
 export { toRobotState } from "./toRobotState.js";

@@ -1,5 +1,5 @@
 import { insideWindow } from "./insideWindow.js";
-import type { Session } from "./Session.js";
+import { isRunning, type Session } from "./Session.js";
 import { staleReading } from "./staleReading.js";
 
 /** 3.5 → "3.5", 1 → "1" */
@@ -12,8 +12,8 @@ function tiles(n: number): string {
  * run in a fixed order (R-Start, R-TempOk, R-TimeOk, fresh sensors, robot link), the first failure wins.
  */
 export function startRefusal(session: Session, now: number): string | null {
-  const { phase, readings, settings, robotConnected } = session;
-  if (phase === "cleaning" || phase === "returning") return "already cleaning";
+  const { readings, settings, robotConnected } = session;
+  if (isRunning(session)) return "already cleaning";
   const sonar1 = readings.sonar1?.value ?? null;
   if (sonar1 === null) return "the robot is not at the start point: sonar1 does not see it";
   if (sonar1 > settings.startDistance)

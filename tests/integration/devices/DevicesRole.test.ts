@@ -5,7 +5,8 @@ import os from "node:os";
 import path from "node:path";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { ConfigError, loadConfig, type Config } from "../../../server/config.js";
-import { startDevicesRole, type DevicesRole } from "../../../server/devices/DevicesRole.js";
+import { startDevicesRole, type Component } from "../../../server/devices/DevicesRole.js";
+import { startHueLamps } from "../../../server/devices/hue/startHueLamps.js";
 import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
 import type { HueLampStatus, HueMockLights } from "../../../shared/messages.js";
@@ -19,11 +20,15 @@ async function boot(overrides: Partial<Config>) {
   const clock = new VirtualClock(0);
   const bus = new FakeBus();
   const config = loadConfig({}, { hueMockPort: 0, clockStart: "10:00", ...overrides });
-  const role = await startDevicesRole({ config, bus, clock, logger: silentLogger, realTimeOfDayMs: 0 });
+  const deps = { config, bus, clock, logger: silentLogger, realTimeOfDayMs: 0 };
+  const sensors = await startDevicesRole(deps);
+  const lamps = await startHueLamps(deps);
+  // the system runs the two as its devices and hue components, in this order
+  const role = { components: [...sensors.components, ...lamps.components], hueMockPort: lamps.hueMockPort };
   return { clock, bus, role };
 }
 
-async function stop(role: DevicesRole) {
+async function stop(role: { components: Component[] }) {
   for (const c of [...role.components].reverse()) await c.stop();
 }
 

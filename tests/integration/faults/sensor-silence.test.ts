@@ -1,6 +1,5 @@
 import { afterEach, describe, expect, it } from "vitest";
-import { startDevicesRole, type DevicesRole } from "../../../server/devices/DevicesRole.js";
-import { silentLogger } from "../../../shared/logger.js";
+import { DevicesComponent } from "../../../server/composition/DevicesComponent.js";
 import { startTestSystem, type TestSystem } from "../../helpers/testSystem.js";
 import { cleaningWithTheLampOn, FaultRecorder } from "./faultSupport.js";
 
@@ -8,16 +7,13 @@ const SENSOR_TIMEOUT_MS = 5000;
 
 /**
  * Issue 7, fault "sensor silence → sensor-timeout stop", with the product's own devices role (not a fake):
- * the test runs the devices role itself on the system's broker and clock, so it can stop one of its
- * components mid-run, the way an unplugged thermometer (or a crashed clock service) goes silent. The
+ * the test stops one sensor of the system's devices component mid-run, the way an unplugged thermometer
+ * (or a crashed clock service) goes silent. The
  * R-TempKo/R-TimeKo tests cover the same rule with test-made sensors.
  */
 describe("fault: a sensor goes silent mid-run", () => {
   let t: TestSystem | undefined;
-  let devices: DevicesRole | undefined;
   afterEach(async () => {
-    for (const c of [...(devices?.components ?? [])].reverse()) await c.stop();
-    devices = undefined;
     await t?.stop();
     t = undefined;
   });
@@ -28,29 +24,15 @@ describe("fault: a sensor goes silent mid-run", () => {
   ] as const)(
     "the %s stops publishing: the run stops with sensor-timeout, robot halted, lamp off",
     async (sensor, message) => {
-      t = await startTestSystem(
-        {
-          roles: ["broker", "console", "cleaner", "robot", "sim"],
-          sensorTimeoutMs: SENSOR_TIMEOUT_MS,
-          blinkMs: 2000,
-        },
-        { simTickMs: 250 },
-      );
+      t = await startTestSystem({ sensorTimeoutMs: SENSOR_TIMEOUT_MS, blinkMs: 2000 }, { simTickMs: 250 });
       const sys = t;
-      devices = await startDevicesRole({
-        config: sys.system.config,
-        bus: await sys.system.connectBus("devices", "devices"),
-        clock: sys.clock,
-        logger: silentLogger,
-        realTimeOfDayMs: 0, // CLOCK_START=10:00 (testSystem) sets the time of day
-        traffic: sys.system.traffic,
-      });
       const rec = await FaultRecorder.on(await sys.system.connectBus("recorder"));
       await cleaningWithTheLampOn(sys, rec);
       await sys.runFor(3000);
       expect(rec.state?.phase).toBe("cleaning");
 
-      const component = devices.components.find((c) => c.name === sensor);
+      const devices = sys.system.components.get("devices", DevicesComponent);
+      const component = devices?.parts.find((c) => c.name === sensor);
       if (!component) throw new Error(`the devices role has no ${sensor}`);
       await component.stop();
       const silentAt = sys.clock.now();

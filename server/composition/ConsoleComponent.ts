@@ -1,0 +1,66 @@
+import path from "node:path";
+import { topics } from "../../shared/topics.js";
+import { runtimeSettingsFrom } from "../cleaner/cleanerSettingsFrom.js";
+import { startConsoleRole, type ConsoleRole } from "../console/ConsoleRole.js";
+import { Presence } from "../fleet/Presence.js";
+import { ConnectedComponent } from "./ConnectedComponent.js";
+import { ROOT, type SystemContext } from "./SystemContext.js";
+
+/**
+ * The console: the web app and its API, the browsers' MQTT at /mqtt (from the embedded broker when it runs
+ * here), its SQLite file; on the console's connection and presence (`ddr/presence/console`).
+ */
+export class ConsoleComponent extends ConnectedComponent {
+  private role: ConsoleRole | null = null;
+
+  constructor(ctx: SystemContext) {
+    super(ctx, "console");
+  }
+
+  async start(): Promise<void> {
+    const { config, clock, log, options } = this.ctx;
+    const consoleLog = log.child({ component: "console" });
+    const presence = Presence.ofHouse("console", clock);
+    const bus = await this.connect("console", presence);
+    this.role = await startConsoleRole({
+      dataDir: config.dataDir,
+      host: config.host,
+      port: config.port,
+      robotId: config.robotId,
+      adminPassword: config.adminPassword,
+      announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
+      idleMinutes: config.sessionIdleMinutes,
+      trustProxy: config.trustProxy,
+      sessionSecret: this.ctx.sessionSecret,
+      bus,
+      broker: this.ctx.broker,
+      wallClock: this.ctx.wallClock,
+      logger: consoleLog,
+      defaults: runtimeSettingsFrom(config),
+      clientDir: path.join(ROOT, "client", "dist"),
+      health: (directory) => ({
+        roles: config.roles,
+        robots: directory
+          .list()
+          .map((s) => ({ robot: s.robot, phase: s.phase, presence: directory.presenceOf(s.robot) })),
+        presence: directory.house(),
+      }),
+    });
+    this.ctx.ports.http = this.role.port;
+    await presence.online(bus);
+    consoleLog.info(
+      { url: `http://localhost:${this.role.port}`, robot: topics.state(config.robotId) },
+      "console ready",
+    );
+  }
+
+  /** http://127.0.0.1:PORT while it runs */
+  get url(): string {
+    return this.role?.url ?? "";
+  }
+
+  protected async halt(): Promise<void> {
+    await this.role?.stop();
+    this.role = null;
+  }
+}

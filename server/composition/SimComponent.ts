@@ -1,0 +1,78 @@
+import { SimRunner } from "../../sim/SimRunner.js";
+import { SimTcpServer } from "../../sim/SimTcpServer.js";
+import { SimViewerPublisher } from "../../sim/SimViewerPublisher.js";
+import { World } from "../../sim/World.js";
+import { ConfigError } from "../config.js";
+import { Presence } from "../fleet/Presence.js";
+import { ConnectedComponent } from "./ConnectedComponent.js";
+import type { FleetRobot, SystemContext } from "./SystemContext.js";
+
+/**
+ * A robot's simulated room: the runner, the TCP server of the 2018 protocol on SIM_PORT + the robot's index
+ * (0: a free one, kept when the sim is replaced, so the robot adapter finds it again), and the viewer
+ * stream on `ddr/{robot}/scene|sim`.
+ */
+export class SimComponent extends ConnectedComponent {
+  private runner: SimRunner | null = null;
+  private server: SimTcpServer | null = null;
+
+  constructor(
+    ctx: SystemContext,
+    private readonly robot: FleetRobot,
+  ) {
+    super(ctx, `sim-${robot.robot}`);
+  }
+
+  /** the running simulation (null before start and after stop) */
+  get sim(): SimRunner | null {
+    return this.runner;
+  }
+
+  async start(): Promise<void> {
+    const { config, clock, log, traffic, options, ports } = this.ctx;
+    const { robot, scene } = this.robot;
+    const presence = Presence.ofRobot(robot, "sim", clock);
+    const bus = await this.connect("sim", presence);
+    const viewer = new SimViewerPublisher(robot, scene, bus);
+    const runner = new SimRunner({
+      world: new World(scene),
+      clock,
+      ...(options.simTickMs !== undefined ? { tickMs: options.simTickMs } : {}),
+    });
+    this.runner = runner;
+    runner.onSnapshot((s) => viewer.publishSnapshot(s));
+    this.server = new SimTcpServer({
+      runner,
+      host: config.simHost,
+      port: ports.sims[robot] ?? simPortOf(this.ctx, this.robot.index),
+      logger: log.child({ component: "sim", robot }),
+      onFrame: (direction) => (direction === "in" ? traffic.simIn++ : traffic.simOut++),
+    });
+    runner.start();
+    const port = await this.server.start();
+    ports.sims[robot] = port;
+    if (this.robot.index === 0) ports.sim = port;
+    this.ctx.sims.set(robot, runner);
+    viewer.publishScene();
+    viewer.publishSnapshot(runner.world.snapshot());
+    await presence.online(bus);
+  }
+
+  protected async halt(): Promise<void> {
+    if (this.ctx.sims.get(this.robot.robot) === this.runner) this.ctx.sims.delete(this.robot.robot);
+    await this.server?.stop();
+    this.server = null;
+    this.runner?.stop();
+    this.runner = null;
+  }
+}
+
+/** Robot i's sim listens on SIM_PORT+i; SIM_PORT=0 gives every sim a random port. */
+export function simPortOf(ctx: Pick<SystemContext, "config">, index: number): number {
+  const { config } = ctx;
+  if (config.simPort === 0) return 0;
+  const port = config.simPort + index;
+  if (port > 65535)
+    throw new ConfigError(`SIM_PORT: ${config.simPort} + ${config.robots.length} robots goes past 65535`);
+  return port;
+}
