@@ -17,7 +17,9 @@ import {
   type RunningMosquitto,
 } from "../../helpers/Mosquitto.js";
 import { TEST_PASSWORD } from "../../helpers/testSystem.js";
-import { BrokerWitness, eventually, FaultRecorder, faultSystemConfig } from "./faultSupport.js";
+import { BrokerWitness, FaultRecorder, faultSystemConfig } from "./faultSupport.js";
+import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
+import { eventually } from "../../helpers/eventually.js";
 
 const COMPONENTS = [
   "ddr/ddr/presence/blinker",
@@ -68,7 +70,7 @@ describe("fault: Mosquitto restarts", () => {
         scene: "tests/requirements/scenes/room-4x4.json",
         blinkMs: 2000,
       }),
-      { clock, simTickMs: 250 },
+      { clock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
     );
     const sys = system;
     const heard = witness;
