@@ -2,7 +2,7 @@ import type { Clock, Timer } from "../shared/clock.js";
 import { silentLogger, type Logger } from "../shared/logger.js";
 import type { Scene } from "../shared/scene.js";
 import type { SimSnapshot } from "../shared/state.js";
-import type { SimEvent, WorldCommand } from "./simTypes.js";
+import type { SimEvent, SimInput, WorldCommand } from "./simTypes.js";
 import type { World } from "./World.js";
 
 export interface SimRunnerOptions {
@@ -29,6 +29,7 @@ export class SimRunner {
   private readonly log: Logger;
   private readonly eventListeners = new Set<Listener<SimEvent>>();
   private readonly snapshotListeners = new Set<Listener<SimSnapshot>>();
+  private readonly inputListeners = new Set<Listener<SimInput>>();
   private ticker: Timer | null = null;
   /** the timeouts at the exact ends of commanded motions */
   private readonly motionTimers = new Set<Timer>();
@@ -85,11 +86,13 @@ export class SimRunner {
    * reports and a snapshot go out before this returns.
    */
   carryBack(): void {
+    this.tellInput({ type: "carryBack", t: this.simTime() });
     this.restart(() => this.worldRef.carryBack(), "robot carried back to the start");
   }
 
   /** Switch rooms without a restart: a carry-back into `scene` (validated by the caller). */
   loadScene(scene: Scene): void {
+    this.tellInput({ type: "loadScene", t: this.simTime(), scene });
     this.restart(() => this.worldRef.loadScene(scene), "room switched");
   }
 
@@ -112,7 +115,9 @@ export class SimRunner {
   /** Apply a command now; its immediate events (ignored, interrupted) are dispatched before this returns. */
   command(cmd: WorldCommand): void {
     if (this.origin === null) throw new Error("SimRunner.command: the runner is not started");
-    this.worldRef.command(cmd, this.simTime());
+    const t = this.simTime();
+    this.tellInput({ type: "command", t, cmd });
+    this.worldRef.command(cmd, t);
     this.tick();
     const end = this.worldRef.motionEndsAt();
     if (end === null) return;
@@ -129,6 +134,16 @@ export class SimRunner {
     return () => this.eventListeners.delete(fn);
   }
 
+  /**
+   * Listen to what goes into the World, told just before it is applied (the world still as it was): every
+   * command, every time the World is brought forward, carry-backs and room switches. A recorder
+   * (server/replay/SimTape.ts) keeps them; returns the function that unsubscribes.
+   */
+  onInput(fn: Listener<SimInput>): () => void {
+    this.inputListeners.add(fn);
+    return () => this.inputListeners.delete(fn);
+  }
+
   /** Listen to snapshots for the 3D view; returns the function that unsubscribes. */
   onSnapshot(fn: Listener<SimSnapshot>): () => void {
     this.snapshotListeners.add(fn);
@@ -137,7 +152,9 @@ export class SimRunner {
 
   private tick(): void {
     if (this.origin === null) return;
-    for (const e of this.worldRef.advanceTo(this.simTime())) this.outbox.push({ event: e });
+    const t = this.simTime();
+    this.tellInput({ type: "advance", t });
+    for (const e of this.worldRef.advanceTo(t)) this.outbox.push({ event: e });
     const statics = this.worldRef.activeStatics().join("\n");
     const active =
       this.worldRef.isMoving() || this.worldRef.hasMovingObstacles() || statics !== this.lastStatics;
@@ -162,6 +179,10 @@ export class SimRunner {
     } finally {
       this.draining = false;
     }
+  }
+
+  private tellInput(input: SimInput): void {
+    if (this.inputListeners.size > 0) this.emit(this.inputListeners, input);
   }
 
   /** One listener's error is logged and does not keep the others from hearing the event. */

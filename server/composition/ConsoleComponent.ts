@@ -31,6 +31,7 @@ export class ConsoleComponent extends ConnectedComponent {
       announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
       idleMinutes: config.sessionIdleMinutes,
       trustProxy: config.trustProxy,
+      ...(config.allowedHosts ? { allowedHosts: config.allowedHosts } : {}),
       sessionSecret: this.ctx.sessionSecret,
       bus,
       broker: this.ctx.broker,
@@ -38,6 +39,7 @@ export class ConsoleComponent extends ConnectedComponent {
       logger: consoleLog,
       defaults: runtimeSettingsFrom(config),
       clientDir: path.join(ROOT, "client", "dist"),
+      ...(options.passwordCost ? { passwordCost: options.passwordCost } : {}),
       health: (directory) => ({
         roles: config.roles,
         robots: directory

@@ -7,9 +7,15 @@ import type { Scene } from "../../shared/scene.js";
 import { loadSceneFileWithWarnings } from "../../sim/sceneLoader.js";
 import type { SimRunner } from "../../sim/SimRunner.js";
 import type { Credential, MqttBroker } from "../broker/MqttBroker.js";
-import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "../broker/serviceAccounts.js";
+import {
+  SERVICE_PUBLISH,
+  SERVICE_ROLES,
+  SERVICE_SUBSCRIBE,
+  type ServiceRole,
+} from "../broker/serviceAccounts.js";
 import type { CleanerServiceOptions } from "../cleaner/CleanerService.js";
 import type { Config } from "../config.js";
+import type { ScryptCost } from "../console/passwords.js";
 import { loadOrCreateSecrets } from "../credentials.js";
 import type { Presence } from "../fleet/Presence.js";
 import { createLogger } from "../logger.js";
@@ -37,6 +43,8 @@ export interface SystemOptions {
   cleanerTickMs?: number;
   /** told how long each cleaner session step took (npm run simulate's planner timings) */
   onCleanerStep?: CleanerServiceOptions["onStep"];
+  /** the console's scrypt cost for new password hashes; default the strong STRONG_SCRYPT (tests: cheap) */
+  passwordCost?: ScryptCost;
 }
 
 /** One robot of ROBOTS: its id, its place in the list (its sim port is SIM_PORT + index) and its room. */
@@ -127,7 +135,11 @@ export async function createSystemContext(config: Config, options: SystemOptions
     mqtt: {
       accounts: [
         ...(single ? [single] : []),
-        ...SERVICE_ROLES.map((role) => ({ ...secrets.services[role], publish: SERVICE_PUBLISH[role] })),
+        ...SERVICE_ROLES.map((role) => ({
+          ...secrets.services[role],
+          publish: SERVICE_PUBLISH[role],
+          subscribe: SERVICE_SUBSCRIBE[role],
+        })),
         toolsAccount,
       ],
       ownClient: (id) => id.endsWith(`-${nonce}`),
