@@ -27,6 +27,7 @@ export class ConsoleComponent extends ConnectedComponent {
       host: config.host,
       port: config.port,
       robotId: config.robotId,
+      robotKind: config.robot,
       adminPassword: config.adminPassword,
       announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
       idleMinutes: config.sessionIdleMinutes,

@@ -1,9 +1,13 @@
+import { RoomCmdSchema } from "../../shared/messages.js";
+import { parseScene, SceneError, type Scene } from "../../shared/scene.js";
+import { topics } from "../../shared/topics.js";
 import { SimRunner } from "../../sim/SimRunner.js";
 import { SimTcpServer } from "../../sim/SimTcpServer.js";
 import { SimViewerPublisher } from "../../sim/SimViewerPublisher.js";
 import { World } from "../../sim/World.js";
 import { ConfigError } from "../config.js";
 import { Presence } from "../fleet/Presence.js";
+import type { MqttBus } from "../mqtt/MqttBus.js";
 import { ConnectedComponent } from "./ConnectedComponent.js";
 import type { FleetRobot, SystemContext } from "./SystemContext.js";
 
@@ -49,6 +53,7 @@ export class SimComponent extends ConnectedComponent {
       onFrame: (direction) => (direction === "in" ? traffic.simIn++ : traffic.simOut++),
     });
     runner.start();
+    await answerRoomCommands(bus, robot, runner, viewer);
     const port = await this.server.start();
     ports.sims[robot] = port;
     if (this.robot.index === 0) ports.sim = port;
@@ -65,6 +70,36 @@ export class SimComponent extends ConnectedComponent {
     this.runner?.stop();
     this.runner = null;
   }
+}
+
+/**
+ * The cleaner's carry-backs and room switches (shared/messages RoomCmd), answered on `ddr/{robot}/sim/ctrl/reply`.
+ * A scene that fails validation is refused with the field and why, and changes nothing.
+ */
+async function answerRoomCommands(
+  bus: MqttBus,
+  robot: string,
+  runner: SimRunner,
+  viewer: SimViewerPublisher,
+): Promise<void> {
+  await bus.subscribe(topics.simCtrl(robot), RoomCmdSchema, (cmd) => {
+    const answer = (ok: boolean, reason?: string) =>
+      bus.send(topics.simCtrlReply(robot), { id: cmd.id, ok, ...(reason ? { reason } : {}) });
+    if (cmd.action === "carryBack") {
+      runner.carryBack();
+      return answer(true);
+    }
+    let scene: Scene;
+    try {
+      scene = parseScene(cmd.scene, "room");
+    } catch (err) {
+      if (err instanceof SceneError) return answer(false, err.message);
+      throw err;
+    }
+    viewer.publishNewScene(scene); // first, so a viewer has the room before the snapshots in it
+    runner.loadScene(scene);
+    return answer(true);
+  });
 }
 
 /** Robot i's sim listens on SIM_PORT+i; SIM_PORT=0 gives every sim a random port. */
