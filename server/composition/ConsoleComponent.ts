@@ -41,6 +41,7 @@ export class ConsoleComponent extends ConnectedComponent {
       defaults: runtimeSettingsFrom(config),
       clientDir: path.join(ROOT, "client", "dist"),
       ...(options.passwordCost ? { passwordCost: options.passwordCost } : {}),
+      ...(options.wrapLoginCheck ? { wrapLoginCheck: options.wrapLoginCheck } : {}),
       health: (directory) => ({
         roles: config.roles,
         robots: directory

@@ -15,6 +15,7 @@ import {
 } from "../broker/serviceAccounts.js";
 import type { CleanerServiceOptions } from "../cleaner/CleanerService.js";
 import type { Config } from "../config.js";
+import type { ConsoleRoleOptions } from "../console/ConsoleRole.js";
 import type { ScryptCost } from "../console/passwords.js";
 import { loadOrCreateSecrets } from "../credentials.js";
 import type { Presence } from "../fleet/Presence.js";
@@ -45,6 +46,8 @@ export interface SystemOptions {
   onCleanerStep?: CleanerServiceOptions["onStep"];
   /** the console's scrypt cost for new password hashes; default the strong STRONG_SCRYPT (tests: cheap) */
   passwordCost?: ScryptCost;
+  /** wraps the console's login password check (tests hold hashes to control how many run at once) */
+  wrapLoginCheck?: ConsoleRoleOptions["wrapLoginCheck"];
 }
 
 /** One robot of ROBOTS: its id, its place in the list (its sim port is SIM_PORT + index) and its room. */

@@ -52,6 +52,7 @@ export interface ConsoleRoleOptions {
   /** scrypt cost of new password hashes; default the strong one (tests pass a cheap one) */
   passwordCost?: ScryptCost;
   loginLimits?: ConsoleAppDeps["loginLimits"];
+  wrapLoginCheck?: ConsoleAppDeps["wrapLoginCheck"];
   /** ALLOWED_HOSTS; unset: the local names and the addresses the console listens on */
   allowedHosts?: string[];
 }
@@ -123,6 +124,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       ...(opts.replyTimeoutMs !== undefined ? { replyTimeoutMs: opts.replyTimeoutMs } : {}),
       ...(opts.robotKind ? { robotKind: opts.robotKind } : {}),
       ...(opts.loginLimits ? { loginLimits: opts.loginLimits } : {}),
+      ...(opts.wrapLoginCheck ? { wrapLoginCheck: opts.wrapLoginCheck } : {}),
       allowedHosts: opts.allowedHosts
         ? new HostAllowList(opts.allowedHosts)
         : HostAllowList.forBind(opts.host, { hostname: os.hostname(), interfaces: os.networkInterfaces() }),
