@@ -52,6 +52,8 @@ const sonar = z
     x: num,
     y: num,
     facing,
+    /** the name a 2018 scene gave it (`sonar-1`): what 2018 clients hear; the cleaner's side uses `name` */
+    legacyName: name.optional(),
   })
   .strict();
 

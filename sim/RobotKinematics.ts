@@ -1,5 +1,12 @@
 import { FACING_DELTA, FACINGS, turnLeft, turnRight, type Facing } from "../shared/tiles.js";
-import type { CommandKind, SimEvent, TranslationKind, TurnKind, WorldCommand } from "./simTypes.js";
+import type {
+  CommandKind,
+  Interruption,
+  SimEvent,
+  TranslationKind,
+  TurnKind,
+  WorldCommand,
+} from "./simTypes.js";
 
 /** Positions are kept in integer micro-tiles, so a move and the same move backward cancel exactly. */
 const MICRO = 1_000_000;
@@ -10,10 +17,16 @@ interface Translation {
   /** < 0: until a collision or a halt */
   ms: number;
   startAt: number;
+  sign: 1 | -1;
+  /**
+   * The current leg: its start pose, direction, and the elapsed time it began at. A move has one leg, unless
+   * a 2018 client turned the robot on the way: each turn's end starts a new leg in the new facing.
+   */
   fromX: number;
   fromY: number;
   dx: number;
   dy: number;
+  legOffset: number;
   /** elapsed time of the pose the robot is at: where a halt or a collision leaves it */
   okElapsed: number;
 }
@@ -30,9 +43,11 @@ interface Turn {
 export type HitTest = (x0: number, y0: number, x1: number, y1: number, t: number) => string | null;
 
 /**
- * The robot's body and its one running motion (a translation or a 90° turn, never both). A translation's
- * pose is computed from its start and elapsed time, never accumulated, so a TILE_MS move at ROBOT_SPEED ends
- * exactly one tile further; a turn ends on an exact heading.
+ * The robot's body and its running motion: a translation or a 90° turn, or both at once for a 2018 client's
+ * `concurrent` commands (2018 let the robot turn while it moved: here it goes on in its old facing until the
+ * turn ends, then in the new one, for the rest of the move's time). A translation's pose is computed from
+ * its leg's start and elapsed time, never accumulated, so a TILE_MS move at ROBOT_SPEED ends exactly one
+ * tile further; a turn ends on an exact heading.
  */
 export class RobotKinematics {
   private px: number;
@@ -67,10 +82,12 @@ export class RobotKinematics {
     return this.translation !== null || this.turn !== null;
   }
 
-  /** When the running motion ends by itself, or null (nothing running, or a move until collision). */
+  /** When the next running motion ends by itself, or null (nothing running, or a move until collision). */
   endsAt(): number | null {
-    const m = this.translation ?? this.turn;
-    return m && m.ms >= 0 ? m.startAt + m.ms : null;
+    let end: number | null = null;
+    for (const m of [this.translation, this.turn])
+      if (m && m.ms >= 0 && (end === null || m.startAt + m.ms < end)) end = m.startAt + m.ms;
+    return end;
   }
 
   /** Degrees clockwise from north at sim time `now`, interpolated linearly during a turn. */
@@ -88,6 +105,11 @@ export class RobotKinematics {
     const tr = this.translation;
     if (cmd.kind === "halt") {
       const halted = done(t, "halt", cmd.id, 0);
+      const out: SimEvent[] = [];
+      if (tr) {
+        this.translation = null;
+        out.push(done(t, tr.kind, tr.id, tr.okElapsed, "halt"));
+      }
       const turn = this.turn;
       if (turn) {
         // Unlike 2018 (rotations could not be stopped), a halt stops a turn at once, so STOP takes effect
@@ -96,64 +118,42 @@ export class RobotKinematics {
         const elapsedMs = Math.max(0, Math.min(turn.ms, t - turn.startAt));
         this.turn = null;
         if (elapsedMs * 2 >= turn.ms) this.facingNow = turn.to;
-        const cut: SimEvent = {
-          type: "moveDone",
-          at: t,
-          ...idOf(turn.id),
-          kind: turn.kind,
-          elapsedMs,
-          interrupted: "halt",
-        };
-        return [cut, halted];
+        out.push(done(t, turn.kind, turn.id, elapsedMs, "halt"));
       }
-      if (!tr) return [halted];
-      this.translation = null;
-      const cut: SimEvent = {
-        type: "moveDone",
-        at: t,
-        ...idOf(tr.id),
-        kind: tr.kind,
-        elapsedMs: tr.okElapsed,
-      };
-      return [{ ...cut, interrupted: "halt" }, halted];
+      return [...out, halted];
     }
     if (!Number.isFinite(cmd.ms)) throw new RangeError(`${cmd.kind}: ms must be a finite number`);
     const ignored = (reason: string): SimEvent[] => [
       { type: "ignored", at: t, ...idOf(cmd.id), kind: cmd.kind, reason },
     ];
-    if (this.turn) return ignored(`a turn (${this.turn.kind}) is running`);
+    const isTurn = cmd.kind === "turnLeft" || cmd.kind === "turnRight";
+    // 2018 too ignored a turn during a turn; a concurrent move may start during one
+    if (this.turn && (isTurn || cmd.concurrent !== true))
+      return ignored(`a turn (${this.turn.kind}) is running`);
     if (cmd.kind === "turnLeft" || cmd.kind === "turnRight") {
-      if (tr) return ignored(`the robot is moving (${tr.kind}); a turn needs it at rest`);
+      if (tr && cmd.concurrent !== true)
+        return ignored(`the robot is moving (${tr.kind}); a turn needs it at rest`);
       if (cmd.ms < 0) throw new RangeError(`${cmd.kind}: ms must be >= 0`);
       const to = cmd.kind === "turnLeft" ? turnLeft(this.facingNow) : turnRight(this.facingNow);
       this.turn = { kind: cmd.kind, id: cmd.id, ms: cmd.ms, startAt: t, to };
       return [];
     }
-    const sign = cmd.kind === "forward" ? 1 : -1;
-    const { dc, dr } = FACING_DELTA[this.facingNow];
-    const { px, py } = this;
-    this.translation = {
+    const translation: Translation = {
       kind: cmd.kind,
       id: cmd.id,
       ms: cmd.ms,
       startAt: t,
-      fromX: px,
-      fromY: py,
-      dx: dc * sign,
-      dy: dr * sign,
+      sign: cmd.kind === "forward" ? 1 : -1,
+      fromX: 0,
+      fromY: 0,
+      dx: 0,
+      dy: 0,
+      legOffset: 0,
       okElapsed: 0,
     };
-    if (!tr) return [];
-    return [
-      {
-        type: "moveDone",
-        at: t,
-        ...idOf(tr.id),
-        kind: tr.kind,
-        elapsedMs: tr.okElapsed,
-        interrupted: "replaced",
-      },
-    ];
+    this.newLeg(translation);
+    this.translation = translation;
+    return tr ? [done(t, tr.kind, tr.id, tr.okElapsed, "replaced")] : [];
   }
 
   /**
@@ -167,7 +167,7 @@ export class RobotKinematics {
     if (tr) {
       const atEnd = tr.ms >= 0 && t >= tr.startAt + tr.ms;
       const elapsed = atEnd ? tr.ms : Math.round((t - tr.startAt) * 1000) / 1000;
-      const travel = Math.round(this.speed * elapsed * 1000); // tiles/s × ms → micro-tiles
+      const travel = Math.round(this.speed * (elapsed - tr.legOffset) * 1000); // tiles/s × ms → micro-tiles
       const nx = tr.fromX + tr.dx * travel;
       const ny = tr.fromY + tr.dy * travel;
       const hit = hitTest(this.x, this.y, nx / MICRO, ny / MICRO, t);
@@ -195,14 +195,31 @@ export class RobotKinematics {
     if (turn && t >= turn.startAt + turn.ms) {
       this.turn = null;
       this.facingNow = turn.to;
+      if (this.translation) this.newLeg(this.translation); // a 2018 turn on the way: on in the new facing
       out.push(done(t, turn.kind, turn.id, turn.ms));
     }
     return out;
   }
+
+  /** Start the translation's next leg here, in the robot's facing now. */
+  private newLeg(tr: Translation): void {
+    const { dc, dr } = FACING_DELTA[this.facingNow];
+    tr.fromX = this.px;
+    tr.fromY = this.py;
+    tr.dx = dc * tr.sign;
+    tr.dy = dr * tr.sign;
+    tr.legOffset = tr.okElapsed;
+  }
 }
 
-function done(at: number, kind: CommandKind, id: number | undefined, elapsedMs: number): SimEvent {
-  return { type: "moveDone", at, ...idOf(id), kind, elapsedMs };
+function done(
+  at: number,
+  kind: CommandKind,
+  id: number | undefined,
+  elapsedMs: number,
+  interrupted?: Interruption,
+): SimEvent {
+  return { type: "moveDone", at, ...idOf(id), kind, elapsedMs, ...(interrupted ? { interrupted } : {}) };
 }
 
 /** `{ id }` only when there is one, so events never carry `id: undefined`. */

@@ -51,6 +51,11 @@ export class SimRunner {
     return this.worldRef;
   }
 
+  /** The clock the sim time runs on, for timers that keep sim time (the 2018 dialect's sonar sampling). */
+  get simClock(): Clock {
+    return this.clock;
+  }
+
   isRunning(): boolean {
     return this.origin !== null;
   }

@@ -9,11 +9,13 @@ export type CommandKind = MotionKind | "halt";
 
 /**
  * A command to the simulated robot. `ms` is the duration; on a translation `ms < 0` means "until a collision
- * or a halt". A turn is always 90° over `ms`. `id` is echoed by the events that end the motion.
+ * or a halt". A turn is always 90° over `ms`. `id` is echoed by the events that end the motion. `concurrent`
+ * is the 2018 rule: the motion may run alongside the other one (a turn while moving, a move while turning)
+ * instead of being refused.
  */
 export type WorldCommand =
-  | { kind: TranslationKind; ms: number; id?: number }
-  | { kind: TurnKind; ms: number; id?: number }
+  | { kind: TranslationKind; ms: number; id?: number; concurrent?: boolean }
+  | { kind: TurnKind; ms: number; id?: number; concurrent?: boolean }
   | { kind: "halt"; id?: number };
 
 export type SonarAxis = "x" | "y";

@@ -6,6 +6,7 @@ import { topics } from "../../shared/topics.js";
 import { encodeCommand, moveToCommand } from "../../shared/protocol/commands.js";
 import { FrameDecoder } from "../../shared/protocol/FrameCodec.js";
 import { parseSimEvent, type SimFrame } from "../../shared/protocol/frames.js";
+import { encodeHello } from "../../shared/protocol/hello.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import type { Traffic } from "../mqtt/Traffic.js";
 import type { RobotAdapter } from "./RobotAdapter.js";
@@ -29,9 +30,11 @@ export interface VirtualRobotAdapterOptions {
 }
 
 /**
- * The seed's robot adapter: translates `ddr/{robot}/move` into the 2018 virtual-robot TCP protocol and the
- * sim's events into `ddr/{robot}/event` and its room's sonar topics (`topics.roomSonar`). The move's seq
- * travels as the command's `id`, which the sim echoes in move-done and collision. Reconnects with backoff when the sim goes away:
+ * The seed's robot adapter: translates `ddr/{robot}/move` into the virtual-robot TCP protocol and the
+ * sim's events into `ddr/{robot}/event` and its room's sonar topics (`topics.roomSonar`). It speaks the
+ * modern dialect: it opens with a hello and reads nothing before the sim's hello answer (until then the sim
+ * talks to it as to a 2018 client). The move's seq travels as the command's `id`, which the sim echoes in
+ * move-done and collision. Reconnects with backoff when the sim goes away:
  * 250 ms, doubled after every failed try up to 5 s, back to 250 ms once the sim has said `webpage-ready`
  * (a TCP connect alone proves little: a sim that accepts and hangs up must not make the adapter spin).
  * The link's changes go out as `connection` events, so the cleaner stops a run at once (`robot-lost`).
@@ -39,6 +42,8 @@ export interface VirtualRobotAdapterOptions {
 export class VirtualRobotAdapter implements RobotAdapter {
   private socket: net.Socket | null = null;
   private decoder = new FrameDecoder();
+  /** the sim has answered this connection's hello: its frames are the modern ones */
+  private greeted = false;
   private reconnectTimer: Timer | null = null;
   /** failed tries since the link was last up: the next wait is reconnectMs × 2^failures, capped */
   private failures = 0;
@@ -83,6 +88,8 @@ export class VirtualRobotAdapter implements RobotAdapter {
       socket.once("connect", () => {
         this.socket = socket;
         this.decoder = new FrameDecoder();
+        this.greeted = false;
+        this.writeFrame(socket, encodeHello());
         logger.info({ host, port }, "connected to the sim");
         resolve();
       });
@@ -140,8 +147,13 @@ export class VirtualRobotAdapter implements RobotAdapter {
   }
 
   private write(socket: net.Socket, move: Move): void {
+    this.writeFrame(socket, encodeCommand(moveToCommand(move)));
+  }
+
+  /** Every frame written is counted: the sim counts every frame it reads (Traffic.inFlight). */
+  private writeFrame(socket: net.Socket, frame: string): void {
     if (this.opts.traffic) this.opts.traffic.adapterOut++;
-    socket.write(encodeCommand(moveToCommand(move)));
+    socket.write(frame);
   }
 
   private receive(chunk: string): void {
@@ -161,7 +173,18 @@ export class VirtualRobotAdapter implements RobotAdapter {
   }
 
   private handle(event: SimFrame): void {
+    if (!this.greeted) {
+      if (event.type === "hello") this.greeted = true;
+      else if (event.type === "error")
+        this.opts.logger.warn(
+          { reason: event.arg.reason },
+          "the sim refused the hello: it may be a 2018 one",
+        );
+      return; // what a 2018 client hears, in 2018 units and names
+    }
     switch (event.type) {
+      case "hello":
+        return;
       case "webpage-ready":
         if (!this.isConnected) {
           this.isConnected = true;

@@ -162,14 +162,17 @@ function convertSonars(
 ): SonarSpec[] {
   const out: SonarSpec[] = list.slice(0, 2).map((s, i) => {
     const name = i === 0 ? "sonar1" : "sonar2";
-    if (s.name !== name) warnings.push(`sonars[${i}] "${s.name}": is called ${name} here`);
+    // 2018 clients match the upstream names: they go on hearing them (SimTcpServer's 2018 dialect)
+    const legacy = s.name === name ? {} : { legacyName: s.name };
+    if (s.name !== name)
+      warnings.push(`sonars[${i}] "${s.name}": is called ${name} here (2018 clients still hear "${s.name}")`);
     const { x, y } = s.position;
     if (s.senseAxis.y) {
       const facing: Facing = y < 0.5 ? "s" : "n";
-      return { name, x: beamCentre(x * cols, cols), y: round6(y * rows), facing };
+      return { name, x: beamCentre(x * cols, cols), y: round6(y * rows), facing, ...legacy };
     }
     const facing: Facing = x > 0.5 ? "w" : "e";
-    return { name, x: round6(x * cols), y: beamCentre(y * rows, rows), facing };
+    return { name, x: round6(x * cols), y: beamCentre(y * rows, rows), facing, ...legacy };
   });
   list
     .slice(2)

@@ -67,7 +67,7 @@ describe("SimTcpServer", () => {
     expect(runner.world.pose()).toMatchObject({ x: 0.5, y: 1.5 });
   });
 
-  it("serves two clients from 127.0.0.1 at once and broadcasts every event to both", async () => {
+  it("serves two clients from 127.0.0.1 at once: every event to both, a refusal only to its sender", async () => {
     const a = await connect();
     const b = await connect();
     await a.send(encodeCommand({ type: "moveForward", arg: 1000, id: 1 }));
@@ -79,10 +79,11 @@ describe("SimTcpServer", () => {
     await a.waitFor("move-done", (f) => f.arg.id === 1);
     await b.waitFor("move-done", (f) => f.arg.id === 1);
     expect(a.frames.length).toBeGreaterThan(8);
-    expect(b.frames).toEqual(a.frames);
-    expect(a.of("error")).toEqual([
+    expect(b.frames.filter((f) => f.type !== "error")).toEqual(a.frames);
+    expect(b.of("error")).toEqual([
       { type: "error", arg: { reason: expect.stringMatching(/^turnLeft ignored/) as unknown, id: 2 } },
     ]);
+    expect(a.of("error")).toEqual([]);
     expect(a.of("move-done")).toEqual([{ type: "move-done", arg: { id: 1, move: "moveForward" } }]);
   });
 

@@ -1,6 +1,7 @@
 import net from "node:net";
 import { FrameDecoder } from "../../../shared/protocol/FrameCodec.js";
 import { parseSimEvent, type SimFrame } from "../../../shared/protocol/frames.js";
+import { encodeHello, type Dialect } from "../../../shared/protocol/hello.js";
 
 /** Resolve once `check` holds, polling on real time; fails after `ms` with `what` (I/O waits, not sleeps). */
 export async function eventually(check: () => boolean, what: string, ms = 3000): Promise<void> {
@@ -11,21 +12,34 @@ export async function eventually(check: () => boolean, what: string, ms = 3000):
   }
 }
 
-/** A raw TCP client of the sim that records every frame it receives, as a 2018 client would see them. */
+/**
+ * A raw TCP client of the sim that records every frame it receives. A modern one (the default) opens with a
+ * hello, as the robot adapter does, and records what follows the server's hello answer (what came before, in
+ * the 2018 dialect every client hears until it has spoken, goes to `beforeHello`); a 2018 one never says
+ * hello and records everything, as a 2018 client sees it.
+ */
 export class SimTestClient {
   readonly frames: SimFrame[] = [];
+  readonly beforeHello: SimFrame[] = [];
   readonly bad: string[] = [];
   closed = false;
   private readonly decoder = new FrameDecoder();
+  private greeted: boolean;
 
-  private constructor(readonly socket: net.Socket) {
+  private constructor(
+    readonly socket: net.Socket,
+    readonly dialect: Dialect,
+  ) {
+    this.greeted = dialect === "2018";
     socket.setEncoding("utf8");
     socket.setNoDelay(true);
     socket.on("data", (chunk: string) => {
       for (const r of this.decoder.push(chunk)) {
         const frame = r.ok ? parseSimEvent(r.value) : r;
-        if (frame.ok) this.frames.push(frame.value);
-        else this.bad.push(frame.error);
+        if (!frame.ok) this.bad.push(frame.error);
+        else if (this.greeted) this.frames.push(frame.value);
+        else if (frame.value.type === "hello") this.greeted = true;
+        else this.beforeHello.push(frame.value);
       }
     });
     socket.on("close", () => {
@@ -33,13 +47,14 @@ export class SimTestClient {
     });
   }
 
-  static connect(port: number): Promise<SimTestClient> {
+  static connect(port: number, dialect: Dialect = "modern"): Promise<SimTestClient> {
     return new Promise((resolve, reject) => {
       const socket = net.createConnection({ host: "127.0.0.1", port });
       socket.once("error", reject);
       socket.once("connect", () => {
         socket.off("error", reject);
-        resolve(new SimTestClient(socket));
+        if (dialect === "modern") socket.write(encodeHello());
+        resolve(new SimTestClient(socket, dialect));
       });
     });
   }

@@ -198,9 +198,11 @@ describe("convertLegacyScene: sonars", () => {
       }),
     );
     expect(scene.sonars.map((s) => s.name)).toEqual(["sonar1", "sonar2"]);
+    // the cleaner's side uses sonar1 and sonar2; 2018 clients still hear the upstream names
+    expect(scene.sonars.map((s) => s.legacyName)).toEqual(["sonar-1", "sonar-2"]);
     expect(warnings).toEqual([
-      'sonars[0] "sonar-1": is called sonar1 here',
-      'sonars[1] "sonar-2": is called sonar2 here',
+      'sonars[0] "sonar-1": is called sonar1 here (2018 clients still hear "sonar-1")',
+      'sonars[1] "sonar-2": is called sonar2 here (2018 clients still hear "sonar-2")',
       'sonars[2] "sonar-3": only two sonars are used: dropped',
     ]);
   });

@@ -110,12 +110,12 @@ describe("the shipped 2018 scenes (sim/scenes/legacy)", () => {
       room: { cols: 16, rows: 16 },
       start: { col: 8, row: 12 },
       end: { col: 15, row: 15 },
-      sonars: [{ name: "sonar1", facing: "w" }, { name: "sonar2" }],
+      sonars: [{ name: "sonar1", facing: "w", legacyName: "sonar-1" }, { name: "sonar2" }],
       staticObstacles: [{ name: "static-obstacle-1", x: 0, y: 7.92, w: 6.4, h: 0.16 }],
       movingObstacles: [{ name: "moving-obstacle-1", speed: 1.018592 }],
     });
     expect(warnings).toEqual([
-      'example-2018.js: sonars[0] "sonar-1": is called sonar1 here',
+      'example-2018.js: sonars[0] "sonar-1": is called sonar1 here (2018 clients still hear "sonar-1")',
       "example-2018.js: no sonar2: one is added on the right edge of the bottom row, looking left",
     ]);
     expectUsable(scene);
