@@ -2,7 +2,7 @@ import type { Socket } from "node:net";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { z } from "zod";
 import { MqttBroker } from "../../server/broker/MqttBroker.js";
-import { SERVICE_PUBLISH } from "../../server/broker/serviceAccounts.js";
+import { SERVICE_PUBLISH, SERVICE_SUBSCRIBE } from "../../server/broker/serviceAccounts.js";
 import { Presence } from "../../server/fleet/Presence.js";
 import { MqttBus } from "../../server/mqtt/MqttBus.js";
 import { Traffic } from "../../server/mqtt/Traffic.js";
@@ -10,24 +10,21 @@ import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
 import { PresenceSchema, type Presence as PresencePayload } from "../../shared/messages.js";
 import { RecordingLogger } from "../helpers/RecordingLogger.js";
-import { waitFor } from "../helpers/waitFor.js";
+import { eventually } from "../helpers/eventually.js";
 
 const cleanerAccount = {
   username: "cleaner",
   password: "a-long-cleaner-password",
   publish: SERVICE_PUBLISH.cleaner,
+  subscribe: SERVICE_SUBSCRIBE.cleaner,
 };
-const robotAccount = { username: "robot", password: "a-long-robot-password", publish: SERVICE_PUBLISH.robot };
+const robotAccount = {
+  username: "robot",
+  password: "a-long-robot-password",
+  publish: SERVICE_PUBLISH.robot,
+  subscribe: SERVICE_SUBSCRIBE.robot,
+};
 const observerAccount = { username: "observer", password: "a-long-observer-password" };
-
-/** Resolves once `check` holds, turning the event loop; real time passes (mqtt.js reconnects after 1 s). */
-async function eventually(check: () => boolean, what: string, timeoutMs = 15_000): Promise<void> {
-  const deadline = performance.now() + timeoutMs;
-  while (!check()) {
-    if (performance.now() > deadline) throw new Error(`timed out waiting for ${what}`);
-    await new Promise<void>((resolve) => setImmediate(resolve));
-  }
-}
 
 /**
  * Presence over a real broker: the retained online message, the last will when a connection dies, the
@@ -88,7 +85,7 @@ describe("presence and last will", () => {
     buses.push(observer);
     await observer.start();
     await observer.subscribe("ddr/+/presence/+", PresenceSchema, (p, topic) => heard.push({ topic, p }));
-    await waitFor(() => last("ddr/ddr2/presence/cleaner") !== undefined, "the retained presence");
+    await eventually(() => last("ddr/ddr2/presence/cleaner") !== undefined, "the retained presence");
     expect(last("ddr/ddr2/presence/cleaner")).toEqual({ component: "cleaner", online: true, at: 5000 });
   });
 

@@ -8,7 +8,8 @@ import { loadSceneFile } from "../../../sim/sceneLoader.js";
 import { SimRunner } from "../../../sim/SimRunner.js";
 import { SimTcpServer } from "../../../sim/SimTcpServer.js";
 import { World } from "../../../sim/World.js";
-import { eventually, SimTestClient } from "./SimTestClient.js";
+import { eventually } from "../../helpers/eventually.js";
+import { SimTestClient } from "./SimTestClient.js";
 
 /**
  * The two dialects of the sim's port (ARCHITECTURE.md §4), over real TCP on a random port, against the real
