@@ -3,7 +3,7 @@ import { ROBOT_SPEED } from "../shared/robot.js";
 import type { SimSnapshot } from "../shared/state.js";
 import { Colliders } from "./Colliders.js";
 import { RobotKinematics } from "./RobotKinematics.js";
-import type { SimEvent, SonarReadout, WorldCommand, WorldPose } from "./simTypes.js";
+import type { SimEvent, SonarReadout, WorldCommand, WorldPose, WorldRestState } from "./simTypes.js";
 import { SonarBank } from "./SonarBank.js";
 import { VisitedGrid } from "./VisitedGrid.js";
 
@@ -48,6 +48,39 @@ export class World {
 
   get scene(): Scene {
     return this.sceneNow;
+  }
+
+  /** tiles per second */
+  get robotSpeed(): number {
+    return this.speed;
+  }
+
+  /** The physics step, ms of sim time (a recording names it, so its replay steps alike). */
+  get step(): number {
+    return this.stepMs;
+  }
+
+  /** A world that goes on from `state` (World.restState() of a world of the same scene and options). */
+  static fromRestState(scene: Scene, state: WorldRestState, options: WorldOptions = {}): World {
+    const world = new World(scene, options);
+    world.robot.place(state.x, state.y, state.facing);
+    world.visited.markRows(state.visited);
+    world.sonars.restore(state.sonars, world.robot.x, world.robot.y);
+    world.now = state.t;
+    return world;
+  }
+
+  /** The whole state of a world at rest (null while the robot moves, or with events not yet collected). */
+  restState(): WorldRestState | null {
+    if (this.robot.isMoving() || this.pending.length > 0) return null;
+    return {
+      t: this.now,
+      x: this.robot.x,
+      y: this.robot.y,
+      facing: this.robot.facing,
+      visited: this.visited.rowsAsStrings(),
+      sonars: this.sonars.memory(),
+    };
   }
 
   /**
