@@ -22,13 +22,15 @@ const int = z.number({ error: "must be a number" }).int("must be a whole number"
 const facing = z.enum(["n", "e", "s", "w"], { error: "must be one of n, e, s, w" });
 const text = z.string().max(500, "must be at most 500 characters");
 const id = int.min(0, "must be >= 0").optional();
+const concurrent = z.boolean({ error: "must be true or false" }).optional();
 const rows = z.array(z.string().regex(/^[01]*$/, "must hold only 0 and 1"));
 
 export const WorldCommandSchema = z.discriminatedUnion(
   "kind",
   [
-    z.object({ kind: z.enum(["forward", "backward"]), ms: finite, id }).strict(),
-    z.object({ kind: z.enum(["turnLeft", "turnRight"]), ms, id }).strict(),
+    // `concurrent`: a 2018 client's command (sim/README.md, "Two dialects on one port")
+    z.object({ kind: z.enum(["forward", "backward"]), ms: finite, id, concurrent }).strict(),
+    z.object({ kind: z.enum(["turnLeft", "turnRight"]), ms, id, concurrent }).strict(),
     z.object({ kind: z.literal("halt"), id }).strict(),
   ],
   { error: "must be a command of kind forward, backward, turnLeft, turnRight or halt" },
