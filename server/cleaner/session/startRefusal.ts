@@ -1,5 +1,5 @@
 import { insideWindow } from "./insideWindow.js";
-import type { Session } from "./Session.js";
+import { isRunning, type Session } from "./Session.js";
 import { staleReading } from "./staleReading.js";
 
 /** 3.5 → "3.5", 1 → "1" */
@@ -13,8 +13,8 @@ function tiles(n: number): string {
  * link), so one look says everything to fix.
  */
 export function startRefusal(session: Session, now: number): string[] {
-  const { phase, readings, settings, robotConnected } = session;
-  if (phase === "cleaning" || phase === "returning") return ["already cleaning"];
+  const { readings, settings, robotConnected } = session;
+  if (isRunning(session)) return ["already cleaning"];
   const reasons: string[] = [];
   const sonar1 = readings.sonar1?.value ?? null;
   if (sonar1 === null) reasons.push("the robot is not at the start point: sonar1 does not see it");
