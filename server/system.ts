@@ -32,6 +32,7 @@ import { createLogger } from "./logger.js";
 import { MqttBus } from "./mqtt/MqttBus.js";
 import { loadTlsFiles } from "./mqtt/tlsFiles.js";
 import { Traffic } from "./mqtt/Traffic.js";
+import { RoomLibrary } from "./rooms/RoomLibrary.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 
@@ -135,7 +136,15 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
     const accountOf = (role: ServiceRole | null): Credential =>
       single ?? (role ? secrets.services[role] : toolsAccount);
 
-    const plans = await planFleet(config, log);
+    // The rooms: the built-in ones and the admins'; a robot's chosen room outlives a restart (SCENE, SCENES
+    // only choose the first boot's).
+    const rooms = new RoomLibrary(
+      path.join(ROOT, "sim", "scenes"),
+      path.resolve(config.dataDir),
+      log.child({ component: "rooms" }),
+    );
+    await rooms.load();
+    const plans = await planFleet(config, log, rooms);
 
     const nonce = randomBytes(3).toString("hex");
     let broker: MqttBroker | null = null;
@@ -245,6 +254,8 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         port: config.port,
         robotId: config.robotId,
         robotKind: config.robot,
+        rooms,
+        mapsDir: path.resolve(config.mapsDir),
         adminPassword: config.adminPassword,
         announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
         idleMinutes: config.sessionIdleMinutes,
@@ -291,11 +302,16 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
   }
 }
 
-/** Each robot of ROBOTS with its scene (SCENES, loaded once per file). */
-async function planFleet(config: Config, log: Logger): Promise<RobotPlan[]> {
+/** Each robot of ROBOTS with its room: the one an admin chose, else its scene (SCENES, loaded once per file). */
+async function planFleet(config: Config, log: Logger, rooms: RoomLibrary): Promise<RobotPlan[]> {
   const scenes = new Map<string, Scene>();
   const plans: RobotPlan[] = [];
   for (const [i, robot] of config.robots.entries()) {
+    const chosen = rooms.roomOf(robot);
+    if (chosen) {
+      plans.push({ robot, scene: chosen });
+      continue;
+    }
     const file = path.resolve(ROOT, config.scenes[i] ?? config.scene);
     let scene = scenes.get(file);
     if (!scene) {

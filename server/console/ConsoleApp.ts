@@ -26,6 +26,7 @@ import { buildOpenApi } from "./openapi.js";
 import type { RobotDirectory } from "./RobotDirectory.js";
 import { robotRoutes } from "./robotRoutes.js";
 import { roomRoutes } from "./roomRoutes.js";
+import type { RoomLibrary } from "../rooms/RoomLibrary.js";
 import type { RunHistory } from "./RunHistory.js";
 import { docsPagePolicy, securityHeaders } from "./securityHeaders.js";
 import type { SettingsStore } from "./SettingsStore.js";
@@ -62,6 +63,10 @@ export interface ConsoleAppDeps {
   replyTimeoutMs?: number;
   /** the kind of robot the cleaners drive (config ROBOT): a physical one cannot be carried back; default virtual */
   robotKind?: "virtual" | "physical";
+  /** the room library */
+  rooms: RoomLibrary;
+  /** MAPS_DIR, for DELETE /api/maps/{room}; default ./maps */
+  mapsDir?: string;
   /** the host names requests may name (DNS rebinding); default the loopback names */
   allowedHosts?: HostAllowList;
   /** login limits (defaults: 5 failures per username, 20 per address, in 15 minutes) */
@@ -114,7 +119,10 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   const hosts = deps.allowedHosts ?? new HostAllowList(["localhost", "127.0.0.1", "::1"]);
   app.use(hosts.middleware());
   app.use(securityHeaders());
-  app.use(express.json({ limit: "16kb" }));
+  // A room (a scene, a 2018 sceneConfig.js) can be larger than any other body; everything else stays small.
+  const roomBody = express.json({ limit: "1mb" });
+  const smallBody = express.json({ limit: "16kb" });
+  app.use((req, res, next) => (req.path.startsWith("/api/rooms") ? roomBody : smallBody)(req, res, next));
 
   const apiRouter = Router();
   // Answers about users, sessions and robots are never for a cache (a shared proxy's or the browser's).
@@ -160,6 +168,8 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
     directory: deps.directory,
     replyTimeoutMs,
     robotKind: deps.robotKind ?? "virtual",
+    library: deps.rooms,
+    mapsDir: deps.mapsDir ?? "maps",
   });
   historyRoutes(api, { history: deps.history });
   settingsRoutes(api, { settings: deps.settings, robotId: deps.robotId });

@@ -49,6 +49,8 @@ export interface ConsoleRoleOptions {
   health: (directory: RobotDirectory) => Record<string, unknown>;
   replyTimeoutMs?: number;
   robotKind?: ConsoleAppDeps["robotKind"];
+  rooms: ConsoleAppDeps["rooms"];
+  mapsDir?: string;
   /** scrypt cost of new password hashes; default the strong one (tests pass a cheap one) */
   passwordCost?: ScryptCost;
   loginLimits?: ConsoleAppDeps["loginLimits"];
@@ -122,6 +124,8 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       onLogout: closeSockets,
       ...(opts.replyTimeoutMs !== undefined ? { replyTimeoutMs: opts.replyTimeoutMs } : {}),
       ...(opts.robotKind ? { robotKind: opts.robotKind } : {}),
+      rooms: opts.rooms,
+      ...(opts.mapsDir ? { mapsDir: opts.mapsDir } : {}),
       ...(opts.loginLimits ? { loginLimits: opts.loginLimits } : {}),
       allowedHosts: opts.allowedHosts
         ? new HostAllowList(opts.allowedHosts)

@@ -1,12 +1,15 @@
 import { randomUUID } from "node:crypto";
+import { rm } from "node:fs/promises";
+import path from "node:path";
 import { z } from "zod";
 import type { PublicUser } from "../../shared/api.js";
 import type { RoomCmd } from "../../shared/messages.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
+import { RoomError, type RoomLibrary } from "../rooms/RoomLibrary.js";
 import type { ApiRegistry } from "./ApiRegistry.js";
-import { HttpError } from "./errors.js";
+import { HttpError, parseBody } from "./errors.js";
 import type { RobotDirectory } from "./RobotDirectory.js";
 import { robotId } from "./robotRoutes.js";
 
@@ -16,6 +19,48 @@ export interface RoomRoutesDeps {
   replyTimeoutMs: number;
   /** a physical robot has no simulated room: nobody can carry it back from the console */
   robotKind: "virtual" | "physical";
+  library: RoomLibrary;
+  /** MAPS_DIR: the saved maps, `{room}.json` */
+  mapsDir: string;
+}
+
+const ROOM_ID_RE = /^[a-z0-9-]{1,40}$/;
+const roomParam = { id: { description: "the room's id (its scene name)", pattern: ROOM_ID_RE.source } };
+const RoomEntrySchema = z.object({
+  id: z.string(),
+  name: z.string(),
+  cols: z.number().int(),
+  rows: z.number().int(),
+  builtIn: z.boolean(),
+});
+const SceneBodySchema = z.object({ name: z.string() }).loose();
+const LegacyBodySchema = z
+  .object({
+    legacy: z.string({ error: "must be the text of a 2018 sceneConfig.js" }).max(512 * 1024),
+    name: z.string().regex(ROOM_ID_RE, "must be 1-40 lowercase letters, digits or '-'"),
+    startDistance: z
+      .number({ error: "must be a number" })
+      .gt(0, "must be > 0")
+      .max(10, "must be <= 10")
+      .default(1),
+  })
+  .strict();
+const SwitchBodySchema = z.object({ room: z.string().regex(ROOM_ID_RE, "must be a room id") }).strict();
+
+function roomId(raw: unknown): string {
+  const id = typeof raw === "string" ? raw : "";
+  if (!ROOM_ID_RE.test(id)) throw new HttpError(400, `room id must match ${ROOM_ID_RE.source}`);
+  return id;
+}
+
+/** Library errors as HTTP answers (400 names the field, 404, 409). */
+async function answering<T>(work: () => Promise<T>): Promise<T> {
+  try {
+    return await work();
+  } catch (err) {
+    if (err instanceof RoomError) throw new HttpError(err.status, err.message);
+    throw err;
+  }
 }
 
 const ErrorSchema = z.object({ error: z.string() });
@@ -29,12 +74,12 @@ const idParam = { id: { description: "the robot's id (default ddr)", pattern: RO
 export async function placeRobot(
   deps: RoomRoutesDeps,
   id: string,
-  cmd: Omit<RoomCmd, "id">,
+  cmd: { action: "carryBack"; user: string } | { action: "load"; user: string; scene: unknown },
 ): Promise<RobotState> {
   if (deps.robotKind === "physical")
     throw new HttpError(409, "a physical robot has no simulated room: carry it to the start point yourself");
   if (!deps.directory.get(id)) throw new HttpError(404, `no robot ${id} has reported yet`);
-  const message = { ...cmd, id: randomUUID() } as RoomCmd;
+  const message: RoomCmd = { ...cmd, id: randomUUID() };
   const reply = deps.directory.awaitReply(message.id, deps.replyTimeoutMs);
   await deps.bus.publish(topics.roomCmd(id), message);
   const answer = await reply;
@@ -75,6 +120,158 @@ export function roomRoutes(api: ApiRegistry, deps: RoomRoutesDeps): void {
       const id = robotId(req.params.id);
       const user = req.user as PublicUser;
       res.json(await placeRobot(deps, id, { action: "carryBack", user: user.name }));
+    },
+  );
+  libraryRoutes(api, deps, deps.library);
+}
+
+/**
+ * The room library (GET/POST/PUT/DELETE /api/rooms), a robot's room (PUT /api/robots/{id}/room) and the
+ * saved maps (DELETE /api/maps/{room}). Reading is for every user; every write is the admins'.
+ */
+function libraryRoutes(api: ApiRegistry, deps: RoomRoutesDeps, library: RoomLibrary): void {
+  const inUse = (id: string) => deps.directory.list().some((s) => s.room === id);
+  api.route(
+    {
+      method: "get",
+      path: "/rooms",
+      tag: "rooms",
+      summary: "Every room: the built-in ones and those admins saved",
+      access: "user",
+      responses: { 200: { description: "the rooms", schema: z.array(RoomEntrySchema) } },
+    },
+    (_req, res) => {
+      res.json(library.list());
+    },
+  );
+  api.route(
+    {
+      method: "get",
+      path: "/rooms/:id",
+      tag: "rooms",
+      summary: "One room as a scene (ARCHITECTURE §5): its export",
+      access: "user",
+      params: roomParam,
+      responses: {
+        200: { description: "the scene", schema: SceneBodySchema },
+        404: { description: "no such room", schema: ErrorSchema },
+      },
+    },
+    (req, res) => {
+      const id = roomId(req.params.id);
+      const scene = library.get(id);
+      if (!scene) throw new HttpError(404, `no room ${id}`);
+      res.json(scene);
+    },
+  );
+  api.route(
+    {
+      method: "post",
+      path: "/rooms",
+      tag: "rooms",
+      summary: "A new room: a scene, or a 2018 sceneConfig.js to convert ({legacy, name, startDistance})",
+      access: "admin",
+      body: z.union([LegacyBodySchema, SceneBodySchema]),
+      responses: {
+        201: { description: "saved", schema: z.object({ id: z.string() }) },
+        400: { description: "not a room: the field and why", schema: ErrorSchema },
+        409: { description: "a room of that name exists", schema: ErrorSchema },
+      },
+    },
+    async (req, res) => {
+      const body = req.body as unknown;
+      const isLegacy = typeof body === "object" && body !== null && "legacy" in body;
+      const scene = await answering(() => {
+        if (!isLegacy) return library.create(body);
+        const legacy = parseBody(LegacyBodySchema, body);
+        return library.importLegacy(legacy.legacy, legacy.name, legacy.startDistance);
+      });
+      res.status(201).json({ id: scene.name });
+    },
+  );
+  api.route(
+    {
+      method: "put",
+      path: "/rooms/:id",
+      tag: "rooms",
+      summary: "Save over a room (not a built-in one); a new name renames it",
+      access: "admin",
+      params: roomParam,
+      body: SceneBodySchema,
+      responses: {
+        200: { description: "saved", schema: z.object({ id: z.string() }) },
+        400: { description: "not a room: the field and why", schema: ErrorSchema },
+        404: { description: "no such room", schema: ErrorSchema },
+        409: { description: "a built-in room, or a rename of a room in use", schema: ErrorSchema },
+      },
+    },
+    async (req, res) => {
+      const id = roomId(req.params.id);
+      const scene = await answering(() => library.update(id, req.body, inUse));
+      res.json({ id: scene.name });
+    },
+  );
+  api.route(
+    {
+      method: "delete",
+      path: "/rooms/:id",
+      tag: "rooms",
+      summary: "Delete a room (not a built-in one, not one a robot runs)",
+      access: "admin",
+      params: roomParam,
+      responses: {
+        204: { description: "deleted" },
+        404: { description: "no such room", schema: ErrorSchema },
+        409: { description: "a built-in room, or in use", schema: ErrorSchema },
+      },
+    },
+    async (req, res) => {
+      const id = roomId(req.params.id);
+      await answering(() => library.delete(id, inUse));
+      res.status(204).end();
+    },
+  );
+  api.route(
+    {
+      method: "put",
+      path: "/robots/:id/room",
+      tag: "rooms",
+      summary:
+        "Switch the robot to another room, at once (sim, the cleaner's room, start and end): not while it cleans",
+      access: "admin",
+      params: idParam,
+      body: SwitchBodySchema,
+      responses: {
+        200: { description: "the robot's new state, in the new room", schema: RobotStateSchema },
+        404: { description: "no such room or robot", schema: ErrorSchema },
+        409: { description: "the robot is cleaning, or it is a physical robot", schema: ErrorSchema },
+      },
+    },
+    async (req, res) => {
+      const id = robotId(req.params.id);
+      const { room } = parseBody(SwitchBodySchema, req.body);
+      const scene = library.get(room);
+      if (!scene) throw new HttpError(404, `no room ${room}`);
+      const user = req.user as PublicUser;
+      const state = await placeRobot(deps, id, { action: "load", user: user.name, scene });
+      await library.setRoomOf(id, room);
+      res.json(state);
+    },
+  );
+  api.route(
+    {
+      method: "delete",
+      path: "/maps/:id",
+      tag: "rooms",
+      summary: "Forget a room's saved map: its next run starts from an empty map",
+      access: "admin",
+      params: roomParam,
+      responses: { 204: { description: "forgotten (or there was none)" } },
+    },
+    async (req, res) => {
+      const id = roomId(req.params.id);
+      await rm(path.join(deps.mapsDir, `${id}.json`), { force: true });
+      res.status(204).end();
     },
   );
 }

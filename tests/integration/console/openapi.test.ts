@@ -13,6 +13,7 @@ import { SqliteSessionStore } from "../../../server/console/SqliteSessionStore.j
 import { UserStore } from "../../../server/console/UserStore.js";
 import { startConsoleSystem, type ConsoleSystem } from "./harness.js";
 import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
+import { RoomLibrary } from "../../../server/rooms/RoomLibrary.js";
 
 interface RouteLayer {
   route?: { path: string; methods: Record<string, boolean> };
@@ -77,6 +78,8 @@ function buildApp(): ConsoleApp {
     version: "0.0.0-test",
     health: () => ({}),
     onLogout: () => undefined,
+    // not loaded: the routes are what the document is about
+    rooms: new RoomLibrary("/nonexistent", "/nonexistent", silentLogger),
   });
 }
 
