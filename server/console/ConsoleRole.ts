@@ -54,6 +54,7 @@ export interface ConsoleRoleOptions {
   /** scrypt cost of new password hashes; default the strong one (tests pass a cheap one) */
   passwordCost?: ScryptCost;
   loginLimits?: ConsoleAppDeps["loginLimits"];
+  wrapLoginCheck?: ConsoleAppDeps["wrapLoginCheck"];
   /** ALLOWED_HOSTS; unset: the local names and the addresses the console listens on */
   allowedHosts?: string[];
 }
@@ -127,6 +128,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       rooms: opts.rooms,
       ...(opts.mapsDir ? { mapsDir: opts.mapsDir } : {}),
       ...(opts.loginLimits ? { loginLimits: opts.loginLimits } : {}),
+      ...(opts.wrapLoginCheck ? { wrapLoginCheck: opts.wrapLoginCheck } : {}),
       allowedHosts: opts.allowedHosts
         ? new HostAllowList(opts.allowedHosts)
         : HostAllowList.forBind(opts.host, { hostname: os.hostname(), interfaces: os.networkInterfaces() }),
