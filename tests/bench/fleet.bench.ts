@@ -20,6 +20,7 @@ import { mkdtemp, mkdir, rm, writeFile } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import { parseArgs } from "node:util";
 import { monitorEventLoopDelay, performance } from "node:perf_hooks";
 import prettier from "prettier";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
@@ -47,13 +48,18 @@ function fleetIds(count: number): string[] {
   return Array.from({ length: count }, (_, i) => (i === 0 ? "ddr" : `ddr-${String(i + 1).padStart(2, "0")}`));
 }
 
-function parseArgs(argv: readonly string[]): { robots: number; seconds: number; scene: string } {
-  const robots = Number(argv[0] ?? 50);
-  const seconds = Number(argv[1] ?? 90);
-  const scene = argv[2] ?? "tests/bench/scenes/furnished-20x20.json";
+/** `[robots] [seconds] [scene]`, read by node:util's parseArgs (strict: an unknown option is an error). */
+function benchArgs(argv: string[]): { robots: number; seconds: number; scene: string } {
+  const { positionals } = parseArgs({ args: argv, allowPositionals: true, strict: true, options: {} });
+  if (positionals.length > 3)
+    throw new Error(`at most 3 arguments (robots seconds scene), got ${positionals.length}`);
+  const [robotsArg = "50", secondsArg = "90", scene = "tests/bench/scenes/furnished-20x20.json"] =
+    positionals;
+  const robots = Number(robotsArg);
+  const seconds = Number(secondsArg);
   if (!Number.isInteger(robots) || robots < 1 || robots > 200)
-    throw new Error(`robots must be a whole number 1-200, got ${argv[0]}`);
-  if (!(seconds >= 5 && seconds <= 3600)) throw new Error(`seconds must be 5-3600, got ${argv[1]}`);
+    throw new Error(`robots must be a whole number 1-200, got ${robotsArg}`);
+  if (!(seconds >= 5 && seconds <= 3600)) throw new Error(`seconds must be 5-3600, got ${secondsArg}`);
   return { robots, seconds, scene };
 }
 
@@ -235,7 +241,15 @@ async function bench(robotCount: number, seconds: number, scene: string): Promis
   }
 }
 
-const args = parseArgs(process.argv.slice(2));
+let args: ReturnType<typeof benchArgs>;
+try {
+  args = benchArgs(process.argv.slice(2));
+} catch (err) {
+  process.stderr.write(
+    `bench:fleet: ${(err as Error).message}\nusage: npm run bench:fleet -- [robots] [seconds] [scene]\n`,
+  );
+  process.exit(2);
+}
 bench(args.robots, args.seconds, args.scene).catch((err: unknown) => {
   process.stderr.write(`fleet.bench failed: ${(err as Error).stack ?? String(err)}\n`);
   process.exitCode = 1;
