@@ -28,6 +28,8 @@ export class ConsoleComponent extends ConnectedComponent {
       port: config.port,
       robotId: config.robotId,
       robotKind: config.robot,
+      rooms: this.ctx.rooms,
+      mapsDir: path.resolve(config.mapsDir),
       adminPassword: config.adminPassword,
       announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
       idleMinutes: config.sessionIdleMinutes,

@@ -5,6 +5,7 @@ import { RealClock, type Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import type { Scene } from "../../shared/scene.js";
 import { loadSceneFileWithWarnings } from "../../sim/sceneLoader.js";
+import { RoomLibrary } from "../rooms/RoomLibrary.js";
 import type { SimRunner } from "../../sim/SimRunner.js";
 import type { Credential, MqttBroker } from "../broker/MqttBroker.js";
 import {
@@ -84,6 +85,8 @@ export interface SystemContext {
   /** messages on their way between this process's components (tests move virtual time only at 0) */
   readonly traffic: Traffic;
   readonly fleet: readonly FleetRobot[];
+  /** the rooms: the built-in ones and the admins' (DATA_DIR/rooms), and which room each robot runs */
+  readonly rooms: RoomLibrary;
   readonly ports: SystemPorts;
   /** every robot's sim that runs here, by robot id (the sim components keep it current) */
   readonly sims: Map<string, SimRunner>;
@@ -123,6 +126,13 @@ export async function createSystemContext(config: Config, options: SystemOptions
     single ?? (role ? secrets.services[role] : toolsAccount);
   const nonce = randomBytes(3).toString("hex");
   const traffic = new Traffic();
+  // A robot's chosen room outlives a restart; SCENE, SCENES only choose the first boot's rooms.
+  const rooms = new RoomLibrary(
+    path.join(ROOT, "sim", "scenes"),
+    path.resolve(config.dataDir),
+    log.child({ component: "rooms" }),
+  );
+  await rooms.load();
   const ports: SystemPorts = { http: 0, mqtt: 0, sim: config.simPort, sims: {}, hueMock: null };
   const ctx: SystemContext = {
     config,
@@ -131,7 +141,8 @@ export async function createSystemContext(config: Config, options: SystemOptions
     log,
     options,
     traffic,
-    fleet: await loadFleet(config, log),
+    fleet: await loadFleet(config, log, rooms),
+    rooms,
     ports,
     sims: new Map(),
     broker: null,
@@ -173,11 +184,16 @@ export async function createSystemContext(config: Config, options: SystemOptions
   return ctx;
 }
 
-/** Each robot of ROBOTS with its scene (SCENES, loaded once per file). */
-async function loadFleet(config: Config, log: Logger): Promise<FleetRobot[]> {
+/** Each robot of ROBOTS with its room: the one an admin chose, else its scene (SCENES, loaded once per file). */
+async function loadFleet(config: Config, log: Logger, rooms: RoomLibrary): Promise<FleetRobot[]> {
   const scenes = new Map<string, Scene>();
   const fleet: FleetRobot[] = [];
   for (const [index, robot] of config.robots.entries()) {
+    const chosen = rooms.roomOf(robot);
+    if (chosen) {
+      fleet.push({ robot, index, scene: chosen });
+      continue;
+    }
     const file = path.resolve(ROOT, config.scenes[index] ?? config.scene);
     let scene = scenes.get(file);
     if (!scene) {

@@ -1,6 +1,7 @@
 import { mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
+import { RoomLibrary } from "../../server/rooms/RoomLibrary.js";
 import { fileURLToPath } from "node:url";
 import { afterEach, describe, expect, it } from "vitest";
 import { z } from "zod";
@@ -141,6 +142,7 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
       log: silentLogger,
       options: { simTickMs: 250 },
       traffic,
+      rooms: new RoomLibrary(path.join(root, "none"), path.join(root, "data"), silentLogger),
       fleet: await Promise.all(
         ROBOTS.map(async (robot, index) => ({
           robot,
