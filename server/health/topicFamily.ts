@@ -14,6 +14,10 @@ const FIXED: ReadonlyArray<readonly [RegExp, string]> = [
   [/^ddr\/devices\/hueMock\/lights$/, "hueMockLights"],
   [/^ddr\/devices\/hueMock\/linkbutton$/, "hueLinkButton"],
   [/^ddr\/[^/]+\/cmd\/reply$/, "cmdReply"],
+  // carry-back and room switch (shared/topics.ts roomCmd, simCtrl, simCtrlReply)
+  [/^ddr\/[^/]+\/room\/cmd$/, "roomCmd"],
+  [/^ddr\/[^/]+\/sim\/ctrl$/, "simCtrl"],
+  [/^ddr\/[^/]+\/sim\/ctrl\/reply$/, "simCtrlReply"],
   [/^ddr\/presence\/[^/]+$/, "presence"],
   [/^ddr\/[^/]+\/presence\/[^/]+$/, "presence"],
 ];

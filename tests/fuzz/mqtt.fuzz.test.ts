@@ -37,6 +37,15 @@ const ROBOT = "ddr";
 const VALID: Array<{ topic: string; payload: () => unknown }> = [
   { topic: topics.cmd(ROBOT), payload: () => ({ cmd: "stop", id: "fuzz-1", user: "alice" }) },
   { topic: topics.cmdReply(ROBOT), payload: () => ({ id: "fuzz-1", ok: false, reason: "no" }) },
+  {
+    topic: topics.roomCmd(ROBOT),
+    payload: () => ({ action: "carryBack", id: "fuzz-2", user: "alice" }),
+  },
+  {
+    topic: topics.simCtrl(ROBOT),
+    payload: () => ({ action: "carryBack", id: "fuzz-3", user: "alice" }),
+  },
+  { topic: topics.simCtrlReply(ROBOT), payload: () => ({ id: "fuzz-3", ok: false, reason: "no" }) },
   { topic: topics.move(ROBOT), payload: () => ({ move: "h", ms: 0, seq: 1 }) },
   {
     topic: topics.event(ROBOT),
