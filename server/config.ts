@@ -127,6 +127,14 @@ export const ConfigSchema = z.object({
   blinkMs: z.coerce.number({ error: "must be a number" }).int().min(100, "must be >= 100").default(500),
   strategy: z.enum(["default", "seed"], { error: "must be default or seed" }).default("default"),
   useMap: bool.default(true),
+  /** run recordings (DATA_DIR/recordings, docs/replay.md): keep the newest this many… */
+  recordingsKeep: z.coerce
+    .number({ error: "must be a number" })
+    .int("must be a whole number")
+    .min(0, "must be >= 0 (0: record nothing)")
+    .default(200),
+  /** …and at most this many MB of them */
+  recordingsMaxMb: z.coerce.number({ error: "must be a number" }).gt(0, "must be > 0").default(200),
   /** the console's idle timeout: a session ends this many minutes after its last request */
   sessionIdleMinutes: z.coerce
     .number({ error: "must be a number" })
@@ -254,6 +262,8 @@ export const ENV_VARS: Record<string, keyof Config> = {
   BLINK_MS: "blinkMs",
   STRATEGY: "strategy",
   USE_MAP: "useMap",
+  RECORDINGS_KEEP: "recordingsKeep",
+  RECORDINGS_MAX_MB: "recordingsMaxMb",
   SESSION_IDLE_MINUTES: "sessionIdleMinutes",
   TRUST_PROXY: "trustProxy",
   ALLOWED_HOSTS: "allowedHosts",

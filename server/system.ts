@@ -32,6 +32,8 @@ import { createLogger } from "./logger.js";
 import { MqttBus } from "./mqtt/MqttBus.js";
 import { loadTlsFiles } from "./mqtt/tlsFiles.js";
 import { Traffic } from "./mqtt/Traffic.js";
+import { RecordingStore, recordingStoreOf } from "./replay/RecordingStore.js";
+import { RunRecorder } from "./replay/RunRecorder.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 
@@ -200,6 +202,25 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         sims.set(plan.robot, sim.runner);
         ports.sims[plan.robot] = sim.port;
       }
+    // every run of a simulated robot is recorded (docs/replay.md), in the sim's process: the tape is on its runner
+    if (has("sim") && config.recordingsKeep > 0) {
+      const store = recordingStoreOf(config, log);
+      for (const [robot, runner] of sims) {
+        const recorder = new RunRecorder({
+          robot,
+          runner,
+          bus: await connect(`sim-recorder-${robot}`, "sim"),
+          mapsDir: config.mapsDir,
+          defaults: { strategy: config.strategy, useMap: config.useMap },
+          wallNow: () => wallClock.now(),
+          sink: (file, run) => store.save(RecordingStore.nameOf(run.robot, run.runStarted), file),
+          logger: log.child({ component: "recorder", robot }),
+        });
+        await recorder.start();
+        running.push({ name: `recorder-${robot}`, stop: () => recorder.stop() });
+      }
+    }
+
     const firstRobot = plans[0]?.robot ?? config.robotId;
     if (ports.sims[firstRobot] !== undefined) ports.sim = ports.sims[firstRobot];
 
@@ -241,6 +262,8 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
       const consoleBus = await connect("console", "console", presence);
       const role = await startConsoleRole({
         dataDir: config.dataDir,
+        ...(config.recordingsKeep > 0 ? { recordings: recordingStoreOf(config, log) } : {}),
+        scenesDir: path.join(ROOT, "sim", "scenes"),
         host: config.host,
         port: config.port,
         robotId: config.robotId,

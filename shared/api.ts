@@ -100,6 +100,8 @@ export const UserUpdateBodySchema = z
 export type UserUpdateBody = z.infer<typeof UserUpdateBodySchema>;
 
 export const RUN_OUTCOMES = ["running", "done", "stopped", "interrupted"] as const;
+export const RUN_SOURCES = ["robot", "import", "compare"] as const;
+export type RunSource = (typeof RUN_SOURCES)[number];
 export type RunOutcome = (typeof RUN_OUTCOMES)[number];
 
 /**
@@ -123,6 +125,10 @@ export const RunRecordSchema = z
     durationMs: z.number().nullable(),
     moves: z.number().int(),
     bumps: z.number().int(),
+    /** robot: a run of the robot; import: a run file an admin uploaded; compare: a simulated strategy comparison */
+    source: z.enum(RUN_SOURCES),
+    /** a recording of the run is kept (GET /api/history/{runId}/recording; docs/replay.md) */
+    recorded: z.boolean(),
   })
   .strict();
 export type RunRecord = z.infer<typeof RunRecordSchema>;

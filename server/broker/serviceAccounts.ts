@@ -84,8 +84,15 @@ export const SERVICE_SUBSCRIBE: Record<ServiceRole, readonly string[]> = {
   ],
   // the robot adapter and its resync (sonars, the cleaner's presence), or a physical robot and its LED
   robot: ["ddr/+/move", ...SONARS, "ddr/+/presence/cleaner", ...ctrlOf("robotLed")],
-  // the sim only publishes
-  sim: [],
+  // the sim publishes; its run recorder (server/replay/RunRecorder.ts) reads what the cleaner was told and did
+  sim: [
+    "ddr/+/cmd",
+    "ddr/+/cmd/reply",
+    "ddr/+/state",
+    "ddr/+/settings",
+    "ddr/sensors/thermometer",
+    "ddr/sensors/clock",
+  ],
   // the virtual thermometer and clock (their set commands), the mock bridge's link button, the Hue adapters
   devices: [
     "ddr/devices/thermometer/set",

@@ -20,6 +20,7 @@ import { csrfProtection, sameOrigin } from "./csrf.js";
 import { deviceRoutes } from "./deviceRoutes.js";
 import { errorHandler, HttpError, notFound } from "./errors.js";
 import { historyRoutes } from "./historyRoutes.js";
+import { RECORDINGS_PATH, recordingRoutes, type RecordingRoutesDeps } from "./recordingRoutes.js";
 import { HostAllowList } from "./HostAllowList.js";
 import { loginRateLimit } from "./loginRateLimit.js";
 import { buildOpenApi } from "./openapi.js";
@@ -38,6 +39,8 @@ export interface ConsoleAppDeps {
   sessions: SqliteSessionStore;
   directory: RobotDirectory;
   history: RunHistory;
+  /** recordings: a run's file, import, verify, compare strategies (docs/replay.md) */
+  recordings?: RecordingRoutesDeps;
   settings: SettingsStore;
   bus: Pick<MqttBus, "publish">;
   logger: Logger;
@@ -111,7 +114,11 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   const hosts = deps.allowedHosts ?? new HostAllowList(["localhost", "127.0.0.1", "::1"]);
   app.use(hosts.middleware());
   app.use(securityHeaders());
-  app.use(express.json({ limit: "16kb" }));
+  // Run files (POST /api/recordings) are bigger: that route parses its own body, after the admin check.
+  const json = express.json({ limit: "16kb" });
+  app.use((req, res, next) =>
+    req.method === "POST" && req.path === RECORDINGS_PATH ? next() : json(req, res, next),
+  );
 
   const apiRouter = Router();
   // Answers about users, sessions and robots are never for a cache (a shared proxy's or the browser's).
@@ -153,6 +160,7 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   const replyTimeoutMs = deps.replyTimeoutMs ?? 5000;
   robotRoutes(api, { bus: deps.bus, directory: deps.directory, replyTimeoutMs });
   historyRoutes(api, { history: deps.history });
+  recordingRoutes(api, deps.recordings ?? null);
   settingsRoutes(api, { settings: deps.settings, robotId: deps.robotId });
   userRoutes(api, {
     users: deps.users,

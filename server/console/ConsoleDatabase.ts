@@ -44,6 +44,10 @@ const MIGRATIONS: readonly string[] = [
      updated_at INTEGER NOT NULL,
      updated_by TEXT
    );`,
+  // a run's recording (DATA_DIR/recordings/{recording}, docs/replay.md) and where the run came from: the
+  // robot, an imported run file, or a simulated comparison of strategies
+  `ALTER TABLE runs ADD COLUMN recording TEXT;
+   ALTER TABLE runs ADD COLUMN source TEXT NOT NULL DEFAULT 'robot';`,
 ];
 
 /** Open (creating when missing) the console database; `":memory:"` for tests. */

@@ -15,6 +15,8 @@ import { createConsoleApp, type ConsoleApp, type ConsoleAppDeps } from "./Consol
 import { HostAllowList } from "./HostAllowList.js";
 import { RobotDirectory } from "./RobotDirectory.js";
 import { RunHistory } from "./RunHistory.js";
+import { RecordingStore } from "../replay/RecordingStore.js";
+import { StrategyComparer } from "../replay/StrategyComparer.js";
 import { SettingsStore } from "./SettingsStore.js";
 import { SqliteSessionStore } from "./SqliteSessionStore.js";
 import type { ScryptCost } from "./passwords.js";
@@ -24,6 +26,10 @@ const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", ".
 
 export interface ConsoleRoleOptions {
   dataDir: string;
+  /** the run recordings (DATA_DIR/recordings): the recording routes and the history's links to them */
+  recordings?: RecordingStore;
+  /** the built-in rooms a comparison may run in (default sim/scenes) */
+  scenesDir?: string;
   host: string;
   port: number;
   robotId: string;
@@ -96,7 +102,24 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
     const idleMs = opts.idleMinutes * 60_000;
     const sessions = new SqliteSessionStore(db, opts.wallClock, idleMs, closeSockets);
     const directory = new RobotDirectory(opts.bus, opts.wallClock, log);
-    const history = new RunHistory(db, now, log.child({ part: "history" }));
+    const store = opts.recordings ?? null;
+    const history = new RunHistory(
+      db,
+      now,
+      log.child({ part: "history" }),
+      (name) => store?.hasSync(name) ?? false,
+      (robot, runStarted) => RecordingStore.nameOf(robot, runStarted),
+    );
+    const comparer = store
+      ? new StrategyComparer({
+          history,
+          store,
+          scenesDir: opts.scenesDir ?? "sim/scenes",
+          robotId: opts.robotId,
+          wallNow: now,
+          logger: log.child({ part: "compare" }),
+        })
+      : null;
     directory.onState((state) => history.observe(state));
     await directory.start();
     const settings = new SettingsStore(db, opts.bus, opts.defaults, now, log.child({ part: "settings" }));
@@ -107,6 +130,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       sessions,
       directory,
       history,
+      ...(store && comparer ? { recordings: { history, store, comparer } } : {}),
       settings,
       bus: opts.bus,
       logger: log,
@@ -150,6 +174,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
     });
 
     const stop = async () => {
+      await comparer?.idle();
       sweeper?.cancel();
       sweeper = null;
       await bridge?.stop(); // first: it closes the browsers' upgraded sockets, which the HTTP server does not

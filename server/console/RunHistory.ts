@@ -1,4 +1,4 @@
-import type { RunOutcome, RunRecord } from "../../shared/api.js";
+import type { RunOutcome, RunRecord, RunSource } from "../../shared/api.js";
 import type { Logger } from "../../shared/logger.js";
 import type { StopReason } from "../../shared/messages.js";
 import type { RobotState } from "../../shared/state.js";
@@ -20,6 +20,23 @@ interface Row {
   duration_ms: number | null;
   moves: number;
   bumps: number;
+  recording: string | null;
+  source: RunSource;
+}
+
+/** A finished run to add as it is (an imported run file, a simulated comparison). */
+export interface FinishedRun {
+  robot: string;
+  room: string;
+  user: string | null;
+  source: Exclude<RunSource, "robot">;
+  outcome: Exclude<RunOutcome, "running">;
+  reason: StopReason | null;
+  message: string | null;
+  coverage: number;
+  durationMs: number | null;
+  moves: number;
+  bumps: number;
 }
 
 /**
@@ -35,6 +52,10 @@ export class RunHistory {
     /** wall-clock ms (epoch): when people see a run begin and end */
     private readonly now: () => number,
     private readonly logger: Logger,
+    /** whether the recording of that name is kept (RecordingStore); default: none is */
+    private readonly hasRecording: (name: string) => boolean = () => false,
+    /** the name a robot's run's recording gets (RecordingStore.nameOf) */
+    private readonly recordingName: (robot: string, runStarted: number) => string | null = () => null,
   ) {
     const rows = db
       .prepare("SELECT id, robot, run_started FROM runs WHERE outcome = 'running'")
@@ -77,16 +98,92 @@ export class RunHistory {
             .all(opts.robot, limit)
         : this.db.prepare("SELECT * FROM runs ORDER BY id DESC LIMIT ?").all(limit)
     ) as Row[];
-    return rows.map(toRecord);
+    return rows.map((r) => this.toRecord(r));
+  }
+
+  /** One run, with the name of its recording file (null when it has none). */
+  get(id: number): { run: RunRecord; recording: string | null } | null {
+    const row = this.db.prepare("SELECT * FROM runs WHERE id = ?").get(id) as Row | undefined;
+    return row ? { run: this.toRecord(row), recording: row.recording } : null;
+  }
+
+  /**
+   * Add a run that is over already, or (outcome running) one whose figures `finishRun` gives later; its
+   * recording is `{source}-{id}.json`. Returns the row's id and that name.
+   */
+  addRun(run: FinishedRun | (Omit<FinishedRun, "outcome"> & { outcome: "running" })): {
+    id: number;
+    recording: string;
+  } {
+    const at = this.now();
+    const result = this.db
+      .prepare(
+        `INSERT INTO runs (robot, room, user, run_started, started_at, ended_at, outcome, reason, message,
+           coverage, duration_ms, moves, bumps, source)
+         VALUES (?, ?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)`,
+      )
+      .run(
+        run.robot,
+        run.room,
+        run.user,
+        at,
+        run.outcome === "running" ? null : at,
+        ...ending(run),
+        run.source,
+      );
+    const id = Number(result.lastInsertRowid);
+    const recording = `${run.source}-${id}.json`;
+    this.db.prepare("UPDATE runs SET recording = ? WHERE id = ?").run(recording, id);
+    return { id, recording };
+  }
+
+  /** The end of a run added as running (addRun). */
+  finishRun(id: number, run: FinishedRun): void {
+    this.db
+      .prepare(
+        `UPDATE runs SET ended_at = ?, outcome = ?, reason = ?, message = ?, coverage = ?, duration_ms = ?,
+           moves = ?, bumps = ? WHERE id = ? AND outcome = 'running'`,
+      )
+      .run(this.now(), ...ending(run), id);
+  }
+
+  private toRecord(r: Row): RunRecord {
+    return {
+      id: r.id,
+      robot: r.robot,
+      room: r.room,
+      user: r.user,
+      startedAt: r.started_at,
+      endedAt: r.ended_at,
+      outcome: r.outcome,
+      reason: r.reason,
+      message: r.message,
+      coverage: r.coverage,
+      durationMs: r.duration_ms,
+      moves: r.moves,
+      bumps: r.bumps,
+      source: r.source,
+      recorded: r.recording !== null && this.hasRecording(r.recording),
+    };
   }
 
   private insert(s: RobotState): number {
     const result = this.db
       .prepare(
-        `INSERT INTO runs (robot, room, user, run_started, started_at, outcome, coverage, moves, bumps)
-         VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?)`,
+        `INSERT INTO runs (robot, room, user, run_started, started_at, outcome, coverage, moves, bumps, recording)
+         VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?, ?)`,
       )
-      .run(s.robot, s.room, s.user, s.startedAt ?? 0, this.now(), s.progress, s.moves, s.bumps);
+      .run(
+        s.robot,
+        s.room,
+        s.user,
+        s.startedAt ?? 0,
+        this.now(),
+        s.progress,
+        s.moves,
+        s.bumps,
+        s.startedAt === null ? null : this.recordingName(s.robot, s.startedAt),
+      );
     return Number(result.lastInsertRowid);
   }
 
@@ -127,28 +224,15 @@ export class RunHistory {
   }
 }
 
+/** The figures of a run's end, in the order of the columns outcome … bumps. */
+function ending(run: Omit<FinishedRun, "outcome"> & { outcome: RunOutcome }) {
+  return [run.outcome, run.reason, run.message, run.coverage, run.durationMs, run.moves, run.bumps] as const;
+}
+
 /** Why a run whose end the console never saw is over, from the state that showed it. */
 function interruptionNote(state: RobotState): string {
   if (state.phase === "idle" && state.message) return state.message;
   return state.phase === "idle"
     ? "the cleaner came back idle: it restarted mid-run"
     : "the console missed the end of this run";
-}
-
-function toRecord(r: Row): RunRecord {
-  return {
-    id: r.id,
-    robot: r.robot,
-    room: r.room,
-    user: r.user,
-    startedAt: r.started_at,
-    endedAt: r.ended_at,
-    outcome: r.outcome,
-    reason: r.reason,
-    message: r.message,
-    coverage: r.coverage,
-    durationMs: r.duration_ms,
-    moves: r.moves,
-    bumps: r.bumps,
-  };
 }

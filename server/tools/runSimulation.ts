@@ -211,6 +211,8 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
       logLevel: "silent",
       strategy,
       useMap: choice.kind !== "none",
+      // the run is recorded by onRecording's recorder, if at all, not into the throwaway DATA_DIR
+      recordingsKeep: 0,
     };
     const samples: number[] = [];
     const system = await startSystem(overrides, {

@@ -9,7 +9,7 @@ const NOT_READ: Record<ServiceRole, string> = {
   console: "ddr/ddr/move",
   cleaner: "ddr/devices/thermometer/set",
   robot: "ddr/ddr/cmd",
-  sim: "ddr/ddr/state",
+  sim: "ddr/ddr/move",
   devices: "ddr/ddr/event",
 };
 

@@ -62,6 +62,8 @@ describe("RunHistory", () => {
         durationMs: 5000,
         moves: 14,
         bumps: 1,
+        source: "robot",
+        recorded: false,
       },
     ]);
   });
