@@ -2,6 +2,7 @@ import path from "node:path";
 import { topics } from "../../shared/topics.js";
 import { runtimeSettingsFrom } from "../cleaner/cleanerSettingsFrom.js";
 import { startConsoleRole, type ConsoleRole } from "../console/ConsoleRole.js";
+import { recordingStoreOf } from "../replay/RecordingStore.js";
 import { Presence } from "../fleet/Presence.js";
 import { HomeAssistantBridge } from "../homeassistant/HomeAssistantBridge.js";
 import { ConnectedComponent } from "./ConnectedComponent.js";
@@ -26,6 +27,8 @@ export class ConsoleComponent extends ConnectedComponent {
     const bus = await this.connect("console", presence);
     this.role = await startConsoleRole({
       dataDir: config.dataDir,
+      ...(config.recordingsKeep > 0 ? { recordings: recordingStoreOf(config, log) } : {}),
+      scenesDir: path.join(ROOT, "sim", "scenes"),
       host: config.host,
       port: config.port,
       robotId: config.robotId,
