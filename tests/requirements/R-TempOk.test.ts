@@ -59,7 +59,8 @@ describe("R-TempOk", () => {
     const sys = await boot({ roles: WITHOUT_DEVICES });
     await sys.ready({ sensors: false });
     expect(sys.now()?.conditions.temperature).toBeNull();
-    await refused(sys, "no reading from the thermometer yet");
+    // no devices at all: the refusal names every reason that holds, the clock's too (issue 11)
+    await refused(sys, "no reading from the thermometer yet; no reading from the clock yet");
   });
 
   it("refuses a START when the thermometer has gone silent (a stale reading)", async () => {
