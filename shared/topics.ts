@@ -1,8 +1,13 @@
 /**
  * Every MQTT topic of the system (ARCHITECTURE.md §3). Build topics only through these functions:
  * they validate the robot id before it goes into a topic string, so a hostile id can never add levels
- * or wildcards.
+ * or wildcards. Each returns a `Topic` of shared/topicTable.ts, which pairs it with its payload's schema.
  */
+import type { Topic } from "./topicTable.js";
+
+/** The table's topic of a house-wide sensor: the sonars share one (their payloads are alike). */
+type SensorTopic<N extends SensorName> = N extends "thermometer" | "clock" ? N : "sonar";
+
 export const ROBOT_ID_RE = /^[a-z0-9-]{1,32}$/;
 export const DEFAULT_ROBOT_ID = "ddr";
 
@@ -36,59 +41,61 @@ export type HouseComponent = (typeof HOUSE_COMPONENTS)[number];
 
 export const topics = {
   /** console → cleaner: START / STOP */
-  cmd: (robot: string) => `ddr/${assertRobotId(robot)}/cmd`,
+  cmd: (robot: string) => `ddr/${assertRobotId(robot)}/cmd` as Topic<"cmd">,
   /** cleaner → console: the answer to one command, matched by id */
-  cmdReply: (robot: string) => `ddr/${assertRobotId(robot)}/cmd/reply`,
+  cmdReply: (robot: string) => `ddr/${assertRobotId(robot)}/cmd/reply` as Topic<"cmdReply">,
   /** cleaner → robot adapter: one move */
-  move: (robot: string) => `ddr/${assertRobotId(robot)}/move`,
+  move: (robot: string) => `ddr/${assertRobotId(robot)}/move` as Topic<"move">,
   /** robot adapter → cleaner: collisions, move completions, connection changes */
-  event: (robot: string) => `ddr/${assertRobotId(robot)}/event`,
+  event: (robot: string) => `ddr/${assertRobotId(robot)}/event` as Topic<"event">,
   /** cleaner → everyone (retained): the robot's whole state */
-  state: (robot: string) => `ddr/${assertRobotId(robot)}/state`,
+  state: (robot: string) => `ddr/${assertRobotId(robot)}/state` as Topic<"state">,
   /** console → cleaner, blinker (retained): the settings an admin changed (shared/settings.ts) */
-  settings: (robot: string) => `ddr/${assertRobotId(robot)}/settings`,
+  settings: (robot: string) => `ddr/${assertRobotId(robot)}/settings` as Topic<"settings">,
   /** cleaner → console, browsers: the event log ("bumped into table at (3,2)") */
-  log: (robot: string) => `ddr/${assertRobotId(robot)}/log`,
+  log: (robot: string) => `ddr/${assertRobotId(robot)}/log` as Topic<"log">,
   /** sim → browsers (retained): the scene being simulated, for drawing */
-  scene: (robot: string) => `ddr/${assertRobotId(robot)}/scene`,
+  scene: (robot: string) => `ddr/${assertRobotId(robot)}/scene` as Topic<"scene">,
   /** sim → browsers: ground-truth snapshots for the 3D view, ~20 per second while anything moves */
-  sim: (robot: string) => `ddr/${assertRobotId(robot)}/sim`,
+  sim: (robot: string) => `ddr/${assertRobotId(robot)}/sim` as Topic<"sim">,
   /**
    * The house-wide sensor topics, the 2018 names: the thermometer and the clock (everyone's), and the sonars
    * of the default robot's room. Publish or subscribe a robot's sonars through `roomSonar`.
    */
-  sensor: (name: SensorName) => `ddr/sensors/${name}`,
+  sensor: <N extends SensorName>(name: N) => `ddr/sensors/${name}` as Topic<SensorTopic<N>>,
   /**
    * Robot `robot`'s room sonar: the default robot's (ROBOT_ID) on the 2018 name `ddr/sensors/sonarN`, every
    * other robot's on `ddr/{robot}/sensors/sonarN`, so in a fleet a reading reaches only its own robot's
    * cleaner and resync, not every robot's (docs/fleet.md). Same payload either way, `robot` set.
    */
-  roomSonar: (robot: string, defaultRobot: string, name: SonarName) =>
+  roomSonar: (robot: string, defaultRobot: string, name: SonarName): Topic<"sonar" | "robotSonar"> =>
     assertRobotId(robot) === assertRobotId(defaultRobot)
-      ? `ddr/sensors/${name}`
-      : `ddr/${robot}/sensors/${name}`,
+      ? (`ddr/sensors/${name}` as Topic<"sonar">)
+      : (`ddr/${robot}/sensors/${name}` as Topic<"robotSonar">),
   /** console → a virtual device: set its value (the simulated-devices panel) */
-  deviceSet: (device: "thermometer" | "clock") => `ddr/devices/${device}/set`,
+  deviceSet: <D extends "thermometer" | "clock">(device: D) =>
+    `ddr/devices/${device}/set` as Topic<`${D}Set`>,
   /** The house-wide ctrl topics, the 2018 names, which the default robot's blinker and lamp use: see `robotCtrl`. */
-  ctrl: (target: CtrlTarget) => `ddr/ctrl/${target}`,
+  ctrl: (target: CtrlTarget) => `ddr/ctrl/${target}` as Topic<"ctrl">,
   /**
    * Robot `robot`'s ctrlMsg / ctrlEvent: the default robot's on the 2018 name `ddr/ctrl/{target}`, every other
    * robot's on `ddr/{robot}/ctrl/{target}` (why: `roomSonar`).
    */
-  robotCtrl: (robot: string, defaultRobot: string, target: CtrlTarget) =>
+  robotCtrl: (robot: string, defaultRobot: string, target: CtrlTarget): Topic<"ctrl" | "robotCtrl"> =>
     assertRobotId(robot) === assertRobotId(defaultRobot)
-      ? `ddr/ctrl/${target}`
-      : `ddr/${robot}/ctrl/${target}`,
+      ? (`ddr/ctrl/${target}` as Topic<"ctrl">)
+      : (`ddr/${robot}/ctrl/${target}` as Topic<"robotCtrl">),
   /** Hue adapter → cleaner, console (retained): whether the bridge answers for the lamp, its state, the last error */
-  hueLampStatus: () => "ddr/devices/hueLamp/status",
+  hueLampStatus: () => "ddr/devices/hueLamp/status" as Topic<"hueLampStatus">,
   /** a robot's component → everyone (retained, and its last will): online or not (shared/messages Presence) */
-  presence: (robot: string, component: RobotComponent) => `ddr/${assertRobotId(robot)}/presence/${component}`,
+  presence: (robot: string, component: RobotComponent) =>
+    `ddr/${assertRobotId(robot)}/presence/${component}` as Topic<"presence">,
   /** a house-wide component → everyone (retained, and its last will) */
-  housePresence: (component: HouseComponent) => `ddr/presence/${component}`,
+  housePresence: (component: HouseComponent) => `ddr/presence/${component}` as Topic<"housePresence">,
   /** embedded mock Hue bridge → console (retained): its lights as the bridge holds them, the live lamp */
-  hueMockLights: () => "ddr/devices/hueMock/lights",
+  hueMockLights: () => "ddr/devices/hueMock/lights" as Topic<"hueMockLights">,
   /** console → embedded mock Hue bridge: press its link button (pairing, `npm run hue:pair`) */
-  hueMockLinkButton: () => "ddr/devices/hueMock/linkbutton",
+  hueMockLinkButton: () => "ddr/devices/hueMock/linkbutton" as Topic<"hueMockLinkButton">,
 } as const;
 
 /** Topic filters a logged-in browser may subscribe to (read-only, never publish). */

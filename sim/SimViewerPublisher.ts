@@ -1,10 +1,15 @@
 import type { Scene } from "../shared/scene.js";
 import type { SimSnapshot } from "../shared/state.js";
+import type { Topic, TopicInput, TopicName } from "../shared/topicTable.js";
 import { topics } from "../shared/topics.js";
 
 /** The part of an MQTT connection the viewer stream needs (server/mqtt/MqttBus fits). */
 export interface Publisher {
-  send(topic: string, payload: unknown, opts?: { retain?: boolean; qos?: 0 | 1 }): void;
+  send<K extends TopicName>(
+    topic: Topic<K>,
+    payload: TopicInput<K>,
+    opts?: { retain?: boolean; qos?: 0 | 1 },
+  ): void;
 }
 
 /**

@@ -1,7 +1,8 @@
+import type { Topic } from "../../shared/topicTable.js";
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { CtrlSchema, type Ctrl } from "../../shared/messages.js";
-import { RuntimeSettingsSchema } from "../../shared/settings.js";
+import type { Ctrl } from "../../shared/messages.js";
+
 import { topics } from "../../shared/topics.js";
 import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -37,7 +38,7 @@ export class Blinker {
   }
 
   async start(): Promise<void> {
-    await this.opts.bus.subscribe(this.ctrlTopic("blinker"), CtrlSchema, (msg) => {
+    await this.opts.bus.subscribe(this.ctrlTopic("blinker"), (msg) => {
       if (msg.target !== "blinker") return;
       const { robotId } = this.opts;
       if (robotId && !addressedTo(msg.robot, robotId)) return;
@@ -45,7 +46,7 @@ export class Blinker {
       else this.off();
     });
     if (this.opts.robotId)
-      await this.opts.bus.subscribe(topics.settings(this.opts.robotId), RuntimeSettingsSchema, (settings) => {
+      await this.opts.bus.subscribe(topics.settings(this.opts.robotId), (settings) => {
         this.blinkMs = settings.blinkMs; // from the next ctrlMsg(blinker, on)
       });
     this.emit("off");
@@ -81,7 +82,7 @@ export class Blinker {
   }
 
   /** without robotId the one blinker of 2018, on the house-wide names */
-  private ctrlTopic(target: "blinker" | "hueLamp" | "robotLed"): string {
+  private ctrlTopic(target: "blinker" | "hueLamp" | "robotLed"): Topic<"ctrl" | "robotCtrl"> {
     const { robotId, defaultRobot } = this.opts;
     return robotId ? topics.robotCtrl(robotId, defaultRobot ?? robotId, target) : topics.ctrl(target);
   }

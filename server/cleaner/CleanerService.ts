@@ -1,19 +1,8 @@
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import {
-  ClockReadingSchema,
-  CmdSchema,
-  CtrlSchema,
-  RobotEventSchema,
-  SonarReadingSchema,
-  ThermometerReadingSchema,
-  HueLampStatusSchema,
-  type Ctrl,
-  type HueLampStatus,
-  type LogEntry,
-} from "../../shared/messages.js";
+import type { Ctrl, HueLampStatus, LogEntry } from "../../shared/messages.js";
 import { TILE_MS, TURN_MS } from "../../shared/robot.js";
-import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
+import type { RuntimeSettings } from "../../shared/settings.js";
 import type { RobotState } from "../../shared/state.js";
 import type { RoomInfo } from "../../shared/scene.js";
 import { topics } from "../../shared/topics.js";
@@ -87,34 +76,30 @@ export class CleanerService {
     const { bus, robotId } = this.opts;
     const now = () => this.opts.clock.now();
     await this.recoverInterruptedRun();
-    await bus.subscribe(topics.cmd(robotId), CmdSchema, (cmd) =>
+    await bus.subscribe(topics.cmd(robotId), (cmd) =>
       this.enqueue(async () => {
         const savedMap = cmd.cmd === "start" && this.settings.useMap ? await this.loadMap() : null;
         return { type: "cmd", cmd, now: now(), savedMap };
       }),
     );
-    await bus.subscribe(topics.event(robotId), RobotEventSchema, (event) =>
+    await bus.subscribe(topics.event(robotId), (event) =>
       this.enqueue(() => ({ type: "robot", event, now: now() })),
     );
     for (const sonar of ["sonar1", "sonar2"] as const)
-      await bus.subscribe(
-        topics.roomSonar(robotId, this.defaultRobot, sonar),
-        SonarReadingSchema,
-        (reading) => {
-          if (this.isMine(reading.robot)) this.enqueue(() => ({ type: "sensor", reading, now: now() }));
-        },
-      );
-    await bus.subscribe(topics.sensor("thermometer"), ThermometerReadingSchema, (reading) =>
+      await bus.subscribe(topics.roomSonar(robotId, this.defaultRobot, sonar), (reading) => {
+        if (this.isMine(reading.robot)) this.enqueue(() => ({ type: "sensor", reading, now: now() }));
+      });
+    await bus.subscribe(topics.sensor("thermometer"), (reading) =>
       this.enqueue(() => ({ type: "sensor", reading, now: now() })),
     );
-    await bus.subscribe(topics.sensor("clock"), ClockReadingSchema, (reading) =>
+    await bus.subscribe(topics.sensor("clock"), (reading) =>
       this.enqueue(() => ({ type: "sensor", reading, now: now() })),
     );
     const lamp = topics.robotCtrl(robotId, this.defaultRobot, this.opts.lamp ?? "hueLamp");
-    await bus.subscribe(lamp, CtrlSchema, (msg: Ctrl) => {
+    await bus.subscribe(lamp, (msg: Ctrl) => {
       if (this.isMine(msg.robot)) this.enqueue(() => ({ type: "lamp", payload: msg.payload, now: now() }));
     });
-    await bus.subscribe(topics.settings(robotId), RuntimeSettingsSchema, (settings) => {
+    await bus.subscribe(topics.settings(robotId), (settings) => {
       this.queued++;
       this.queue = this.queue
         .then(() => {
@@ -124,7 +109,7 @@ export class CleanerService {
         .finally(() => this.queued--);
     });
     // The lamp's health never affects cleaning (R-BlinkHue is best effort); it is shown and logged.
-    await bus.subscribe(topics.hueLampStatus(), HueLampStatusSchema, (status) => this.onLampStatus(status));
+    await bus.subscribe(topics.hueLampStatus(), (status) => this.onLampStatus(status));
     this.ticker = this.opts.clock.interval(this.opts.tickMs ?? 250, () =>
       this.enqueue(() => ({ type: "tick", now: now() })),
     );

@@ -1,4 +1,3 @@
-import { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
 import { BROWSER_RETAINED_FILTERS, BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
 import { MqttBroker } from "../broker/MqttBroker.js";
@@ -56,7 +55,7 @@ export class BrowserBridge {
     for (const filter of BROWSER_SUBSCRIBE_FILTERS) {
       try {
         // Any JSON: the embedded broker does not check browser payloads either; the browser validates them.
-        await this.opts.bus.subscribe(filter, z.unknown(), (value, topic) => {
+        await this.opts.bus.subscribeUntyped(filter, (value, topic) => {
           // A topic can match two filters (robot "sensors": ddr/sensors/state); the bus calls both handlers.
           if (bridgingFilter(topic) === filter) this.forward(topic, value);
         });

@@ -1,17 +1,8 @@
 import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import {
-  ClockReadingSchema,
-  CmdReplySchema,
-  LogEntrySchema,
-  PresenceSchema,
-  ThermometerReadingSchema,
-  type CmdReply,
-  type LogEntry,
-  type Presence,
-  type RobotPresence,
-} from "../../shared/messages.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { CmdReply, LogEntry, Presence, RobotPresence } from "../../shared/messages.js";
+import type { RobotState } from "../../shared/state.js";
+import { topicFilter } from "../../shared/topicTable.js";
 import { ROBOT_COMPONENTS, ROBOT_ID_RE, topics, type RobotComponent } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 
@@ -43,12 +34,12 @@ export class RobotDirectory {
   ) {}
 
   async start(): Promise<void> {
-    await this.bus.subscribe("ddr/+/state", RobotStateSchema, (state, topic) => {
+    await this.bus.subscribe(topicFilter("state"), (state, topic) => {
       if (robotOf(topic) !== state.robot) return this.logger.warn({ topic }, "a state for another robot");
       this.states.set(state.robot, state);
       for (const listener of this.stateListeners) listener(state);
     });
-    await this.bus.subscribe("ddr/+/log", LogEntrySchema, (entry, topic) => {
+    await this.bus.subscribe(topicFilter("log"), (entry, topic) => {
       const robot = robotOf(topic);
       if (!robot) return;
       const lines = this.logs.get(robot) ?? [];
@@ -56,30 +47,30 @@ export class RobotDirectory {
       if (lines.length > LOG_LINES) lines.splice(0, lines.length - LOG_LINES);
       this.logs.set(robot, lines);
     });
-    await this.bus.subscribe("ddr/+/cmd/reply", CmdReplySchema, (reply) => {
+    await this.bus.subscribe(topicFilter("cmdReply"), (reply) => {
       const waiter = this.waiters.get(reply.id);
       if (!waiter) return this.logger.debug({ id: reply.id }, "reply to an unknown command");
       this.waiters.delete(reply.id);
       waiter(reply);
     });
     // Retained, and the components' last wills: who is online, per robot and house-wide.
-    await this.bus.subscribe("ddr/+/presence/+", PresenceSchema, (p, topic) => {
+    await this.bus.subscribe(topicFilter("presence"), (p, topic) => {
       const robot = robotOf(topic);
       const component = topic.split("/")[3] as RobotComponent;
       if (!robot || component !== p.component || !ROBOT_COMPONENTS.includes(component))
         return this.logger.warn({ topic, component: p.component }, "a presence on the wrong topic");
       this.presence.set(robot, { ...this.presence.get(robot), [component]: { online: p.online, at: p.at } });
     });
-    await this.bus.subscribe("ddr/presence/+", PresenceSchema, (p, topic) => {
+    await this.bus.subscribe(topicFilter("housePresence"), (p, topic) => {
       if (topic.split("/")[2] !== p.component)
         return this.logger.warn({ topic, component: p.component }, "a presence on the wrong topic");
       this.housePresence.set(p.component, p);
     });
-    await this.bus.subscribe(topics.sensor("thermometer"), ThermometerReadingSchema, (r) => {
+    await this.bus.subscribe(topics.sensor("thermometer"), (r) => {
       this.temperature = r.value;
       for (const w of this.sensorWaiters) w("thermometer", r.value);
     });
-    await this.bus.subscribe(topics.sensor("clock"), ClockReadingSchema, (r) => {
+    await this.bus.subscribe(topics.sensor("clock"), (r) => {
       this.clock = r.value;
       for (const w of this.sensorWaiters) w("clock", r.value);
     });

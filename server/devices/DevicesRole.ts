@@ -3,7 +3,7 @@ import { readFile } from "node:fs/promises";
 import path from "node:path";
 import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { HueLinkButtonSchema, type HueLampStatus } from "../../shared/messages.js";
+import type { HueLampStatus } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import { ConfigError, type Config } from "../config.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -127,7 +127,7 @@ async function startLamp(
     const publishLights = () =>
       bus.send(topics.hueMockLights(), mock.snapshot(clock.now()), { retain: true });
     mock.model.onChange(publishLights);
-    await bus.subscribe(topics.hueMockLinkButton(), HueLinkButtonSchema, () => mock.model.pressLinkButton());
+    await bus.subscribe(topics.hueMockLinkButton(), () => mock.model.pressLinkButton());
     publishLights();
     bridgeUrl = mock.url;
   }

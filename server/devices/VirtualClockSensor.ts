@@ -1,6 +1,6 @@
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { ClockSetSchema, type ClockReading } from "../../shared/messages.js";
+import type { ClockReading } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import { formatTimeOfDay, parseTimeOfDay } from "./timeOfDay.js";
@@ -29,7 +29,7 @@ export class VirtualClockSensor {
   }
 
   async start(): Promise<void> {
-    await this.opts.bus.subscribe(topics.deviceSet("clock"), ClockSetSchema, (msg) => this.set(msg.time));
+    await this.opts.bus.subscribe(topics.deviceSet("clock"), (msg) => this.set(msg.time));
     this.timer = this.opts.clock.interval(this.opts.periodMs ?? 1000, () => this.publish());
     this.publish();
   }

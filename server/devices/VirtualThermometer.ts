@@ -1,6 +1,6 @@
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { ThermometerSetSchema, type ThermometerReading } from "../../shared/messages.js";
+import type { ThermometerReading } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import { constantProfile, MAX_CELSIUS, MIN_CELSIUS, type ThermometerProfile } from "./ThermometerProfile.js";
@@ -34,9 +34,7 @@ export class VirtualThermometer {
   }
 
   async start(): Promise<void> {
-    await this.opts.bus.subscribe(topics.deviceSet("thermometer"), ThermometerSetSchema, (msg) =>
-      this.set(msg.value),
-    );
+    await this.opts.bus.subscribe(topics.deviceSet("thermometer"), (msg) => this.set(msg.value));
     this.timer = this.opts.clock.interval(this.opts.periodMs ?? 1000, () => this.publish());
     this.publish();
   }

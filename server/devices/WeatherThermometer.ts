@@ -1,7 +1,7 @@
 import axios, { type AxiosInstance } from "axios";
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { ThermometerSetSchema, type ThermometerReading } from "../../shared/messages.js";
+import type { ThermometerReading } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import { openMeteoUrl, parseOpenMeteo } from "./openMeteo.js";
@@ -53,7 +53,7 @@ export class WeatherThermometer {
 
   async start(): Promise<void> {
     this.stopped = false;
-    await this.opts.bus.subscribe(topics.deviceSet("thermometer"), ThermometerSetSchema, () =>
+    await this.opts.bus.subscribe(topics.deviceSet("thermometer"), () =>
       this.opts.logger.warn("the weather thermometer cannot be set; ignored"),
     );
     this.pollTimer = this.opts.clock.interval(this.opts.pollMs, () => void this.poll());

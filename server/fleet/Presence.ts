@@ -1,3 +1,4 @@
+import type { Topic } from "../../shared/topicTable.js";
 import type { Clock } from "../../shared/clock.js";
 import type { Presence as PresencePayload } from "../../shared/messages.js";
 import { topics, type HouseComponent, type RobotComponent } from "../../shared/topics.js";
@@ -12,7 +13,7 @@ import type { MqttBus, MqttBusOptions } from "../mqtt/MqttBus.js";
 export class Presence {
   private constructor(
     readonly component: RobotComponent | HouseComponent,
-    readonly topic: string,
+    readonly topic: Topic<"presence" | "housePresence">,
     private readonly clock: Clock,
   ) {}
 

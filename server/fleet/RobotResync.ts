@@ -1,5 +1,6 @@
+import type { Topic } from "../../shared/topicTable.js";
 import type { Logger } from "../../shared/logger.js";
-import { PresenceSchema, SonarReadingSchema, type SonarReading } from "../../shared/messages.js";
+import type { SonarReading } from "../../shared/messages.js";
 import { SONAR_NAMES, topics, type SonarName } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import { addressedTo } from "./addressedTo.js";
@@ -31,10 +32,10 @@ export class RobotResync {
   async start(): Promise<void> {
     const { bus, robotId } = this.opts;
     for (const sonar of SONAR_NAMES)
-      await bus.subscribe(this.sonarTopic(sonar), SonarReadingSchema, (reading) => {
+      await bus.subscribe(this.sonarTopic(sonar), (reading) => {
         if (addressedTo(reading.robot, robotId)) this.latest.set(reading.origin, reading);
       });
-    await bus.subscribe(topics.presence(robotId, "cleaner"), PresenceSchema, (presence) => {
+    await bus.subscribe(topics.presence(robotId, "cleaner"), (presence) => {
       if (presence.online) this.repeat();
     });
   }
@@ -47,7 +48,7 @@ export class RobotResync {
     this.opts.logger.debug({ robot: robotId, sonars: this.latest.size }, "told the cleaner what it missed");
   }
 
-  private sonarTopic(name: SonarName): string {
+  private sonarTopic(name: SonarName): Topic<"sonar" | "robotSonar"> {
     return topics.roomSonar(this.opts.robotId, this.opts.defaultRobot, name);
   }
 }

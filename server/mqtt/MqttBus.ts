@@ -1,7 +1,14 @@
 import mqtt, { type MqttClient } from "mqtt";
-import type { z } from "zod";
+import { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
 import { rejectedInput, type RejectedInput } from "../../shared/rejectedInput.js";
+import {
+  topicSchemaOf,
+  type Topic,
+  type TopicInput,
+  type TopicName,
+  type TopicPayload,
+} from "../../shared/topicTable.js";
 import { parseJsonWith } from "../../shared/validation.js";
 import { topicFamily } from "../health/topicFamily.js";
 import type { Traffic } from "./Traffic.js";
@@ -28,8 +35,9 @@ type Handler = (topic: string, payload: Buffer) => void;
 const MAX_LOGGED_ERROR = 500;
 
 /**
- * One component's MQTT connection. Every subscription names the zod schema of its payload: a payload that
- * fails it is dropped with a warning and counted in `rejected`, never handed to the component (ARCHITECTURE §3).
+ * One component's MQTT connection, typed by the topic table (shared/topicTable.ts): a publish must fit its
+ * topic's schema to compile, and a subscription validates what it receives against it: a payload that fails
+ * is dropped with a warning and counted in `rejected`, never handed to the component (ARCHITECTURE §3).
  */
 export class MqttBus {
   private client: MqttClient | null = null;
@@ -38,7 +46,7 @@ export class MqttBus {
   readonly rejected = new Map<string, number>();
 
   /** the retained "birth" message announce() set: sent again after every reconnect */
-  private announcement: { topic: string; payload: () => unknown } | null = null;
+  private announcement: { topic: Topic<TopicName>; payload: () => TopicInput<TopicName> } | null = null;
   /** the latest payload published retained, per topic: published again after every reconnect */
   private readonly retainedSent = new Map<string, { payload: string | Buffer; qos: 0 | 1 }>();
   private connects = 0;
@@ -105,16 +113,22 @@ export class MqttBus {
     return this.client?.connected ?? false;
   }
 
-  /** Publish a typed payload as JSON (QoS 1: commands and state must not be lost on a healthy link). */
-  async publish(
-    topic: string,
-    payload: unknown,
+  /**
+   * Publish a payload as JSON (QoS 1: commands and state must not be lost on a healthy link). The topic's
+   * type (shared/topicTable.ts) decides what the payload may be: a wrong one does not compile.
+   */
+  async publish<K extends TopicName>(
+    topic: Topic<K>,
+    payload: TopicInput<K>,
     opts: { retain?: boolean; qos?: 0 | 1 } = {},
   ): Promise<void> {
     await this.publishRaw(topic, JSON.stringify(payload), opts);
   }
 
-  /** Publish bytes as they are, unvalidated: for tools and the fuzz tests (components publish typed payloads). */
+  /**
+   * Publish bytes as they are, on any topic, unchecked: for the fuzz tests, which send garbage on purpose,
+   * and the reconnect republish below. Components publish typed payloads with `publish`.
+   */
   async publishRaw(
     topic: string,
     payload: string | Buffer,
@@ -144,20 +158,43 @@ export class MqttBus {
    * Publish a retained "birth" message now and again after every reconnect (the counterpart of the will:
    * presence). `payload` is called each time, so it can carry the time.
    */
-  async announce(topic: string, payload: () => unknown): Promise<void> {
+  async announce<K extends TopicName>(topic: Topic<K>, payload: () => TopicInput<K>): Promise<void> {
     this.announcement = { topic, payload };
     await this.publish(topic, payload(), { retain: true });
   }
 
   /** Fire-and-forget publish; a failure is logged, never thrown (for effects from timers and handlers). */
-  send(topic: string, payload: unknown, opts: { retain?: boolean; qos?: 0 | 1 } = {}): void {
+  send<K extends TopicName>(
+    topic: Topic<K>,
+    payload: TopicInput<K>,
+    opts: { retain?: boolean; qos?: 0 | 1 } = {},
+  ): void {
     this.publish(topic, payload, opts).catch((err: unknown) =>
       this.opts.logger.warn({ err: (err as Error).message, topic }, "publish failed"),
     );
   }
 
-  /** Subscribe with validation; `onMessage` only ever sees payloads that passed `schema`. */
-  async subscribe<T>(
+  /**
+   * Subscribe to a topic (or a filter within one topic of the table, `topicFilter`): `onMessage` only ever
+   * sees payloads that passed the topic's schema, typed by it.
+   */
+  async subscribe<K extends TopicName>(
+    topic: Topic<K>,
+    onMessage: (value: TopicPayload<K>, topic: string) => void,
+  ): Promise<void> {
+    const schema = topicSchemaOf(topic) as z.ZodType<TopicPayload<K>>;
+    await this.listen(topic, schema, onMessage);
+  }
+
+  /**
+   * Subscribe to any filter and receive any JSON, unchecked: for relays that pass messages on as they are
+   * (the browser bridge, whose browsers validate) and tests that watch everything (`#`).
+   */
+  async subscribeUntyped(filter: string, onMessage: (value: unknown, topic: string) => void): Promise<void> {
+    await this.listen(filter, z.unknown(), onMessage);
+  }
+
+  private async listen<T>(
     filter: string,
     schema: z.ZodType<T>,
     onMessage: (value: T, topic: string) => void,

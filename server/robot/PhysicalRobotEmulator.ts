@@ -1,6 +1,6 @@
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { CtrlSchema, type RobotEvent } from "../../shared/messages.js";
+import type { RobotEvent } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -73,13 +73,9 @@ export class PhysicalRobotEmulator {
 
   async start(): Promise<void> {
     const { robotId, defaultRobot } = this.opts;
-    await this.opts.bus.subscribe(
-      topics.robotCtrl(robotId, defaultRobot ?? robotId, "robotLed"),
-      CtrlSchema,
-      (msg) => {
-        if (msg.target === "robotLed" && addressedTo(msg.robot, robotId)) this.setLed(msg.payload === "on");
-      },
-    );
+    await this.opts.bus.subscribe(topics.robotCtrl(robotId, defaultRobot ?? robotId, "robotLed"), (msg) => {
+      if (msg.target === "robotLed" && addressedTo(msg.robot, robotId)) this.setLed(msg.payload === "on");
+    });
     await this.body.start();
     this.announcer = this.opts.clock.interval(this.opts.announceMs ?? 2000, () => {
       if (this.body.connected) this.emit({ type: "connection", connected: true });

@@ -1,7 +1,7 @@
 import net from "node:net";
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { MoveSchema, type Move, type RobotEvent, type SonarReading } from "../../shared/messages.js";
+import type { Move, RobotEvent, SonarReading } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import { FrameDecoder } from "../../sim/FrameCodec.js";
 import { encodeCommand, moveToCommand, parseSimEvent, type SimFrame } from "../../sim/protocol.js";
@@ -58,7 +58,7 @@ export class VirtualRobotAdapter implements RobotAdapter {
 
   async start(): Promise<void> {
     this.stopped = false;
-    await this.opts.bus.subscribe(topics.move(this.opts.robotId), MoveSchema, (move) => this.send(move));
+    await this.opts.bus.subscribe(topics.move(this.opts.robotId), (move) => this.send(move));
     // not there yet: the socket's close logs it and schedules the next try
     await this.connect().catch(() => undefined);
   }

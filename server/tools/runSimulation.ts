@@ -3,15 +3,9 @@ import { mkdir, mkdtemp, readFile, rm, stat, writeFile } from "node:fs/promises"
 import os from "node:os";
 import path from "node:path";
 import { VirtualClock } from "../../shared/clock.js";
-import {
-  CmdReplySchema,
-  CmdSchema,
-  MoveSchema,
-  RobotEventSchema,
-  type CmdReply,
-} from "../../shared/messages.js";
+import { CmdSchema, type CmdReply } from "../../shared/messages.js";
 import type { Scene } from "../../shared/scene.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { RobotState } from "../../shared/state.js";
 import { describeZodError } from "../../shared/validation.js";
 import { topics } from "../../shared/topics.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
@@ -222,14 +216,14 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
       let state: RobotState | null = null;
       let reply: CmdReply | null = null;
       const id = `simulate-${randomBytes(4).toString("hex")}`;
-      await bus.subscribe(topics.state(robot), RobotStateSchema, (s) => (state = s));
-      await bus.subscribe(topics.cmdReply(robot), CmdReplySchema, (r) => {
+      await bus.subscribe(topics.state(robot), (s) => (state = s));
+      await bus.subscribe(topics.cmdReply(robot), (r) => {
         if (r.id === id) reply = r;
       });
-      await bus.subscribe(topics.event(robot), RobotEventSchema, (e) => {
+      await bus.subscribe(topics.event(robot), (e) => {
         if (e.type === "collision") bumps++;
       });
-      await bus.subscribe(topics.move(robot), MoveSchema, (m) => {
+      await bus.subscribe(topics.move(robot), (m) => {
         const key = ({ w: "forward", s: "backward", a: "turnLeft", d: "turnRight", h: null } as const)[
           m.move
         ];

@@ -22,7 +22,8 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { monitorEventLoopDelay, performance } from "node:perf_hooks";
 import prettier from "prettier";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { RobotState } from "../../shared/state.js";
+import { topicFilter } from "../../shared/topicTable.js";
 import { startSystem, type System } from "../../server/system.js";
 import { ApiClient } from "../helpers/ApiClient.js";
 
@@ -99,7 +100,7 @@ async function bench(robotCount: number, seconds: number, scene: string): Promis
     let measuring = false;
     const latencies: number[] = [];
     const watcher = await sys.connectBus("bench-watch");
-    await watcher.subscribe("ddr/+/state", RobotStateSchema, (s) => {
+    await watcher.subscribe(topicFilter("state"), (s) => {
       const receivedAt = Date.now();
       states.set(s.robot, s);
       if (measuring) latencies.push(receivedAt - s.ts);

@@ -1,10 +1,11 @@
 import fc from "fast-check";
+import { topicSchemaOf } from "../../shared/topicTable.js";
 import { afterAll, beforeAll, describe, expect, it, vi } from "vitest";
 import type { z } from "zod";
 import { topicFamily } from "../../server/health/topicFamily.js";
 import { MqttBus, topicMatches } from "../../server/mqtt/MqttBus.js";
 import { rejectedInput } from "../../shared/rejectedInput.js";
-import { RobotStateSchema } from "../../shared/state.js";
+
 import { topics } from "../../shared/topics.js";
 import { parseJsonWith } from "../../shared/validation.js";
 import { RecordingLogger } from "../helpers/RecordingLogger.js";
@@ -85,8 +86,8 @@ beforeAll(async () => {
   t = await startTestSystem({}, { logger: log, simTickMs: 250 });
   // counts the cleaner's state messages (a refused one is dropped here too, like at any subscriber)
   const counter = await t.system.connectBus("state-counter");
-  await counter.subscribe(topics.state(ROBOT), RobotStateSchema, () => statesPublished++);
-  for (const [filter, schema] of spy.mock.calls) subscriptions.push({ filter, schema });
+  await counter.subscribe(topics.state(ROBOT), () => statesPublished++);
+  for (const [filter] of spy.mock.calls) subscriptions.push({ filter, schema: topicSchemaOf(filter) });
   spy.mockRestore();
   fuzzer = await t.system.connectBus("fuzzer");
   // sensors heard, robot connected and seen at the start: a valid START would now be accepted

@@ -2,10 +2,11 @@ import { mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { VirtualClock } from "../../shared/clock.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { RobotState } from "../../shared/state.js";
 import type { Config } from "../../server/config.js";
 import { startSystem, type System, type SystemOptions } from "../../server/system.js";
 import { VirtualTimeDriver } from "../../server/tools/VirtualTimeDriver.js";
+import { topicFilter } from "../../shared/topicTable.js";
 import { ApiClient } from "./ApiClient.js";
 
 export const TEST_PASSWORD = "test-password-1";
@@ -70,7 +71,7 @@ export async function startTestSystem(
   const api = new ApiClient(system.url);
   const states = new Map<string, RobotState>();
   const watcher = await system.connectBus("test");
-  await watcher.subscribe("ddr/+/state", RobotStateSchema, (s) => states.set(s.robot, s));
+  await watcher.subscribe(topicFilter("state"), (s) => states.set(s.robot, s));
 
   const driver = new VirtualTimeDriver({ clock, traffic: system.traffic });
   const settle = () => driver.settle();

@@ -5,7 +5,7 @@ import { MqttBus } from "../../server/mqtt/MqttBus.js";
 import { Traffic } from "../../server/mqtt/Traffic.js";
 import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
-import { CtrlSchema, type Ctrl } from "../../shared/messages.js";
+import type { Ctrl } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import { waitFor } from "../helpers/waitFor.js";
 
@@ -29,7 +29,7 @@ describe("Blinker", () => {
     probe = bus("probe");
     await blinkerBus.start();
     await probe.start();
-    await probe.subscribe(topics.ctrl("hueLamp"), CtrlSchema, (m) => lamp.push(m.payload));
+    await probe.subscribe(topics.ctrl("hueLamp"), (m) => lamp.push(m.payload));
     blinker = new Blinker({ bus: blinkerBus, clock, logger: silentLogger, blinkMs: 500, lamp: "hueLamp" });
     await blinker.start();
     await waitFor(() => lamp.length === 1, "the lamp off at start");

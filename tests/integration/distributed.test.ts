@@ -3,10 +3,11 @@ import os from "node:os";
 import path from "node:path";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import type { HistoryReply, RobotListEntry } from "../../shared/api.js";
-import { PresenceSchema, type Presence } from "../../shared/messages.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { Presence } from "../../shared/messages.js";
+import type { RobotState } from "../../shared/state.js";
 import { MqttBus } from "../../server/mqtt/MqttBus.js";
 import { silentLogger } from "../../shared/logger.js";
+import { topicFilter } from "../../shared/topicTable.js";
 import { ApiClient } from "../helpers/ApiClient.js";
 import {
   findExecutable,
@@ -47,13 +48,11 @@ class BrokerWatch {
     });
     this.bus = bus;
     await bus.start();
-    await bus.subscribe("ddr/+/state", RobotStateSchema, (s) =>
-      this.heard(() => this.states.set(s.robot, s)),
-    );
-    await bus.subscribe("ddr/+/presence/+", PresenceSchema, (p, topic) =>
+    await bus.subscribe(topicFilter("state"), (s) => this.heard(() => this.states.set(s.robot, s)));
+    await bus.subscribe(topicFilter("presence"), (p, topic) =>
       this.heard(() => this.presence.set(topic.split("/").slice(1).join("/"), p)),
     );
-    await bus.subscribe("ddr/presence/+", PresenceSchema, (p, topic) =>
+    await bus.subscribe(topicFilter("housePresence"), (p, topic) =>
       this.heard(() => this.presence.set(topic.split("/").slice(1).join("/"), p)),
     );
   }

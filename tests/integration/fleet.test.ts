@@ -2,7 +2,8 @@ import { readFile } from "node:fs/promises";
 import path from "node:path";
 import { afterEach, describe, expect, it } from "vitest";
 import type { RobotListEntry } from "../../shared/api.js";
-import { HueMockLightsSchema, SonarReadingSchema, type SonarReading } from "../../shared/messages.js";
+import type { SonarReading } from "../../shared/messages.js";
+import { topicFilter } from "../../shared/topicTable.js";
 import { topics } from "../../shared/topics.js";
 import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../helpers/testSystem.js";
 
@@ -107,13 +108,13 @@ describe("a fleet of robots in one deployment", () => {
     const sys = await startFleet(["ddr", "ddr2"], { hueLights: { ddr: "1", ddr2: "2" }, blinkMs: 500 });
     const probe = await sys.system.connectBus("fleet-probe");
     const lights: Array<{ on1: boolean; on2: boolean }> = [];
-    await probe.subscribe(topics.hueMockLights(), HueMockLightsSchema, (m) => {
+    await probe.subscribe(topics.hueMockLights(), (m) => {
       const on = (id: string) => m.lights.find((l) => l.id === id)?.on ?? false;
       lights.push({ on1: on("1"), on2: on("2") });
     });
     const sonars: Array<{ topic: string; reading: SonarReading }> = [];
-    for (const filter of ["ddr/sensors/+", "ddr/+/sensors/+"])
-      await probe.subscribe(filter, SonarReadingSchema, (reading, topic) => sonars.push({ topic, reading }));
+    for (const filter of [topics.sensor("sonar1"), topics.sensor("sonar2"), topicFilter("robotSonar")])
+      await probe.subscribe(filter, (reading, topic) => sonars.push({ topic, reading }));
     const ddrPose = () => sys.system.sims.get("ddr")?.world.pose();
     const before = ddrPose();
 
@@ -163,7 +164,7 @@ describe("a fleet of robots in one deployment", () => {
     const sys = await startFleet(["ddr", "ddr2"], { blinkMs: 500 });
     const probe = await sys.system.connectBus("fleet-probe");
     const on1: boolean[] = [];
-    await probe.subscribe(topics.hueMockLights(), HueMockLightsSchema, (m) =>
+    await probe.subscribe(topics.hueMockLights(), (m) =>
       on1.push(m.lights.find((l) => l.id === "1")?.on ?? false),
     );
     expect((await sys.api.json("POST", "/api/robots/ddr2/start")).status).toBe(202);

@@ -3,7 +3,7 @@ import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { afterEach, describe, expect, it } from "vitest";
-import { z } from "zod";
+
 import { MqttBroker } from "../../server/broker/MqttBroker.js";
 import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "../../server/broker/serviceAccounts.js";
 import { loadConfig } from "../../server/config.js";
@@ -15,7 +15,8 @@ import { Traffic } from "../../server/mqtt/Traffic.js";
 import { VirtualTimeDriver } from "../../server/tools/VirtualTimeDriver.js";
 import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { RobotState } from "../../shared/state.js";
+import { topicFilter } from "../../shared/topicTable.js";
 import { topics } from "../../shared/topics.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
 import { startTestSystem, TEST_PASSWORD } from "../helpers/testSystem.js";
@@ -96,8 +97,8 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
       const log: Delivery[] = [];
       delivered.set(component, log);
       const subscribe = bus.subscribe.bind(bus);
-      bus.subscribe = (filter, schema, on) =>
-        subscribe(filter, schema, (value, topic) => {
+      bus.subscribe = (filter, on) =>
+        subscribe(filter, (value, topic) => {
           log.push({ topic, payload: value });
           on(value, topic);
         });
@@ -107,9 +108,9 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
     // Everything on the broker, from before the first component: what travelled, and on which topic.
     const all: Delivery[] = [];
     const probe = await open("probe", null);
-    await probe.subscribe("#", z.unknown(), (payload, topic) => all.push({ topic, payload }));
+    await probe.subscribeUntyped("#", (payload, topic) => all.push({ topic, payload }));
     const states = new Map<string, RobotState>();
-    await probe.subscribe("ddr/+/state", RobotStateSchema, (s) => states.set(s.robot, s));
+    await probe.subscribe(topicFilter("state"), (s) => states.set(s.robot, s));
 
     const config = loadConfig(
       {},

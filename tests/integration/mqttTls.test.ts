@@ -9,13 +9,14 @@ import { loadTlsFiles } from "../../server/mqtt/tlsFiles.js";
 import { startSystem, type System } from "../../server/system.js";
 import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { RobotState } from "../../shared/state.js";
 import {
   findExecutable,
   MOSQUITTO_MISSING,
   startMosquitto,
   type RunningMosquitto,
 } from "../helpers/Mosquitto.js";
+import { topics } from "../../shared/topics.js";
 import { waitFor } from "../helpers/waitFor.js";
 
 /** A CA and a server certificate for 127.0.0.1 signed by it, made with the openssl CLI. */
@@ -138,7 +139,7 @@ describe("TLS to an external broker", () => {
     );
     const watcher = await busWith({ MQTT_CA: certs.ca });
     const states: RobotState[] = [];
-    await watcher.subscribe("ddr/ddr/state", RobotStateSchema, (s) => states.push(s));
+    await watcher.subscribe(topics.state("ddr"), (s) => states.push(s));
     await waitFor(() => states.length > 0, "the cleaner's retained state over TLS");
     expect(states[0]).toMatchObject({ robot: "ddr", room: "fleet-hall-5x5", phase: "idle" });
   });

@@ -1,6 +1,6 @@
 import type { Socket } from "node:net";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { z } from "zod";
+
 import { MqttBroker } from "../../server/broker/MqttBroker.js";
 import { SERVICE_PUBLISH } from "../../server/broker/serviceAccounts.js";
 import { Presence } from "../../server/fleet/Presence.js";
@@ -8,7 +8,8 @@ import { MqttBus } from "../../server/mqtt/MqttBus.js";
 import { Traffic } from "../../server/mqtt/Traffic.js";
 import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
-import { PresenceSchema, type Presence as PresencePayload } from "../../shared/messages.js";
+import { type Presence as PresencePayload } from "../../shared/messages.js";
+import { topicFilter } from "../../shared/topicTable.js";
 import { RecordingLogger } from "../helpers/RecordingLogger.js";
 import { waitFor } from "../helpers/waitFor.js";
 
@@ -87,7 +88,7 @@ describe("presence and last will", () => {
     observer = new MqttBus({ url, clientId: "observer", ...observerAccount, logger: silentLogger, traffic });
     buses.push(observer);
     await observer.start();
-    await observer.subscribe("ddr/+/presence/+", PresenceSchema, (p, topic) => heard.push({ topic, p }));
+    await observer.subscribe(topicFilter("presence"), (p, topic) => heard.push({ topic, p }));
     await waitFor(() => last("ddr/ddr2/presence/cleaner") !== undefined, "the retained presence");
     expect(last("ddr/ddr2/presence/cleaner")).toEqual({ component: "cleaner", online: true, at: 5000 });
   });
@@ -111,11 +112,11 @@ describe("presence and last will", () => {
     // aedes counts a message routed just after delivering it: a marker from an uncounted client, once
     // heard, comes after every count of the messages before it.
     const markers: unknown[] = [];
-    await observer.subscribe("test/marker", z.unknown(), (m) => markers.push(m));
+    await observer.subscribeUntyped("test/marker", (m) => markers.push(m));
     const marker = new MqttBus({ url, clientId: "marker", ...observerAccount, logger: silentLogger });
     buses.push(marker);
     await marker.start();
-    await marker.publish("test/marker", { n: 1 });
+    await marker.publishRaw("test/marker", JSON.stringify({ n: 1 }));
     await eventually(() => markers.length === 1, "the marker");
     expect(traffic.routed).toBe(traffic.published);
   });

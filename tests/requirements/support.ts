@@ -7,18 +7,9 @@ import { afterAll, afterEach, expect } from "vitest";
 import type { StartReply } from "../../shared/api.js";
 import type { Config } from "../../server/config.js";
 import { countCleaned, reachableTiles, type ReachableTiles } from "../../server/tools/groundTruth.js";
-import {
-  CmdSchema,
-  LogEntrySchema,
-  MoveSchema,
-  RobotEventSchema,
-  type Cmd,
-  type LogEntry,
-  type Move,
-  type RobotEvent,
-} from "../../shared/messages.js";
+import type { Cmd, LogEntry, Move, RobotEvent } from "../../shared/messages.js";
 import type { Scene } from "../../shared/scene.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
 import { BlockedTiles } from "../../sim/legacy/legacyGeometry.js";
@@ -137,11 +128,11 @@ export async function startRequirementSystem(
   const rec = new Recorder();
   const bus = await t.system.connectBus("recorder");
   const robot = t.system.config.robotId;
-  await bus.subscribe(topics.move(robot), MoveSchema, (m) => rec.moves.push(m));
-  await bus.subscribe(topics.event(robot), RobotEventSchema, (e) => rec.events.push(e));
-  await bus.subscribe(topics.log(robot), LogEntrySchema, (l) => rec.logs.push(l));
-  await bus.subscribe(topics.state(robot), RobotStateSchema, (s) => rec.states.push(s));
-  await bus.subscribe(topics.cmd(robot), CmdSchema, (c) => rec.cmds.push(c));
+  await bus.subscribe(topics.move(robot), (m) => rec.moves.push(m));
+  await bus.subscribe(topics.event(robot), (e) => rec.events.push(e));
+  await bus.subscribe(topics.log(robot), (l) => rec.logs.push(l));
+  await bus.subscribe(topics.state(robot), (s) => rec.states.push(s));
+  await bus.subscribe(topics.cmd(robot), (c) => rec.cmds.push(c));
   expect((await t.api.login("admin", TEST_PASSWORD)).status).toBe(200);
   const now = () => rec.states[rec.states.length - 1] ?? null;
   const world = () => {

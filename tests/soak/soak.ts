@@ -1,6 +1,6 @@
 import { performance } from "node:perf_hooks";
 import type { StartReply } from "../../shared/api.js";
-import { RobotEventSchema } from "../../shared/messages.js";
+
 import type { RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 import type { SimRunner } from "../../sim/SimRunner.js";
@@ -109,7 +109,7 @@ export async function runSoak(opts: SoakOptions): Promise<SoakReport> {
       simFrames: 0,
     };
     const watch = await sys.system.connectBus("soak");
-    await watch.subscribe(topics.event(robot), RobotEventSchema, (e) => {
+    await watch.subscribe(topics.event(robot), (e) => {
       if (e.type === "collision") counts.collisions[e.object] = (counts.collisions[e.object] ?? 0) + 1;
     });
     if ((await sys.api.login("admin", TEST_PASSWORD)).status !== 200) throw new Error("login failed");

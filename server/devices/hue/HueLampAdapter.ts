@@ -1,6 +1,6 @@
 import type { Clock, Timer } from "../../../shared/clock.js";
 import type { Logger } from "../../../shared/logger.js";
-import { CtrlSchema, type HueLampStatus } from "../../../shared/messages.js";
+import type { HueLampStatus } from "../../../shared/messages.js";
 import { topics } from "../../../shared/topics.js";
 import { addressedTo } from "../../fleet/addressedTo.js";
 import type { MqttBus } from "../../mqtt/MqttBus.js";
@@ -69,7 +69,7 @@ export class HueLampAdapter {
     const topic = follows
       ? topics.robotCtrl(follows.robot, follows.defaultRobot, "hueLamp")
       : topics.ctrl("hueLamp");
-    await this.opts.bus.subscribe(topic, CtrlSchema, (msg) => {
+    await this.opts.bus.subscribe(topic, (msg) => {
       if (follows && !addressedTo(msg.robot, follows.robot)) return;
       if (msg.target === "hueLamp") this.command(msg.payload === "on");
     });

@@ -1,6 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import type { RuntimeSettings } from "../../../shared/settings.js";
-import { RuntimeSettingsSchema } from "../../../shared/settings.js";
+
+import { topics } from "../../../shared/topics.js";
 import type { ApiClient } from "../../helpers/ApiClient.js";
 import { browserMqtt, closed, eventually, startConsoleSystem, type ConsoleSystem } from "./harness.js";
 
@@ -110,7 +111,7 @@ describe("console REST API", () => {
     // Retained: a component that connects later still gets it.
     const late = await t.system.connectBus("late-settings-reader");
     const got: RuntimeSettings[] = [];
-    await late.subscribe("ddr/ddr/settings", RuntimeSettingsSchema, (s) => got.push(s));
+    await late.subscribe(topics.settings("ddr"), (s) => got.push(s));
     await eventually(() => got.length > 0, "the retained settings");
     expect(got[0]).toEqual(SETTINGS);
   });
@@ -121,7 +122,7 @@ describe("console REST API", () => {
     expect((await api.json("GET", "/api/settings")).body).toEqual(SETTINGS);
     const reader = await t.system.connectBus("settings-after-restart");
     const got: RuntimeSettings[] = [];
-    await reader.subscribe("ddr/ddr/settings", RuntimeSettingsSchema, (s) => got.push(s));
+    await reader.subscribe(topics.settings("ddr"), (s) => got.push(s));
     await eventually(() => got.length > 0, "the settings republished");
     expect(got[0]).toEqual(SETTINGS);
     admin = api;

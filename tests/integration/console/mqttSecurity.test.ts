@@ -1,7 +1,7 @@
 import type { MqttClient } from "mqtt";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { z } from "zod";
-import { MoveSchema, type Move } from "../../../shared/messages.js";
+
+import type { Move } from "../../../shared/messages.js";
 import type { MqttBus } from "../../../server/mqtt/MqttBus.js";
 import {
   browserMqtt,
@@ -13,6 +13,7 @@ import {
   type ConsoleSystem,
 } from "./harness.js";
 
+import { topics } from "../../../shared/topics.js";
 /**
  * The broker of the whole system with its generated per-role accounts: who may connect, subscribe and
  * publish, over TCP and over the console's WebSocket.
@@ -33,7 +34,7 @@ describe("the broker in the system", () => {
     tcpUrl = `mqtt://127.0.0.1:${t.system.ports.mqtt}`;
     // The robot's side of ddr/ddr/move: whatever reaches the robot adapter reaches this too.
     watcher = await t.system.connectBus("move-watcher", "robot");
-    await watcher.subscribe("ddr/ddr/move", MoveSchema, (m) => moves.push(m));
+    await watcher.subscribe(topics.move("ddr"), (m) => moves.push(m));
   });
   afterAll(async () => {
     for (const c of clients) c.end(true);
@@ -100,7 +101,7 @@ describe("the broker in the system", () => {
   it("lets each service publish only its own topics", async () => {
     const seen: number[] = []; // the case numbers delivered
     const all = await t.system.connectBus("acl-watcher");
-    await all.subscribe("ddr/#", z.unknown(), (v) => {
+    await all.subscribeUntyped("ddr/#", (v) => {
       const n = (v as { aclCase?: unknown } | null)?.aclCase;
       if (typeof n === "number") seen.push(n);
     });

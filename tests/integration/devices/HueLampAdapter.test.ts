@@ -9,11 +9,12 @@ import { MqttBus } from "../../../server/mqtt/MqttBus.js";
 import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
 import type { HueLampStatus } from "../../../shared/messages.js";
+import { topics } from "../../../shared/topics.js";
 import { FakeBus } from "../../unit/server/devices/FakeBus.js";
 import { RecordingLogger } from "../../helpers/RecordingLogger.js";
 
 const USER = "ddr-test-user";
-const STATUS = "ddr/devices/hueLamp/status";
+const STATUS = topics.hueLampStatus();
 
 interface Rig {
   clock: VirtualClock;
@@ -390,9 +391,8 @@ describe("HueLampAdapter on a real broker", () => {
     try {
       await lamp.start();
       const statuses: HueLampStatus[] = [];
-      const { HueLampStatusSchema } = await import("../../../shared/messages.js");
-      await other.subscribe(STATUS, HueLampStatusSchema, (s) => statuses.push(s));
-      await other.publish("ddr/ctrl/hueLamp", { target: "hueLamp", payload: "on" });
+      await other.subscribe(STATUS, (s) => statuses.push(s));
+      await other.publish(topics.ctrl("hueLamp"), { target: "hueLamp", payload: "on" });
       for (let i = 0; i < 500 && !statuses.some((s) => s.on === true); i++)
         await new Promise((r) => setTimeout(r, 5));
       expect(bridge.model.lights.get("1")?.state).toMatchObject({ on: true, bri: 100 });

@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { MockHueBridge } from "../../../server/devices/hue-mock/MockHueBridge.js";
 import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
-import { HueLampStatusSchema, LogEntrySchema, type HueLampStatus } from "../../../shared/messages.js";
+import type { HueLampStatus } from "../../../shared/messages.js";
 import { topics } from "../../../shared/topics.js";
 import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
 
@@ -31,8 +31,8 @@ describe("a Hue bridge that goes away while cleaning", () => {
     await bridge.start();
     t = await startTestSystem({ hueBridgeUrl: bridge.url, hueUsername: USER });
     const watcher = await t.system.connectBus("lamp-watcher");
-    await watcher.subscribe(topics.hueLampStatus(), HueLampStatusSchema, (s) => statuses.push(s));
-    await watcher.subscribe(topics.log("ddr"), LogEntrySchema, (e) => log.push(e.message));
+    await watcher.subscribe(topics.hueLampStatus(), (s) => statuses.push(s));
+    await watcher.subscribe(topics.log("ddr"), (e) => log.push(e.message));
     expect((await t.api.login("admin", TEST_PASSWORD)).status).toBe(200);
   });
   afterAll(async () => {

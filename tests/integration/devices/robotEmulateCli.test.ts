@@ -6,7 +6,8 @@ import { MqttBroker } from "../../../server/broker/MqttBroker.js";
 import { MqttBus } from "../../../server/mqtt/MqttBus.js";
 import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
-import { RobotEventSchema, type RobotEvent } from "../../../shared/messages.js";
+import type { RobotEvent } from "../../../shared/messages.js";
+import { topics } from "../../../shared/topics.js";
 import { loadSceneFile } from "../../../sim/sceneLoader.js";
 import { SimRunner } from "../../../sim/SimRunner.js";
 import { SimTcpServer } from "../../../sim/SimTcpServer.js";
@@ -55,7 +56,7 @@ describe("npm run robot:emulate", () => {
       logger: silentLogger,
     });
     await bus.start();
-    await bus.subscribe("ddr/ddr/event", RobotEventSchema, (e) => events.push(e));
+    await bus.subscribe(topics.event("ddr"), (e) => events.push(e));
     child = spawn(
       process.execPath,
       [
@@ -97,16 +98,16 @@ describe("npm run robot:emulate", () => {
   }, 30_000);
 
   it("takes ddr/{robot}/move and answers moveDone on ddr/{robot}/event", async () => {
-    await bus.publish("ddr/ddr/move", { move: "w", ms: 500, seq: 7 });
+    await bus.publish(topics.move("ddr"), { move: "w", ms: 500, seq: 7 });
     await until(() => events.some((e) => e.type === "moveDone" && e.seq === 7), "moveDone 7", 50);
     expect(runner.world.pose()).toMatchObject({ col: 0, row: 1 });
   }, 30_000);
 
   it("prints its LED from ctrlEvent(robotLed), and its summary and a goodbye when stopped", async () => {
-    await bus.publish("ddr/ctrl/robotLed", { target: "robotLed", payload: "on" });
+    await bus.publish(topics.ctrl("robotLed"), { target: "robotLed", payload: "on" });
     await until(() => /LED on\n/.test(stdout), "LED on");
-    await bus.publish("ddr/ctrl/hueLamp", { target: "hueLamp", payload: "off" }); // not its LED
-    await bus.publish("ddr/ctrl/robotLed", { target: "robotLed", payload: "off" });
+    await bus.publish(topics.ctrl("hueLamp"), { target: "hueLamp", payload: "off" }); // not its LED
+    await bus.publish(topics.ctrl("robotLed"), { target: "robotLed", payload: "off" });
     await until(() => /LED off\n/.test(stdout), "LED off");
     const exited = new Promise<number | null>((resolve) => child.once("exit", resolve));
     child.kill("SIGTERM");

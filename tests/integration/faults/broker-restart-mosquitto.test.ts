@@ -7,7 +7,7 @@ import { afterEach, describe, expect, it } from "vitest";
 import { startSystem, type System } from "../../../server/system.js";
 import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
 import { VirtualClock } from "../../../shared/clock.js";
-import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
+import type { RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import {
@@ -102,7 +102,7 @@ describe("fault: Mosquitto restarts", () => {
     const retainedState = async (): Promise<RobotState | undefined> => {
       const late = await sys.connectBus(`late-subscriber-${rec.presence.length}`);
       let state: RobotState | undefined;
-      await late.subscribe(topics.state("ddr"), RobotStateSchema, (s) => (state = s));
+      await late.subscribe(topics.state("ddr"), (s) => (state = s));
       // Mosquitto sends it after the SUBACK: an event to wait for; nothing else moves meanwhile
       await eventually(() => state !== undefined, "the retained state at a fresh subscriber", 5000);
       await late.stop();

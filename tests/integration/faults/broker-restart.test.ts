@@ -10,9 +10,9 @@ import { startSystem, type System } from "../../../server/system.js";
 import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
 import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
-import { SceneSchema } from "../../../shared/scene.js";
-import { RuntimeSettingsSchema, type RuntimeSettings } from "../../../shared/settings.js";
-import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
+
+import type { RuntimeSettings } from "../../../shared/settings.js";
+import type { RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import { TEST_PASSWORD } from "../../helpers/testSystem.js";
@@ -109,9 +109,9 @@ describe("fault: the MQTT broker restarts", () => {
     await restart();
     const late = await sys.connectBus("late-subscriber");
     const retained: { state?: RobotState; settings?: RuntimeSettings; scene?: string } = {};
-    await late.subscribe(topics.state("ddr"), RobotStateSchema, (s) => (retained.state = s));
-    await late.subscribe(topics.settings("ddr"), RuntimeSettingsSchema, (s) => (retained.settings = s));
-    await late.subscribe(topics.scene("ddr"), SceneSchema, (s) => (retained.scene = s.name));
+    await late.subscribe(topics.state("ddr"), (s) => (retained.state = s));
+    await late.subscribe(topics.settings("ddr"), (s) => (retained.settings = s));
+    await late.subscribe(topics.scene("ddr"), (s) => (retained.scene = s.name));
     await driver.settle();
     expect(retained.state).toMatchObject({ robot: "ddr", phase: "idle", robotConnected: true });
     expect(retained.settings).toEqual(changed);

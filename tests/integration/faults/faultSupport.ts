@@ -2,23 +2,18 @@ import path from "node:path";
 import mqtt, { type MqttClient } from "mqtt";
 import type { Config } from "../../../server/config.js";
 import { expect } from "vitest";
+import { topicFilter } from "../../../shared/topicTable.js";
 import { TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
 import type { MqttBus } from "../../../server/mqtt/MqttBus.js";
 import type { Traffic } from "../../../server/mqtt/Traffic.js";
 import {
-  CtrlSchema,
-  HueMockLightsSchema,
-  LogEntrySchema,
-  MoveSchema,
-  PresenceSchema,
-  RobotEventSchema,
   type Ctrl,
   type HueMockLights,
   type LogEntry,
   type Move,
   type RobotEvent,
 } from "../../../shared/messages.js";
-import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
+import type { RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
 
 /** What the fault tests watch on MQTT, in arrival order, from one extra connection (as a console is). */
@@ -68,16 +63,14 @@ export class FaultRecorder {
 
   static async on(bus: MqttBus, robot = "ddr"): Promise<FaultRecorder> {
     const rec = new FaultRecorder();
-    await bus.subscribe(topics.move(robot), MoveSchema, (m) => rec.moves.push(m));
-    await bus.subscribe(topics.event(robot), RobotEventSchema, (e) => rec.events.push(e));
-    await bus.subscribe(topics.state(robot), RobotStateSchema, (s) => rec.states.push(s));
-    await bus.subscribe(topics.log(robot), LogEntrySchema, (l) => rec.logs.push(l));
-    await bus.subscribe(topics.ctrl("hueLamp"), CtrlSchema, (c) => rec.lampCtrl.push(c));
-    await bus.subscribe(topics.hueMockLights(), HueMockLightsSchema, (l) => (rec.bridge = l));
-    for (const filter of ["ddr/+/presence/+", "ddr/presence/+"])
-      await bus.subscribe(filter, PresenceSchema, (p, topic) =>
-        rec.presence.push({ topic, online: p.online }),
-      );
+    await bus.subscribe(topics.move(robot), (m) => rec.moves.push(m));
+    await bus.subscribe(topics.event(robot), (e) => rec.events.push(e));
+    await bus.subscribe(topics.state(robot), (s) => rec.states.push(s));
+    await bus.subscribe(topics.log(robot), (l) => rec.logs.push(l));
+    await bus.subscribe(topics.ctrl("hueLamp"), (c) => rec.lampCtrl.push(c));
+    await bus.subscribe(topics.hueMockLights(), (l) => (rec.bridge = l));
+    for (const filter of [topicFilter("presence"), topicFilter("housePresence")])
+      await bus.subscribe(filter, (p, topic) => rec.presence.push({ topic, online: p.online }));
     return rec;
   }
 

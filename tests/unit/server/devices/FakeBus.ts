@@ -1,5 +1,11 @@
-import type { z } from "zod";
 import { topicMatches } from "../../../../server/mqtt/MqttBus.js";
+import {
+  topicSchemaOf,
+  type Topic,
+  type TopicInput,
+  type TopicName,
+  type TopicPayload,
+} from "../../../../shared/topicTable.js";
 import { parseWith } from "../../../../shared/validation.js";
 
 export interface Sent {
@@ -9,29 +15,30 @@ export interface Sent {
 }
 
 /**
- * The two MqttBus methods devices use, in memory: what a component sends is recorded, `deliver` hands it a
- * message through the schema it subscribed with (a payload failing it is dropped, as MqttBus does).
+ * The two MqttBus methods components use, in memory and typed alike: what a component sends is recorded,
+ * `deliver` plays the broker and hands it any message through its topic's schema (a payload failing it is
+ * dropped, as MqttBus does).
  */
 export class FakeBus {
   readonly sent: Sent[] = [];
   private readonly subs: Array<{ filter: string; handle: (payload: unknown, topic: string) => void }> = [];
 
-  subscribe<T>(
-    filter: string,
-    schema: z.ZodType<T>,
-    onMessage: (value: T, topic: string) => void,
+  subscribe<K extends TopicName>(
+    filter: Topic<K>,
+    onMessage: (value: TopicPayload<K>, topic: string) => void,
   ): Promise<void> {
+    const schema = topicSchemaOf(filter);
     this.subs.push({
       filter,
       handle: (payload, topic) => {
-        const parsed = parseWith(schema, payload);
+        const parsed = parseWith(schema, payload) as { ok: true; value: TopicPayload<K> } | { ok: false };
         if (parsed.ok) onMessage(parsed.value, topic);
       },
     });
     return Promise.resolve();
   }
 
-  send(topic: string, payload: unknown, opts: { retain?: boolean } = {}): void {
+  send<K extends TopicName>(topic: Topic<K>, payload: TopicInput<K>, opts: { retain?: boolean } = {}): void {
     this.sent.push({
       topic,
       payload: JSON.parse(JSON.stringify(payload)) as unknown,

@@ -1,28 +1,8 @@
 import { describe, expect, it } from "vitest";
-import type { z } from "zod";
 import { addressedTo } from "../../../../server/fleet/addressedTo.js";
 import { RobotResync } from "../../../../server/fleet/RobotResync.js";
-import { topicMatches } from "../../../../server/mqtt/MqttBus.js";
 import { silentLogger } from "../../../../shared/logger.js";
-
-/** An in-memory bus: subscriptions validate like MqttBus's, `deliver` plays the broker, `sent` records. */
-function fakeBus() {
-  const subs: Array<{ filter: string; schema: z.ZodType; on: (v: unknown, topic: string) => void }> = [];
-  const sent: Array<{ topic: string; payload: unknown; retain: boolean }> = [];
-  return {
-    sent,
-    subscribe<T>(filter: string, schema: z.ZodType<T>, on: (v: T, topic: string) => void): Promise<void> {
-      subs.push({ filter, schema, on: on as (v: unknown, topic: string) => void });
-      return Promise.resolve();
-    },
-    send(topic: string, payload: unknown, opts: { retain?: boolean } = {}) {
-      sent.push({ topic, payload, retain: opts.retain ?? false });
-    },
-    deliver(topic: string, payload: unknown) {
-      for (const s of subs) if (topicMatches(s.filter, topic)) s.on(s.schema.parse(payload), topic);
-    },
-  };
-}
+import { FakeBus } from "../devices/FakeBus.js";
 
 const online = { component: "cleaner", online: true, at: 1 };
 const sonar = (robot: string | undefined, distance: number | null) => ({
@@ -35,7 +15,7 @@ const sonar = (robot: string | undefined, distance: number | null) => ({
 describe("RobotResync", () => {
   /** ddr2's resync; the default robot is `defaultRobot` (ddr: ddr2 has topics of its own) */
   const make = (linkUp: boolean, defaultRobot = "ddr") => {
-    const bus = fakeBus();
+    const bus = new FakeBus();
     const resync = new RobotResync({
       robotId: "ddr2",
       defaultRobot,
