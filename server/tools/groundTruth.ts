@@ -1,5 +1,5 @@
 import type { Scene } from "../../shared/scene.js";
-import { BlockedTiles } from "../../sim/legacy/legacyGeometry.js";
+import { BlockedTiles } from "../../sim/BlockedTiles.js";
 
 /** What the room really is, from the scene geometry: which tiles a robot could ever clean. */
 export interface ReachableTiles {
@@ -9,14 +9,13 @@ export interface ReachableTiles {
 }
 
 /**
- * The free tiles reachable from the robot's starting tile by steps n/e/s/w in the real scene. A tile that
- * a permanent static obstacle touches is not free (the sim's own overlap rule). Moving obstacles and static
- * ones with an `activeMs` window do not block: they go away, and the floor under them must be cleaned.
+ * The free tiles reachable from the robot's starting tile by steps n/e/s/w in the real scene, on the sim's
+ * own geometry: a tile where the robot would overlap a permanent static obstacle is not free
+ * (BlockedTiles.permanentIn).
  */
 export function reachableTiles(scene: Scene): ReachableTiles {
   const { cols, rows } = scene.room;
-  const permanent = scene.staticObstacles.filter((o) => !o.activeMs);
-  const reach = new BlockedTiles(cols, rows, permanent).reachableFrom(scene.robot);
+  const reach = BlockedTiles.permanentIn(scene).reachableFrom(scene.robot);
   const out: string[] = [];
   for (let r = 0; r < rows; r++) {
     let line = "";

@@ -9,7 +9,8 @@ import {
 import type { Cell, Facing } from "../../shared/tiles.js";
 import { measure } from "../SonarBank.js";
 import type { LegacySceneConfig, LegacySonar } from "./LegacySceneSchema.js";
-import { beamCentre, BlockedTiles, clipSpan, coversTile, round6, tileOf } from "./legacyGeometry.js";
+import { BlockedTiles } from "../BlockedTiles.js";
+import { beamCentre, clipSpan, coversTile, round6, tileOf } from "./legacyGeometry.js";
 import { convertMovingObstacle } from "./legacyMovingObstacle.js";
 
 /**

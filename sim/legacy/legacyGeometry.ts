@@ -1,9 +1,9 @@
 import type { Cell } from "../../shared/tiles.js";
-import { overlaps, type Box } from "../Box.js";
+import type { Box } from "../Box.js";
 
 /**
- * Tile geometry for the 2018 scene conversion: rounding, clipping to the room, and which tiles the
- * converted static obstacles block. Pure functions.
+ * Tile geometry for the 2018 scene conversion: rounding, clipping to the room, placing beams. Pure
+ * functions. Which tiles the converted obstacles block is the sim's own rule (sim/BlockedTiles.ts).
  */
 
 /** Converted coordinates are rounded to a millionth of a tile: exact enough, and readable in a scene dump. */
@@ -59,52 +59,4 @@ export function tileOf(rel: number, n: number): number {
 /** The overlap test of parseScene's start-tile check (exact comparisons, no tolerance). */
 export function coversTile(b: Box, cell: Cell): boolean {
   return b.x < cell.col + 1 && b.x + b.w > cell.col && b.y < cell.row + 1 && b.y + b.h > cell.row;
-}
-
-/** Tiles touched by any of the boxes, as the sim and the scene library count them (Box.overlaps). */
-export class BlockedTiles {
-  private readonly blocked: boolean[];
-
-  constructor(
-    readonly cols: number,
-    readonly rows: number,
-    boxes: readonly Box[],
-  ) {
-    this.blocked = new Array<boolean>(cols * rows).fill(false);
-    for (const b of boxes) {
-      const c0 = Math.max(0, Math.floor(b.x));
-      const c1 = Math.min(cols - 1, Math.ceil(b.x + b.w));
-      const r0 = Math.max(0, Math.floor(b.y));
-      const r1 = Math.min(rows - 1, Math.ceil(b.y + b.h));
-      for (let r = r0; r <= r1; r++)
-        for (let c = c0; c <= c1; c++)
-          if (overlaps({ x: c, y: r, w: 1, h: 1 }, b)) this.blocked[r * cols + c] = true;
-    }
-  }
-
-  has(cell: Cell): boolean {
-    return this.blocked[cell.row * this.cols + cell.col] ?? true;
-  }
-
-  /** Every tile reachable from `from` by steps n/e/s/w over free tiles, as "col,row" keys. */
-  reachableFrom(from: Cell): Set<string> {
-    const seen = new Set<string>([`${from.col},${from.row}`]);
-    const queue: Cell[] = [from];
-    for (let i = 0, cell = queue[0]; cell; cell = queue[++i]) {
-      for (const [dc, dr] of [
-        [1, 0],
-        [-1, 0],
-        [0, 1],
-        [0, -1],
-      ] as const) {
-        const next = { col: cell.col + dc, row: cell.row + dr };
-        const key = `${next.col},${next.row}`;
-        if (next.col < 0 || next.row < 0 || next.col >= this.cols || next.row >= this.rows) continue;
-        if (seen.has(key) || this.has(next)) continue;
-        seen.add(key);
-        queue.push(next);
-      }
-    }
-    return seen;
-  }
 }

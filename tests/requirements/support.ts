@@ -12,7 +12,7 @@ import type { Scene } from "../../shared/scene.js";
 import type { RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
-import { BlockedTiles } from "../../sim/legacy/legacyGeometry.js";
+import { BlockedTiles } from "../../sim/BlockedTiles.js";
 import type { World } from "../../sim/World.js";
 import {
   startTestSystem,
@@ -178,8 +178,7 @@ export async function startRequirementSystem(
       const w = world();
       const reachable = reachableTiles(scene);
       const visited = w.visitedGrid();
-      const permanent = scene.staticObstacles.filter((o) => !o.activeMs);
-      const blocked = new BlockedTiles(scene.room.cols, scene.room.rows, permanent);
+      const blocked = BlockedTiles.permanentIn(scene);
       return {
         reachable,
         visited,
