@@ -10,8 +10,14 @@ import type { SimRunner } from "../sim/SimRunner.js";
 import { MqttBroker, type Credential } from "./broker/MqttBroker.js";
 import type { CleanerServiceOptions } from "./cleaner/CleanerService.js";
 import { ConfigError, loadConfig, type Config, type Role } from "./config.js";
-import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "./broker/serviceAccounts.js";
+import {
+  SERVICE_PUBLISH,
+  SERVICE_ROLES,
+  SERVICE_SUBSCRIBE,
+  type ServiceRole,
+} from "./broker/serviceAccounts.js";
 import { startConsoleRole } from "./console/ConsoleRole.js";
+import type { ScryptCost } from "./console/passwords.js";
 import { loadOrCreateSecrets } from "./credentials.js";
 import { startDevicesRole } from "./devices/DevicesRole.js";
 import { Presence } from "./fleet/Presence.js";
@@ -46,6 +52,8 @@ export interface SystemOptions {
   cleanerTickMs?: number;
   /** told how long each cleaner session step took (npm run simulate's planner timings) */
   onCleanerStep?: CleanerServiceOptions["onStep"];
+  /** the console's scrypt cost for new password hashes; default the strong STRONG_SCRYPT (tests: cheap) */
+  passwordCost?: ScryptCost;
 }
 
 export interface System {
@@ -138,7 +146,11 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         logger: log.child({ component: "broker" }),
         credentials: [
           ...(single ? [single] : []),
-          ...SERVICE_ROLES.map((role) => ({ ...secrets.services[role], publish: SERVICE_PUBLISH[role] })),
+          ...SERVICE_ROLES.map((role) => ({
+            ...secrets.services[role],
+            publish: SERVICE_PUBLISH[role],
+            subscribe: SERVICE_SUBSCRIBE[role],
+          })),
           toolsAccount,
         ],
         traffic: { traffic, tracked: (id) => id.endsWith(`-${nonce}`) },
@@ -236,6 +248,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
         announce: options.announce ?? ((l: string) => consoleLog.warn(l)),
         idleMinutes: config.sessionIdleMinutes,
         trustProxy: config.trustProxy,
+        ...(config.allowedHosts ? { allowedHosts: config.allowedHosts } : {}),
         sessionSecret: secrets.sessionSecret,
         bus: consoleBus,
         broker,
@@ -251,6 +264,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
           useMap: config.useMap,
         },
         clientDir: path.join(ROOT, "client", "dist"),
+        ...(options.passwordCost ? { passwordCost: options.passwordCost } : {}),
         health: (directory) => ({
           roles: config.roles,
           robots: directory

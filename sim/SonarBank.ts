@@ -1,9 +1,15 @@
 import type { SonarSpec } from "../shared/scene.js";
-import { FACING_DELTA } from "../shared/tiles.js";
+import { beamDistance } from "../shared/sonarBeam.js";
 import type { SimEvent, SonarAxis, SonarReadout } from "./simTypes.js";
 
 /** Sonar reports while the distance keeps changing are spaced at least this far apart (sim ms). */
 export const SONAR_MIN_INTERVAL_MS = 100;
+
+export interface SonarMemory {
+  name: string;
+  reported: number | null;
+  reportedAt: number | null;
+}
 
 interface Channel {
   spec: SonarSpec;
@@ -60,6 +66,29 @@ export class SonarBank {
     return out;
   }
 
+  /**
+   * What each sonar last reported and when (null: never, the initial state): the throttle's memory, which a
+   * world restored from a recording must have too.
+   */
+  memory(): SonarMemory[] {
+    return this.channels.map((ch) => ({
+      name: ch.spec.name,
+      reported: ch.reported,
+      reportedAt: Number.isFinite(ch.reportedAt) ? ch.reportedAt : null,
+    }));
+  }
+
+  /** Take back what memory() gave, and re-measure at (x, y); sonars not listed keep theirs. */
+  restore(memory: readonly SonarMemory[], x: number, y: number): void {
+    for (const ch of this.channels) {
+      ch.current = measure(ch.spec, x, y);
+      const m = memory.find((s) => s.name === ch.spec.name);
+      if (!m) continue;
+      ch.reported = m.reported;
+      ch.reportedAt = m.reportedAt ?? Number.NEGATIVE_INFINITY;
+    }
+  }
+
   /** Every sonar with its current distance (null when the beam is empty). */
   readouts(): SonarReadout[] {
     return this.channels.map((ch) => ({ name: ch.spec.name, distance: ch.current, axis: ch.axis }));
@@ -67,12 +96,4 @@ export class SonarBank {
 }
 
 /** Distance along the beam from the sonar to the robot's centre, or null when the beam misses the robot. */
-export function measure(spec: SonarSpec, x: number, y: number): number | null {
-  const { dc, dr } = FACING_DELTA[spec.facing];
-  const rx = x - spec.x;
-  const ry = y - spec.y;
-  const along = rx * dc + ry * dr;
-  const across = Math.abs(rx * dr - ry * dc);
-  if (along < 0 || across >= 0.5) return null;
-  return Math.round(along * 100) / 100;
-}
+export const measure: (spec: SonarSpec, x: number, y: number) => number | null = beamDistance;

@@ -2,7 +2,6 @@ import type { Topic } from "../../shared/topicTable.js";
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import type { Ctrl } from "../../shared/messages.js";
-
 import { topics } from "../../shared/topics.js";
 import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";

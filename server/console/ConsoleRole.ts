@@ -1,6 +1,7 @@
 import http from "node:http";
 import { readFileSync } from "node:fs";
 import type { AddressInfo } from "node:net";
+import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import type { Clock, Timer } from "../../shared/clock.js";
@@ -11,10 +12,12 @@ import type { MqttBus } from "../mqtt/MqttBus.js";
 import { BrowserBridge } from "./BrowserBridge.js";
 import { consoleDatabaseFile, openConsoleDatabase, type Db } from "./ConsoleDatabase.js";
 import { createConsoleApp, type ConsoleApp, type ConsoleAppDeps } from "./ConsoleApp.js";
+import { HostAllowList } from "./HostAllowList.js";
 import { RobotDirectory } from "./RobotDirectory.js";
 import { RunHistory } from "./RunHistory.js";
 import { SettingsStore } from "./SettingsStore.js";
 import { SqliteSessionStore } from "./SqliteSessionStore.js";
+import type { ScryptCost } from "./passwords.js";
 import { UserStore } from "./UserStore.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
@@ -45,7 +48,11 @@ export interface ConsoleRoleOptions {
   clientDir: string;
   health: (directory: RobotDirectory) => Record<string, unknown>;
   replyTimeoutMs?: number;
+  /** scrypt cost of new password hashes; default the strong one (tests pass a cheap one) */
+  passwordCost?: ScryptCost;
   loginLimits?: ConsoleAppDeps["loginLimits"];
+  /** ALLOWED_HOSTS; unset: the local names and the addresses the console listens on */
+  allowedHosts?: string[];
 }
 
 export interface ConsoleRole {
@@ -75,7 +82,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
   let server: http.Server | null = null;
   const { broker, bridge } = browserBroker(opts);
   try {
-    const users = new UserStore(db, now);
+    const users = new UserStore(db, now, opts.passwordCost);
     const imported = users.importLegacyFile(path.join(opts.dataDir, "users.json"));
     if (imported > 0) log.info({ users: imported }, "imported users.json into console.db");
     const created = await users.ensureAdmin(opts.adminPassword);
@@ -114,6 +121,9 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       onLogout: closeSockets,
       ...(opts.replyTimeoutMs !== undefined ? { replyTimeoutMs: opts.replyTimeoutMs } : {}),
       ...(opts.loginLimits ? { loginLimits: opts.loginLimits } : {}),
+      allowedHosts: opts.allowedHosts
+        ? new HostAllowList(opts.allowedHosts)
+        : HostAllowList.forBind(opts.host, { hostname: os.hostname(), interfaces: os.networkInterfaces() }),
     });
 
     const httpServer = http.createServer(app.app);

@@ -5,7 +5,6 @@ import type { z } from "zod";
 import { topicFamily } from "../../server/health/topicFamily.js";
 import { MqttBus, topicMatches } from "../../server/mqtt/MqttBus.js";
 import { rejectedInput } from "../../shared/rejectedInput.js";
-
 import { topics } from "../../shared/topics.js";
 import { parseJsonWith } from "../../shared/validation.js";
 import { RecordingLogger } from "../helpers/RecordingLogger.js";

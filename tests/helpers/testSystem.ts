@@ -8,6 +8,7 @@ import { startSystem, type System, type SystemOptions } from "../../server/syste
 import { VirtualTimeDriver } from "../../server/tools/VirtualTimeDriver.js";
 import { topicFilter } from "../../shared/topicTable.js";
 import { ApiClient } from "./ApiClient.js";
+import { CHEAP_SCRYPT } from "./cheapScrypt.js";
 
 export const TEST_PASSWORD = "test-password-1";
 
@@ -66,7 +67,7 @@ export async function startTestSystem(
       scene: "sim/scenes/empty-8x8.json",
       ...overrides,
     },
-    { clock, ...options },
+    { clock, passwordCost: CHEAP_SCRYPT, ...options },
   );
   const api = new ApiClient(system.url);
   const states = new Map<string, RobotState>();

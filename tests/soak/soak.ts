@@ -1,6 +1,5 @@
 import { performance } from "node:perf_hooks";
 import type { StartReply } from "../../shared/api.js";
-
 import type { RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 import type { SimRunner } from "../../sim/SimRunner.js";

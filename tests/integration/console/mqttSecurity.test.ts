@@ -1,19 +1,18 @@
 import type { MqttClient } from "mqtt";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-
 import type { Move } from "../../../shared/messages.js";
 import type { MqttBus } from "../../../server/mqtt/MqttBus.js";
 import {
   browserMqtt,
   closed,
   connectMqtt,
-  eventually,
   startConsoleSystem,
   upgradeStatus,
   type ConsoleSystem,
 } from "./harness.js";
-
+import { eventually } from "../../helpers/eventually.js";
 import { topics } from "../../../shared/topics.js";
+
 /**
  * The broker of the whole system with its generated per-role accounts: who may connect, subscribe and
  * publish, over TCP and over the console's WebSocket.

@@ -34,8 +34,8 @@ function compileOnly(bus: MqttBus): void {
   void bus.publish("ddr/ddr/cmd", start);
   // @ts-expect-error a presence says online as a boolean
   void bus.announce(topics.housePresence("console"), () => ({ component: "console", online: "yes", at: 0 }));
-  // @ts-expect-error a subscriber of moves gets moves: they have no `cmd`
-  void bus.subscribe(topics.move("ddr"), (m) => m.cmd);
+  // @ts-expect-error a subscriber of moves gets moves: a handler of commands does not fit
+  void bus.subscribe(topics.move("ddr"), (cmd: Cmd) => cmd.user);
   // @ts-expect-error a plain string is no topic: an unchecked relay uses subscribeUntyped
   void bus.subscribe("ddr/+/state", () => undefined);
 }
