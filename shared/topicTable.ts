@@ -12,6 +12,7 @@ import {
   MoveSchema,
   PresenceSchema,
   RobotEventSchema,
+  RoomCmdSchema,
   SonarReadingSchema,
   ThermometerReadingSchema,
   ThermometerSetSchema,
@@ -52,6 +53,29 @@ export const TOPIC_TABLE = {
     schema: CmdReplySchema,
     from: ["cleaner"],
     to: ["console"],
+    retained: false,
+  },
+  /** carry the robot back, load another room (answered on cmdReply) */
+  roomCmd: {
+    pattern: "ddr/{robot}/room/cmd",
+    schema: RoomCmdSchema,
+    from: ["console"],
+    to: ["cleaner"],
+    retained: false,
+  },
+  /** the same room command, passed on once the cleaner has made sure no run is going on */
+  simCtrl: {
+    pattern: "ddr/{robot}/sim/ctrl",
+    schema: RoomCmdSchema,
+    from: ["cleaner"],
+    to: ["sim"],
+    retained: false,
+  },
+  simCtrlReply: {
+    pattern: "ddr/{robot}/sim/ctrl/reply",
+    schema: CmdReplySchema,
+    from: ["sim"],
+    to: ["cleaner"],
     retained: false,
   },
   move: {

@@ -44,6 +44,12 @@ export const topics = {
   cmd: (robot: string) => `ddr/${assertRobotId(robot)}/cmd` as Topic<"cmd">,
   /** cleaner → console: the answer to one command, matched by id */
   cmdReply: (robot: string) => `ddr/${assertRobotId(robot)}/cmd/reply` as Topic<"cmdReply">,
+  /** console → cleaner: carry the robot back, load another room (shared/messages RoomCmd); answered on cmdReply */
+  roomCmd: (robot: string) => `ddr/${assertRobotId(robot)}/room/cmd` as Topic<"roomCmd">,
+  /** cleaner → sim: the same RoomCmd, once the cleaner has made sure no run is going on */
+  simCtrl: (robot: string) => `ddr/${assertRobotId(robot)}/sim/ctrl` as Topic<"simCtrl">,
+  /** sim → cleaner: the answer to a simCtrl, matched by id (CmdReply) */
+  simCtrlReply: (robot: string) => `ddr/${assertRobotId(robot)}/sim/ctrl/reply` as Topic<"simCtrlReply">,
   /** cleaner → robot adapter: one move */
   move: (robot: string) => `ddr/${assertRobotId(robot)}/move` as Topic<"move">,
   /** robot adapter → cleaner: collisions, move completions, connection changes */
