@@ -22,6 +22,7 @@ import { errorHandler, HttpError, notFound } from "./errors.js";
 import { DeviceCookies } from "./DeviceCookies.js";
 import { HashLimiter, type HashLimiterOptions } from "./HashLimiter.js";
 import { historyRoutes } from "./historyRoutes.js";
+import { RECORDINGS_PATH, recordingRoutes, type RecordingRoutesDeps } from "./recordingRoutes.js";
 import { HostAllowList } from "./HostAllowList.js";
 import { loginRateLimit } from "./loginRateLimit.js";
 import { buildOpenApi } from "./openapi.js";
@@ -42,6 +43,8 @@ export interface ConsoleAppDeps {
   sessions: SqliteSessionStore;
   directory: RobotDirectory;
   history: RunHistory;
+  /** recordings: a run's file, import, verify, compare strategies (docs/replay.md) */
+  recordings?: RecordingRoutesDeps;
   settings: SettingsStore;
   bus: Pick<MqttBus, "publish">;
   logger: Logger;
@@ -138,10 +141,14 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   const hosts = deps.allowedHosts ?? new HostAllowList(["localhost", "127.0.0.1", "::1"]);
   app.use(hosts.middleware());
   app.use(securityHeaders());
-  // A room (a scene, a 2018 sceneConfig.js) can be larger than any other body; everything else stays small.
+  // A room (a scene, a 2018 sceneConfig.js) can be larger than any other body; everything else stays small,
+  // but run files (POST /api/recordings), bigger still: that route parses its own body, after the admin check.
   const roomBody = express.json({ limit: "1mb" });
   const smallBody = express.json({ limit: "16kb" });
-  app.use((req, res, next) => (req.path.startsWith("/api/rooms") ? roomBody : smallBody)(req, res, next));
+  app.use((req, res, next) => {
+    if (req.method === "POST" && req.path === RECORDINGS_PATH) return next();
+    (req.path.startsWith("/api/rooms") ? roomBody : smallBody)(req, res, next);
+  });
 
   const apiRouter = Router();
   // Answers about users, sessions and robots are never for a cache (a shared proxy's or the browser's).
@@ -197,6 +204,7 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
     mapsDir: deps.mapsDir ?? "maps",
   });
   historyRoutes(api, { history: deps.history });
+  recordingRoutes(api, deps.recordings ?? null);
   settingsRoutes(api, { settings: deps.settings, robotId: deps.robotId });
   userRoutes(api, {
     users: deps.users,
