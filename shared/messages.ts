@@ -227,3 +227,24 @@ export const RobotPresenceSchema = z.partialRecord(
   z.object({ online: z.boolean(), at: ts }).strict(),
 );
 export type RobotPresence = z.infer<typeof RobotPresenceSchema>;
+
+/** Home Assistant → console (`ddr/{robot}/ha/cmd`): START / STOP from HA's vacuum entity (docs/home-assistant.md) */
+export const HaCmdSchema = z.object({ cmd: z.enum(["start", "stop"]) }).strict();
+export type HaCmd = z.infer<typeof HaCmdSchema>;
+
+/**
+ * console → Home Assistant (`ddr/{robot}/ha/state`, retained): the one state topic of every entity of a
+ * robot; `state` is one of HA's vacuum activities.
+ */
+export const HaStateSchema = z
+  .object({
+    state: z.enum(["cleaning", "docked", "idle", "returning", "error"]),
+    /** % of the reachable floor cleaned in this run */
+    progress: z.number().min(0).max(100),
+    temperature: z.number().nullable(),
+    /** the last finished run: `done`, or `stopped: <reason>` (null before the first) */
+    last_run: z.string().nullable(),
+    lamp: z.enum(["ON", "OFF"]),
+  })
+  .strict();
+export type HaState = z.infer<typeof HaStateSchema>;

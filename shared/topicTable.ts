@@ -5,6 +5,8 @@ import {
   CmdReplySchema,
   CmdSchema,
   CtrlSchema,
+  HaCmdSchema,
+  HaStateSchema,
   HueLampStatusSchema,
   HueLinkButtonSchema,
   HueMockLightsSchema,
@@ -26,7 +28,8 @@ import { CTRL_TARGETS, HOUSE_COMPONENTS, ROBOT_COMPONENTS, ROBOT_ID_RE, SONAR_NA
  * Who is on either end of a topic: the services (their broker accounts, server/broker/serviceAccounts.ts),
  * the blinker (it runs in the cleaner's account) and the browsers (read-only, over the console's broker).
  */
-export type Party = "console" | "cleaner" | "blinker" | "robot" | "sim" | "devices" | "browser";
+export type Party =
+  "console" | "cleaner" | "blinker" | "robot" | "sim" | "devices" | "browser" | "homeassistant";
 
 export interface TopicSpec<S extends z.ZodType = z.ZodType> {
   /** levels separated by `/`; `{robot}`, `{sonar}`, `{target}`, `{component}`, `{house}` stand for one level */
@@ -206,6 +209,22 @@ export const TOPIC_TABLE = {
     schema: HueLinkButtonSchema,
     from: ["console"],
     to: ["devices"],
+    retained: false,
+  },
+  /** the robot as Home Assistant's MQTT vacuum reads it (server/homeassistant, HA's own account) */
+  haState: {
+    pattern: "ddr/{robot}/ha/state",
+    schema: HaStateSchema,
+    from: ["console"],
+    to: ["homeassistant"],
+    retained: true,
+  },
+  /** START / STOP from Home Assistant, turned by the console into a cmd from user `home-assistant` */
+  haCmd: {
+    pattern: "ddr/{robot}/ha/cmd",
+    schema: HaCmdSchema,
+    from: ["homeassistant"],
+    to: ["console"],
     retained: false,
   },
   /** a robot's component says it is online or not (also as its last will) */

@@ -100,6 +100,10 @@ export const topics = {
   housePresence: (component: HouseComponent) => `ddr/presence/${component}` as Topic<"housePresence">,
   /** embedded mock Hue bridge → console (retained): its lights as the bridge holds them, the live lamp */
   hueMockLights: () => "ddr/devices/hueMock/lights" as Topic<"hueMockLights">,
+  /** console → Home Assistant (retained): the robot as HA's MQTT vacuum reads it (docs/home-assistant.md) */
+  haState: (robot: string) => `ddr/${assertRobotId(robot)}/ha/state` as Topic<"haState">,
+  /** Home Assistant → console: START / STOP from HA's vacuum entity, `{"cmd":"start"}` */
+  haCmd: (robot: string) => `ddr/${assertRobotId(robot)}/ha/cmd` as Topic<"haCmd">,
   /** console → embedded mock Hue bridge: press its link button (pairing, `npm run hue:pair`) */
   hueMockLinkButton: () => "ddr/devices/hueMock/linkbutton" as Topic<"hueMockLinkButton">,
 } as const;

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "../../../server/broker/serviceAccounts.js";
+import { haRights } from "../../../server/homeassistant/haRights.js";
 import { topicMatches } from "../../../server/mqtt/MqttBus.js";
 import {
   TOPIC_TABLE,
@@ -68,8 +69,12 @@ function sampleTopic(name: TopicName): string {
   return TOPIC_TABLE[name].pattern.replace(/\{(\w+)\}/g, (_, slot: string) => sample[slot] ?? "?");
 }
 
-/** The blinker publishes through the cleaner's broker account; browsers have none. */
-const roleOf = (p: Party): ServiceRole | null => (p === "blinker" ? "cleaner" : p === "browser" ? null : p);
+/**
+ * The blinker publishes through the cleaner's broker account; browsers have none; Home Assistant has an
+ * account of its own (server/homeassistant/haRights.ts), not a service role's.
+ */
+const roleOf = (p: Party): ServiceRole | null =>
+  p === "blinker" ? "cleaner" : p === "browser" || p === "homeassistant" ? null : p;
 
 describe("the topic table", () => {
   it("places every topic the builders make in its one entry, also for robots named like a fixed level", () => {
@@ -107,12 +112,20 @@ describe("the topic table", () => {
         expect(name, `${role}: ${filter}`).not.toBeNull();
         expect(TOPIC_TABLE[name as TopicName].from.map(roleOf), `${role}: ${filter}`).toContain(role);
       }
+    // Home Assistant's topics are granted with discovery only (haRights), on top of the console's own rights.
+    const ha = haRights("homeassistant");
+    const rightsOf = (role: ServiceRole) => [
+      ...SERVICE_PUBLISH[role],
+      ...(role === "console" ? ha.console.publish : []),
+    ];
     for (const name of NAMES)
-      for (const role of TOPIC_TABLE[name].from.map(roleOf))
+      for (const role of TOPIC_TABLE[name].from.map(roleOf).filter((r) => r !== null))
         expect(
-          SERVICE_PUBLISH[role as ServiceRole].some((f) => topicNameOf(f) === name),
+          rightsOf(role).some((f) => topicNameOf(f) === name),
           `${name} from ${role}`,
         ).toBe(true);
+    for (const filter of ha.homeAssistant.publish.filter((f) => f.startsWith("ddr/")))
+      expect(TOPIC_TABLE[topicNameOf(filter) as TopicName].from, filter).toContain("homeassistant");
   });
 
   it("agrees with what browsers read: every entry for browsers is bridged, retained ones as retained", () => {
