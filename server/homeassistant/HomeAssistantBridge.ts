@@ -1,8 +1,8 @@
 import { randomUUID } from "node:crypto";
-import { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
-import type { Cmd } from "../../shared/messages.js";
+import type { Cmd, HaState } from "../../shared/messages.js";
 import type { RobotState } from "../../shared/state.js";
+import { topicFilter } from "../../shared/topicTable.js";
 import { topics } from "../../shared/topics.js";
 import type { RobotDirectory } from "../console/RobotDirectory.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -13,13 +13,10 @@ import {
   haVacuumState,
   lastRunOf,
   robotOfNode,
-  type HaState,
 } from "./haDiscovery.js";
 
 /** The user HA's commands run as: the cleaner's refusals, the history and the event log name it. */
 export const HA_USER = "home-assistant";
-
-const HaCmdSchema = z.object({ cmd: z.enum(["start", "stop"]) }).strict();
 
 export interface HomeAssistantBridgeOptions {
   /** the console's connection: it may publish the commands, HA's state and the discovery configs */
@@ -59,9 +56,7 @@ export class HomeAssistantBridge {
     await bus.subscribeRaw(`${prefix}/status`, (_topic, payload) => {
       if (payload.toString("utf8") === "online") this.announce();
     });
-    await bus.subscribe("ddr/+/ha/cmd", HaCmdSchema, (msg, topic) =>
-      this.command(topic.split("/")[1], msg.cmd),
-    );
+    await bus.subscribe(topicFilter("haCmd"), (msg, topic) => this.command(topic.split("/")[1], msg.cmd));
     this.announce();
     this.unsubscribe = this.opts.directory.onState((state) => this.publishState(state));
     for (const state of this.opts.directory.list()) this.publishState(state);
@@ -97,11 +92,15 @@ export class HomeAssistantBridge {
       last_run: this.lastRun.get(state.robot) ?? null,
       lamp: state.lamp === "on" ? "ON" : "OFF",
     };
-    const payload = JSON.stringify(ha);
     const topic = topics.haState(state.robot);
+    const payload = JSON.stringify(ha);
     if (this.sent.get(topic) === payload) return; // the state stream repeats itself far more than HA needs
     this.sent.set(topic, payload);
-    this.send(topic, payload);
+    this.opts.bus
+      .publish(topic, ha, { retain: true })
+      .catch((err: unknown) =>
+        this.opts.logger.warn({ err: (err as Error).message, topic }, "Home Assistant publish failed"),
+      );
   }
 
   private command(robot: string | undefined, cmd: "start" | "stop"): void {

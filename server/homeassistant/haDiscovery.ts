@@ -1,3 +1,4 @@
+import type { HaState } from "../../shared/messages.js";
 import type { RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 
@@ -14,18 +15,7 @@ const COMPONENT: Record<HaEntity, "vacuum" | "sensor" | "binary_sensor"> = {
 };
 
 /** HA's vacuum states (VacuumActivity) that ours map to */
-export type HaVacuumState = "cleaning" | "docked" | "idle" | "returning" | "error";
-
-/** What the console publishes retained on `ddr/{robot}/ha/state`: the one state topic of every entity. */
-export interface HaState {
-  state: HaVacuumState;
-  /** % of the reachable floor cleaned in this run */
-  progress: number;
-  temperature: number | null;
-  /** the last finished run: `done`, or `stopped: <reason>` (null before the first) */
-  last_run: string | null;
-  lamp: "ON" | "OFF";
-}
+export type HaVacuumState = HaState["state"];
 
 /** The node id of a robot's entities (discovery topic `<prefix>/<component>/<node>/<object>/config`). */
 export const nodeIdOf = (robot: string) => `ddr_${robot}`;

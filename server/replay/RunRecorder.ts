@@ -1,11 +1,5 @@
 import { readFile } from "node:fs/promises";
 import path from "node:path";
-import {
-  ClockReadingSchema,
-  CmdReplySchema,
-  CmdSchema,
-  ThermometerReadingSchema,
-} from "../../shared/messages.js";
 import type { Logger } from "../../shared/logger.js";
 import {
   RUN_FILE_FORMAT,
@@ -15,8 +9,8 @@ import {
   type TimelineEntry,
 } from "../../shared/runFile.js";
 import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
-import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { RuntimeSettings } from "../../shared/settings.js";
+import type { RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 import type { SimRunner } from "../../sim/SimRunner.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -76,16 +70,14 @@ export class RunRecorder {
   async start(): Promise<void> {
     const { bus, robot } = this.opts;
     this.tape.start();
-    await bus.subscribe(topics.settings(robot), RuntimeSettingsSchema, (s) => (this.settings = s));
-    await bus.subscribe(topics.cmd(robot), CmdSchema, (cmd) => this.onCmd(cmd.cmd, cmd.id, cmd.user));
-    await bus.subscribe(topics.cmdReply(robot), CmdReplySchema, (r) =>
-      this.onReply(r.id, r.ok, r.reason ?? null),
-    );
-    await bus.subscribe(topics.state(robot), RobotStateSchema, (s) => this.onState(s));
-    await bus.subscribe(topics.sensor("thermometer"), ThermometerReadingSchema, (r) =>
+    await bus.subscribe(topics.settings(robot), (s) => (this.settings = s));
+    await bus.subscribe(topics.cmd(robot), (cmd) => this.onCmd(cmd.cmd, cmd.id, cmd.user));
+    await bus.subscribe(topics.cmdReply(robot), (r) => this.onReply(r.id, r.ok, r.reason ?? null));
+    await bus.subscribe(topics.state(robot), (s) => this.onState(s));
+    await bus.subscribe(topics.sensor("thermometer"), (r) =>
       this.tape.note({ type: "sensor", t: this.tape.now(), origin: "thermometer", value: r.value }),
     );
-    await bus.subscribe(topics.sensor("clock"), ClockReadingSchema, (r) =>
+    await bus.subscribe(topics.sensor("clock"), (r) =>
       this.tape.note({ type: "sensor", t: this.tape.now(), origin: "clock", value: r.value }),
     );
   }

@@ -1,5 +1,4 @@
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { z } from "zod";
 import { SERVICE_ROLES, SERVICE_SUBSCRIBE, type ServiceRole } from "../../server/broker/serviceAccounts.js";
 import { rejectedInput } from "../../shared/rejectedInput.js";
 import { startTestSystem, type TestSystem } from "../helpers/testSystem.js";
@@ -33,16 +32,16 @@ describe("service accounts subscribe only to what their role reads", () => {
     const before = rejectedInput.snapshot().broker["subscribe-denied"];
     for (const filter of ["#", "$SYS/#", "ddr/#", "+/+/+", NOT_READ[role]])
       await expect(
-        bus.subscribe(filter, z.unknown(), () => {}),
+        bus.subscribeUntyped(filter, () => {}),
         filter,
       ).rejects.toThrow(/Subscribe error/);
     expect(rejectedInput.snapshot().broker["subscribe-denied"] - before).toBe(5);
-    for (const filter of SERVICE_SUBSCRIBE[role]) await bus.subscribe(filter, z.unknown(), () => {});
+    for (const filter of SERVICE_SUBSCRIBE[role]) await bus.subscribeUntyped(filter, () => {});
   });
 
   it("a role may still subscribe to one robot's topic inside its filters", async () => {
     const bus = await t.system.connectBus("probe-robot-one", "robot");
-    await bus.subscribe("ddr/ddr/move", z.unknown(), () => {});
-    await expect(bus.subscribe("ddr/ddr/+", z.unknown(), () => {})).rejects.toThrow(/Subscribe error/);
+    await bus.subscribeUntyped("ddr/ddr/move", () => {});
+    await expect(bus.subscribeUntyped("ddr/ddr/+", () => {})).rejects.toThrow(/Subscribe error/);
   });
 });

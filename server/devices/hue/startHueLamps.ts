@@ -1,5 +1,5 @@
 import { randomBytes } from "node:crypto";
-import { HueLinkButtonSchema, type HueLampStatus } from "../../../shared/messages.js";
+import type { HueLampStatus } from "../../../shared/messages.js";
 import { topics } from "../../../shared/topics.js";
 import type { Component, DevicesRoleDeps } from "../DevicesRole.js";
 import { MockHueBridge } from "../hue-mock/MockHueBridge.js";
@@ -71,7 +71,7 @@ async function startLamps(
     const publishLights = () =>
       bus.send(topics.hueMockLights(), mock.snapshot(clock.now()), { retain: true });
     mock.model.onChange(publishLights);
-    await bus.subscribe(topics.hueMockLinkButton(), HueLinkButtonSchema, () => mock.model.pressLinkButton());
+    await bus.subscribe(topics.hueMockLinkButton(), () => mock.model.pressLinkButton());
     publishLights();
     bridgeUrl = mock.url;
   }

@@ -7,7 +7,7 @@ import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
 import { CmdSchema } from "../../../shared/messages.js";
 import type { RunFile } from "../../../shared/runFile.js";
-import { RobotStateSchema, type RobotState } from "../../../shared/state.js";
+import type { RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
 import { parseRunFile } from "../../../server/replay/parseRunFile.js";
 import { RunRecorder } from "../../../server/replay/RunRecorder.js";
@@ -130,7 +130,7 @@ describe("STOP, carry-back and START in the middle", () => {
         await recorder.start();
         const bus = await system.connectBus("test");
         let state: RobotState | null = null;
-        await bus.subscribe(topics.state(robot), RobotStateSchema, (s) => (state = s));
+        await bus.subscribe(topics.state(robot), (s) => (state = s));
         const now = (): RobotState | null => state;
         const driver = new VirtualTimeDriver({ clock, traffic: system.traffic });
         const command = (cmd: "start" | "stop", n: number) =>
