@@ -19,13 +19,14 @@ import { publicScene, systemPerTest, tilesWith, type RequirementSystem } from ".
  * (Traffic.inFlight): this client's frames are counted as the robot adapter's are.
  */
 async function legacyClient(sys: RequirementSystem) {
-  const client = await SimTestClient.connect(sys.t.system.ports.sim);
+  // A 2018 client (no hello): the sim counts the frames it reads from and writes to it (Traffic), so this
+  // client counts its side too, or virtual time would wait for it forever.
+  const client = await SimTestClient.connect(sys.t.system.ports.sim, "2018");
   const { traffic } = sys.t.system;
   let heard = 0;
   client.socket.on("data", () => {
-    const n = client.frames.length + client.bad.length;
-    traffic.adapterIn += n - heard;
-    heard = n;
+    traffic.adapterIn += client.read - heard;
+    heard = client.read;
   });
   const send = async (frame: string) => {
     traffic.adapterOut++;
@@ -138,7 +139,7 @@ describe("clean again: carry the robot back", () => {
         await sys.t.runUntil(() => sys.world().isMoving(), { what: "the 2018 client's push" });
         await sys.t.runFor(2000);
       } finally {
-        client.close();
+        await client.drainAndClose();
       }
       expect(sys.world().pose()).not.toMatchObject({ col: 7, row: 7 });
 

@@ -15,6 +15,8 @@ export class SimTestClient {
   readonly beforeHello: SimFrame[] = [];
   readonly bad: string[] = [];
   closed = false;
+  /** every frame read, whatever it was (hello, before the hello, bad): for Traffic bookkeeping */
+  read = 0;
   private readonly decoder = new FrameDecoder();
   private greeted: boolean;
 
@@ -27,6 +29,7 @@ export class SimTestClient {
     socket.setNoDelay(true);
     socket.on("data", (chunk: string) => {
       for (const r of this.decoder.push(chunk)) {
+        this.read++;
         const frame = r.ok ? parseSimEvent(r.value) : r;
         if (!frame.ok) this.bad.push(frame.error);
         else if (this.greeted) this.frames.push(frame.value);
@@ -82,5 +85,17 @@ export class SimTestClient {
 
   close(): void {
     this.socket.destroy();
+  }
+
+  /**
+   * Half-close and wait for the server to close its side: every frame the server wrote before it saw the
+   * end has been read by then, so none is left "on its way" (Traffic.inFlight) at a dead socket.
+   */
+  drainAndClose(): Promise<void> {
+    return new Promise((resolve) => {
+      if (this.closed) return resolve();
+      this.socket.once("close", () => resolve());
+      this.socket.end();
+    });
   }
 }
