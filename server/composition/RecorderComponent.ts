@@ -9,6 +9,7 @@ import type { FleetRobot, SystemContext } from "./SystemContext.js";
  */
 export class RecorderComponent extends ConnectedComponent {
   private recorder: RunRecorder | null = null;
+  private unprobe: (() => void) | null = null;
 
   constructor(
     ctx: SystemContext,
@@ -33,11 +34,15 @@ export class RecorderComponent extends ConnectedComponent {
       sink: (file, run) => store.save(RecordingStore.nameOf(run.robot, run.runStarted), file),
       logger: log.child({ component: "recorder", robot }),
     });
-    await this.recorder.start();
+    const recorder = this.recorder;
+    this.unprobe = this.ctx.traffic.addProbe(() => recorder.pending);
+    await recorder.start();
   }
 
   protected async halt(): Promise<void> {
     await this.recorder?.stop();
     this.recorder = null;
+    this.unprobe?.();
+    this.unprobe = null;
   }
 }

@@ -62,6 +62,8 @@ export class RunRecorder {
   private settings: RuntimeSettings | null = null;
   private run: OpenRun | null = null;
   private readonly writes = new Set<Promise<void>>();
+  /** map reads under way (a START's saved map) */
+  private reading = 0;
 
   constructor(private readonly opts: RunRecorderOptions) {
     this.tape = new SimTape(opts.runner);
@@ -86,6 +88,14 @@ export class RunRecorder {
   async stop(): Promise<void> {
     this.tape.stop();
     await this.flush();
+  }
+
+  /**
+   * File work under way (a saved map being read, a run's file being written): a Traffic probe, so virtual
+   * time waits for it and a quiet system has no file operation left open.
+   */
+  get pending(): number {
+    return this.writes.size + this.reading;
   }
 
   /** Wait until every finished run's file is with the sink. */
@@ -216,11 +226,14 @@ export class RunRecorder {
 
   private async readMap(): Promise<SavedMap | null> {
     const file = path.resolve(this.opts.mapsDir, `${this.opts.runner.world.scene.name}.json`);
+    this.reading++;
     try {
       const parsed = SavedMapSchema.safeParse(JSON.parse(await readFile(file, "utf8")));
       return parsed.success ? parsed.data : null;
     } catch {
       return null; // no map yet (or an unreadable one, which the cleaner treats as none too)
+    } finally {
+      this.reading--;
     }
   }
 }

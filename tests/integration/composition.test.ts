@@ -46,6 +46,7 @@ describe("the system's composition", () => {
     expect(system.components.names()).toEqual([
       "broker",
       "sim-ddr",
+      "sim-recorder-ddr",
       "devices",
       "hue",
       "blinker-ddr",
