@@ -1,9 +1,10 @@
 import { z } from "zod";
+import { ROOM_ID_RE } from "./scene.js";
 
 /** maps/{room}.json (ARCHITECTURE §5): obstacles only, `x`, everything else `0`. */
 export const SavedMapSchema = z
   .object({
-    room: z.string().regex(/^[a-z0-9-]{1,40}$/),
+    room: z.string().regex(ROOM_ID_RE),
     cols: z.number().int().min(1),
     rows: z.number().int().min(1),
     cells: z.array(z.string().regex(/^[0x]+$/, "must hold only 0 and x")),

@@ -58,10 +58,13 @@ const sonar = z
   })
   .strict();
 
+/** A room's id: its scene's `name` (rooms, saved maps, `MAPS_DIR/{room}.json`). */
+export const ROOM_ID_RE = /^[a-z0-9-]{1,40}$/;
+
 export const SceneSchema = z
   .object(
     {
-      name: z.string().regex(/^[a-z0-9-]{1,40}$/, "must be 1-40 lowercase letters, digits or '-'"),
+      name: z.string().regex(ROOM_ID_RE, "must be 1-40 lowercase letters, digits or '-'"),
       room: z
         .object({
           cols: int.min(2, "must be >= 2").max(400, "must be <= 400"),

@@ -2,7 +2,7 @@ import express from "express";
 import { z } from "zod";
 import type { PublicUser } from "../../shared/api.js";
 import { RunFileSchema } from "../../shared/runFile.js";
-import { parseScene, type Scene } from "../../shared/scene.js";
+import { parseScene, ROOM_ID_RE, type Scene } from "../../shared/scene.js";
 import { replayRun, ReplayError } from "../../sim/RunReplayer.js";
 import { parseRunFile, RunFileError } from "../replay/parseRunFile.js";
 import type { RecordingStore } from "../replay/RecordingStore.js";
@@ -181,7 +181,7 @@ export function recordingRoutes(api: ApiRegistry, given: RecordingRoutesDeps | n
     },
     async (req, res) => {
       const room = typeof req.params.id === "string" ? req.params.id : "";
-      if (!/^[a-z0-9-]{1,40}$/.test(room)) throw new HttpError(400, "room id must match ^[a-z0-9-]{1,40}$");
+      if (!ROOM_ID_RE.test(room)) throw new HttpError(400, "room id must match ^[a-z0-9-]{1,40}$");
       const body = parseBody(CompareBodySchema, req.body);
       const runIds = await on().comparer.compare(room, body.strategies, (req.user as PublicUser).name);
       res.status(202).json({ runIds });

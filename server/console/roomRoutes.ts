@@ -4,6 +4,7 @@ import path from "node:path";
 import { z } from "zod";
 import type { PublicUser } from "../../shared/api.js";
 import type { RoomCmd } from "../../shared/messages.js";
+import { ROOM_ID_RE } from "../../shared/scene.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -24,7 +25,6 @@ export interface RoomRoutesDeps {
   mapsDir: string;
 }
 
-const ROOM_ID_RE = /^[a-z0-9-]{1,40}$/;
 const roomParam = { id: { description: "the room's id (its scene name)", pattern: ROOM_ID_RE.source } };
 const RoomEntrySchema = z.object({
   id: z.string(),
