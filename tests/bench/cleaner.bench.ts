@@ -11,7 +11,10 @@
  * micro-benchmark runs them, the whole system would take an hour); the process exits 1 when a target is
  * missed.
  *
- *   npm run bench [-- --only SUBSTRING]
+ *   npm run bench [-- --only SUBSTRING] [--generated N] [--workers N]
+ * --only runs the scenes whose path holds SUBSTRING (and no generated rooms unless --generated says how
+ * many); --generated N runs N of each kind of generated room (default 100); --workers N spreads them over N
+ * processes (default: the cores, at most 4).
  */
 import { mkdir, mkdtemp, readdir, rm, writeFile } from "node:fs/promises";
 import os from "node:os";
@@ -25,10 +28,12 @@ import { plan } from "../../server/cleaner/planner/astar.js";
 import { lowerBound, type LowerBound } from "../../server/cleaner/planner/lowerBound.js";
 import { TileMap } from "../../server/cleaner/planner/TileMap.js";
 import { reachableTiles } from "../../server/tools/groundTruth.js";
-import { generateBenchScene } from "./generatedBenchRooms.js";
+import { fork } from "node:child_process";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
 import { runSimulation, type SimulationResult } from "../../server/tools/runSimulation.js";
 import { runPlannerMicro, type MicroResult } from "./plannerMicro.js";
+import { runGeneratedRoom, truthRows, type GeneratedRow } from "./runGeneratedRoom.js";
+import { tourTimings, type TourTimings } from "./tourTimings.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 const SCENE_DIRS = ["sim/scenes", "tests/bench/scenes"];
@@ -36,6 +41,7 @@ const STRATEGIES = ["default", "seed"] as const;
 /** "map": the default strategy with the room's true map given, as a second run has it */
 type Strategy = (typeof STRATEGIES)[number] | "map";
 const GENERATED = 100;
+const WORKER = fileURLToPath(new URL("./generatedWorker.ts", import.meta.url));
 
 /** The 2018 system on the public scenes (issue 4), replayed with one 200 ms command per move. */
 const FIGURES_2018: Record<string, { moves?: number; bumps?: number; cleaned?: number; reachable?: number }> =
@@ -62,15 +68,6 @@ interface Row {
   bound: LowerBound;
 }
 
-/** One generated room: the bound and the moves/coverage of each way of running it. */
-interface GeneratedRow {
-  scene: string;
-  size: string;
-  ball: boolean;
-  bound: number;
-  runs: Record<Strategy, { moves: number; cleaned: number; reachable: number }>;
-}
-
 /** The bound of the room the scene really is: its reachable tiles, the robot's pose, the end-point. */
 function boundOf(scene: Scene): LowerBound {
   return lowerBound({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end });
@@ -78,8 +75,7 @@ function boundOf(scene: Scene): LowerBound {
 
 /** The scene's true map as a saved map (x on every tile a robot cannot clean), for `--map`. */
 function truthMap(scene: Scene): { room: string; cols: number; rows: number; cells: string[] } {
-  const cells = reachableTiles(scene).rows.map((l) => l.replace(/0/g, "x").replace(/1/g, "0"));
-  return { room: scene.name, cols: scene.room.cols, rows: scene.room.rows, cells };
+  return { room: scene.name, cols: scene.room.cols, rows: scene.room.rows, cells: truthRows(scene) };
 }
 
 /**
@@ -291,7 +287,12 @@ const median = (v: number[]): number => {
 };
 
 /** Issue 13's targets: the distance to the floor, per scene and over the generated rooms. */
-function floorTargets(rows: Row[], generated: GeneratedRow[], scenes: Map<string, Scene>): Target[] {
+function floorTargets(
+  rows: Row[],
+  generated: GeneratedRow[],
+  scenes: Map<string, Scene>,
+  tour: TourTimings | null,
+): Target[] {
   const out: Target[] = [];
   const get = (file: string, s: Strategy) => rows.find((r) => r.file === file && r.strategy === s);
   for (const file of [...new Set(rows.map((r) => r.file))]) {
@@ -377,41 +378,74 @@ function floorTargets(rows: Row[], generated: GeneratedRow[], scenes: Map<string
       detail: `median ×${fixed(median(ratios))}, worst ×${fixed(Math.max(...ratios))}`,
     });
   }
-  // the known-map coverage planner of issue 13 (whole-route plan and repair) is not built yet
-  out.push({
-    what: "a full known-map coverage plan of a 50×50 furnished room ≤ 50 ms, a repair ≤ 5 ms (p99)",
-    met: false,
-    detail: "not built: the default strategy still plans one goal at a time (planner p99 above)",
-  });
+  if (tour) {
+    out.push({
+      what: "a full known-map coverage plan of the furnished 50×50 room ≤ 50 ms",
+      met: tour.planMs <= 50,
+      detail: `median ${tour.planMs} ms wall of ${tour.planRuns.length} (${tour.planRuns.join(", ")}; CPU ${tour.planCpuMs} ms), ${tour.moves} moves`,
+    });
+    out.push({
+      what: "a repair of that plan after an obstacle is found on the way ≤ 5 ms (p99)",
+      met: tour.repairP99Ms <= 5,
+      detail: `p99 ${tour.repairP99Ms} ms over ${tour.repairs} repairs, max ${tour.repairMaxMs} ms`,
+    });
+  }
   return out;
 }
 
-/** The generated rooms through the pure session + World: first run, with the true map, seed. */
-function runGenerated(): GeneratedRow[] {
-  const out: GeneratedRow[] = [];
-  for (const ball of [false, true])
-    for (let seed = 1; seed <= GENERATED; seed++) {
-      const scene = generateBenchScene(seed, ball);
-      const bound = boundOf(scene).moves;
-      const one = (s: Strategy) => {
-        const r =
-          s === "map"
-            ? runPlannerMicro(scene, "default", Infinity, truthMap(scene).cells)
-            : runPlannerMicro(scene, s);
-        return { moves: r.moves, cleaned: r.cells.cleaned, reachable: r.cells.reachable };
-      };
-      const runs = {
-        default: one("default"),
-        map: one("map"),
-        seed: ball ? { moves: 0, cleaned: 0, reachable: 0 } : one("seed"),
-      };
-      out.push({ scene: scene.name, size: `${scene.room.cols}x${scene.room.rows}`, ball, bound, runs });
-    }
-  return out;
+/**
+ * The generated rooms (pure session + World: first run, with the true map, seed), `count` of each kind,
+ * spread over `workers` child processes (each room is pure and on its own; the rows come back in order).
+ */
+async function runGenerated(count: number, workers: number): Promise<GeneratedRow[]> {
+  const jobs = [false, true].flatMap((ball) =>
+    Array.from({ length: count }, (_, i) => ({ seed: i + 1, ball })),
+  );
+  if (workers <= 1) return jobs.map((j) => runGeneratedRoom(j.seed, j.ball));
+  const slices = Array.from({ length: workers }, (_, w) => jobs.filter((_, i) => i % workers === w));
+  const done = await Promise.all(
+    slices.map(
+      (slice) =>
+        new Promise<GeneratedRow[]>((resolve, reject) => {
+          const rows: GeneratedRow[] = [];
+          // a child process (it inherits tsx's loader through execArgv; a worker thread would not)
+          const worker = fork(WORKER, [JSON.stringify(slice)], {
+            stdio: ["ignore", "inherit", "inherit", "ipc"],
+          });
+          worker.on("message", (row: GeneratedRow) => rows.push(row));
+          worker.on("error", reject);
+          worker.on("exit", (code) =>
+            code === 0 ? resolve(rows) : reject(new Error(`a bench worker exited with ${code}`)),
+          );
+        }),
+    ),
+  );
+  const key = (r: GeneratedRow) => `${r.ball ? 1 : 0}-${r.scene}`;
+  const byKey = new Map(done.flat().map((r) => [key(r), r]));
+  return jobs.map(
+    (j) => byKey.get(`${j.ball ? 1 : 0}-${j.ball ? "mobile" : "furnished"}-${j.seed}`) as GeneratedRow,
+  );
 }
 
 async function main(): Promise<void> {
-  const { values } = parseArgs({ options: { only: { type: "string" } }, strict: true });
+  const { values } = parseArgs({
+    options: {
+      only: { type: "string" },
+      generated: { type: "string" },
+      workers: { type: "string" },
+    },
+    strict: true,
+  });
+  const count = values.generated === undefined ? (values.only ? 0 : GENERATED) : Number(values.generated);
+  const workers = values.workers === undefined ? Math.min(4, os.cpus().length) : Number(values.workers);
+  if (!Number.isInteger(count) || count < 0 || count > 1000)
+    throw new RangeError(
+      `--generated must be a whole number of rooms from 0 to 1000, got ${values.generated}`,
+    );
+  if (!Number.isInteger(workers) || workers < 1 || workers > 64)
+    throw new RangeError(`--workers must be a whole number from 1 to 64, got ${values.workers}`);
+  // the generated rooms run in child processes while the scenes run here
+  const generatedRun = runGenerated(count, workers);
   const machine = {
     cpu: os.cpus()[0]?.model ?? "unknown",
     cores: os.cpus().length,
@@ -463,16 +497,18 @@ async function main(): Promise<void> {
     }
   }
   await rm(mapsDir, { recursive: true, force: true });
-  const generated = values.only ? [] : runGenerated();
+  const generated = await generatedRun;
   process.stdout.write(`\n${table(rows)}\n\n`);
-  const checked = [...targets(rows, micro), ...floorTargets(rows, generated, scenes)];
+  const fifty = [...scenes.entries()].find(([, sc]) => sc.room.cols === 50 && sc.room.rows === 50)?.[1];
+  const tour = fifty ? tourTimings(fifty) : null;
+  const checked = [...targets(rows, micro), ...floorTargets(rows, generated, scenes, tour)];
   for (const t of checked) process.stdout.write(`${t.met ? "met   " : "MISSED"}  ${t.what}: ${t.detail}\n`);
   const missed = checked.filter((t) => !t.met).length;
   process.stdout.write(`\n${checked.length - missed} targets met, ${missed} missed\n`);
   const dir = path.join(ROOT, "tests/bench/results");
   await mkdir(dir, { recursive: true });
   const file = path.join(dir, "cleaner.json");
-  const json = { date: new Date().toISOString(), machine, rows, micro, generated, targets: checked };
+  const json = { date: new Date().toISOString(), machine, rows, micro, generated, tour, targets: checked };
   // formatted as the repository formats JSON, so `prettier --check .` stays clean while the file is there
   const options = (await prettier.resolveConfig(file)) ?? {};
   await writeFile(file, await prettier.format(JSON.stringify(json), { ...options, parser: "json" }));

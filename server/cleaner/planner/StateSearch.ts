@@ -2,14 +2,12 @@ import { FACINGS, type Facing, type Pose } from "../../../shared/tiles.js";
 import { BinaryHeap } from "./BinaryHeap.js";
 import { BucketQueue } from "./BucketQueue.js";
 import { posesAlong, type DriveMove, type MoveCosts, type Path } from "./Path.js";
-import { isWalkableCode, type TileMap } from "./TileMap.js";
+import { TILE_CODE, isWalkableCode, type TileMap } from "./TileMap.js";
 
 /** Facing index i is FACINGS[i] (n e s w): turning right is +1, left is +3 (mod 4). */
 const DC = [0, 1, 0, -1] as const;
 const DR = [-1, 0, 1, 0] as const;
-const SUSPECT = "p".charCodeAt(0);
-const CLEAN = "1".charCodeAt(0);
-const FREE = "0".charCodeAt(0);
+const { recheck: SUSPECT, clean: CLEAN, free: FREE } = TILE_CODE;
 const VIA_FORWARD = 1;
 const VIA_LEFT = 2;
 const VIA_RIGHT = 3;

@@ -1,8 +1,24 @@
 import { TILE_STATES, type Cell, type TileState } from "../../../shared/tiles.js";
 
-const CODE_FREE = 0x30; // "0"
-const CODE_CLEAN = 0x31; // "1"
-const CODE_SUSPECT = 0x70; // "p"
+/**
+ * The char code of each tile state in `TileMap.cells`, for the planner's inner loops (`charCodeAt` is as
+ * cheap as a typed-array read); one table, so no module spells them again.
+ */
+export const TILE_CODE = {
+  /** 0: not cleaned yet */
+  free: 0x30,
+  /** 1: cleaned */
+  clean: 0x31,
+  /** x: an obstacle for sure */
+  obstacle: 0x78,
+  /** t: a suspected obstacle, waiting for its recheck */
+  suspect: 0x74,
+  /** p: a suspect being re-checked, walkable */
+  recheck: 0x70,
+} as const;
+const CODE_FREE = TILE_CODE.free;
+const CODE_CLEAN = TILE_CODE.clean;
+const CODE_SUSPECT = TILE_CODE.recheck;
 const VALID_CELLS = /^[01xtp]*$/;
 
 /** A tile code (a char code of `cells`) the robot may drive onto: 0, 1 and p (report §4.1, isWalkable/1). */

@@ -3,6 +3,7 @@ import type { Cell, Pose } from "../../../../shared/tiles.js";
 import type { ObstacleLedger } from "../ObstacleLedger.js";
 import type { MoveCosts, Path } from "../Path.js";
 import type { TileMap } from "../TileMap.js";
+import type { TourProgress } from "../coverage/followTour.js";
 import type { LanePlan } from "./lanePlan.js";
 import type { RecheckPolicy } from "./RecheckPolicy.js";
 
@@ -22,6 +23,10 @@ export interface StrategyMemory {
   readonly route?: Route | null;
   /** the sweep order of the run, for a strategy that sweeps lanes (chosen at the run's first decision) */
   readonly lanes?: LanePlan | null;
+  /** the whole-route tour being driven over the known map (issue 13), for a strategy that plans one */
+  readonly tour?: TourProgress | null;
+  /** the run began with obstacles known (a saved map): the tour may back onto tiles not cleaned yet */
+  readonly mapKnown?: boolean;
 }
 
 export interface StrategyInput {

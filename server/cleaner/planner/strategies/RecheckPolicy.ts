@@ -1,10 +1,8 @@
 import { FACINGS, type Cell, type Facing } from "../../../../shared/tiles.js";
 import type { ObstacleLedger } from "../ObstacleLedger.js";
-import type { TileMap } from "../TileMap.js";
+import { TILE_CODE, type TileMap } from "../TileMap.js";
 
-const ZERO = "0".charCodeAt(0);
-const CLEAN = "1".charCodeAt(0);
-const OBSTACLE = "x".charCodeAt(0);
+const { free: ZERO, clean: CLEAN, obstacle: OBSTACLE } = TILE_CODE;
 /**
  * Two bumps of one tile from one heading whose elapsed times differ by more than this met the obstacle's
  * edge at different places: it moved. More than the simulator's 10 ms physics step, far less than the

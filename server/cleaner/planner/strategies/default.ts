@@ -4,7 +4,7 @@ import { nearest } from "../nearest.js";
 import { DEFAULT_COSTS, type MoveCosts } from "../Path.js";
 import { reachable } from "../reachable.js";
 import { SearchScratch } from "../SearchScratch.js";
-import type { TileMap } from "../TileMap.js";
+import { TILE_CODE, type TileMap } from "../TileMap.js";
 import type {
   EndOutcome,
   GoalStrategy,
@@ -12,6 +12,7 @@ import type {
   StrategyInput,
   StrategyOutcome,
 } from "./GoalStrategy.js";
+import { followTour } from "../coverage/followTour.js";
 import { goalScore, type GoalPenalties } from "./goalScore.js";
 import { planLanes } from "./lanePlan.js";
 import { nextToRobot } from "./nextToRobot.js";
@@ -51,10 +52,15 @@ export interface DefaultStrategyOptions {
    * leaves it for last rather than turning into it and having to sweep away from it
    */
   endTilePenalty?: number;
+  /**
+   * When to plan the whole remaining route (coverage/coverageTour.ts) instead of one goal at a time: "known"
+   * once the map holds obstacles (a saved map, or furniture learnt on the way), "off" never (default
+   * "known")
+   */
+  tour?: "known" | "off";
 }
 
-const ZERO = "0".charCodeAt(0);
-const CLEAN = "1".charCodeAt(0);
+const { free: ZERO, clean: CLEAN } = TILE_CODE;
 
 /** Whether a 0 is left that known free tiles lead to. */
 function hasKnownZero(map: TileMap, known: Uint8Array): boolean {
@@ -97,6 +103,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000, {
     fixedAfterMs: options.fixedAfterMs ?? 20_000,
   });
+  const tourMode = options.tour ?? "known";
   const penalties: GoalPenalties = {
     edge: options.edgePenalty ?? 0.5,
     lane: options.lanePenalty ?? 1,
@@ -114,16 +121,34 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
     realign: "moved",
     next(input: StrategyInput): StrategyOutcome {
       const { pose, now } = input;
-      const seen = rechecks.observe(input.map, input.memory.ledger, pose);
+      // the robot's own tile is clean (the session visits it before asking; a caller that did not is helped)
+      const seen = rechecks.observe(input.map.visit(pose), input.memory.ledger, pose);
       const lanes = input.memory.lanes ?? planLanes(input.room, pose);
-      const memory = { ...input.memory, ledger: seen.ledger, lanes };
+      const mapKnown = input.memory.mapKnown ?? input.map.cells.includes("x");
+      const memory = { ...input.memory, ledger: seen.ledger, lanes, mapKnown };
       const { map, nextDue } = rechecks.recheckDue(seen.map, memory.ledger, now);
       const out = (decision: StrategyDecision): StrategyOutcome => ({ map, memory, decision });
       const { end } = input.room;
       const alongLane = (lanes.axis === "col") === (pose.facing === "n" || pose.facing === "s");
       const { ledger } = memory;
-      const near = nextToRobot({ map, ledger, pose, end, alongLane, costs, rechecks });
+      // the whole route when the run began on a known map, while no suspect is waiting for its recheck
+      // (a moving object met makes the map no longer known: the goal-by-goal rules steer round it)
+      const touring =
+        tourMode === "known" &&
+        mapKnown &&
+        !/[tp]/.test(map.cells) &&
+        !ledger.objects.some((o) => o.moving || !o.fixed);
+      const near = nextToRobot({ map, ledger, pose, end, alongLane, costs, rechecks, touring });
       if (near) return out(near);
+      if (touring) {
+        const step = followTour(memory.tour, map, pose, end, { backwardOntoUncleaned: mapKnown });
+        if (step)
+          return {
+            map,
+            memory: { ...memory, tour: step.progress },
+            decision: { kind: "goal", goal: step.leg.goal, path: step.leg.path },
+          };
+      }
       // a 0 behind suspected tiles is not known to be reachable: it waits for their rechecks
       const known = reachable(map, pose, (code) => code === ZERO || code === CLEAN, scratch);
       // only suspects are left: one ahead is waited for where the robot stands, not driven away from

@@ -1,10 +1,9 @@
 import type { Cell } from "../../../../shared/tiles.js";
 import type { GoalScore } from "../nearest.js";
-import type { TileMap } from "../TileMap.js";
+import { TILE_CODE, type TileMap } from "../TileMap.js";
 import type { LanePlan } from "./lanePlan.js";
 
-const ZERO = "0".charCodeAt(0);
-const SUSPECT = "p".charCodeAt(0);
+const { free: ZERO, recheck: SUSPECT } = TILE_CODE;
 
 /** The default strategy's penalties (DefaultStrategyOptions tells what each is for). */
 export interface GoalPenalties {

@@ -22,6 +22,8 @@ export interface Surroundings {
   readonly alongLane: boolean;
   readonly costs: MoveCosts;
   readonly rechecks: RecheckPolicy;
+  /** a whole-route tour is being followed: it decides the sweep, so rules 2 and 3 stand aside */
+  readonly touring?: boolean;
 }
 
 /** The tile next to `c` in heading `f`, `k` tiles on (negative: behind). */
@@ -70,11 +72,17 @@ export function nextToRobot(s: Surroundings): StrategyDecision | null {
     ];
     return goal(side, { moves: [turn, "w"], poses, cost: costs.turn + costs.forward + (costs.suspect ?? 0) });
   }
-  const probeAhead = aheadState === "0" && isNextTo(ahead, end);
+  const probeAhead = !s.touring && aheadState === "0" && isNextTo(ahead, end);
   const behind = step(pose, pose.facing, -1);
-  if (!probeAhead && costs.backward !== undefined && stateOf(map, behind) === "0" && isNextTo(behind, end))
+  if (
+    !s.touring &&
+    !probeAhead &&
+    costs.backward !== undefined &&
+    stateOf(map, behind) === "0" &&
+    isNextTo(behind, end)
+  )
     return goal(behind, { moves: ["s"], poses: [{ ...pose, ...behind }], cost: costs.backward });
-  if (aheadState === "0" && (s.alongLane || probeAhead)) return goal(ahead, forward);
+  if (!s.touring && aheadState === "0" && (s.alongLane || probeAhead)) return goal(ahead, forward);
   if (aheadState === "t") {
     const index = map.index(ahead);
     const obj = s.ledger.objectAtTile(index);

@@ -4,7 +4,7 @@ import type { ObstacleLedger } from "../ObstacleLedger.js";
 import { DEFAULT_COSTS, type Path } from "../Path.js";
 import { reachable } from "../reachable.js";
 import { SearchScratch } from "../SearchScratch.js";
-import { isWalkableCode, type TileMap } from "../TileMap.js";
+import { TILE_CODE, isWalkableCode, type TileMap } from "../TileMap.js";
 import type {
   EndOutcome,
   GoalStrategy,
@@ -16,8 +16,7 @@ import { RecheckPolicy } from "./RecheckPolicy.js";
 import { restAfterFirst, routeFrom } from "./route.js";
 import { routeToEnd } from "./routeToEnd.js";
 
-const ZERO = "0".charCodeAt(0);
-const SUSPECT = "p".charCodeAt(0);
+const { free: ZERO, recheck: SUSPECT } = TILE_CODE;
 
 /**
  * establishGoal/1 with findMove/4's backtracking: the first 0 in the order 2018's loadStatus created the

@@ -1,0 +1,336 @@
+import { FACINGS, type Cell, type Pose } from "../../../../shared/tiles.js";
+import type { DriveMove } from "../Path.js";
+import type { TileMap } from "../TileMap.js";
+import { coverageGrid, type CoverageGrid } from "./coverageGrid.js";
+import {
+  DECOMPOSITIONS,
+  orientation,
+  segmentsOf,
+  tileOf,
+  type Decomposition,
+  type Segment,
+} from "./segments.js";
+import { endsOf, greedyOrder, improveOrder, legTurns, orderCost, TourCosts } from "./tourOrder.js";
+
+const DC = [0, 1, 0, -1] as const;
+const DR = [-1, 0, 1, 0] as const;
+const MOVE: readonly DriveMove[] = ["w", "s", "a", "d"];
+
+/** One sweep of the tour: a segment, the way it is swept, and the move index after which it is swept. */
+export interface Sweep {
+  readonly segment: Segment;
+  /** swept from `hi` to `lo` (facing n or w) */
+  readonly reverse: boolean;
+  readonly doneAt: number;
+}
+
+/** A whole route over the known map: every move from `start` to the end tile, and the sweeps it is made of. */
+export interface CoverageTour {
+  readonly start: Pose;
+  readonly moves: readonly DriveMove[];
+  /** the pose after each move */
+  readonly poses: readonly Pose[];
+  readonly sweeps: readonly Sweep[];
+  /** sweeps in order still to be driven after `moves` (a repaired tour drives only the next few) */
+  readonly queued: readonly Queued[];
+  readonly decomposition: Decomposition;
+}
+
+/** A sweep planned but not driven yet: a segment and the way round. */
+export interface Queued {
+  readonly segment: Segment;
+  readonly reverse: boolean;
+}
+
+/** How many sweeps a repair drives at once; the rest stays queued in order, driven when reached. */
+const REPAIR_AHEAD = 4;
+
+export interface TourOptions {
+  /** local-search moves evaluated per decomposition tried (a count, so plans are deterministic) */
+  budget?: number;
+  /** backward moves onto tiles not cleaned yet (a known map: true; a map still being learnt: false) */
+  backwardOntoUncleaned?: boolean;
+}
+
+/** The unit-cost search over (tile, heading) that drives the tour from sweep to sweep; owns its arrays. */
+class Driver {
+  readonly moves: DriveMove[] = [];
+  readonly poses: Pose[] = [];
+  private readonly clean: Uint8Array;
+  private readonly seen: Uint32Array;
+  private readonly parent: Int32Array;
+  private readonly via: Uint8Array;
+  private readonly queue: Int32Array;
+  private gen = 0;
+  state: number;
+
+  constructor(
+    private readonly grid: CoverageGrid,
+    start: Pose,
+    private readonly backwardOntoUncleaned: boolean,
+  ) {
+    const n = grid.cols * grid.rows * 4;
+    this.clean = grid.clean.slice();
+    this.seen = new Uint32Array(n);
+    this.parent = new Int32Array(n);
+    this.via = new Uint8Array(n);
+    this.queue = new Int32Array(n);
+    this.state = (start.row * grid.cols + start.col) * 4 + FACINGS.indexOf(start.facing);
+    this.clean[this.state >> 2] = 1;
+  }
+
+  isClean(tile: number): boolean {
+    return this.clean[tile] === 1;
+  }
+
+  /** Drive the fewest moves to `tile` facing `heading` (-1: any). False when it cannot be reached. */
+  driveTo(tile: number, heading: number): boolean {
+    const goal = (s: number): boolean => s >> 2 === tile && (heading < 0 || (s & 3) === heading);
+    if (goal(this.state)) return true;
+    const { cols, rows, free } = this.grid;
+    const gen = ++this.gen;
+    const { seen, parent, via, queue } = this;
+    let head = 0;
+    let tail = 0;
+    seen[this.state] = gen;
+    parent[this.state] = -1;
+    queue[tail++] = this.state;
+    let found = -1;
+    const push = (from: number, to: number, how: number): boolean => {
+      if (seen[to] === gen) return false;
+      seen[to] = gen;
+      parent[to] = from;
+      via[to] = how;
+      queue[tail++] = to;
+      return goal(to);
+    };
+    while (head < tail && found < 0) {
+      const s = queue[head++] as number;
+      const cell = s >> 2;
+      const f = s & 3;
+      const col = cell % cols;
+      const row = (cell / cols) | 0;
+      const fc = col + (DC[f] as number);
+      const fr = row + (DR[f] as number);
+      if (fc >= 0 && fr >= 0 && fc < cols && fr < rows && free[fr * cols + fc] === 1)
+        if (push(s, (fr * cols + fc) * 4 + f, 0)) found = (fr * cols + fc) * 4 + f;
+      if (found >= 0) break;
+      const bc = col - (DC[f] as number);
+      const br = row - (DR[f] as number);
+      const behind = br * cols + bc;
+      if (bc >= 0 && br >= 0 && bc < cols && br < rows && free[behind] === 1)
+        if (this.backwardOntoUncleaned || this.clean[behind] === 1)
+          if (push(s, behind * 4 + f, 1)) found = behind * 4 + f;
+      if (found >= 0) break;
+      if (push(s, cell * 4 + ((f + 3) & 3), 2)) found = cell * 4 + ((f + 3) & 3);
+      else if (push(s, cell * 4 + ((f + 1) & 3), 3)) found = cell * 4 + ((f + 1) & 3);
+    }
+    if (found < 0) return false;
+    const path: number[] = [];
+    for (let s = found; s !== this.state; s = parent[s] as number) path.push(s);
+    for (let k = path.length - 1; k >= 0; k--)
+      this.record(path[k] as number, MOVE[via[path[k] as number] as number] as DriveMove);
+    return true;
+  }
+
+  /** One move forward along the heading (the next tile of a sweep, free by construction). */
+  forward(): void {
+    const f = this.state & 3;
+    const cell = this.state >> 2;
+    const next = cell + (DR[f] as number) * this.grid.cols + (DC[f] as number);
+    this.record(next * 4 + f, "w");
+  }
+
+  private record(s: number, move: DriveMove): void {
+    this.state = s;
+    this.clean[s >> 2] = 1;
+    const cell = s >> 2;
+    this.poses.push({
+      col: cell % this.grid.cols,
+      row: (cell / this.grid.cols) | 0,
+      facing: FACINGS[s & 3] as Pose["facing"],
+    });
+    this.moves.push(move);
+  }
+}
+
+/**
+ * The moves of sweeping `order` (oriented ids into `segments`) from `start`, then to `end`: each sweep is
+ * cut down to the tiles still uncleaned at its ends (a drive between sweeps may have cleaned some) and left
+ * out when none is; the drives between are the fewest moves on the known map.
+ */
+function drive(
+  grid: CoverageGrid,
+  order: readonly Queued[],
+  start: Pose,
+  end: Cell | null,
+  decomposition: Decomposition,
+  backwardOntoUncleaned: boolean,
+  limit = Infinity,
+): CoverageTour {
+  const driver = new Driver(grid, start, backwardOntoUncleaned);
+  const sweeps: Sweep[] = [];
+  let k = 0;
+  for (; k < order.length && sweeps.length < limit; k++) {
+    const { segment, reverse } = order[k] as Queued;
+    const step = reverse ? -1 : 1;
+    let from = reverse ? segment.hi : segment.lo;
+    let to = reverse ? segment.lo : segment.hi;
+    while (from !== to && driver.isClean(tileOf(grid, segment, from))) from += step;
+    while (to !== from && driver.isClean(tileOf(grid, segment, to))) to -= step;
+    if (from === to && driver.isClean(tileOf(grid, segment, from))) continue;
+    const heading = segment.vertical ? (reverse ? 0 : 2) : reverse ? 3 : 1;
+    // a single tile is entered any way round
+    if (!driver.driveTo(tileOf(grid, segment, from), from === to ? -1 : heading)) continue;
+    for (let a = from; a !== to; a += step) driver.forward();
+    sweeps.push({ segment, reverse, doneAt: driver.moves.length });
+  }
+  const queued = order.slice(k);
+  if (queued.length === 0 && end !== null && grid.free[end.row * grid.cols + end.col] === 1)
+    driver.driveTo(end.row * grid.cols + end.col, -1);
+  return { start, moves: driver.moves, poses: driver.poses, sweeps, queued, decomposition };
+}
+
+function bestOrder(costs: TourCosts, budget: number, seeds: readonly number[][]): number[] {
+  let best: number[] = [];
+  let bestCost = Infinity;
+  for (const seed of seeds) {
+    const order = improveOrder(costs, seed, budget);
+    const c = orderCost(costs, order);
+    if (c < bestCost) {
+      best = order;
+      bestCost = c;
+    }
+  }
+  return best;
+}
+
+/** Above this many tiles no tour is planned (the estimate matrix grows with the square of the sweeps). */
+export const TOUR_MAX_TILES = 10_000;
+
+/**
+ * A whole coverage route over what `map` knows (0 and 1 free, t, p and x not), from `start` to `end`:
+ * for each decomposition (lanes along columns, rows, or per region), the sweeps ordered by nearest
+ * neighbour, improved by 2-opt and or-opt on estimated moves, then driven on the map; the tour with the
+ * fewest moves wins. Null when nothing is left to clean or the room is too big to plan whole.
+ */
+export function planTour(
+  map: TileMap,
+  start: Pose,
+  end: Cell,
+  options: TourOptions = {},
+): CoverageTour | null {
+  if (map.size > TOUR_MAX_TILES) return null;
+  const grid = coverageGrid(map, start);
+  if (grid.tiles === 0) return null;
+  const budget = options.budget ?? 200_000;
+  const back = options.backwardOntoUncleaned ?? true;
+  let best: CoverageTour | null = null;
+  const floods = new Map<number, Int32Array>();
+  for (const kind of DECOMPOSITIONS) {
+    const segments = segmentsOf(grid, orientation(grid, kind));
+    const costs = new TourCosts(grid, endsOf(grid, segments), start, end, floods);
+    const order = bestOrder(costs, budget, [greedyOrder(costs)]);
+    const sweeps = order.map((id) => ({ segment: segments[id >> 1] as Segment, reverse: (id & 1) === 1 }));
+    const tour = drive(grid, sweeps, start, end, kind, back);
+    if (best === null || tour.moves.length < best.moves.length) best = tour;
+  }
+  return best;
+}
+
+/**
+ * The tour mended after the map changed at move `at` (the robot at `pose`, an obstacle learnt, or the end
+ * of what was driven so far): the sweeps not yet done keep their order and direction, cut where the map now
+ * blocks them; tiles no sweep covers any more get sweeps of their own, each put where it adds the fewest
+ * estimated moves. Only the next few sweeps are driven (the rest stays queued, driven when the robot gets
+ * there), so a repair costs a few short searches, not a new plan. Null when nothing is left to clean.
+ */
+export function repairTour(
+  tour: CoverageTour,
+  at: number,
+  map: TileMap,
+  pose: Pose,
+  end: Cell,
+  options: TourOptions = {},
+): CoverageTour | null {
+  if (map.size > TOUR_MAX_TILES) return null;
+  const grid = coverageGrid(map, pose);
+  if (grid.tiles === 0) return null;
+  const { cols } = grid;
+  const n = cols * grid.rows;
+  const fallback = orientation(grid, tour.decomposition);
+  const vertical = fallback.slice();
+  const rank = new Int32Array(n).fill(-1);
+  const reversed = new Uint8Array(n);
+  const pending: Queued[] = [...tour.sweeps.filter((s) => s.doneAt > at), ...tour.queued];
+  pending.forEach((s, k) => {
+    for (let a = s.segment.lo; a <= s.segment.hi; a++) {
+      const i = tileOf(grid, s.segment, a);
+      if ((rank[i] as number) >= 0) continue;
+      rank[i] = k;
+      vertical[i] = s.segment.vertical ? 1 : 0;
+      reversed[i] = s.reverse ? 1 : 0;
+    }
+  });
+  const keyed: Array<{ key: number; q: Queued }> = [];
+  const fresh: Queued[] = [];
+  for (const segment of segmentsOf(grid, vertical)) {
+    let key = Infinity;
+    for (let a = segment.lo; a <= segment.hi; a++) {
+      const r = rank[tileOf(grid, segment, a)] as number;
+      if (r >= 0 && r < key) key = r;
+    }
+    const q = { segment, reverse: reversed[tileOf(grid, segment, segment.lo)] === 1 };
+    if (key === Infinity) fresh.push(q);
+    else keyed.push({ key, q });
+  }
+  keyed.sort((a, b) => a.key - b.key);
+  const order = keyed.map((x) => x.q);
+  for (const q of fresh) insertCheapest(grid, order, q, pose);
+  return drive(
+    grid,
+    order,
+    pose,
+    end,
+    tour.decomposition,
+    options.backwardOntoUncleaned ?? true,
+    REPAIR_AHEAD,
+  );
+}
+
+/** Where a sweep is entered and left, and its heading. */
+function endsOfSweep(grid: CoverageGrid, q: Queued): { entry: number; exit: number; heading: number } {
+  const lo = tileOf(grid, q.segment, q.segment.lo);
+  const hi = tileOf(grid, q.segment, q.segment.hi);
+  const heading = q.segment.vertical ? (q.reverse ? 0 : 2) : q.reverse ? 3 : 1;
+  return q.reverse ? { entry: hi, exit: lo, heading } : { entry: lo, exit: hi, heading };
+}
+
+/** Put `q` (either way round) where it adds the fewest estimated moves (Manhattan and turns) to `order`. */
+function insertCheapest(grid: CoverageGrid, order: Queued[], q: Queued, pose: Pose): void {
+  const { cols } = grid;
+  const est = (from: number, h: number, to: number, hb: number): number => {
+    const dc = (to % cols) - (from % cols);
+    const dr = ((to / cols) | 0) - ((from / cols) | 0);
+    return Math.abs(dc) + Math.abs(dr) + legTurns(h, dc, dr, hb);
+  };
+  const startTile = pose.row * cols + pose.col;
+  const startHeading = FACINGS.indexOf(pose.facing);
+  const options = [q, { ...q, reverse: !q.reverse }].map((o) => ({ o, e: endsOfSweep(grid, o) }));
+  let best = { cost: Infinity, at: order.length, o: q };
+  for (let p = 0; p <= order.length; p++) {
+    const before = p === 0 ? null : endsOfSweep(grid, order[p - 1] as Queued);
+    const after = p === order.length ? null : endsOfSweep(grid, order[p] as Queued);
+    const from = before ? before.exit : startTile;
+    const h = before ? before.heading : startHeading;
+    const kept = after ? est(from, h, after.entry, after.heading) : 0;
+    for (const { o, e } of options) {
+      const added =
+        est(from, h, e.entry, e.heading) +
+        (after ? est(e.exit, e.heading, after.entry, after.heading) : 0) -
+        kept;
+      if (added < best.cost) best = { cost: added, at: p, o };
+    }
+  }
+  order.splice(best.at, 0, best.o);
+}

@@ -1,0 +1,50 @@
+import type { Scene } from "../../shared/scene.js";
+import { lowerBound } from "../../server/cleaner/planner/lowerBound.js";
+import { reachableTiles } from "../../server/tools/groundTruth.js";
+import { generateBenchScene } from "./generatedBenchRooms.js";
+import { runPlannerMicro } from "./plannerMicro.js";
+
+/** How a generated room ran: first run ("default"), with the true map ("map"), and seed. */
+export type GeneratedStrategy = "default" | "map" | "seed";
+
+/** One generated room: the bound and the moves/coverage of each way of running it. */
+export interface GeneratedRow {
+  scene: string;
+  size: string;
+  ball: boolean;
+  bound: number;
+  runs: Record<GeneratedStrategy, { moves: number; cleaned: number; reachable: number }>;
+  /** the longest planning step of the run with the map (the whole-route plan is one of them), ms */
+  mapPlanMaxMs: number;
+}
+
+/** The scene's true map as a saved map's rows (x on every tile a robot cannot clean), for `--map`. */
+export function truthRows(scene: Scene): string[] {
+  return reachableTiles(scene).rows.map((l) => l.replace(/0/g, "x").replace(/1/g, "0"));
+}
+
+/** Generated room `seed` (with a ball or not) through the pure session + World, the three ways. */
+export function runGeneratedRoom(seed: number, ball: boolean): GeneratedRow {
+  const scene = generateBenchScene(seed, ball);
+  const bound = lowerBound({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end }).moves;
+  let mapPlanMaxMs = 0;
+  const one = (s: GeneratedStrategy) => {
+    const r =
+      s === "map" ? runPlannerMicro(scene, "default", Infinity, truthRows(scene)) : runPlannerMicro(scene, s);
+    if (s === "map") mapPlanMaxMs = r.planner.maxMs;
+    return { moves: r.moves, cleaned: r.cells.cleaned, reachable: r.cells.reachable };
+  };
+  const runs = {
+    default: one("default"),
+    map: one("map"),
+    seed: ball ? { moves: 0, cleaned: 0, reachable: 0 } : one("seed"),
+  };
+  return {
+    scene: scene.name,
+    size: `${scene.room.cols}x${scene.room.rows}`,
+    ball,
+    bound,
+    runs,
+    mapPlanMaxMs,
+  };
+}
