@@ -21,7 +21,7 @@ import {
 } from "./composition/SystemContext.js";
 import { loadConfig, type Config } from "./config.js";
 import type { MqttBus } from "./mqtt/MqttBus.js";
-import type { Traffic } from "./mqtt/Traffic.js";
+import type { InFlightCounter } from "./InFlightCounter.js";
 
 export type { SystemOptions } from "./composition/SystemContext.js";
 
@@ -54,7 +54,7 @@ export interface System {
   /** `sim`: the first robot's sim port; `sims`: every robot's whose sim runs here */
   ports: SystemPorts;
   /** messages on their way between this process's components (tests move virtual time only at 0) */
-  traffic: Traffic;
+  inFlight: InFlightCounter;
   /** the first robot's sim, when this process runs the sims */
   readonly sim: SimRunner | null;
   /** every robot's sim that runs in this process, by robot id */
@@ -101,7 +101,7 @@ export async function bootSystem(config: Config, options: SystemOptions = {}): P
       return components.get("console", ConsoleComponent)?.url ?? "";
     },
     ports: context.ports,
-    traffic: context.traffic,
+    inFlight: context.inFlight,
     get sim() {
       return context.sims.get(config.robots[0] ?? config.robotId) ?? null;
     },

@@ -19,7 +19,7 @@ export interface SimTcpServerOptions {
   logger: Logger;
   /** a client that lets this much output pile up unread is dropped; default 1 MiB */
   maxBacklogBytes?: number;
-  /** told of every frame read and written (the composition root counts traffic with it) */
+  /** told of every frame read and written (the composition root counts the frames in flight with it) */
   onFrame?: (direction: "in" | "out") => void;
   /** where malformed and unknown frames are counted (`/api/health`); default this process's registry */
   rejectedInput?: RejectedInput;

@@ -9,7 +9,7 @@ import type { Logger } from "../../shared/logger.js";
 import { rejectedInput, type BrokerRefusal, type RejectedInput } from "../../shared/rejectedInput.js";
 import { BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
 import { topicMatches } from "../mqtt/MqttBus.js";
-import type { Traffic } from "../mqtt/Traffic.js";
+import type { InFlightCounter } from "../InFlightCounter.js";
 import { ConnectionGate } from "./ConnectionGate.js";
 import { filterCovers } from "./filterCovers.js";
 
@@ -45,8 +45,8 @@ export interface MqttBrokerOptions {
   maxPayloadBytes?: number;
   /** most levels a topic or filter may have (default 8; ours have at most 4) */
   maxTopicLevels?: number;
-  /** counts routing to and from the clients for which `tracked(clientId)` holds (see Traffic) */
-  traffic?: { traffic: Traffic; tracked: (clientId: string) => boolean };
+  /** counts routing to and from the clients for which `tracked(clientId)` holds (see InFlightCounter) */
+  inFlight?: { counter: InFlightCounter; tracked: (clientId: string) => boolean };
   /** the pre-authentication deadline runs on it (default the real clock) */
   clock?: Clock;
   /** where refusals are counted (default this process's registry, shown by /api/health) */
@@ -147,17 +147,17 @@ export class MqttBroker {
         done(null, allowed ? sub : null);
       },
       authorizeForward: (client, packet) => {
-        const t = this.opts.traffic;
+        const t = this.opts.inFlight;
         // a broker being shut down by restart() delivers to nobody that will read it: not counted
-        if (t && this.aedes === aedes && t.tracked(client.id)) t.traffic.delivered++;
+        if (t && this.aedes === aedes && t.tracked(client.id)) t.counter.delivered++;
         return packet;
       },
     });
-    const t = this.opts.traffic;
+    const t = this.opts.inFlight;
     if (t)
       aedes.on("publish", (packet, client) => {
         if (client && this.aedes === aedes && t.tracked(client.id) && !this.wills.has(packet))
-          t.traffic.routed++;
+          t.counter.routed++;
       });
     this.aedes = aedes;
     aedes.on("clientError", (client, err) =>

@@ -10,13 +10,13 @@ export class BrokerComponent implements Component {
   constructor(private readonly ctx: SystemContext) {}
 
   async start(): Promise<void> {
-    const { config, log, traffic, mqtt } = this.ctx;
+    const { config, log, inFlight, mqtt } = this.ctx;
     const broker = new MqttBroker({
       host: config.mqttHost,
       port: config.mqttPort,
       logger: log.child({ component: "broker" }),
       credentials: mqtt.accounts,
-      traffic: { traffic, tracked: (id) => mqtt.ownClient(id) },
+      inFlight: { counter: inFlight, tracked: (id) => mqtt.ownClient(id) },
     });
     this.broker = broker;
     this.ctx.ports.mqtt = await broker.start();

@@ -51,7 +51,7 @@ export class CleanerComponent extends ConnectedComponent {
       ...(options.onCleanerStep ? { onStep: options.onCleanerStep } : {}),
     });
     this.service = cleaner;
-    this.unprobe = this.ctx.traffic.addProbe(() => cleaner.pending);
+    this.unprobe = this.ctx.inFlight.addProbe(() => cleaner.pending);
     await cleaner.start();
     // Online only now, subscribed: the robot side answers this presence with what the cleaner missed.
     await presence.online(bus);

@@ -17,7 +17,7 @@ export class DevicesComponent extends ConnectedComponent {
   }
 
   async start(): Promise<void> {
-    const { config, clock, log, traffic } = this.ctx;
+    const { config, clock, log, inFlight } = this.ctx;
     const presence = Presence.ofHouse("devices", clock);
     const bus = await this.connect("devices", presence);
     const devices = await startDevicesRole({
@@ -26,7 +26,7 @@ export class DevicesComponent extends ConnectedComponent {
       clock,
       logger: log,
       realTimeOfDayMs: realTimeOfDayMs(),
-      traffic,
+      inFlight,
     });
     this.running = devices.components;
     await presence.online(bus);

@@ -16,9 +16,9 @@ export class HueComponent extends ConnectedComponent {
   }
 
   async start(): Promise<void> {
-    const { config, clock, log, traffic, ports } = this.ctx;
+    const { config, clock, log, inFlight, ports } = this.ctx;
     const bus = await this.connect("devices");
-    const lamps = await startHueLamps({ config, bus, clock, logger: log, traffic });
+    const lamps = await startHueLamps({ config, bus, clock, logger: log, inFlight });
     this.running = lamps.components;
     ports.hueMock = lamps.hueMockPort;
   }

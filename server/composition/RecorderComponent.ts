@@ -35,7 +35,7 @@ export class RecorderComponent extends ConnectedComponent {
       logger: log.child({ component: "recorder", robot }),
     });
     const recorder = this.recorder;
-    this.unprobe = this.ctx.traffic.addProbe(() => recorder.pending);
+    this.unprobe = this.ctx.inFlight.addProbe(() => recorder.pending);
     await recorder.start();
   }
 

@@ -22,7 +22,7 @@ export class RobotLinkComponent extends ConnectedComponent {
   }
 
   async start(): Promise<void> {
-    const { config, clock, log, traffic, ports } = this.ctx;
+    const { config, clock, log, inFlight, ports } = this.ctx;
     const { robot, index } = this.robot;
     const host = config.simHost === "0.0.0.0" ? "127.0.0.1" : config.simHost;
     // read now, not when built: the robot's sim, when it runs here, has just bound its port
@@ -43,7 +43,7 @@ export class RobotLinkComponent extends ConnectedComponent {
       bus,
       clock,
       logger,
-      traffic,
+      inFlight,
     });
     this.adapter = adapter;
     await adapter.start();

@@ -32,7 +32,7 @@ export class SimComponent extends ConnectedComponent {
   }
 
   async start(): Promise<void> {
-    const { config, clock, log, traffic, options, ports } = this.ctx;
+    const { config, clock, log, inFlight, options, ports } = this.ctx;
     const { robot, scene } = this.robot;
     const presence = Presence.ofRobot(robot, "sim", clock);
     const bus = await this.connect("sim", presence);
@@ -49,7 +49,7 @@ export class SimComponent extends ConnectedComponent {
       host: config.simHost,
       port: ports.sims[robot] ?? simPortOf(this.ctx, this.robot.index),
       logger: log.child({ component: "sim", robot }),
-      onFrame: (direction) => (direction === "in" ? traffic.simIn++ : traffic.simOut++),
+      onFrame: (direction) => (direction === "in" ? inFlight.simIn++ : inFlight.simOut++),
     });
     runner.start();
     await answerRoomCommands(bus, robot, runner, viewer);

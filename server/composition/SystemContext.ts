@@ -24,7 +24,7 @@ import type { Presence } from "../fleet/Presence.js";
 import { createLogger } from "../logger.js";
 import { MqttBus } from "../mqtt/MqttBus.js";
 import { loadTlsFiles } from "../mqtt/tlsFiles.js";
-import { Traffic } from "../mqtt/Traffic.js";
+import { InFlightCounter } from "../InFlightCounter.js";
 
 /** The repository's root: scenes and the client's build are found from here. */
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
@@ -84,7 +84,7 @@ export interface SystemContext {
   readonly log: Logger;
   readonly options: SystemOptions;
   /** messages on their way between this process's components (tests move virtual time only at 0) */
-  readonly traffic: Traffic;
+  readonly inFlight: InFlightCounter;
   readonly fleet: readonly FleetRobot[];
   /** the rooms: the built-in ones and the admins' (DATA_DIR/rooms), and which room each robot runs */
   readonly rooms: RoomLibrary;
@@ -93,7 +93,7 @@ export interface SystemContext {
   readonly sims: Map<string, SimRunner>;
   /** the embedded broker while it runs (the console serves the browsers' MQTT from it) */
   broker: MqttBroker | null;
-  /** what the embedded broker accepts, and which client ids are this process's (counted in `traffic`) */
+  /** what the embedded broker accepts, and which client ids are this process's (counted in `inFlight`) */
   readonly mqtt: { accounts: Credential[]; ownClient: (clientId: string) => boolean };
   /** signs the console's session cookies */
   readonly sessionSecret: string;
@@ -126,7 +126,7 @@ export async function createSystemContext(config: Config, options: SystemOptions
   const accountOf = (role: ServiceRole | null): Credential =>
     single ?? (role ? secrets.services[role] : toolsAccount);
   const nonce = randomBytes(3).toString("hex");
-  const traffic = new Traffic();
+  const inFlight = new InFlightCounter();
   const ha = config.haDiscovery ? haRights(config.haDiscoveryPrefix) : null;
   // A robot's chosen room outlives a restart; SCENE, SCENES only choose the first boot's rooms.
   const rooms = new RoomLibrary(
@@ -142,7 +142,7 @@ export async function createSystemContext(config: Config, options: SystemOptions
     wallClock: options.wallClock ?? new RealClock(1),
     log,
     options,
-    traffic,
+    inFlight,
     fleet: await loadFleet(config, log, rooms),
     rooms,
     ports,
@@ -173,7 +173,7 @@ export async function createSystemContext(config: Config, options: SystemOptions
         username: account.username,
         password: account.password,
         logger: log.child({ component, part: "mqtt" }),
-        traffic,
+        inFlight,
         ...(presence ? { will: presence.will() } : {}),
         ...(tls ? { tls } : {}),
       });

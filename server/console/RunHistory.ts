@@ -3,7 +3,7 @@ import type { Logger } from "../../shared/logger.js";
 import type { StopReason } from "../../shared/messages.js";
 import type { RobotState } from "../../shared/state.js";
 import type { Db } from "./ConsoleDatabase.js";
-import { runStep, type OpenRun } from "./runSteps.js";
+import { stateToRunStep, type OpenRun } from "./stateToRunStep.js";
 
 interface Row {
   id: number;
@@ -40,7 +40,7 @@ export interface FinishedRun {
 }
 
 /**
- * The run history in SQLite, recorded from the state stream the console receives anyway (see runStep).
+ * The run history in SQLite, recorded from the state stream the console receives anyway (see stateToRunStep).
  * A run's row is written when it begins and when it ends; in between only the memory copy follows its
  * progress, so an interrupted run keeps the last figures the console saw.
  */
@@ -65,7 +65,7 @@ export class RunHistory {
 
   observe(state: RobotState): void {
     const open = this.open.get(state.robot) ?? null;
-    const step = runStep(open, state);
+    const step = stateToRunStep(open, state);
     switch (step.type) {
       case "none":
         return;

@@ -4,7 +4,7 @@ import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import { ConfigError, type Config } from "../config.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
-import type { Traffic } from "../mqtt/Traffic.js";
+import type { InFlightCounter } from "../InFlightCounter.js";
 import {
   constantProfile,
   csvProfile,
@@ -26,7 +26,7 @@ export interface DevicesRoleDeps {
   /** the real time of day at boot, ms since midnight, used when CLOCK_START is unset */
   realTimeOfDayMs: number;
   /** where the HTTP requests in flight (Hue bridge, weather API) are counted, so tests wait for them */
-  traffic?: Pick<Traffic, "addProbe">;
+  inFlight?: Pick<InFlightCounter, "addProbe">;
 }
 
 export interface Component {
@@ -54,7 +54,7 @@ export async function startDevicesRole(deps: DevicesRoleDeps): Promise<DevicesRo
     const thermometer = await makeThermometer(deps, real);
     const unprobe =
       thermometer instanceof WeatherThermometer
-        ? deps.traffic?.addProbe(() => thermometer.pending)
+        ? deps.inFlight?.addProbe(() => thermometer.pending)
         : undefined;
     await thermometer.start();
     components.push({

@@ -11,7 +11,7 @@ import {
 } from "../../shared/topicTable.js";
 import { parseJsonWith } from "../../shared/validation.js";
 import { topicFamily } from "../health/topicFamily.js";
-import type { Traffic } from "./Traffic.js";
+import type { InFlightCounter } from "../InFlightCounter.js";
 
 export interface MqttBusOptions {
   url: string;
@@ -21,8 +21,8 @@ export interface MqttBusOptions {
   logger: Logger;
   /** retained message published by the broker if this client drops without saying goodbye */
   will?: { topic: string; payload: string; retain: boolean };
-  /** counts this client's messages (see Traffic) */
-  traffic?: Traffic;
+  /** counts this client's messages (see InFlightCounter) */
+  inFlight?: InFlightCounter;
   /** TLS to the broker (mqtts://, wss://): PEM contents; rejectUnauthorized false only for test brokers */
   tls?: { ca?: Buffer; cert?: Buffer; key?: Buffer; rejectUnauthorized: boolean };
   /** where dropped payloads are counted by topic family (`/api/health`); default this process's registry */
@@ -69,7 +69,7 @@ export class MqttBus {
     });
     this.client = client;
     client.on("message", (topic, payload) => {
-      if (this.opts.traffic) this.opts.traffic.received++;
+      if (this.opts.inFlight) this.opts.inFlight.received++;
       this.dispatch(topic, payload);
     });
     client.on("error", (err) => this.opts.logger.warn({ err: err.message }, "mqtt error"));
@@ -136,7 +136,7 @@ export class MqttBus {
   ): Promise<void> {
     const client = this.requireClient();
     if (opts.retain) this.retainedSent.set(topic, { payload, qos: opts.qos ?? 1 });
-    if (this.opts.traffic) this.opts.traffic.published++;
+    if (this.opts.inFlight) this.opts.inFlight.published++;
     await client.publishAsync(topic, payload, { qos: opts.qos ?? 1, retain: opts.retain ?? false });
   }
 

@@ -91,7 +91,7 @@ export class RunRecorder {
   }
 
   /**
-   * File work under way (a saved map being read, a run's file being written): a Traffic probe, so virtual
+   * File work under way (a saved map being read, a run's file being written): an InFlightCounter probe, so virtual
    * time waits for it and a quiet system has no file operation left open.
    */
   get pending(): number {

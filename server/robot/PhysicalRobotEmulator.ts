@@ -4,7 +4,7 @@ import type { RobotEvent } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
-import type { Traffic } from "../mqtt/Traffic.js";
+import type { InFlightCounter } from "../InFlightCounter.js";
 import { VirtualRobotAdapter } from "./VirtualRobotAdapter.js";
 
 export interface PhysicalRobotEmulatorOptions {
@@ -26,8 +26,8 @@ export interface PhysicalRobotEmulatorOptions {
   announceMs?: number;
   /** told at every LED change */
   onLed?: (on: boolean, at: number) => void;
-  /** counts the frames to and from the sim (see Traffic), when it runs in a system's process */
-  traffic?: Traffic;
+  /** counts the frames to and from the sim (see InFlightCounter), when it runs in a system's process */
+  inFlight?: InFlightCounter;
 }
 
 export interface LedChange {
@@ -58,7 +58,7 @@ export class PhysicalRobotEmulator {
       bus: opts.bus,
       clock: opts.clock,
       logger: opts.logger.child({ part: "body" }),
-      ...(opts.traffic ? { traffic: opts.traffic } : {}),
+      ...(opts.inFlight ? { inFlight: opts.inFlight } : {}),
     });
   }
 

@@ -8,7 +8,7 @@ import { FrameDecoder } from "../../shared/protocol/FrameCodec.js";
 import { parseSimEvent, type SimFrame } from "../../shared/protocol/frames.js";
 import { encodeHello } from "../../shared/protocol/hello.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
-import type { Traffic } from "../mqtt/Traffic.js";
+import type { InFlightCounter } from "../InFlightCounter.js";
 import type { RobotAdapter } from "./RobotAdapter.js";
 
 export interface VirtualRobotAdapterOptions {
@@ -26,7 +26,7 @@ export interface VirtualRobotAdapterOptions {
   /** first reconnect delay (clock ms), doubled after each failed try up to maxReconnectMs */
   reconnectMs?: number;
   maxReconnectMs?: number;
-  traffic?: Traffic;
+  inFlight?: InFlightCounter;
 }
 
 /**
@@ -150,15 +150,15 @@ export class VirtualRobotAdapter implements RobotAdapter {
     this.writeFrame(socket, encodeCommand(moveToCommand(move)));
   }
 
-  /** Every frame written is counted: the sim counts every frame it reads (Traffic.inFlight). */
+  /** Every frame written is counted: the sim counts every frame it reads (InFlightCounter.count). */
   private writeFrame(socket: net.Socket, frame: string): void {
-    if (this.opts.traffic) this.opts.traffic.adapterOut++;
+    if (this.opts.inFlight) this.opts.inFlight.adapterOut++;
     socket.write(frame);
   }
 
   private receive(chunk: string): void {
     for (const frame of this.decoder.push(chunk)) {
-      if (this.opts.traffic) this.opts.traffic.adapterIn++;
+      if (this.opts.inFlight) this.opts.inFlight.adapterIn++;
       if (!frame.ok) {
         this.opts.logger.warn({ error: frame.error }, "bad frame from the sim");
         continue;

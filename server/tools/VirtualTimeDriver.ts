@@ -1,5 +1,5 @@
 import type { VirtualClock } from "../../shared/clock.js";
-import type { Traffic } from "../mqtt/Traffic.js";
+import type { InFlightCounter } from "../InFlightCounter.js";
 
 export interface RunUntilOptions {
   /** give up after this much sim time (default 120 000 ms) */
@@ -10,8 +10,8 @@ export interface RunUntilOptions {
 
 export interface VirtualTimeDriverOptions {
   clock: VirtualClock;
-  /** the system's count of messages on their way (System.traffic) */
-  traffic: Pick<Traffic, "total" | "inFlight">;
+  /** the system's count of messages on their way (System.inFlight) */
+  inFlight: Pick<InFlightCounter, "activity" | "count">;
   /** event-loop turns with nothing new before the system counts as quiet (default 3) */
   quietTurns?: number;
 }
@@ -22,17 +22,17 @@ const turn = () => new Promise<void>((resolve) => setImmediate(resolve));
 /**
  * Moves a whole in-process system through virtual time as fast as the machine allows, and reproducibly:
  * time jumps to the next timer only when the system is quiet, that is when no message is on its way
- * between its components (Traffic) and nothing new happened for a few event-loop turns (work that does
+ * between its components (InFlightCounter) and nothing new happened for a few event-loop turns (work that does
  * not travel as a message, like a reply computed from one). Used by the tests and by `npm run simulate`.
  */
 export class VirtualTimeDriver {
   private readonly clock: VirtualClock;
-  private readonly traffic: Pick<Traffic, "total" | "inFlight">;
+  private readonly inFlight: Pick<InFlightCounter, "activity" | "count">;
   private readonly quietTurns: number;
 
   constructor(opts: VirtualTimeDriverOptions) {
     this.clock = opts.clock;
-    this.traffic = opts.traffic;
+    this.inFlight = opts.inFlight;
     this.quietTurns = opts.quietTurns ?? 3;
     if (!Number.isInteger(this.quietTurns) || this.quietTurns < 1)
       throw new RangeError(`quietTurns must be a whole number >= 1, got ${this.quietTurns}`);
@@ -40,12 +40,12 @@ export class VirtualTimeDriver {
 
   /** Wait (real time, briefly) until no message is on its way between the components. */
   async settle(): Promise<void> {
-    let last = this.traffic.total();
+    let last = this.inFlight.activity();
     let quiet = 0;
     while (quiet < this.quietTurns) {
       await turn();
-      const now = this.traffic.total();
-      if (now === last && this.traffic.inFlight() === 0) quiet++;
+      const now = this.inFlight.activity();
+      if (now === last && this.inFlight.count() === 0) quiet++;
       else {
         quiet = 0;
         last = now;

@@ -256,7 +256,7 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
         moves[key]++;
         moves.total++;
       });
-      const driver = new VirtualTimeDriver({ clock, traffic: system.traffic });
+      const driver = new VirtualTimeDriver({ clock, inFlight: system.inFlight });
       const current = (): RobotState | null => state;
       // START as soon as the cleaner knows the robot and both sensors; sonar1 reports the robot on connect,
       // so a robot it has not seen after 2 s is not at the start point (and the cleaner will say so)

@@ -9,7 +9,7 @@
  * started through the REST API as a console user; after a warm-up the window measures:
  *   - CPU: process.cpuUsage() over the window (all threads), per robot per second;
  *   - broker messages: publishes the embedded broker received, and deliveries it made, per second
- *     (System.traffic counts both for every connection of the process);
+ *     (System.inFlight counts both for every connection of the process);
  *   - state latency: from the cleaner stamping a state (`ts`, clock time at SIM_SPEED 1 = wall time) to a
  *     subscriber of `ddr/+/state` on the same broker receiving it, as the console does;
  *   - event-loop delay (perf_hooks), the reason latency grows when the one process is busy.
@@ -135,12 +135,12 @@ async function bench(robotCount: number, seconds: number, scene: string): Promis
     const moves0 = moves();
 
     const loop = monitorEventLoopDelay({ resolution: LOOP_RESOLUTION_MS });
-    const { traffic } = sys;
+    const { inFlight } = sys;
     const t0 = performance.now();
     const cpu0 = process.cpuUsage();
-    const routed0 = traffic.routed;
-    const delivered0 = traffic.delivered;
-    const frames0 = traffic.simIn + traffic.simOut;
+    const routed0 = inFlight.routed;
+    const delivered0 = inFlight.delivered;
+    const frames0 = inFlight.simIn + inFlight.simOut;
     loop.enable();
     measuring = true;
     await sleep(seconds * 1000);
@@ -164,12 +164,12 @@ async function bench(robotCount: number, seconds: number, scene: string): Promis
         perRobotPercentOfOneCore: round((cpuMs / elapsedS / robotCount / 1000) * 100, 2),
       },
       broker: {
-        publishesInPerS: Math.round((traffic.routed - routed0) / elapsedS),
-        deliveriesOutPerS: Math.round((traffic.delivered - delivered0) / elapsedS),
+        publishesInPerS: Math.round((inFlight.routed - routed0) / elapsedS),
+        deliveriesOutPerS: Math.round((inFlight.delivered - delivered0) / elapsedS),
         /** deliveries per publish: how many subscribers an average message has */
-        fanOut: round((traffic.delivered - delivered0) / Math.max(1, traffic.routed - routed0)),
+        fanOut: round((inFlight.delivered - delivered0) / Math.max(1, inFlight.routed - routed0)),
       },
-      simFramesPerS: Math.round((traffic.simIn + traffic.simOut - frames0) / elapsedS),
+      simFramesPerS: Math.round((inFlight.simIn + inFlight.simOut - frames0) / elapsedS),
       movesPerS: round((moves() - moves0) / elapsedS),
       stateLatencyMs: {
         samples: sorted.length,

@@ -74,7 +74,7 @@ export async function startTestSystem(
   const watcher = await system.connectBus("test");
   await watcher.subscribe(topicFilter("state"), (s) => states.set(s.robot, s));
 
-  const driver = new VirtualTimeDriver({ clock, traffic: system.traffic });
+  const driver = new VirtualTimeDriver({ clock, inFlight: system.inFlight });
   const settle = () => driver.settle();
   const runUntil: TestSystem["runUntil"] = (check, opts) => driver.runUntil(check, opts);
   const runFor = (ms: number) => driver.runFor(ms);

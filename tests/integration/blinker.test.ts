@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { MqttBroker } from "../../server/broker/MqttBroker.js";
 import { Blinker } from "../../server/cleaner/Blinker.js";
 import { MqttBus } from "../../server/mqtt/MqttBus.js";
-import { Traffic } from "../../server/mqtt/Traffic.js";
+import { InFlightCounter } from "../../server/InFlightCounter.js";
 import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
 import type { Ctrl } from "../../shared/messages.js";
@@ -19,13 +19,13 @@ describe("Blinker", () => {
   let probe: MqttBus;
   let blinker: Blinker;
   const lamp: string[] = [];
-  const traffic = new Traffic(); // counts what the blinker's connection receives
+  const inFlight = new InFlightCounter(); // counts what the blinker's connection receives
 
   beforeAll(async () => {
     broker = new MqttBroker({ host: "127.0.0.1", port: 0, logger: silentLogger, credentials: [account] });
     const url = `mqtt://127.0.0.1:${await broker.start()}`;
     const bus = (id: string) => new MqttBus({ url, clientId: id, ...account, logger: silentLogger });
-    blinkerBus = new MqttBus({ url, clientId: "blinker", ...account, logger: silentLogger, traffic });
+    blinkerBus = new MqttBus({ url, clientId: "blinker", ...account, logger: silentLogger, inFlight });
     probe = bus("probe");
     await blinkerBus.start();
     await probe.start();
@@ -66,9 +66,9 @@ describe("Blinker", () => {
   });
 
   it("ignores a second on while blinking (one timer only)", async () => {
-    const before = traffic.received;
+    const before = inFlight.received;
     await send("on");
-    await eventually(() => traffic.received > before, "the blinker to receive the second on");
+    await eventually(() => inFlight.received > before, "the blinker to receive the second on");
     clock.advance(500);
     await eventually(() => lamp.length === 9, "one blink");
     expect(lamp.at(-1)).toBe("off");

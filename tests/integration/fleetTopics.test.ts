@@ -18,7 +18,7 @@ import { Composition } from "../../server/composition/Composition.js";
 import type { SystemContext } from "../../server/composition/SystemContext.js";
 import { MqttBus } from "../../server/mqtt/MqttBus.js";
 import { PhysicalRobotEmulator } from "../../server/robot/PhysicalRobotEmulator.js";
-import { Traffic } from "../../server/mqtt/Traffic.js";
+import { InFlightCounter } from "../../server/InFlightCounter.js";
 import { VirtualTimeDriver } from "../../server/tools/VirtualTimeDriver.js";
 import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
@@ -65,7 +65,7 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
     const root = await mkdtemp(path.join(os.tmpdir(), "ddr-fleet-topics-"));
     cleanups.push(() => rm(root, { recursive: true, force: true }));
     const clock = new VirtualClock(0);
-    const traffic = new Traffic();
+    const inFlight = new InFlightCounter();
     const accounts = SERVICE_ROLES.map((role) => ({
       username: `svc-${role}`,
       password: `password-of-${role}-account`,
@@ -78,7 +78,7 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
       port: 0,
       logger: silentLogger,
       credentials: [...accounts, tools],
-      traffic: { traffic, tracked: () => true },
+      inFlight: { counter: inFlight, tracked: () => true },
     });
     const url = `mqtt://127.0.0.1:${await broker.start()}`;
     cleanups.push(() => broker.stop());
@@ -97,7 +97,7 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
         username: account.username,
         password: account.password,
         logger: silentLogger,
-        traffic,
+        inFlight,
         ...(presence ? { will: presence.will() } : {}),
       });
       await bus.start();
@@ -141,7 +141,7 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
       wallClock: clock,
       log: silentLogger,
       options: { simTickMs: 250 },
-      traffic,
+      inFlight,
       rooms: new RoomLibrary(path.join(root, "none"), path.join(root, "data"), silentLogger),
       fleet: await Promise.all(
         ROBOTS.map(async (robot, index) => ({
@@ -186,7 +186,7 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
     const senseTimer = clock.interval(1000, sense);
     stops.push(() => senseTimer.cancel());
 
-    const driver = new VirtualTimeDriver({ clock, traffic });
+    const driver = new VirtualTimeDriver({ clock, inFlight });
     await driver.runUntil(
       () => ROBOTS.every((r) => states.get(r)?.robotConnected && states.get(r)?.conditions.sonar1 !== null),
       { what: "both robots connected and seen by their sonar1" },
@@ -267,7 +267,7 @@ describe("a fleet's sonars and ctrl travel on each robot's own topics", () => {
         bus: await t.system.connectBus(`robot-emulator-${robot}`, "robot"), // the robot's account and ACL
         clock: t.clock,
         logger: silentLogger,
-        traffic: t.system.traffic,
+        inFlight: t.system.inFlight,
       });
       await emulator.start();
       cleanups.push(() => emulator.stop());

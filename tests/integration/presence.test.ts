@@ -4,7 +4,7 @@ import { MqttBroker } from "../../server/broker/MqttBroker.js";
 import { SERVICE_PUBLISH, SERVICE_SUBSCRIBE } from "../../server/broker/serviceAccounts.js";
 import { Presence } from "../../server/fleet/Presence.js";
 import { MqttBus } from "../../server/mqtt/MqttBus.js";
-import { Traffic } from "../../server/mqtt/Traffic.js";
+import { InFlightCounter } from "../../server/InFlightCounter.js";
 import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
 import { type Presence as PresencePayload } from "../../shared/messages.js";
@@ -34,7 +34,7 @@ const observerAccount = { username: "observer", password: "a-long-observer-passw
 describe("presence and last will", () => {
   const clock = new VirtualClock(5000);
   const log = new RecordingLogger();
-  const traffic = new Traffic();
+  const inFlight = new InFlightCounter();
   let broker: MqttBroker;
   let url: string;
   let observer: MqttBus;
@@ -51,7 +51,7 @@ describe("presence and last will", () => {
       clientId,
       ...account,
       logger: silentLogger,
-      traffic,
+      inFlight,
       will: presence.will(),
     });
     buses.push(bus);
@@ -68,7 +68,7 @@ describe("presence and last will", () => {
       port: 0,
       logger: log,
       credentials: [cleanerAccount, robotAccount, observerAccount],
-      traffic: { traffic, tracked: (id) => id !== "marker" },
+      inFlight: { counter: inFlight, tracked: (id) => id !== "marker" },
     });
     url = `mqtt://127.0.0.1:${await broker.start()}`;
   });
@@ -81,7 +81,7 @@ describe("presence and last will", () => {
     const presence = Presence.ofRobot("ddr2", "cleaner", clock);
     const bus = await connect("cleaner-1", cleanerAccount, presence);
     await presence.online(bus);
-    observer = new MqttBus({ url, clientId: "observer", ...observerAccount, logger: silentLogger, traffic });
+    observer = new MqttBus({ url, clientId: "observer", ...observerAccount, logger: silentLogger, inFlight });
     buses.push(observer);
     await observer.start();
     await observer.subscribe(topicFilter("presence"), (p, topic) => heard.push({ topic, p }));
@@ -104,7 +104,7 @@ describe("presence and last will", () => {
     await eventually(() => last(topic)?.online === true, "online after the reconnect");
     expect(last(topic)?.at).toBe(7000);
     // The will went through the broker without its client counting it: it must not count as routed
-    // either, or Traffic.inFlight() would stay off 0 for good and virtual time could never move again.
+    // either, or InFlightCounter.count() would stay off 0 for good and virtual time could never move again.
     // aedes counts a message routed just after delivering it: a marker from an uncounted client, once
     // heard, comes after every count of the messages before it.
     const markers: unknown[] = [];
@@ -114,7 +114,7 @@ describe("presence and last will", () => {
     await marker.start();
     await marker.publishRaw("test/marker", JSON.stringify({ n: 1 }));
     await eventually(() => markers.length === 1, "the marker");
-    expect(traffic.routed).toBe(traffic.published);
+    expect(inFlight.routed).toBe(inFlight.published);
   });
 
   it("says offline on a clean stop, when the broker sends no will", async () => {

@@ -35,7 +35,7 @@ describe("R-BlinkLed", () => {
       bus: await t.system.connectBus("robot-emulator", "robot"), // the robot's own account and ACL
       clock: t.clock,
       logger: silentLogger,
-      traffic: t.system.traffic,
+      inFlight: t.system.inFlight,
     });
     await robot.start();
     await t.runUntil(

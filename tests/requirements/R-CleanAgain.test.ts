@@ -16,20 +16,20 @@ import { publicScene, systemPerTest, tilesWith, type RequirementSystem } from ".
  */
 /**
  * A 2018 client on the sim's TCP port. Virtual time moves only when no frame is on its way
- * (Traffic.inFlight): this client's frames are counted as the robot adapter's are.
+ * (InFlightCounter.count): this client's frames are counted as the robot adapter's are.
  */
 async function legacyClient(sys: RequirementSystem) {
-  // A 2018 client (no hello): the sim counts the frames it reads from and writes to it (Traffic), so this
+  // A 2018 client (no hello): the sim counts the frames it reads from and writes to it (InFlightCounter), so this
   // client counts its side too, or virtual time would wait for it forever.
   const client = await SimTestClient.connect(sys.t.system.ports.sim, "2018");
-  const { traffic } = sys.t.system;
+  const { inFlight } = sys.t.system;
   let heard = 0;
   client.socket.on("data", () => {
-    traffic.adapterIn += client.read - heard;
+    inFlight.adapterIn += client.read - heard;
     heard = client.read;
   });
   const send = async (frame: string) => {
-    traffic.adapterOut++;
+    inFlight.adapterOut++;
     await client.send(frame);
   };
   return { client, send };

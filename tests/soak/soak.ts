@@ -161,9 +161,9 @@ export async function runSoak(opts: SoakOptions): Promise<SoakReport> {
     };
 
     const wall0 = performance.now();
-    const traffic = sys.system.traffic;
-    const published0 = traffic.published;
-    const frames0 = traffic.simIn + traffic.simOut;
+    const inFlight = sys.system.inFlight;
+    const published0 = inFlight.published;
+    const frames0 = inFlight.simIn + inFlight.simOut;
     let run = 0;
     while (sys.clock.now() < opts.warmupMs) await cycle(run++);
     /** Both probes right after a request, so the console's keep-alive connection is there both times. */
@@ -193,8 +193,8 @@ export async function runSoak(opts: SoakOptions): Promise<SoakReport> {
     }
     const end = await probe();
     trendPoint(end);
-    counts.mqttPublishes = traffic.published - published0;
-    counts.simFrames = traffic.simIn + traffic.simOut - frames0;
+    counts.mqttPublishes = inFlight.published - published0;
+    counts.simFrames = inFlight.simIn + inFlight.simOut - frames0;
     const problems = probeProblems(warm, end, { heapGrowth: 0.1 });
     const minutes = (end.simMs - warm.simMs) / 60_000;
     const accepted = counts.starts - counts.refused;

@@ -100,7 +100,7 @@ async function startLamps(
       follows: { robot, defaultRobot: config.robotId },
       ownLamp,
     });
-    const unprobe = deps.traffic?.addProbe(() => client.pending);
+    const unprobe = deps.inFlight?.addProbe(() => client.pending);
     components.push({
       name: ownLamp ? `hue-${robot}` : "hue",
       stop: () => {

@@ -74,7 +74,7 @@ describe("fault: Mosquitto restarts", () => {
     );
     const sys = system;
     const heard = witness;
-    const driver = new VirtualTimeDriver({ clock, traffic: heard.traffic(sys.traffic) });
+    const driver = new VirtualTimeDriver({ clock, inFlight: heard.inFlight(sys.inFlight) });
     const rec = await FaultRecorder.on(await sys.connectBus("recorder"));
     // the retained presences follow its SUBACKs, deliveries that nothing counts: waited for as events
     await eventually(() => rec.onlineSince(0).size === COMPONENTS.length, "the retained presences");
@@ -94,10 +94,10 @@ describe("fault: Mosquitto restarts", () => {
         `${COMPONENTS.join(", ")} online again`,
       );
       await eventually(
-        () => heard.heard >= sys.traffic.published,
+        () => heard.heard >= sys.inFlight.published,
         () =>
           "the witness hearing every publish since the restart (it subscribed before any component " +
-          `was back): ${heard.heard} of ${sys.traffic.published}`,
+          `was back): ${heard.heard} of ${sys.inFlight.published}`,
       );
       await driver.settle();
     };

@@ -5,7 +5,7 @@ import os from "node:os";
 import path from "node:path";
 import { afterEach, describe, expect, it } from "vitest";
 import { MqttBroker } from "../../../server/broker/MqttBroker.js";
-import { Traffic } from "../../../server/mqtt/Traffic.js";
+import { InFlightCounter } from "../../../server/InFlightCounter.js";
 import { startSystem, type System } from "../../../server/system.js";
 import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
 import { VirtualClock } from "../../../shared/clock.js";
@@ -42,14 +42,14 @@ describe("fault: the MQTT broker restarts", () => {
   it("every component reconnects and resubscribes, retained state comes back, a START cleans to done", async () => {
     root = await mkdtemp(path.join(os.tmpdir(), "ddr-broker-restart-"));
     const account = { username: "ddr-fault-test", password: randomBytes(18).toString("base64url") };
-    // the broker counts routing for every client (they are all this process's), into its own Traffic
-    const routing = new Traffic();
+    // the broker counts routing for every client (they are all this process's), into its own InFlightCounter
+    const routing = new InFlightCounter();
     broker = new MqttBroker({
       host: "127.0.0.1",
       port: 0,
       logger: silentLogger,
       credentials: [account],
-      traffic: { traffic: routing, tracked: () => true },
+      inFlight: { counter: routing, tracked: () => true },
     });
     const port = await broker.start();
     const clock = new VirtualClock(0);
@@ -65,12 +65,12 @@ describe("fault: the MQTT broker restarts", () => {
       { clock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
     );
     const sys = system;
-    const counts = sys.traffic;
+    const counts = sys.inFlight;
     const driver = new VirtualTimeDriver({
       clock,
-      traffic: {
-        inFlight: () => counts.inFlight() - routing.routed + routing.delivered,
-        total: () => counts.total() + routing.routed + routing.delivered,
+      inFlight: {
+        count: () => counts.count() - routing.routed + routing.delivered,
+        activity: () => counts.activity() + routing.routed + routing.delivered,
       },
     });
     const rec = await FaultRecorder.on(await sys.connectBus("recorder"));

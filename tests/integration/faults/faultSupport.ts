@@ -5,7 +5,7 @@ import { expect } from "vitest";
 import { topicFilter } from "../../../shared/topicTable.js";
 import { TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
 import type { MqttBus } from "../../../server/mqtt/MqttBus.js";
-import type { Traffic } from "../../../server/mqtt/Traffic.js";
+import type { InFlightCounter } from "../../../server/InFlightCounter.js";
 import {
   type Ctrl,
   type HueMockLights,
@@ -152,13 +152,13 @@ export class BrokerWitness {
    * queues) with its MQTT part made whole by the witness. A publish sent again because its PUBACK was lost
    * in a broker crash is heard twice, hence the floor at 0.
    */
-  traffic(counts: Traffic): Pick<Traffic, "inFlight" | "total"> {
+  inFlight(counts: InFlightCounter): Pick<InFlightCounter, "count" | "activity"> {
     return {
-      inFlight: () => {
+      count: () => {
         const mqttPart = counts.published - counts.routed + (counts.delivered - counts.received);
-        return counts.inFlight() - mqttPart + Math.max(0, counts.published - this.heard);
+        return counts.count() - mqttPart + Math.max(0, counts.published - this.heard);
       },
-      total: () => counts.total() + this.heard,
+      activity: () => counts.activity() + this.heard,
     };
   }
 

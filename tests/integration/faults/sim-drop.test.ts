@@ -18,7 +18,7 @@ const SCENE = "sim/scenes/empty-8x8.json";
 /**
  * Issue 7, fault "the adapter loses the sim": the system runs console, broker, cleaner and devices; the test
  * runs the robot side (sim + its TCP server + the product's VirtualRobotAdapter, wired as the composition
- * root wires them, on the same clock and traffic count) so it can cut the TCP link and take the sim's
+ * root wires them, on the same clock and InFlightCounter) so it can cut the TCP link and take the sim's
  * server away. The cleaner must stop the run with `robot-lost` within 1 s of clock time and the lamp go
  * off (the blinker's ctrl and the mock Hue bridge's light); the adapter must reconnect with backoff, send
  * the halt it could not deliver, and report the link up again (`connection` event, robot state).
@@ -39,7 +39,7 @@ describe("fault: the robot adapter loses the sim", () => {
       { simTickMs: 250 },
     );
     const sys = t;
-    const { traffic } = sys.system;
+    const { inFlight } = sys.system;
     const scene = await loadSceneFile(path.join(ROOT, SCENE));
     const runner = new SimRunner({ world: new World(scene), clock: sys.clock, tickMs: 250 });
     const simEvents: SimEvent[] = [];
@@ -49,7 +49,7 @@ describe("fault: the robot adapter loses the sim", () => {
         runner,
         port,
         logger: silentLogger,
-        onFrame: (direction) => (direction === "in" ? traffic.simIn++ : traffic.simOut++),
+        onFrame: (direction) => (direction === "in" ? inFlight.simIn++ : inFlight.simOut++),
       });
       closers.push(() => server.stop());
       return server;
@@ -66,7 +66,7 @@ describe("fault: the robot adapter loses the sim", () => {
       bus: await sys.system.connectBus("robot", "robot"),
       clock: sys.clock,
       logger: adapterLog,
-      traffic,
+      inFlight,
     });
     await adapter.start();
     closers.push(() => adapter.stop());

@@ -132,7 +132,7 @@ describe("STOP, carry-back and START in the middle", () => {
         let state: RobotState | null = null;
         await bus.subscribe(topics.state(robot), (s) => (state = s));
         const now = (): RobotState | null => state;
-        const driver = new VirtualTimeDriver({ clock, traffic: system.traffic });
+        const driver = new VirtualTimeDriver({ clock, inFlight: system.inFlight });
         const command = (cmd: "start" | "stop", n: number) =>
           bus.publish(topics.cmd(robot), CmdSchema.parse({ cmd, id: `t-${cmd}-${n}`, user: "tester" }));
         await driver.runUntil(() => now()?.robotConnected === true && now()?.conditions.sonar1 != null, {

@@ -15,7 +15,7 @@ export class SimTestClient {
   readonly beforeHello: SimFrame[] = [];
   readonly bad: string[] = [];
   closed = false;
-  /** every frame read, whatever it was (hello, before the hello, bad): for Traffic bookkeeping */
+  /** every frame read, whatever it was (hello, before the hello, bad): for InFlightCounter bookkeeping */
   read = 0;
   private readonly decoder = new FrameDecoder();
   private greeted: boolean;
@@ -89,7 +89,7 @@ export class SimTestClient {
 
   /**
    * Half-close and wait for the server to close its side: every frame the server wrote before it saw the
-   * end has been read by then, so none is left "on its way" (Traffic.inFlight) at a dead socket.
+   * end has been read by then, so none is left "on its way" (InFlightCounter.count) at a dead socket.
    */
   drainAndClose(): Promise<void> {
     return new Promise((resolve) => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { RobotState } from "../../../../shared/state.js";
-import { runStep, type OpenRun, type RunStep } from "../../../../server/console/runSteps.js";
+import { stateToRunStep, type OpenRun, type RunStep } from "../../../../server/console/stateToRunStep.js";
 
 const state = (phase: RobotState["phase"], startedAt: number | null): RobotState =>
   ({ phase, startedAt }) as RobotState;
@@ -38,8 +38,8 @@ const rows: Array<[string, OpenRun | null, RobotState, RunStep]> = [
   ["cleaning without a start time is ignored", null, state("cleaning", null), { type: "none" }],
 ];
 
-describe("runStep", () => {
+describe("stateToRunStep", () => {
   it.each(rows)("%s", (_what, run, s, expected) => {
-    expect(runStep(run, s)).toEqual(expected);
+    expect(stateToRunStep(run, s)).toEqual(expected);
   });
 });

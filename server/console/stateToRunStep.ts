@@ -23,7 +23,7 @@ export type RunStep =
  * `startedAt` names it) and ends at `done` or `stopped`. A state of another START, or `idle`, while a run is
  * open means the console missed that run's end (say the cleaner restarted): it is closed as `interrupted`.
  */
-export function runStep(open: OpenRun | null, state: RobotState): RunStep {
+export function stateToRunStep(open: OpenRun | null, state: RobotState): RunStep {
   const active = isRunningPhase(state.phase);
   const sameRun = open !== null && state.startedAt !== null && open.runStarted === state.startedAt;
   if (active) {

@@ -1,10 +1,10 @@
 /**
- * Counts the messages on their way between the components of one process: MQTT publishes not yet routed by
- * the broker, deliveries not yet received, sim frames not yet read, work queued inside a component. The
- * product only counts; tests (and simulations) read `inFlight()` to move virtual time only when nothing is
- * on its way, which makes a whole-system run reproducible on any machine, however loaded.
+ * Counts the work in flight between and inside the components of one process: MQTT publishes not yet routed
+ * by the broker, deliveries not yet received, sim frames not yet read, work queued inside a component. The
+ * product only counts; tests (and simulations) read `count()` to move virtual time only when nothing is on
+ * its way, which makes a whole-system run reproducible on any machine, however loaded.
  */
-export class Traffic {
+export class InFlightCounter {
   /** publishes sent by the process's MQTT clients */
   published = 0;
   /** of those, the ones the broker has received */
@@ -30,14 +30,15 @@ export class Traffic {
     };
   }
 
-  inFlight(): number {
+  /** What is on its way right now: 0 when every message sent was received and no component has work queued. */
+  count(): number {
     const mqtt = this.published - this.routed + (this.delivered - this.received);
     const tcp = this.adapterOut - this.simIn + (this.simOut - this.adapterIn);
     return mqtt + tcp + this.probes.reduce((sum, p) => sum + p(), 0);
   }
 
-  /** Changes whenever anything moves: with inFlight() at 0 and this unchanged, the process is quiet. */
-  total(): number {
+  /** Changes whenever anything moves: with count() at 0 and this unchanged, the process is quiet. */
+  activity(): number {
     return this.published + this.received + this.adapterIn + this.simIn;
   }
 }
