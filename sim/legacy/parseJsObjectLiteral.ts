@@ -1,14 +1,18 @@
+import JSON5 from "json5";
+
 /**
- * A small, safe reader for the text of a 2018 `sceneConfig.js` (spec/virtual-robot-2018.md §1.5). The file
- * is an ES module, but it is data: it is read here token by token and never evaluated (no eval, import or
- * vm), so a scene file cannot run code. Accepted, and nothing else:
+ * A safe reader for the text of a 2018 `sceneConfig.js` (spec/virtual-robot-2018.md §1.5). The file is an
+ * ES module, but it is data: it is never evaluated (no eval, import or vm), so a scene file cannot run code.
+ * Accepted, and nothing else:
  *
  *   const config = { … }; export default config      (also `let` / `var`; the semicolons are optional)
  *   export default { … }
  *
- * Values are object literals (unquoted or quoted keys, trailing commas), arrays, single- or double-quoted
- * strings, decimal numbers (`.5`, `-0.0008`, `1e3`), `true` and `false`; `//` and `/* *\/` comments go
- * anywhere whitespace does. Every error names the line and column (1-based) where it was found.
+ * The object itself is read by json5 (JSON5 is the ES5 object-literal syntax the 2018 files are written
+ * in: unquoted or quoted keys, single- or double-quoted strings, trailing commas, `//` and `/* *\/`
+ * comments, `.5` and `+3`), so what a value may be is JSON5's: also `null`, hex numbers, `Infinity` and
+ * `NaN` (the scene schema refuses a null or non-finite number where it expects a number), and a repeated
+ * key keeps its last value, as JavaScript does. Every error names the line and column (1-based).
  */
 export class JsLiteralError extends Error {
   constructor(
@@ -21,304 +25,174 @@ export class JsLiteralError extends Error {
   }
 }
 
-type Punct = "{" | "}" | "[" | "]" | ":" | "," | ";" | "=" | "-" | "+";
-type Token =
-  | { kind: "punct"; value: Punct; line: number; column: number }
-  | { kind: "ident"; value: string; line: number; column: number }
-  | { kind: "string"; value: string; line: number; column: number }
-  | { kind: "number"; value: number; line: number; column: number }
-  | { kind: "end"; line: number; column: number };
-
-/** Deeper nesting than this is no scene; refusing it keeps the recursion far from the stack limit. */
-const MAX_DEPTH = 64;
-const PUNCT: ReadonlySet<string> = new Set<string>(["{", "}", "[", "]", ":", ",", ";", "=", "-", "+"]);
-const IDENT_START = /[A-Za-z_$]/;
-const IDENT_PART = /[A-Za-z0-9_$]/;
-const DIGIT = /[0-9]/;
-const ESCAPES: Record<string, string> = {
-  n: "\n",
-  t: "\t",
-  r: "\r",
-  b: "\b",
-  f: "\f",
-  v: "\v",
-  "0": "\0",
-  "\\": "\\",
-  "'": "'",
-  '"': '"',
-  "/": "/",
-};
+const PREFIX = /^\s*(?:(?:const|let|var)\s+([A-Za-z_$][\w$]*)\s*=|export\s+default(?![\w$]))\s*/;
+const WORD = /[A-Za-z_$][\w$]*|\S/y;
+const WORD_OR_NUMBER = /[\w$.]+|\S/y;
 
 /** Parse a `sceneConfig.js` text and return the exported object. Throws JsLiteralError. */
 export function parseJsObjectLiteral(text: string): Record<string, unknown> {
-  return new Reader(new Lexer(text)).module();
+  const code = codeOnly(text);
+  const prefix = PREFIX.exec(code);
+  if (!prefix) {
+    const at = code.search(/\S/);
+    fail(
+      text,
+      at < 0 ? code.length : at,
+      `expected "const config = {" or "export default {", found ${found(code, at)}`,
+    );
+  }
+  const open = prefix[0].length;
+  if (code[open] !== "{") fail(text, open, `expected an object literal "{", found ${found(code, open)}`);
+  const close = matchingBrace(code, open);
+  // The wrapper becomes blanks (line breaks kept), so json5's lines and columns are the file's own.
+  const literal = blank(text.slice(0, open)) + text.slice(open, close < 0 ? text.length : close + 1);
+  let value: unknown;
+  try {
+    value = JSON5.parse(literal);
+  } catch (err) {
+    throw fromJson5(text, err);
+  }
+  // json5 read the whole object, so a brace was missing only when it failed above; the check is for tsc.
+  if (close < 0) fail(text, text.length, 'expected the object\'s closing "}", found the end of the file');
+  checkSuffix(text, code, close + 1, prefix[1]);
+  return value as Record<string, unknown>;
 }
 
-function describe(t: Token): string {
-  switch (t.kind) {
-    case "end":
-      return "the end of the file";
-    case "punct":
-      return `"${t.value}"`;
-    case "ident":
-      return `"${t.value}"`;
-    case "string":
-      return "a string";
-    case "number":
-      return `the number ${t.value}`;
-  }
-}
-
-class Reader {
-  private ahead: Token | null = null;
-
-  constructor(private readonly lexer: Lexer) {}
-
-  module(): Record<string, unknown> {
-    const first = this.peek();
-    let value: Record<string, unknown>;
-    if (first.kind === "ident" && ["const", "let", "var"].includes(first.value)) {
-      this.next();
-      const id = this.ident("a variable name");
-      this.punct("=");
-      value = this.objectAt(this.next(), 1);
-      this.optional(";");
-      this.keyword("export");
-      this.keyword("default");
-      const exported = this.next();
-      if (exported.kind !== "ident" || exported.value !== id)
-        fail(exported, `expected "${id}" after export default, found ${describe(exported)}`);
-    } else if (first.kind === "ident" && first.value === "export") {
-      this.next();
-      this.keyword("default");
-      value = this.objectAt(this.next(), 1);
-    } else {
-      fail(first, `expected "const config = {" or "export default {", found ${describe(first)}`);
-    }
-    this.optional(";");
-    const rest = this.next();
-    if (rest.kind !== "end") fail(rest, `expected the end of the file, found ${describe(rest)}`);
-    return value;
-  }
-
-  private value(depth: number): unknown {
-    const t = this.next();
-    if (t.kind === "punct") {
-      if (t.value === "{") return this.objectAt(t, depth + 1);
-      if (t.value === "[") return this.arrayAt(t, depth + 1);
-      if (t.value === "-" || t.value === "+") {
-        const n = this.next();
-        if (n.kind !== "number") fail(n, `expected a number after "${t.value}", found ${describe(n)}`);
-        return t.value === "-" ? -n.value : n.value;
-      }
-    }
-    if (t.kind === "string" || t.kind === "number") return t.value;
-    if (t.kind === "ident" && t.value === "true") return true;
-    if (t.kind === "ident" && t.value === "false") return false;
-    return fail(t, `expected a value, found ${describe(t)}`);
-  }
-
-  private objectAt(open: Token, depth: number): Record<string, unknown> {
-    if (open.kind !== "punct" || open.value !== "{")
-      fail(open, `expected an object literal "{", found ${describe(open)}`);
-    if (depth > MAX_DEPTH) fail(open, `nested deeper than ${MAX_DEPTH} levels`);
-    const out: Record<string, unknown> = {};
-    for (;;) {
-      const key = this.next();
-      if (key.kind === "punct" && key.value === "}") return out;
-      if (key.kind !== "ident" && key.kind !== "string")
-        fail(key, `expected a key or "}", found ${describe(key)}`);
-      if (Object.hasOwn(out, key.value)) fail(key, `duplicate key "${key.value}"`);
-      this.punct(":");
-      // defineProperty, not assignment: a key "__proto__" stays a plain data property.
-      Object.defineProperty(out, key.value, {
-        value: this.value(depth),
-        enumerable: true,
-        writable: true,
-        configurable: true,
-      });
-      const sep = this.next();
-      if (sep.kind === "punct" && sep.value === "}") return out;
-      if (sep.kind !== "punct" || sep.value !== ",")
-        fail(sep, `expected "," or "}" after the value of "${key.value}", found ${describe(sep)}`);
-    }
-  }
-
-  private arrayAt(open: Token, depth: number): unknown[] {
-    if (depth > MAX_DEPTH) fail(open, `nested deeper than ${MAX_DEPTH} levels`);
-    const out: unknown[] = [];
-    for (;;) {
-      const t = this.peek();
-      if (t.kind === "punct" && t.value === "]") {
-        this.next();
-        return out;
-      }
-      out.push(this.value(depth));
-      const sep = this.next();
-      if (sep.kind === "punct" && sep.value === "]") return out;
-      if (sep.kind !== "punct" || sep.value !== ",")
-        fail(sep, `expected "," or "]" in an array, found ${describe(sep)}`);
-    }
-  }
-
-  private ident(what: string): string {
-    const t = this.next();
-    if (t.kind !== "ident") fail(t, `expected ${what}, found ${describe(t)}`);
-    return t.value;
-  }
-
-  private keyword(word: string): void {
-    const t = this.next();
-    if (t.kind !== "ident" || t.value !== word) fail(t, `expected "${word}", found ${describe(t)}`);
-  }
-
-  private punct(p: Punct): void {
-    const t = this.next();
-    if (t.kind !== "punct" || t.value !== p) fail(t, `expected "${p}", found ${describe(t)}`);
-  }
-
-  private optional(p: Punct): void {
-    const t = this.peek();
-    if (t.kind === "punct" && t.value === p) this.next();
-  }
-
-  private peek(): Token {
-    this.ahead ??= this.lexer.next();
-    return this.ahead;
-  }
-
-  private next(): Token {
-    const t = this.peek();
-    if (t.kind !== "end") this.ahead = null;
-    return t;
-  }
-}
-
-function fail(at: { line: number; column: number }, reason: string): never {
-  throw new JsLiteralError(at.line, at.column, reason);
-}
-
-const isLineBreak = (c: string | undefined) => c === "\n" || c === "\r" || c === "\u2028" || c === "\u2029";
-const isSpace = (c: string) =>
-  c === " " || c === "\t" || c === "\v" || c === "\f" || c === "\uFEFF" || c === "\u00A0";
-
-/** Reads the text one token at a time, on demand, so errors come in reading order. */
-class Lexer {
-  private i = 0;
-  private line = 1;
-  private lineStart = 0;
-
-  constructor(private readonly text: string) {}
-
-  /** The next token; `end` at the end of the text, and again on every later call. */
-  next(): Token {
-    this.skipBlanks();
-    const { text } = this;
-    const c = text[this.i];
-    const at = this.here();
-    if (c === undefined) return { kind: "end", ...at };
-    if (PUNCT.has(c)) {
-      this.i++;
-      return { kind: "punct", value: c as Punct, ...at };
-    }
-    if (c === '"' || c === "'") return { kind: "string", value: this.string(c), ...at };
-    if (DIGIT.test(c) || (c === "." && DIGIT.test(text[this.i + 1] ?? ""))) return this.number();
-    if (IDENT_START.test(c)) {
-      let j = this.i + 1;
-      while (j < text.length && IDENT_PART.test(text[j] as string)) j++;
-      const value = text.slice(this.i, j);
-      this.i = j;
-      return { kind: "ident", value, ...at };
-    }
-    return fail(at, `unexpected character ${JSON.stringify(c)}`);
-  }
-
-  private here(at = this.i): { line: number; column: number } {
-    return { line: this.line, column: at - this.lineStart + 1 };
-  }
-
-  /** Step over one character, counting lines (CRLF is one line break). */
-  private advance(): void {
-    const c = this.text[this.i];
-    if (isLineBreak(c) && !(c === "\r" && this.text[this.i + 1] === "\n")) {
-      this.line++;
-      this.lineStart = this.i + 1;
-    }
-    this.i++;
-  }
-
-  private skipBlanks(): void {
-    const { text } = this;
-    for (;;) {
-      const c = text[this.i];
-      if (c === undefined) return;
-      if (isSpace(c) || isLineBreak(c)) this.advance();
-      else if (c === "/" && text[this.i + 1] === "/") {
-        while (this.i < text.length && !isLineBreak(text[this.i])) this.i++;
-      } else if (c === "/" && text[this.i + 1] === "*") {
-        const start = this.here();
-        this.i += 2;
-        while (!(text[this.i] === "*" && text[this.i + 1] === "/")) {
-          if (this.i >= text.length) fail(start, "unterminated /* comment");
-          this.advance();
-        }
-        this.i += 2;
-      } else return;
-    }
-  }
-
-  private string(quote: string): string {
-    const start = this.here();
-    let value = "";
-    this.i++;
-    for (;;) {
-      const d = this.text[this.i];
-      if (d === undefined || isLineBreak(d)) fail(start, "unterminated string");
-      this.i++;
-      if (d === quote) return value;
-      if (d === "\\") {
-        const { char, length } = escape(this.text, this.i - 1, this.here(this.i - 1));
-        value += char;
-        this.i += length - 1;
-      } else {
-        value += d;
-      }
-    }
-  }
-
-  private number(): Token {
-    const { text } = this;
-    const at = this.here();
-    const m = /^(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?/.exec(
-      text.slice(this.i, this.i + 400),
-    ) as RegExpExecArray;
-    const literal = m[0];
-    const after = text[this.i + literal.length] ?? "";
-    if (/^0\d/.test(literal)) fail(at, `"${literal}": a number must not start with 0`);
-    if (IDENT_PART.test(after) || after === ".") fail(at, `"${literal}${after}…" is not a decimal number`);
-    const value = Number(literal);
-    if (!Number.isFinite(value)) fail(at, `"${literal}" is too large a number`);
-    this.i += literal.length;
-    return { kind: "number", value, ...at };
-  }
-}
-
-/** The escape sequence at text[i] (a backslash): its character and how many source characters it took. */
-function escape(
-  text: string,
-  i: number,
-  at: { line: number; column: number },
-): { char: string; length: number } {
-  const e = text[i + 1] ?? "";
-  const simple = ESCAPES[e];
-  if (simple !== undefined && !(e === "0" && DIGIT.test(text[i + 2] ?? "")))
-    return { char: simple, length: 2 };
-  const hex = (n: number) => {
-    const digits = text.slice(i + 2, i + 2 + n);
-    if (!new RegExp(`^[0-9A-Fa-f]{${n}}$`).test(digits)) fail(at, `bad escape "\\${e}${digits}"`);
-    return { char: String.fromCharCode(parseInt(digits, 16)), length: 2 + n };
+/** After the object: `;`, then `export default <name>` for the `const` form, then nothing but blanks. */
+function checkSuffix(text: string, code: string, from: number, name: string | undefined): void {
+  let at = from;
+  const next = () => {
+    at += /^\s*/.exec(code.slice(at))?.[0].length ?? 0;
+    WORD.lastIndex = at;
+    const word = WORD.exec(code)?.[0] ?? null;
+    return { word, start: at, take: () => (at += word?.length ?? 0) };
   };
-  if (e === "x") return hex(2);
-  if (e === "u") return hex(4);
-  return fail(at, `unsupported escape "\\${e}"`);
+  const optionalSemicolon = () => {
+    const t = next();
+    if (t.word === ";") t.take();
+  };
+  const expect = (word: string, reason = `expected "${word}", found`) => {
+    const t = next();
+    if (t.word !== word) fail(text, t.start, `${reason} ${found(code, t.start)}`);
+    t.take();
+  };
+  optionalSemicolon();
+  if (name !== undefined) {
+    expect("export");
+    expect("default");
+    expect(name, `expected "${name}" after export default, found`);
+    optionalSemicolon();
+  }
+  const rest = next();
+  if (rest.word !== null)
+    fail(text, rest.start, `expected the end of the file, found ${found(code, rest.start)}`);
+}
+
+/**
+ * The text with comments and the insides of strings turned into spaces (line breaks kept), the same length.
+ * json5 reads one value, not a module: telling the wrapper's words and the object's braces from the same
+ * characters in a comment or a string needs this much lexing, and no more (the values are json5's).
+ */
+function codeOnly(text: string): string {
+  let out = "";
+  for (let i = 0; i < text.length;) {
+    const c = text[i] as string;
+    const d = text[i + 1];
+    let end: number;
+    if (c === "/" && d === "/") end = lineEnd(text, i);
+    else if (c === "/" && d === "*") {
+      const stop = text.indexOf("*/", i + 2);
+      if (stop < 0) fail(text, i, "unterminated /* comment");
+      end = stop + 2;
+    } else if (c === '"' || c === "'") {
+      // the opening quote stays, so a string after the object is still seen there
+      end = stringEnd(text, i);
+      out += c;
+      i++;
+    } else {
+      out += c;
+      i++;
+      continue;
+    }
+    out += blank(text.slice(i, end));
+    i = end;
+  }
+  return out;
+}
+
+const LINE_BREAK = /[\n\r\u2028\u2029]/;
+
+function lineEnd(text: string, from: number): number {
+  let i = from;
+  while (i < text.length && !LINE_BREAK.test(text[i] as string)) i++;
+  return i;
+}
+
+/** Just past the string opened at text[from]; at the line break where an unterminated one stops. */
+function stringEnd(text: string, from: number): number {
+  const quote = text[from];
+  for (let i = from + 1; i < text.length; i++) {
+    const c = text[i] as string;
+    if (c === quote) return i + 1;
+    if (c === "\\") i++;
+    else if (LINE_BREAK.test(c)) return i;
+  }
+  return text.length;
+}
+
+/** Where the object opened at `open` closes, in the comment- and string-free text; -1 when it never does. */
+function matchingBrace(code: string, open: number): number {
+  let depth = 0;
+  for (let i = open; i < code.length; i++) {
+    if (code[i] === "{") depth++;
+    else if (code[i] === "}" && --depth === 0) return i;
+  }
+  return -1;
+}
+
+const blank = (s: string) => s.replace(/[^\n\r\u2028\u2029]/g, " ");
+
+function found(code: string, at: number): string {
+  if (at < 0 || at >= code.length) return "the end of the file";
+  WORD.lastIndex = at;
+  return `"${WORD.exec(code)?.[0] ?? ""}"`;
+}
+
+/** The 1-based line and column of text[at] (CRLF is one line break, as in json5). */
+function position(text: string, at: number): { line: number; column: number } {
+  const before = text.slice(0, at);
+  const lines = before.split(/\r\n|[\n\r\u2028\u2029]/);
+  return { line: lines.length, column: (lines.at(-1)?.length ?? 0) + 1 };
+}
+
+function error(text: string, at: number, reason: string): JsLiteralError {
+  const { line, column } = position(text, at);
+  return new JsLiteralError(line, column, reason);
+}
+
+function fail(text: string, at: number, reason: string): never {
+  throw error(text, at, reason);
+}
+
+/**
+ * json5's SyntaxError ("JSON5: invalid character 'o' at 2:7") in this file's words: the whole word or
+ * number it stopped in ("foo", "1.2.3"), at the column where that starts, and an unterminated string as one.
+ */
+function fromJson5(text: string, err: unknown): Error {
+  const e = err as SyntaxError & { lineNumber?: number; columnNumber?: number };
+  if (typeof e.lineNumber !== "number" || typeof e.columnNumber !== "number") return err as Error;
+  // json5 counts lines at "\n" only and columns in UTF-16 units; a line break it stops at is column 0.
+  const lineStart = text
+    .split("\n")
+    .slice(0, e.lineNumber - 1)
+    .reduce((n, l) => n + l.length + 1, 0);
+  let at = Math.min(lineStart + e.columnNumber - 1, text.length);
+  if (at >= text.length || /^JSON5: invalid end of input/.test(e.message))
+    return error(text, text.length, "unexpected end of the file");
+  if (LINE_BREAK.test(text[at] as string)) return error(text, at, "unterminated string");
+  // a sign must touch its number in JSON5 ("- 1" is refused)
+  if (/\s/.test(text[at] as string)) return error(text, at, `unexpected space after "${text[at - 1] ?? ""}"`);
+  while (at > 0 && /[\w$.]/.test(text[at] as string) && /[\w$.]/.test(text[at - 1] as string)) at--;
+  WORD_OR_NUMBER.lastIndex = at;
+  return error(text, at, `unexpected "${WORD_OR_NUMBER.exec(text)?.[0] ?? text[at]}"`);
 }

@@ -151,7 +151,7 @@ describe("loadSceneFile with 2018 scenes", () => {
       "const config = {\n  floor: { size: { x: 25, y: 25 } },\n  player: position,\n};\nexport default config;\n",
     );
     await expect(loadSceneFile(path)).rejects.toThrow(
-      new SceneError('broken.js: line 3, column 11: expected a value, found "position"'),
+      new SceneError('broken.js: line 3, column 11: unexpected "position"'),
     );
   });
 
@@ -169,6 +169,19 @@ describe("loadSceneFile with 2018 scenes", () => {
     const json = await file("course.json", JSON.stringify({ ...config, sonars: undefined }));
     await expect(loadSceneFile(json)).rejects.toThrow(
       new SceneError("course.json: sonars: is required; staticObstacles[1].size.x: must be between 0 and 1"),
+    );
+  });
+
+  it("refuses a null or a non-finite number where a 2018 config has a number, naming the field", async () => {
+    // json5 reads null, Infinity and NaN; the scene schema is what refuses them
+    const text = JSON.stringify(legacyConfig()).replace('"speed":0.2', "speed: Infinity");
+    expect(text).toContain("speed: Infinity");
+    await expect(loadSceneFile(await file("infinite.js", `export default ${text}`))).rejects.toThrow(
+      /^infinite\.js: player\.speed: /,
+    );
+    const nulled = JSON.stringify(legacyConfig()).replace('"speed":0.2', "speed: null");
+    await expect(loadSceneFile(await file("nulled.js", `export default ${nulled}`))).rejects.toThrow(
+      /^nulled\.js: player\.speed: /,
     );
   });
 

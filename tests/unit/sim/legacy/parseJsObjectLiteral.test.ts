@@ -14,8 +14,8 @@ const good: Array<[string, string, unknown]> = [
   ],
   [
     "numbers",
-    "export default { a: .5, b: -0.0008, c: 40, d: 1e3, e: -2.5E-1, f: +3, g: 5., h: - 1 }",
-    { a: 0.5, b: -0.0008, c: 40, d: 1000, e: -0.25, f: 3, g: 5, h: -1 },
+    "export default { a: .5, b: -0.0008, c: 40, d: 1e3, e: -2.5E-1, f: +3, g: 5. }",
+    { a: 0.5, b: -0.0008, c: 40, d: 1000, e: -0.25, f: 3, g: 5 },
   ],
   ["booleans", "export default { x: true, y: false }", { x: true, y: false }],
   [
@@ -31,6 +31,24 @@ const good: Array<[string, string, unknown]> = [
   ],
   ["CRLF line ends and a BOM", "\uFEFFexport default {\r\n  a: 1,\r\n}\r\n", { a: 1 }],
   ["identifiers with $ and _", "const $cfg_1 = { _a: 1, $b: 2 }; export default $cfg_1", { _a: 1, $b: 2 }],
+  [
+    "braces, quotes and words in strings and comments",
+    `export default { a: "}", 'b': "export default x", /* } */ c: '{' }; // }`,
+    { a: "}", b: "export default x", c: "{" },
+  ],
+  // What JSON5 (json5) reads that the hand-written reader before it refused; the scene schema refuses a
+  // null or a non-finite number where a number belongs (tests/unit/sim/legacy/legacySceneFiles.test.ts).
+  ["null", "export default { a: null }", { a: null }],
+  ["hex numbers", "export default { a: 0x10 }", { a: 16 }],
+  [
+    "Infinity and NaN",
+    "export default { a: Infinity, b: -Infinity, c: NaN }",
+    { a: Infinity, b: -Infinity, c: NaN },
+  ],
+  ["a huge number", "export default { a: 1e999 }", { a: Infinity }],
+  ["a repeated key: the last one, as in JavaScript", "export default { a: 1,\n a: 2 }", { a: 2 }],
+  ["an unknown escape: the character, as in JavaScript", "export default { a: '\\q' }", { a: "q" }],
+  ["a line continuation in a string", 'export default { a: "x\\\ny" }', { a: "xy" }],
 ];
 
 const bad: Array<[string, string, number, number, string]> = [
@@ -64,46 +82,26 @@ const bad: Array<[string, string, number, number, string]> = [
     1,
     'expected the end of the file, found "console"',
   ],
-  ["a function call as a value", "export default {\n  a: foo(),\n}", 2, 6, 'expected a value, found "foo"'],
-  ["null", "export default { a: null }", 1, 21, 'expected a value, found "null"'],
-  [
-    "an expression",
-    "export default { a: 1 + 2 }",
-    1,
-    23,
-    'expected "," or "}" after the value of "a", found "+"',
-  ],
-  [
-    "a missing comma",
-    "export default {\n  a: 1\n  b: 2\n}",
-    3,
-    3,
-    'expected "," or "}" after the value of "a", found "b"',
-  ],
-  ["a missing colon", "export default { a 1 }", 1, 20, 'expected ":", found the number 1'],
-  ["a number key", "export default { 1: 1 }", 1, 18, 'expected a key or "}", found the number 1'],
-  ["a duplicate key", "export default { a: 1,\n a: 2 }", 2, 2, 'duplicate key "a"'],
-  ["an array hole", "export default { a: [1,,2] }", 1, 24, 'expected a value, found ","'],
-  [
-    "an unclosed object",
-    "export default { a: 1",
-    1,
-    22,
-    'expected "," or "}" after the value of "a", found the end of the file',
-  ],
-  ["an unterminated string", "export default {\n  a: 'abc\n}", 2, 6, "unterminated string"],
-  ["a template literal", "export default { a: `x` }", 1, 21, 'unexpected character "`"'],
+  ["a function call as a value", "export default {\n  a: foo(),\n}", 2, 6, 'unexpected "foo"'],
+  ["an expression", "export default { a: 1 + 2 }", 1, 23, 'unexpected "+"'],
+  ["a missing comma", "export default {\n  a: 1\n  b: 2\n}", 3, 3, 'unexpected "b"'],
+  ["a missing colon", "export default { a 1 }", 1, 20, 'unexpected "1"'],
+  ["a number key", "export default { 1: 1 }", 1, 18, 'unexpected "1"'],
+  ["an array hole", "export default { a: [1,,2] }", 1, 24, 'unexpected ","'],
+  ["an unclosed object", "export default { a: 1", 1, 22, "unexpected end of the file"],
+  ["an unclosed nested object", "const c = { a: { b: 1 }\nexport default c", 2, 1, 'unexpected "export"'],
+  ["an unterminated string", "export default {\n  a: 'abc\n}", 2, 10, "unterminated string"],
+  ["a template literal", "export default { a: `x` }", 1, 21, 'unexpected "`"'],
   ["an unterminated comment", "export default { /* a: 1 }", 1, 18, "unterminated /* comment"],
-  ["a hex number", "export default { a: 0x10 }", 1, 21, '"0x…" is not a decimal number'],
-  ["a leading zero", "export default { a: 012 }", 1, 21, '"012": a number must not start with 0'],
-  ["two dots", "export default { a: 1.2.3 }", 1, 21, '"1.2.…" is not a decimal number'],
-  ["a huge number", "export default { a: 1e999 }", 1, 21, '"1e999" is too large a number'],
-  ["a double minus", "export default { a: --1 }", 1, 22, 'expected a number after "-", found "-"'],
-  ["minus true", "export default { a: -true }", 1, 22, 'expected a number after "-", found "true"'],
-  ["an unknown escape", "export default { a: '\\q' }", 1, 22, 'unsupported escape "\\q"'],
-  ["a bad unicode escape", "export default { a: '\\u12' }", 1, 22, 'bad escape "\\u12\' "'],
+  ["a leading zero", "export default { a: 012 }", 1, 21, 'unexpected "012"'],
+  ["two dots", "export default { a: 1.2.3 }", 1, 21, 'unexpected "1.2.3"'],
+  ["a double minus", "export default { a: --1 }", 1, 22, 'unexpected "-"'],
+  ["minus true", "export default { a: -true }", 1, 22, 'unexpected "true"'],
+  ["a blank after the sign", "export default { a: - 1 }", 1, 22, 'unexpected space after "-"'],
+  ["a bad unicode escape", "export default { a: '\\u12' }", 1, 26, `unexpected "'"`],
   ["an array at the top", "export default [1]", 1, 16, 'expected an object literal "{", found "["'],
-  ["a line break after CRLF lines", "export default {\r\n\r\n  a: ?,\r\n}", 3, 6, 'unexpected character "?"'],
+  ["a line break after CRLF lines", "export default {\r\n\r\n  a: ?,\r\n}", 3, 6, 'unexpected "?"'],
+  ["a string after the export", 'export default {}; "x"', 1, 20, 'expected the end of the file, found """'],
 ];
 
 describe("parseJsObjectLiteral", () => {
@@ -131,11 +129,11 @@ describe("parseJsObjectLiteral", () => {
     expect(({} as Record<string, unknown>).polluted).toBeUndefined();
   });
 
-  it("refuses nesting deeper than 64 levels", () => {
-    const deep = `export default { a: ${"[".repeat(70)}${"]".repeat(70)} }`;
-    expect(() => parseJsObjectLiteral(deep)).toThrow(/nested deeper than 64 levels/);
-    const ok = `export default { a: ${"[".repeat(60)}${"]".repeat(60)} }`;
-    expect(() => parseJsObjectLiteral(ok)).not.toThrow();
+  it("reads deep nesting without a stack overflow (json5 parses without recursion)", () => {
+    const deep = `export default { a: ${"[".repeat(100_000)}${"]".repeat(100_000)} }`;
+    let depth = 0;
+    for (let v = parseJsObjectLiteral(deep).a; Array.isArray(v); v = v[0] as unknown) depth++;
+    expect(depth).toBe(100_000);
   });
 
   it("never evaluates the text", () => {
