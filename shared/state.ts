@@ -23,6 +23,11 @@ export const RobotStateSchema = z.object({
     .object({ reasons: z.array(z.string()), at: z.number() })
     .nullable()
     .optional(),
+  /**
+   * every reason a START would be refused right now, in the cleaner's own sentences (empty: it would be
+   * accepted), so the console can disable START and say why before anyone presses it
+   */
+  startBlockers: z.array(z.string()).optional(),
   pose: z.object({ col: z.number().int(), row: z.number().int(), facing }),
   map: z.array(z.string()),
   /** cleaned share of the tiles known to be reachable, 0..1 */

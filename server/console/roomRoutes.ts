@@ -1,12 +1,14 @@
 import { randomUUID } from "node:crypto";
-import { rm } from "node:fs/promises";
+import { readFile, rm } from "node:fs/promises";
 import path from "node:path";
 import { z } from "zod";
 import type { PublicUser } from "../../shared/api.js";
 import type { RoomCmd } from "../../shared/messages.js";
+import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
 import { ROOM_ID_RE } from "../../shared/scene.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
+import { describeZodError } from "../../shared/validation.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import { RoomError, type RoomLibrary } from "../rooms/RoomLibrary.js";
 import type { ApiRegistry } from "./ApiRegistry.js";
@@ -64,6 +66,29 @@ async function answering<T>(work: () => Promise<T>): Promise<T> {
 }
 
 const ErrorSchema = z.object({ error: z.string() });
+
+/** MAPS_DIR/{room}.json as the cleaner would read it; 404 when there is none or it is not a map of the room. */
+async function savedMapOf(mapsDir: string, room: string): Promise<SavedMap> {
+  let text: string;
+  try {
+    text = await readFile(path.join(mapsDir, `${room}.json`), "utf8");
+  } catch (err) {
+    if ((err as NodeJS.ErrnoException).code === "ENOENT")
+      throw new HttpError(404, `room ${room} has no saved map yet`);
+    throw err;
+  }
+  const unusable = (why: string) => new HttpError(404, `the saved map of ${room} is not usable: ${why}`);
+  let data: unknown;
+  try {
+    data = JSON.parse(text);
+  } catch {
+    throw unusable("not valid JSON");
+  }
+  const parsed = SavedMapSchema.safeParse(data);
+  if (!parsed.success) throw unusable(describeZodError(parsed.error));
+  if (parsed.data.room !== room) throw unusable(`it is the map of ${parsed.data.room}`);
+  return parsed.data;
+}
 const idParam = { id: { description: "the robot's id (default ddr)", pattern: ROBOT_ID_RE.source } };
 
 /**
@@ -256,6 +281,26 @@ function libraryRoutes(api: ApiRegistry, deps: RoomRoutesDeps, library: RoomLibr
       const state = await placeRobot(deps, id, { action: "load", user: user.name, scene });
       await library.setRoomOf(id, room);
       res.json(state);
+    },
+  );
+  api.route(
+    {
+      method: "get",
+      path: "/maps/:id",
+      tag: "rooms",
+      summary: "A room's saved map (what its next START begins from): obstacles x, the rest 0",
+      description:
+        "The dashboard draws it before the first START. A file the cleaner would not use (not a map of this room) is answered 404 with why.",
+      access: "user",
+      params: roomParam,
+      responses: {
+        200: { description: "the saved map (ARCHITECTURE §5)", schema: SavedMapSchema },
+        404: { description: "no usable saved map for this room", schema: ErrorSchema },
+      },
+    },
+    async (req, res) => {
+      const id = roomId(req.params.id);
+      res.json(await savedMapOf(deps.mapsDir, id));
     },
   );
   api.route(

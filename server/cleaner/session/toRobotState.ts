@@ -3,6 +3,7 @@ import { reachable } from "../planner/reachable.js";
 import { isWalkableCode } from "../planner/TileMap.js";
 import { insideWindow } from "./insideWindow.js";
 import type { Session } from "./Session.js";
+import { startRefusal } from "./startRefusal.js";
 
 /** Cleaned share of the tiles known to be reachable from the robot (walkable and connected to it). */
 function progress(session: Session): number {
@@ -32,6 +33,7 @@ export function toRobotState(session: Session, robotId: string, now: number): Ro
     reason: session.reason,
     message: session.message,
     refusal: session.refusal ? { reasons: [...session.refusal.reasons], at: session.refusal.at } : null,
+    startBlockers: startRefusal(session, now),
     pose: { col: pose.col, row: pose.row, facing: pose.facing },
     map: session.map.toRows(),
     progress: progress(session),

@@ -3,7 +3,7 @@ import { RobotStateSchema } from "../../../../../shared/state.js";
 import { TileMap } from "../../../../../server/cleaner/planner/TileMap.js";
 import { createSession } from "../../../../../server/cleaner/session/Session.js";
 import { toRobotState } from "../../../../../server/cleaner/session/toRobotState.js";
-import { cleaning, ev, feed, ROOM } from "./fixtures.js";
+import { cleaning, ev, feed, ready, ROOM } from "./fixtures.js";
 import { runScripted, roomOf, SETTINGS } from "./scriptedRobot.js";
 
 describe("toRobotState", () => {
@@ -85,5 +85,15 @@ describe("toRobotState", () => {
     expect(RobotStateSchema.parse(state)).toEqual(state);
     expect([state.phase, state.progress, state.map]).toEqual(["done", 1, ["111", "111"]]);
     expect(state.endedAt).not.toBeNull();
+  });
+
+  it("says every reason a START would be refused now (startBlockers), none when it would be accepted", () => {
+    expect(toRobotState(ready(), "ddr", 1).startBlockers).toEqual([]);
+    const hot = feed(ready(), [ev.temperature(40, 1), ev.sonar("sonar1", null, 1)]).session;
+    expect(toRobotState(hot, "ddr", 2).startBlockers).toEqual([
+      "the robot is not at the start point: sonar1 does not see it",
+      "temperature 40.0 °C is above the 25.0 °C limit",
+    ]);
+    expect(toRobotState(cleaning(), "ddr", 200).startBlockers).toEqual(["already cleaning"]);
   });
 });
