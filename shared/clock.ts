@@ -95,13 +95,7 @@ export class VirtualClock implements Clock {
     for (;;) {
       const next = this.popDue(target);
       if (!next) break;
-      this.t = Math.max(this.t, next.at);
-      if (next.every !== null) {
-        next.at += next.every;
-        next.order = this.order++;
-        this.queue.push(next);
-      }
-      next.fn();
+      this.fire(next);
     }
     this.t = Math.max(this.t, target);
   }
@@ -112,14 +106,19 @@ export class VirtualClock implements Clock {
     if (at === null) return false;
     const next = this.popDue(at);
     if (!next) return false;
-    this.t = Math.max(this.t, next.at);
-    if (next.every !== null) {
-      next.at += next.every;
-      next.order = this.order++;
-      this.queue.push(next);
-    }
-    next.fn();
+    this.fire(next);
     return true;
+  }
+
+  /** Time jumps to the timer's due time; an interval is queued again (behind the timers due with it). */
+  private fire(due: Scheduled): void {
+    this.t = Math.max(this.t, due.at);
+    if (due.every !== null) {
+      due.at += due.every;
+      due.order = this.order++;
+      this.queue.push(due);
+    }
+    due.fn();
   }
 
   private schedule(ms: number, every: number | null, fn: () => void): Timer {

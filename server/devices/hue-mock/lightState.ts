@@ -81,6 +81,14 @@ function judge(
   return null;
 }
 
+/** Setting a colour parameter switches the light to that parameter's colour mode (Hue v1 `colormode`). */
+const COLOR_MODE: Record<"hue" | "sat" | "ct" | "xy", MockLightState["colormode"]> = {
+  hue: "hs",
+  sat: "hs",
+  ct: "ct",
+  xy: "xy",
+};
+
 function apply(s: MockLightState, param: string, value: unknown): void {
   switch (param) {
     case "on":
@@ -90,20 +98,14 @@ function apply(s: MockLightState, param: string, value: unknown): void {
       s.bri = value as number;
       return;
     case "hue":
-      s.hue = value as number;
-      s.colormode = "hs";
-      return;
     case "sat":
-      s.sat = value as number;
-      s.colormode = "hs";
-      return;
     case "ct":
-      s.ct = value as number;
-      s.colormode = "ct";
+      s[param] = value as number;
+      s.colormode = COLOR_MODE[param];
       return;
     case "xy":
       s.xy = [...(value as [number, number])];
-      s.colormode = "xy";
+      s.colormode = COLOR_MODE.xy;
       return;
     case "alert":
       // A bridge runs select/lselect and then reports "none" again; the mock reports it until the next command.
