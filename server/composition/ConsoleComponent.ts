@@ -28,7 +28,6 @@ export class ConsoleComponent extends ConnectedComponent {
     this.role = await startConsoleRole({
       dataDir: config.dataDir,
       ...(config.recordingsKeep > 0 ? { recordings: recordingStoreOf(config, log) } : {}),
-      scenesDir: path.join(ROOT, "sim", "scenes"),
       host: config.host,
       port: config.port,
       robotId: config.robotId,

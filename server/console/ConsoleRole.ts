@@ -28,8 +28,6 @@ export interface ConsoleRoleOptions {
   dataDir: string;
   /** the run recordings (DATA_DIR/recordings): the recording routes and the history's links to them */
   recordings?: RecordingStore;
-  /** the built-in rooms a comparison may run in (default sim/scenes) */
-  scenesDir?: string;
   host: string;
   port: number;
   robotId: string;
@@ -120,7 +118,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       ? new StrategyComparer({
           history,
           store,
-          scenesDir: opts.scenesDir ?? "sim/scenes",
+          rooms: opts.rooms,
           robotId: opts.robotId,
           wallNow: now,
           logger: log.child({ part: "compare" }),

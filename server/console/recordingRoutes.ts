@@ -24,7 +24,10 @@ export const RECORDINGS_PATH = "/api/recordings";
 
 const runIdParam = { runId: { description: "the run's id (GET /api/history)", pattern: "^[0-9]{1,12}$" } };
 const roomParam = {
-  id: { description: "the room's id (a built-in room: sim/scenes/{id}.json)", pattern: "^[a-z0-9-]{1,40}$" },
+  id: {
+    description: "the room's id (GET /api/rooms: a built-in room or an admin's)",
+    pattern: "^[a-z0-9-]{1,40}$",
+  },
 };
 
 const DivergenceSchema = z
@@ -179,11 +182,11 @@ export function recordingRoutes(api: ApiRegistry, given: RecordingRoutesDeps | n
         409: { description: "a comparison is running already" },
       },
     },
-    async (req, res) => {
+    (req, res) => {
       const room = typeof req.params.id === "string" ? req.params.id : "";
       if (!ROOM_ID_RE.test(room)) throw new HttpError(400, "room id must match ^[a-z0-9-]{1,40}$");
       const body = parseBody(CompareBodySchema, req.body);
-      const runIds = await on().comparer.compare(room, body.strategies, (req.user as PublicUser).name);
+      const runIds = on().comparer.compare(room, body.strategies, (req.user as PublicUser).name);
       res.status(202).json({ runIds });
     },
   );

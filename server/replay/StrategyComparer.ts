@@ -1,6 +1,8 @@
-import { access } from "node:fs/promises";
+import { mkdtemp, rm, writeFile } from "node:fs/promises";
+import os from "node:os";
 import path from "node:path";
 import type { Logger } from "../../shared/logger.js";
+import type { Scene } from "../../shared/scene.js";
 import { ReasonSchema } from "../../shared/messages.js";
 import type { RunFile } from "../../shared/runFile.js";
 import type { RunHistory } from "../console/RunHistory.js";
@@ -13,8 +15,8 @@ export type Strategy = "default" | "seed";
 export interface StrategyComparerOptions {
   history: RunHistory;
   store: RecordingStore;
-  /** where a room id's scene file is: `{dir}/{id}.json` (the built-in rooms, sim/scenes) */
-  scenesDir: string;
+  /** the room of an id as the library has it now (built-in or an admin's; RoomLibrary.get), or null */
+  rooms: { get(id: string): Scene | null };
   /** the robot the comparison runs are listed under (never driven: they run in a sim of their own) */
   robotId: string;
   /** wall-clock ms (epoch), for the recordings' recordedAt */
@@ -33,15 +35,11 @@ export class StrategyComparer {
 
   constructor(private readonly opts: StrategyComparerOptions) {}
 
-  async compare(room: string, strategies: readonly Strategy[], user: string): Promise<number[]> {
+  compare(room: string, strategies: readonly Strategy[], user: string): number[] {
     if (this.busy)
       throw new HttpError(409, "a comparison is running already; try again when it has finished");
-    const scene = path.join(this.opts.scenesDir, `${room}.json`);
-    try {
-      await access(scene);
-    } catch {
-      throw new HttpError(404, `no room ${room}`);
-    }
+    const scene = this.opts.rooms.get(room);
+    if (!scene) throw new HttpError(404, `no room ${room}`);
     const runs = strategies.map((strategy) => ({
       strategy,
       ...this.opts.history.addRun({
@@ -71,16 +69,21 @@ export class StrategyComparer {
   }
 
   private async simulate(
-    scene: string,
+    scene: Scene,
     room: string,
     run: { strategy: Strategy; id: number; recording: string },
     user: string,
   ): Promise<void> {
     const message = `simulated comparison: ${run.strategy} strategy`;
+    // the simulation reads its room from a file: the library's scene as it is at the request, in a file of
+    // its own (an admin editing the room meanwhile changes nothing in the comparison)
+    const dir = await mkdtemp(path.join(os.tmpdir(), "ddr-compare-"));
     try {
+      const sceneFile = path.join(dir, `${room}.json`);
+      await writeFile(sceneFile, JSON.stringify(scene));
       let file: RunFile | null = null;
       const result: SimulationResult = await runSimulation({
-        scene,
+        scene: sceneFile,
         strategy: run.strategy,
         onRecording: (f) => (file = f),
         wallNow: this.opts.wallNow,
@@ -123,6 +126,8 @@ export class StrategyComparer {
         moves: 0,
         bumps: 0,
       });
+    } finally {
+      await rm(dir, { recursive: true, force: true });
     }
   }
 }

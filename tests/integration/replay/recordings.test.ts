@@ -99,6 +99,33 @@ describe("recordings (REST)", () => {
     expect((await runs(other)).length).toBe(before);
   });
 
+  it("compares on a room an admin saved in the room library, not only on the built-in scenes", async () => {
+    const sys = await boot();
+    const room = {
+      name: "admin-nook",
+      room: { cols: 4, rows: 3 },
+      robot: { col: 0, row: 0, facing: "e" },
+      staticObstacles: [{ name: "stool", x: 2, y: 1, w: 1, h: 1 }],
+    };
+    expect((await sys.api.json("POST", "/api/rooms", room)).status).toBe(201);
+    const res = await sys.api.json<{ runIds: number[] }>("POST", "/api/rooms/admin-nook/compare", {
+      strategies: ["default"],
+    });
+    expect(res.status).toBe(202);
+    const [id] = res.body.runIds;
+    await eventually(
+      async () => (await runs(sys)).some((r) => r.id === id && r.recorded && r.outcome !== "running"),
+      "the comparison run recorded",
+      120_000,
+    );
+    const run = (await runs(sys)).find((r) => r.id === id);
+    expect(run).toMatchObject({ room: "admin-nook", outcome: "done", coverage: 1 });
+    const file = parseRunFile(await (await sys.api.request("GET", `/api/history/${id}/recording`)).text());
+    expect(file.scene.name).toBe("admin-nook");
+    expect(file.scene.staticObstacles.map((o) => o.name)).toEqual(["stool"]);
+    expect((await sys.api.json("POST", `/api/recordings/${id}/verify`)).body).toEqual({ ok: true });
+  }, 180_000);
+
   it("compares strategies on a room in simulations of their own, never moving the robot", async () => {
     const sys = await boot();
     const before = sys.latest();
