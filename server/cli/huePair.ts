@@ -9,6 +9,7 @@ import { RealClock } from "../../shared/clock.js";
 import { deviceType } from "../devices/hue/hueApi.js";
 import { HueRestClient } from "../devices/hue/HueRestClient.js";
 import { pairBridge } from "../devices/hue/pairBridge.js";
+import { cliArgs } from "./cliArgs.js";
 
 const USAGE = `usage: npm run hue:pair -- --bridge http://BRIDGE-ADDRESS [--timeout SECONDS]
 
@@ -17,24 +18,19 @@ for DDR Cleaner, and this prints the HUE_BRIDGE_URL and HUE_USERNAME to configur
 `;
 
 async function main(): Promise<number> {
-  let args;
-  try {
-    args = parseArgs({
+  const cli = cliArgs("hue:pair", USAGE, () => {
+    const { values } = parseArgs({
       options: {
         bridge: { type: "string" },
         timeout: { type: "string", default: "30" },
         help: { type: "boolean" },
       },
       strict: true,
-    }).values;
-  } catch (err) {
-    process.stderr.write(`hue:pair: ${(err as Error).message}\n${USAGE}`);
-    return 2;
-  }
-  if (args.help) {
-    process.stdout.write(USAGE);
-    return 0;
-  }
+    });
+    return values.help ? "help" : values;
+  });
+  if (!cli.ok) return cli.exit;
+  const args = cli.args;
   const bridge = parseBridgeUrl(args.bridge);
   const seconds = Number(args.timeout);
   if (!bridge || !(seconds > 0 && seconds <= 300)) {

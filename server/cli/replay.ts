@@ -9,6 +9,7 @@ import { readFile } from "node:fs/promises";
 import { parseArgs } from "node:util";
 import { parseRunFile, RunFileError } from "../replay/parseRunFile.js";
 import { replayRun, ReplayError, type ReplayReport } from "../../sim/RunReplayer.js";
+import { cliArgs, UsageError } from "./cliArgs.js";
 
 const USAGE = `usage: npm run replay -- FILE [--verify] [--json]
 
@@ -17,24 +18,17 @@ const USAGE = `usage: npm run replay -- FILE [--verify] [--json]
   --json     print one JSON object {"ok","divergence","got"}
 `;
 
-class UsageError extends Error {}
-
 function parse(argv: string[]): { file: string; verify: boolean; json: boolean } | "help" {
-  let parsed;
-  try {
-    parsed = parseArgs({
-      args: argv,
-      options: {
-        verify: { type: "boolean" },
-        json: { type: "boolean" },
-        help: { type: "boolean", short: "h" },
-      },
-      strict: true,
-      allowPositionals: true,
-    });
-  } catch (err) {
-    throw new UsageError((err as Error).message);
-  }
+  const parsed = parseArgs({
+    args: argv,
+    options: {
+      verify: { type: "boolean" },
+      json: { type: "boolean" },
+      help: { type: "boolean", short: "h" },
+    },
+    strict: true,
+    allowPositionals: true,
+  });
   if (parsed.values.help) return "help";
   const [file, ...rest] = parsed.positionals;
   if (file === undefined) throw new UsageError("FILE is required");
@@ -60,18 +54,9 @@ function summary(report: ReplayReport, verify: boolean): string {
 }
 
 async function main(): Promise<number> {
-  let args;
-  try {
-    args = parse(process.argv.slice(2));
-  } catch (err) {
-    if (!(err instanceof UsageError)) throw err;
-    process.stderr.write(`replay: ${err.message}\n${USAGE}`);
-    return 2;
-  }
-  if (args === "help") {
-    process.stdout.write(USAGE);
-    return 0;
-  }
+  const cli = cliArgs("replay", USAGE, () => parse(process.argv.slice(2)));
+  if (!cli.ok) return cli.exit;
+  const args = cli.args;
   let report: ReplayReport;
   try {
     const text = await readFile(args.file, "utf8").catch((err: NodeJS.ErrnoException) => {

@@ -15,6 +15,7 @@ import { loadOrCreateSecrets } from "../credentials.js";
 import { createLogger } from "../logger.js";
 import { MqttBus } from "../mqtt/MqttBus.js";
 import { PhysicalRobotEmulator } from "../robot/PhysicalRobotEmulator.js";
+import { cliArgs } from "./cliArgs.js";
 
 const USAGE = `usage: npm run robot:emulate -- [--robot ID] [--mqtt-url mqtt://HOST:PORT] [--sim-host HOST] [--sim-port PORT]
 
@@ -22,9 +23,8 @@ Start the system with ROBOT=physical first (same DATA_DIR, or MQTT_USERNAME and 
 `;
 
 async function main(): Promise<number> {
-  let flags;
-  try {
-    flags = parseArgs({
+  const cli = cliArgs("robot:emulate", USAGE, () => {
+    const { values } = parseArgs({
       options: {
         robot: { type: "string" },
         "mqtt-url": { type: "string" },
@@ -33,15 +33,11 @@ async function main(): Promise<number> {
         help: { type: "boolean" },
       },
       strict: true,
-    }).values;
-  } catch (err) {
-    process.stderr.write(`robot:emulate: ${(err as Error).message}\n${USAGE}`);
-    return 2;
-  }
-  if (flags.help) {
-    process.stdout.write(USAGE);
-    return 0;
-  }
+    });
+    return values.help ? "help" : values;
+  });
+  if (!cli.ok) return cli.exit;
+  const flags = cli.args;
   let config;
   try {
     config = loadConfig({

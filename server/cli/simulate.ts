@@ -15,6 +15,7 @@ import {
   type SimulationOptions,
   type SimulationResult,
 } from "../tools/runSimulation.js";
+import { cliArgs, UsageError } from "./cliArgs.js";
 
 const USAGE = `usage: npm run simulate -- --scene FILE [--strategy default|seed] [--map FILE | --no-map] [--json]
                              [--start-distance N] [--max-sim-ms N]
@@ -31,33 +32,26 @@ const USAGE = `usage: npm run simulate -- --scene FILE [--strategy default|seed]
   --record FILE    write the run file (docs/replay.md; npm run replay -- FILE re-simulates it)
 `;
 
-class UsageError extends Error {}
-
 /** The flags as SimulationOptions plus the output format; a UsageError names the flag that is wrong. */
 function parseSimulateArgs(
   argv: string[],
 ): { options: SimulationOptions; json: boolean; record: string | null } | "help" {
-  let values;
-  try {
-    values = parseArgs({
-      args: argv,
-      options: {
-        scene: { type: "string" },
-        strategy: { type: "string" },
-        map: { type: "string" },
-        "no-map": { type: "boolean" },
-        json: { type: "boolean" },
-        "max-sim-ms": { type: "string" },
-        record: { type: "string" },
-        "start-distance": { type: "string" },
-        help: { type: "boolean", short: "h" },
-      },
-      strict: true,
-      allowPositionals: false,
-    }).values;
-  } catch (err) {
-    throw new UsageError((err as Error).message);
-  }
+  const { values } = parseArgs({
+    args: argv,
+    options: {
+      scene: { type: "string" },
+      strategy: { type: "string" },
+      map: { type: "string" },
+      "no-map": { type: "boolean" },
+      json: { type: "boolean" },
+      "max-sim-ms": { type: "string" },
+      record: { type: "string" },
+      "start-distance": { type: "string" },
+      help: { type: "boolean", short: "h" },
+    },
+    strict: true,
+    allowPositionals: false,
+  });
   if (values.help) return "help";
   if (!values.scene) throw new UsageError("--scene FILE is required");
   const strategy = values.strategy ?? "default";
@@ -115,18 +109,9 @@ function summary(r: SimulationResult): string {
 }
 
 async function main(): Promise<number> {
-  let parsed;
-  try {
-    parsed = parseSimulateArgs(process.argv.slice(2));
-  } catch (err) {
-    if (!(err instanceof UsageError)) throw err;
-    process.stderr.write(`simulate: ${err.message}\n${USAGE}`);
-    return 2;
-  }
-  if (parsed === "help") {
-    process.stdout.write(USAGE);
-    return 0;
-  }
+  const cli = cliArgs("simulate", USAGE, () => parseSimulateArgs(process.argv.slice(2)));
+  if (!cli.ok) return cli.exit;
+  const parsed = cli.args;
   let result: SimulationResult;
   let recording: RunFile | null = null;
   const record = parsed.record;
