@@ -19,6 +19,7 @@ import {
   type UserRecord,
   type UserUpdateBody,
 } from "../../shared/api.js";
+import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
 import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { DEFAULT_ROBOT_ID } from "../../shared/topics.js";
@@ -85,6 +86,17 @@ export class ApiClient {
 
   async robotLog(): Promise<ApiResult<LogReply>> {
     return this.call("GET", `${this.robotPath()}/log`, undefined, LogReplySchema, [200]);
+  }
+
+  /** "carry back": the simulated robot onto its start pose (not while cleaning); the robot's new state */
+  async carryBack(): Promise<ApiResult<RobotState>> {
+    return this.call("POST", `${this.robotPath()}/room/reset`, undefined, RobotStateSchema, [200]);
+  }
+
+  /** the room's saved map (what its next START begins from); 404 when it has none */
+  async savedMap(room: string): Promise<ApiResult<SavedMap>> {
+    const path = `/api/maps/${encodeURIComponent(room)}`;
+    return this.call("GET", path, undefined, SavedMapSchema, [200]);
   }
 
   async history(limit = 50): Promise<ApiResult<HistoryReply>> {

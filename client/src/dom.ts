@@ -19,6 +19,19 @@ export function say(el: HTMLElement, text: string | null): void {
   el.hidden = text === null || text === "";
 }
 
+/**
+ * The attributes of a time-of-day field, typed as 24 h "HH:MM": a type=time field shows AM/PM in some
+ * browser locales, and the console speaks 24 h everywhere.
+ */
+export const TIME_OF_DAY_INPUT = {
+  type: "text",
+  inputmode: "numeric",
+  pattern: "([01][0-9]|2[0-3]):[0-5][0-9]",
+  placeholder: "HH:MM",
+  maxlength: 5,
+  autocomplete: "off",
+} as const;
+
 type Child = Node | string | null | undefined | false;
 
 /** Build an element: `h("button", { type: "button", class: "x" }, "Save")`. Attributes are set as attributes. */

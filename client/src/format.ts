@@ -12,15 +12,24 @@ export function formatDuration(ms: number): string {
 /** A wall-clock time (epoch ms) as local "2026-12-12 13:05" */
 export function formatDateTime(ms: number): string {
   const d = new Date(ms);
-  const two = (n: number) => String(n).padStart(2, "0");
   return `${d.getFullYear()}-${two(d.getMonth() + 1)}-${two(d.getDate())} ${two(d.getHours())}:${two(d.getMinutes())}`;
 }
 
-/** A time on the robot's clock: epoch ms as local HH:MM:SS, a virtual clock's ms since boot as +m:ss */
+/**
+ * A time on the robot's clock: epoch ms as local HH:MM:SS (always 24 h, whatever the browser's locale), a
+ * virtual clock's ms since boot as +m:ss
+ */
 export function formatClockTime(ms: number): string {
-  if (ms > 1e12) return new Date(ms).toLocaleTimeString([], { hour12: false });
+  if (ms > 1e12) {
+    const d = new Date(ms);
+    return `${two(d.getHours())}:${two(d.getMinutes())}:${two(d.getSeconds())}`;
+  }
   const s = Math.floor(ms / 1000);
   return `+${Math.floor(s / 60)}:${String(s % 60).padStart(2, "0")}`;
+}
+
+function two(n: number): string {
+  return String(n).padStart(2, "0");
 }
 
 export function percent(share: number): string {

@@ -1,7 +1,7 @@
 import { expect, test } from "./fixtures.js";
 import { logIn } from "./helpers.js";
 
-test("too hot: the thermometer turns red and START is refused with the reason shown", async ({ page }) => {
+test("too hot: the thermometer turns red and START is disabled with the reason shown", async ({ page }) => {
   await logIn(page);
   const temperature = page.locator("#temperature");
   await expect(temperature).toHaveAttribute("data-ok", "true");
@@ -12,11 +12,9 @@ test("too hot: the thermometer turns red and START is refused with the reason sh
   await expect(temperature).toHaveAttribute("data-ok", "false");
   await expect(temperature).toContainText("30.0 °C");
 
-  await page.locator("#start").click();
-  const message = page.locator("#cmd-message");
-  await expect(message).toBeVisible();
-  await expect(message).toHaveAttribute("role", "alert");
-  await expect(message).toContainText(/START refused: .*temperature/i);
+  // START would be refused: it is disabled, and says why in words beside it
+  await expect(page.locator("#start")).toBeDisabled();
+  await expect(page.locator("#start-why")).toContainText(/START is not possible now:.*temperature 30\.0 °C/);
   await expect(page.locator("#phase")).not.toHaveText("cleaning");
 
   // Back to normal for whatever runs next on this system.

@@ -1,5 +1,6 @@
 import type { SessionInfo } from "../../../shared/api.js";
 import type { HueLampStatus, LogEntry, Presence, RobotPresence } from "../../../shared/messages.js";
+import type { SavedMap } from "../../../shared/savedMap.js";
 import type { Scene } from "../../../shared/scene.js";
 import type { RobotState, SimSnapshot } from "../../../shared/state.js";
 import type { ApiClient } from "../ApiClient.js";
@@ -14,6 +15,8 @@ import { renderLegend } from "./Legend.js";
 import { PresencePanel } from "./PresencePanel.js";
 import { StatusPanel } from "./StatusPanel.js";
 import { TileMap2D } from "./TileMap2D.js";
+import { ViewTabs } from "./ViewTabs.js";
+import { withSavedMap } from "./withSavedMap.js";
 
 export interface DashboardEvents {
   /** the session is gone (logout elsewhere, expiry, a removed user): back to the login form */
@@ -39,6 +42,10 @@ export class Dashboard {
   private readonly devices: DevicesPanel;
   private readonly room: RoomView;
   private readonly map = new TileMap2D(byId("tile-map", HTMLCanvasElement));
+  private readonly mapNote = byId("map-note", HTMLElement);
+  private readonly tabs = new ViewTabs();
+  /** the watched robot's room's saved map, drawn before the first START (withSavedMap) */
+  private saved: { room: string; map: SavedMap | null } | null = null;
   private live: LiveLink | null = null;
   private readonly robotSelect = byId("robot-select", HTMLSelectElement);
   private readonly cameraToggle = byId("camera-toggle", HTMLButtonElement);
@@ -51,7 +58,10 @@ export class Dashboard {
     private readonly session: SessionInfo,
     private readonly events: DashboardEvents,
   ) {
-    this.commands = new CommandBar(api, () => events.expired());
+    this.commands = new CommandBar(api, {
+      expired: () => events.expired(),
+      state: (s) => (s ? this.applyState(s, "fetch") : void this.fetchState()),
+    });
     this.devices = new DevicesPanel(api, () => events.expired());
     this.room = new RoomView(byId("room", HTMLElement));
   }
@@ -59,6 +69,7 @@ export class Dashboard {
   start(): void {
     renderLegend(byId("legend", HTMLElement));
     this.commands.bind();
+    this.tabs.bind();
     const admin = this.session.user.role === "admin";
     show(byId("devices", HTMLElement), admin);
     if (admin) this.devices.bind();
@@ -78,6 +89,7 @@ export class Dashboard {
   stop(): void {
     this.abort.abort();
     this.commands.unbind();
+    this.tabs.unbind();
     this.devices.unbind();
     this.live?.stop();
     this.live = null;
@@ -93,8 +105,10 @@ export class Dashboard {
   private watch(robot: string): void {
     this.api.setRobot(robot);
     this.state = null;
+    this.saved = null;
     this.log.clear();
-    this.presence.reset(this.known.get(robot));
+    this.commands.reset();
+    this.showPresence();
     this.live?.stop();
     this.live = new LiveLink(liveUrl(window.location), robot, {
       onState: (s) => this.applyState(s, "live"),
@@ -120,7 +134,7 @@ export class Dashboard {
     for (const entry of result.value) this.known.set(entry.robot, entry.presence);
     const first = result.value[0]?.robot;
     if (first !== undefined && !this.known.has(this.api.robot) && this.state === null) this.watch(first);
-    else this.presence.reset(this.known.get(this.api.robot));
+    else this.showPresence();
     this.renderSelector();
   }
 
@@ -128,8 +142,17 @@ export class Dashboard {
   private onPresence(robot: string, presence: Presence): void {
     const before = this.known.get(robot);
     this.known.set(robot, { ...before, [presence.component]: { online: presence.online, at: presence.at } });
-    if (robot === this.api.robot) this.presence.update(presence);
+    if (robot === this.api.robot) {
+      this.presence.update(presence);
+      this.commands.setPresence(this.known.get(robot) ?? {});
+    }
     if (!before) this.renderSelector();
+  }
+
+  private showPresence(): void {
+    const presence = this.known.get(this.api.robot) ?? {};
+    this.presence.reset(presence);
+    this.commands.setPresence(presence);
   }
 
   private renderSelector(): void {
@@ -180,9 +203,31 @@ export class Dashboard {
     if (from === "fetch" && this.state && state.ts <= this.state.ts) return;
     this.state = state;
     this.status.render(state);
-    this.room.setState(state);
-    this.map.render(state);
+    this.commands.setState(state);
+    this.draw();
     this.events.state(state);
+    if (state.phase === "idle" && state.startedAt === null && this.saved?.room !== state.room)
+      void this.fetchSavedMap(state.room);
+  }
+
+  /** The 3D floor and the 2D map: the cleaner's map, or before the first START the room's saved one. */
+  private draw(): void {
+    if (!this.state) return;
+    const shown = withSavedMap(this.state, this.saved?.room === this.state.room ? this.saved.map : null);
+    this.room.setState(shown.state);
+    this.map.render(shown.state);
+    say(this.mapNote, shown.saved ? "The saved map of this room: the next START begins from it." : null);
+  }
+
+  private async fetchSavedMap(room: string): Promise<void> {
+    const robot = this.api.robot;
+    this.saved = { room, map: null };
+    const result = await this.api.savedMap(room);
+    if (robot !== this.api.robot || this.saved.room !== room) return;
+    if (result.ok) {
+      this.saved = { room, map: result.value };
+      this.draw();
+    } else if (result.status === 401) this.events.expired();
   }
 
   private toggleCamera(): void {

@@ -1,18 +1,27 @@
+import { h } from "../dom.js";
 import { TILE_LEGEND } from "../room/tileColors.js";
 
-/** Fill the map legend from the same table the floor is coloured with. */
+/** The marks TileMap2D draws over the tiles, in the colours it draws them with. */
+const MARKS: ReadonlyArray<{ mark: string; className: string; label: string }> = [
+  { mark: "S", className: "mark letter", label: "start point" },
+  { mark: "E", className: "mark letter", label: "end point" },
+  { mark: "", className: "mark robot", label: "the robot (white tip: where it faces)" },
+  { mark: "", className: "mark plan", label: "where it goes next" },
+];
+
+/**
+ * The 2D map's legend, in words: the tile colours from the same table the floor is coloured with (so the
+ * two never disagree), then the marks drawn over them.
+ */
 export function renderLegend(list: HTMLElement): void {
   list.replaceChildren(
-    ...TILE_LEGEND.map(({ state, color, label }) => {
-      const item = document.createElement("li");
-      const swatch = document.createElement("span");
-      swatch.className = "swatch";
+    ...TILE_LEGEND.map(({ color, label }) => {
+      const swatch = h("span", { class: "swatch", "aria-hidden": "true" });
       swatch.style.background = color;
-      swatch.setAttribute("aria-hidden", "true");
-      const code = document.createElement("code");
-      code.textContent = state;
-      item.append(swatch, code, ` ${label}`);
-      return item;
+      return h("li", {}, swatch, label);
     }),
+    ...MARKS.map(({ mark, className, label }) =>
+      h("li", {}, h("span", { class: className, "aria-hidden": "true" }, mark), label),
+    ),
   );
 }

@@ -2,7 +2,7 @@ import { NewUserBodySchema, ROLE_NAMES, type UserRecord } from "../../../shared/
 import { RuntimeSettingsSchema, type RuntimeSettings } from "../../../shared/settings.js";
 import { parseWith } from "../../../shared/validation.js";
 import type { ApiClient, ApiResult } from "../ApiClient.js";
-import { byId, h, say } from "../dom.js";
+import { byId, h, say, TIME_OF_DAY_INPUT } from "../dom.js";
 import { formatDateTime } from "../format.js";
 
 /**
@@ -90,12 +90,12 @@ export class SettingsView {
       field(
         "set-window-from",
         "Working window from",
-        h("input", { id: "set-window-from", type: "time", value: s?.window.from, required: true }),
+        h("input", { id: "set-window-from", ...TIME_OF_DAY_INPUT, value: s?.window.from, required: true }),
       ),
       field(
         "set-window-to",
         "Working window to",
-        h("input", { id: "set-window-to", type: "time", value: s?.window.to, required: true }),
+        h("input", { id: "set-window-to", ...TIME_OF_DAY_INPUT, value: s?.window.to, required: true }),
         "it may wrap midnight",
       ),
       field(

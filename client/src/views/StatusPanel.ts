@@ -1,7 +1,7 @@
 import type { HueLampStatus, StopReason } from "../../../shared/messages.js";
 import type { RobotState } from "../../../shared/state.js";
-import { byId, say } from "../dom.js";
-import { formatDuration, runTimes } from "../format.js";
+import { byId, h, say, show } from "../dom.js";
+import { formatClockTime, formatDuration, runTimes } from "../format.js";
 
 /** Words for a stop reason, for when the cleaner sent no sentence of its own. */
 const REASON_TEXT: Record<StopReason, string> = {
@@ -14,9 +14,11 @@ const REASON_TEXT: Record<StopReason, string> = {
 };
 
 /**
- * The dashboard's read-outs of one RobotState: phase and why, the two working conditions against their
- * limits (green ok, red not, and said in words too), the lamp as the Hue bridge reports it, and how far the
- * run has got: the progress bar, the time it has taken and an estimate of the time left.
+ * The dashboard's read-outs of one RobotState: phase and why (the last run's, which a refused START leaves as
+ * it was: the refusal is shown beside it with every reason), the two working conditions against their
+ * limits (green ok, red not, and said in words too), the lamp ("blinking" while the blinker runs, else as
+ * the Hue bridge reports it), and how far the run has got: the progress bar, the time it has taken and an
+ * estimate of the time left.
  */
 export class StatusPanel {
   private readonly phase = byId("phase", HTMLElement);
@@ -33,6 +35,8 @@ export class StatusPanel {
   private readonly timeLeft = byId("time-left", HTMLElement);
   private readonly lampNote = byId("lamp-note", HTMLElement);
   private readonly stopBanner = byId("stop-reason", HTMLElement);
+  private readonly refusalRow = byId("refusal-row", HTMLElement);
+  private readonly refusal = byId("refusal", HTMLElement);
   private hue: HueLampStatus | null = null;
   private state: RobotState | null = null;
 
@@ -48,6 +52,7 @@ export class StatusPanel {
     this.phase.dataset.phase = state.phase;
     this.reason.dataset.reason = state.reason ?? "";
     setText(this.reason, state.message ?? (state.reason ? REASON_TEXT[state.reason] : "—"));
+    this.renderRefusal(state.refusal ?? null);
 
     const c = state.conditions;
     const limit = `max ${c.maxTemperature.toFixed(1)} °C`;
@@ -84,12 +89,29 @@ export class StatusPanel {
     say(this.stopBanner, state.phase === "stopped" && why ? `Stopped: ${why}` : null);
   }
 
+  /** The last refused START since the last accepted one: when, and every reason that held. */
+  private renderRefusal(refusal: { reasons: string[]; at: number } | null): void {
+    show(this.refusalRow, refusal !== null);
+    const key = refusal ? `${refusal.at}|${refusal.reasons.join("|")}` : "";
+    if (this.refusal.dataset.key === key) return;
+    this.refusal.dataset.key = key;
+    if (!refusal) return this.refusal.replaceChildren();
+    const n = refusal.reasons.length;
+    this.refusal.replaceChildren(
+      `refused at ${formatClockTime(refusal.at)}, ${n === 1 ? "1 reason" : `${n} reasons`}:`,
+      h("ul", { class: "reasons" }, ...refusal.reasons.map((why) => h("li", {}, why))),
+    );
+  }
+
   private renderLamp(state: RobotState): void {
     const hue = this.hue;
     const confirmed = hue && hue.reachable && hue.on !== null ? (hue.on ? "on" : "off") : null;
     const lamp = confirmed ?? state.lamp;
-    setText(this.lamp, lamp);
+    // While a run goes on the blinker switches it every blinkMs: "blinking" is what a person sees.
+    const blinking = state.phase === "cleaning" || state.phase === "returning";
+    setText(this.lamp, blinking ? "blinking" : lamp);
     this.lamp.dataset.lamp = lamp;
+    this.lamp.dataset.blinking = String(blinking);
     // The adapter's own report when this page hears it, else what the cleaner relays in its state.
     const health = hue ?? state.lampStatus ?? null;
     say(

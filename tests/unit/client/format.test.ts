@@ -1,5 +1,11 @@
 import { describe, expect, it } from "vitest";
-import { formatClockTime, formatDuration, percent, runTimes } from "../../../client/src/format.js";
+import {
+  formatClockTime,
+  formatDateTime,
+  formatDuration,
+  percent,
+  runTimes,
+} from "../../../client/src/format.js";
 
 describe("the console's formatting", () => {
   it.each([
@@ -18,6 +24,13 @@ describe("the console's formatting", () => {
   it("shows a virtual clock's ms since boot as +m:ss", () => {
     expect(formatClockTime(0)).toBe("+0:00");
     expect(formatClockTime(125_999)).toBe("+2:05");
+  });
+
+  it("shows wall-clock times as 24 h HH:MM:SS and dates as YYYY-MM-DD HH:MM, whatever the locale", () => {
+    const afternoon = new Date(2026, 11, 17, 15, 4, 5).getTime();
+    expect(formatClockTime(afternoon)).toBe("15:04:05");
+    expect(formatClockTime(new Date(2026, 11, 17, 0, 0, 9).getTime())).toBe("00:00:09");
+    expect(formatDateTime(afternoon)).toBe("2026-12-17 15:04");
   });
 
   it("rounds shares to whole percents", () => {
