@@ -26,8 +26,9 @@ export class JsLiteralError extends Error {
 }
 
 const PREFIX = /^\s*(?:(?:const|let|var)\s+([A-Za-z_$][\w$]*)\s*=|export\s+default(?![\w$]))\s*/;
-const WORD = /[A-Za-z_$][\w$]*|\S/y;
-const WORD_OR_NUMBER = /[\w$.]+|\S/y;
+/** The word (or the one other character) at `at`: no sticky regex, whose lastIndex would be module state. */
+const wordAt = (s: string, at: number) => /^(?:[A-Za-z_$][\w$]*|\S)/.exec(s.slice(at))?.[0] ?? null;
+const wordOrNumberAt = (s: string, at: number) => /^(?:[\w$.]+|\S)/.exec(s.slice(at))?.[0] ?? null;
 
 /** Parse a `sceneConfig.js` text and return the exported object. Throws JsLiteralError. */
 export function parseJsObjectLiteral(text: string): Record<string, unknown> {
@@ -63,8 +64,7 @@ function checkSuffix(text: string, code: string, from: number, name: string | un
   let at = from;
   const next = () => {
     at += /^\s*/.exec(code.slice(at))?.[0].length ?? 0;
-    WORD.lastIndex = at;
-    const word = WORD.exec(code)?.[0] ?? null;
+    const word = wordAt(code, at);
     return { word, start: at, take: () => (at += word?.length ?? 0) };
   };
   const optionalSemicolon = () => {
@@ -154,8 +154,7 @@ const blank = (s: string) => s.replace(/[^\n\r\u2028\u2029]/g, " ");
 
 function found(code: string, at: number): string {
   if (at < 0 || at >= code.length) return "the end of the file";
-  WORD.lastIndex = at;
-  return `"${WORD.exec(code)?.[0] ?? ""}"`;
+  return `"${wordAt(code, at) ?? ""}"`;
 }
 
 /** The 1-based line and column of text[at] (CRLF is one line break, as in json5). */
@@ -193,6 +192,5 @@ function fromJson5(text: string, err: unknown): Error {
   // a sign must touch its number in JSON5 ("- 1" is refused)
   if (/\s/.test(text[at] as string)) return error(text, at, `unexpected space after "${text[at - 1] ?? ""}"`);
   while (at > 0 && /[\w$.]/.test(text[at] as string) && /[\w$.]/.test(text[at - 1] as string)) at--;
-  WORD_OR_NUMBER.lastIndex = at;
-  return error(text, at, `unexpected "${WORD_OR_NUMBER.exec(text)?.[0] ?? text[at]}"`);
+  return error(text, at, `unexpected "${wordOrNumberAt(text, at) ?? text[at]}"`);
 }
