@@ -36,22 +36,15 @@ export function percent(share: number): string {
   return `${Math.round(share * 100)} %`;
 }
 
-/**
- * How long the run has gone on, and an estimate of the time left from the pace so far (progress is the share
- * of the known reachable tiles cleaned). null where there is nothing to say yet.
- */
-export function runTimes(
+/** How long the run has gone on (to now while it runs, else to its end); null before any run. */
+export function elapsedMs(
   phase: string,
-  progress: number,
   startedAt: number | null,
   endedAt: number | null,
   now: number,
-): { elapsedMs: number | null; leftMs: number | null } {
-  if (startedAt === null) return { elapsedMs: null, leftMs: null };
+): number | null {
+  if (startedAt === null) return null;
   const active = phase === "cleaning" || phase === "returning";
   const end = active ? now : (endedAt ?? now);
-  const elapsedMs = Math.max(0, end - startedAt);
-  if (!active) return { elapsedMs, leftMs: null };
-  const leftMs = progress >= 0.05 && progress < 1 ? (elapsedMs * (1 - progress)) / progress : null;
-  return { elapsedMs, leftMs };
+  return Math.max(0, end - startedAt);
 }

@@ -43,6 +43,8 @@ export interface SimulationOptions {
   onRecording?: (file: RunFile) => void;
   /** wall-clock ms (epoch) for a recording's recordedAt; default 0 */
   wallNow?: () => number;
+  /** every state the cleaner publishes, in order (e.g. to check the console's time-left estimate) */
+  onState?: (state: RobotState) => void;
 }
 
 export interface MoveCounts {
@@ -241,7 +243,10 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
       let state: RobotState | null = null;
       let reply: CmdReply | null = null;
       const id = `simulate-${randomBytes(4).toString("hex")}`;
-      await bus.subscribe(topics.state(robot), (s) => (state = s));
+      await bus.subscribe(topics.state(robot), (s) => {
+        state = s;
+        options.onState?.(s);
+      });
       await bus.subscribe(topics.cmdReply(robot), (r) => {
         if (r.id === id) reply = r;
       });

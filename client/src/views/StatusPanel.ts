@@ -1,7 +1,8 @@
 import type { HueLampStatus, StopReason } from "../../../shared/messages.js";
 import type { RobotState } from "../../../shared/state.js";
 import { byId, h, say, show } from "../dom.js";
-import { formatClockTime, formatDuration, runTimes } from "../format.js";
+import { elapsedMs, formatClockTime, formatDuration } from "../format.js";
+import { estimateTimeLeft } from "../timeLeft.js";
 
 /** Words for a stop reason, for when the cleaner sent no sentence of its own. */
 const REASON_TEXT: Record<StopReason, string> = {
@@ -71,19 +72,9 @@ export class StatusPanel {
     this.progressBar.value = state.progress;
     this.progressBar.setAttribute("aria-valuetext", `${percent} percent cleaned`);
 
-    const times = runTimes(state.phase, state.progress, state.startedAt, state.endedAt, state.ts);
-    setText(this.elapsed, times.elapsedMs === null ? "—" : formatDuration(times.elapsedMs));
-    const active = state.phase === "cleaning" || state.phase === "returning";
-    setText(
-      this.timeLeft,
-      !active
-        ? "—"
-        : state.phase === "returning"
-          ? "heading for the end-point"
-          : times.leftMs === null
-            ? "estimating…"
-            : `about ${formatDuration(times.leftMs)}`,
-    );
+    const elapsed = elapsedMs(state.phase, state.startedAt, state.endedAt, state.ts);
+    setText(this.elapsed, elapsed === null ? "—" : formatDuration(elapsed));
+    setText(this.timeLeft, timeLeftText(state));
     // A stop is said in a sentence where the eye is, the cleaner's own when it gave one.
     const why = state.message ?? (state.reason ? REASON_TEXT[state.reason] : null);
     say(this.stopBanner, state.phase === "stopped" && why ? `Stopped: ${why}` : null);
@@ -121,6 +112,15 @@ export class StatusPanel {
         : (health?.error ?? null),
     );
   }
+}
+
+/** "about 1 min 05 s" from what remains to be cleaned; "estimating…" until the run has a pace. */
+function timeLeftText(state: RobotState): string {
+  if (state.phase !== "cleaning" && state.phase !== "returning") return "—";
+  const left = estimateTimeLeft(state);
+  if (left === null) return "estimating…";
+  const about = `about ${formatDuration(left)}`;
+  return state.phase === "returning" ? `${about}, heading for the end-point` : about;
 }
 
 /** Rewrite only when the text changes, so aria-live regions speak only news. */

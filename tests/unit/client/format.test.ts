@@ -4,7 +4,7 @@ import {
   formatDateTime,
   formatDuration,
   percent,
-  runTimes,
+  elapsedMs,
 } from "../../../client/src/format.js";
 
 describe("the console's formatting", () => {
@@ -39,15 +39,11 @@ describe("the console's formatting", () => {
     expect(percent(1)).toBe("100 %");
   });
 
-  it("runTimes: nothing before a run, the pace's estimate while it runs, the run's length after", () => {
-    expect(runTimes("idle", 0, null, null, 5_000)).toEqual({ elapsedMs: null, leftMs: null });
-    // a quarter cleaned in 60 s: three quarters left at that pace
-    expect(runTimes("cleaning", 0.25, 10_000, null, 70_000)).toEqual({ elapsedMs: 60_000, leftMs: 180_000 });
-    // under 5 % the pace says nothing yet
-    expect(runTimes("cleaning", 0.04, 10_000, null, 70_000).leftMs).toBeNull();
-    expect(runTimes("returning", 1, 10_000, null, 70_000)).toEqual({ elapsedMs: 60_000, leftMs: null });
-    // stopped: the run's own length, however late it is read
-    expect(runTimes("stopped", 0.5, 10_000, 40_000, 999_000)).toEqual({ elapsedMs: 30_000, leftMs: null });
-    expect(runTimes("done", 1, 10_000, null, 25_000).elapsedMs).toBe(15_000);
+  it("elapsedMs: nothing before a run, to now while it runs, the run's own length after", () => {
+    expect(elapsedMs("idle", null, null, 5_000)).toBeNull();
+    expect(elapsedMs("cleaning", 10_000, null, 70_000)).toBe(60_000);
+    expect(elapsedMs("returning", 10_000, null, 70_000)).toBe(60_000);
+    expect(elapsedMs("stopped", 10_000, 40_000, 999_000)).toBe(30_000);
+    expect(elapsedMs("done", 10_000, null, 25_000)).toBe(15_000);
   });
 });
