@@ -2,6 +2,7 @@ import fs from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { test as base, expect } from "@playwright/test";
+import type { Config } from "../../server/config.js";
 import { startSystem, type System } from "../../server/system.js";
 import { CHEAP_SCRYPT } from "../helpers/cheapScrypt.js";
 
@@ -15,14 +16,17 @@ interface WorkerFixtures {
    * sets its own label with `test.use({ systemLabel: "…" })` and gets a system of its own.
    */
   systemLabel: string;
+  /** more configuration for this worker's system (a small scene, for a spec that runs to done) */
+  systemConfig: Partial<Config>;
   /** the whole product, in this worker's process, on random ports, with fresh data and maps folders */
   system: System;
 }
 
 export const test = base.extend<object, WorkerFixtures>({
   systemLabel: ["shared", { scope: "worker", option: true }],
+  systemConfig: [{}, { scope: "worker", option: true }],
   system: [
-    async ({ systemLabel }, use) => {
+    async ({ systemLabel, systemConfig }, use) => {
       const tmp = await fs.mkdtemp(path.join(os.tmpdir(), `ddr-e2e-${systemLabel}-`));
       const dataDir = path.join(tmp, "data");
       const mapsDir = path.join(tmp, "maps");
@@ -41,6 +45,7 @@ export const test = base.extend<object, WorkerFixtures>({
           simSpeed: 4,
           clockStart: "10:00",
           logLevel: "silent",
+          ...systemConfig,
         },
         { passwordCost: CHEAP_SCRYPT },
       );
