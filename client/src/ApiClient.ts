@@ -19,6 +19,7 @@ import {
   type UserRecord,
   type UserUpdateBody,
 } from "../../shared/api.js";
+import { RunFileSchema, type RunFile } from "../../shared/runFile.js";
 import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { DEFAULT_ROBOT_ID } from "../../shared/topics.js";
@@ -31,6 +32,9 @@ export type ApiResult<T> =
 
 const RobotListSchema = z.array(RobotListEntrySchema);
 const UserListSchema = z.array(UserRecordSchema);
+const RunIdSchema = z.object({ runId: z.number().int() });
+const RunIdsSchema = z.object({ runIds: z.array(z.number().int()) });
+const RoomListSchema = z.array(z.object({ id: z.string(), name: z.string() }).loose());
 
 /**
  * The browser's client of the console REST API (shared/api.ts). It keeps the session's CSRF token and sends
@@ -90,6 +94,26 @@ export class ApiClient {
   async history(limit = 50): Promise<ApiResult<HistoryReply>> {
     const query = `?robot=${encodeURIComponent(this.robotId)}&limit=${limit}`;
     return this.call("GET", `/api/history${query}`, undefined, HistoryReplySchema, [200]);
+  }
+
+  /** a run's recording, the run file (docs/replay.md), to replay */
+  async recording(runId: number): Promise<ApiResult<RunFile>> {
+    return this.call("GET", `/api/history/${runId}/recording`, undefined, RunFileSchema, [200]);
+  }
+
+  /** import a run file (admin): it becomes a run of the history */
+  async importRecording(file: unknown): Promise<ApiResult<{ runId: number }>> {
+    return this.call("POST", "/api/recordings", file, RunIdSchema, [201]);
+  }
+
+  /** run each strategy on the room in a simulation of its own (never the live robot) */
+  async compare(room: string, strategies: string[]): Promise<ApiResult<{ runIds: number[] }>> {
+    const path = `/api/rooms/${encodeURIComponent(room)}/compare`;
+    return this.call("POST", path, { strategies }, RunIdsSchema, [202]);
+  }
+
+  async rooms(): Promise<ApiResult<Array<{ id: string; name: string }>>> {
+    return this.call("GET", "/api/rooms", undefined, RoomListSchema, [200]);
   }
 
   async settings(): Promise<ApiResult<RuntimeSettings>> {

@@ -4,23 +4,46 @@ import type { ApiClient } from "./ApiClient.js";
 import { byId, show } from "./dom.js";
 import { Dashboard } from "./views/Dashboard.js";
 import { HistoryView } from "./views/HistoryView.js";
+import { ReplayPlayer } from "./views/replay/ReplayPlayer.js";
 import { SettingsView } from "./views/SettingsView.js";
 
-export type Page = "dashboard" | "history" | "settings";
+export type Page = "dashboard" | "history" | "settings" | "replay";
 
-const PATHS: Record<Page, string> = { dashboard: "/", history: "/history", settings: "/settings" };
-const TITLES: Record<Page, string> = { dashboard: "Dashboard", history: "History", settings: "Settings" };
+const PATHS: Record<Page, string> = {
+  dashboard: "/",
+  history: "/history",
+  settings: "/settings",
+  replay: "/replay",
+};
+const TITLES: Record<Page, string> = {
+  dashboard: "Dashboard",
+  history: "History",
+  settings: "Settings",
+  replay: "Replay",
+};
 /** where the focus goes when a page is opened from the menu (screen readers then read its heading) */
 const HEADINGS: Record<Page, string> = {
   dashboard: "dashboard-title",
   history: "history-title",
   settings: "settings-page-title",
+  replay: "replay-title",
 };
 
 export function pageOf(pathname: string): Page {
   if (pathname.startsWith("/history")) return "history";
   if (pathname.startsWith("/settings")) return "settings";
+  if (pathname.startsWith("/replay")) return "replay";
   return "dashboard";
+}
+
+/** The run ids of /replay?runs=1,2 (at most two; anything else is left out). */
+function runsOf(search: string): number[] {
+  const raw = new URLSearchParams(search).get("runs") ?? "";
+  return raw
+    .split(",")
+    .filter((s) => /^[0-9]{1,12}$/.test(s))
+    .map(Number)
+    .slice(0, 2);
 }
 
 const SESSION_ENDED = "Your session has ended; please log in again.";
@@ -34,6 +57,7 @@ export class Shell {
   private readonly dashboard: Dashboard;
   private readonly history: HistoryView;
   private readonly settings: SettingsView | null;
+  private readonly player: ReplayPlayer;
   private readonly banner = byId("conn-banner", HTMLElement);
   private readonly nav = byId("nav", HTMLElement);
   private readonly logoutButton = byId("logout", HTMLButtonElement);
@@ -41,6 +65,7 @@ export class Shell {
     dashboard: byId("dashboard", HTMLElement),
     history: byId("history-view", HTMLElement),
     settings: byId("settings-view", HTMLElement),
+    replay: byId("replay-view", HTMLElement),
   };
   private readonly abort = new AbortController();
   private page: Page = "dashboard";
@@ -60,7 +85,10 @@ export class Shell {
       state: (s) => this.onState(s),
       connection: (up) => this.onConnection(up),
     });
-    this.history = new HistoryView(api, expired);
+    this.player = new ReplayPlayer(api, expired);
+    this.history = new HistoryView(api, expired, session.user.role === "admin", (runIds) =>
+      this.openReplay(runIds),
+    );
     this.settings = session.user.role === "admin" ? new SettingsView(api, session.user.name, expired) : null;
   }
 
@@ -71,7 +99,8 @@ export class Shell {
     show(byId("nav-settings", HTMLElement), this.settings !== null);
     const { signal } = this.abort;
     this.logoutButton.addEventListener("click", () => void this.logout(), { signal });
-    for (const link of this.nav.querySelectorAll<HTMLAnchorElement>("a[data-page]"))
+    // the menu's links and the pages' own ("Back to the history")
+    for (const link of document.querySelectorAll<HTMLAnchorElement>("a[data-page]"))
       link.addEventListener(
         "click",
         (e) => {
@@ -91,6 +120,7 @@ export class Shell {
     this.abort.abort();
     this.dashboard.stop();
     this.history.unbind();
+    this.player.close();
     this.settings?.close();
     for (const el of Object.values(this.sections)) show(el, false);
     show(this.banner, false);
@@ -113,9 +143,18 @@ export class Shell {
       else link.removeAttribute("aria-current");
     document.title = `${TITLES[page]} · DDR Cleaner`;
     if (previous === "settings" && page !== "settings") this.settings?.close();
+    if (previous === "replay" && page !== "replay") this.player.close();
+    if (page === "replay") void this.player.open(runsOf(window.location.search));
     if (page === "history") void this.history.refresh();
     if (page === "settings") void this.settings?.open();
     if (push) byId(HEADINGS[page], HTMLElement).focus();
+  }
+
+  /** The player on these runs (one, or two side by side): /replay?runs=1,2, so Back returns to History. */
+  openReplay(runIds: readonly number[]): void {
+    window.history.pushState({}, "", `${PATHS.replay}?runs=${runIds.join(",")}`);
+    this.go("replay", false);
+    byId(HEADINGS.replay, HTMLElement).focus();
   }
 
   /** A run that ends while the history is shown appears there at once. */

@@ -47,6 +47,8 @@ export class RoomView {
   private scene: Scene | null = null;
   private sceneFromSim = false;
   private state: RobotState | null = null;
+  /** a replay's instant, drawn as given (the player blends its frames itself); null: live snapshots */
+  private direct: SimSnapshot | null = null;
 
   constructor(
     private readonly container: HTMLElement,
@@ -121,6 +123,18 @@ export class RoomView {
     this.showSensed(snapshot);
   }
 
+  /**
+   * A replay's instant (hook for the player, client/src/views/replay): drawn as given, with no blending
+   * delay, which at 50× would put the robot seconds behind; `trail` (a seek) replaces the trail.
+   */
+  showSnapshot(snapshot: SimSnapshot, trail?: ReadonlyArray<{ x: number; y: number }>): void {
+    this.direct = snapshot;
+    this.showSensed(snapshot);
+    if (!trail) return;
+    this.paths.clearTrail();
+    for (const p of trail) this.paths.addTrailPoint(p.x, p.y);
+  }
+
   toggleCamera(): CameraMode {
     if (!this.rig) return "top";
     const next = this.rig.current === "top" ? "follow" : "top";
@@ -169,7 +183,9 @@ export class RoomView {
 
   private draw(): void {
     if (!this.renderer || !this.rig) return;
-    const sample = this.interpolator.sample(this.now());
+    const sample = this.direct
+      ? { robot: this.direct.robot, moving: this.direct.moving }
+      : this.interpolator.sample(this.now());
     if (sample) {
       this.robot.setPose(sample.robot.x, sample.robot.y, sample.robot.heading);
       this.moving.update(sample.moving);

@@ -16,7 +16,8 @@ const CHART_RUNS = 20;
 
 /**
  * The run history page: a summary, two charts (coverage and duration of the latest runs, coloured by
- * outcome) and the table of runs (start, end, user, outcome, reason, coverage, duration, moves, bumps).
+ * outcome), the replay tools (compare strategies on a room, two runs side by side, import a run file) and
+ * the table of runs (start, end, user, outcome, reason, coverage, duration, moves, bumps; replay, download).
  */
 export class HistoryView {
   private readonly body = byId("history-rows", HTMLTableSectionElement);
@@ -24,21 +25,68 @@ export class HistoryView {
   private readonly charts = byId("history-charts", HTMLElement);
   private readonly message = byId("history-message", HTMLElement);
   private readonly refreshButton = byId("history-refresh", HTMLButtonElement);
+  private readonly tools = byId("history-tools", HTMLElement);
+  private readonly toolMessage = h("p", { id: "history-tool-message", role: "status", hidden: true });
+  private readonly roomSelect = h("select", { id: "compare-room", "aria-label": "Room to compare in" });
+  private readonly compareButton = h(
+    "button",
+    { type: "button", id: "compare-strategies" },
+    "Compare strategies",
+  );
+  private readonly sideBySide = h(
+    "button",
+    { type: "button", id: "side-by-side", disabled: true },
+    "Side by side",
+  );
+  private readonly importInput = h("input", {
+    type: "file",
+    id: "import-run",
+    accept: "application/json,.json",
+    class: "visually-hidden",
+  });
   private readonly abort = new AbortController();
+  /** runs picked for side by side, oldest pick first (at most two) */
+  private picked: number[] = [];
   private loading = false;
 
   constructor(
     private readonly api: ApiClient,
     private readonly onUnauthorized: () => void,
+    private readonly isAdmin = false,
+    private readonly openReplay: (runIds: readonly number[]) => void = () => undefined,
   ) {}
 
   bind(): void {
-    this.refreshButton.addEventListener("click", () => void this.refresh(), { signal: this.abort.signal });
+    const { signal } = this.abort;
+    this.refreshButton.addEventListener("click", () => void this.refresh(), { signal });
+    this.compareButton.addEventListener("click", () => void this.compare(), { signal });
+    this.sideBySide.addEventListener("click", () => this.openReplay(this.picked), { signal });
+    this.importInput.addEventListener("change", () => void this.importFile(), { signal });
+    this.tools.replaceChildren(
+      h(
+        "div",
+        { class: "tool-row" },
+        h("label", { for: "compare-room" }, "Room"),
+        this.roomSelect,
+        this.compareButton,
+        h("span", { class: "hint" }, "seed (2018) against default, simulated, never the live robot"),
+      ),
+      h(
+        "div",
+        { class: "tool-row" },
+        this.sideBySide,
+        h("span", { class: "hint" }, "pick two runs of the same room in the table"),
+        this.isAdmin ? this.importInput : null,
+        this.isAdmin ? h("label", { for: "import-run", class: "button" }, "Import a run file…") : null,
+      ),
+      this.toolMessage,
+    );
   }
 
   unbind(): void {
     this.abort.abort();
     this.body.replaceChildren();
+    this.tools.replaceChildren();
     this.charts.replaceChildren();
     say(this.summary, null);
   }
@@ -47,6 +95,7 @@ export class HistoryView {
     if (this.loading) return;
     this.loading = true;
     try {
+      if (this.roomSelect.options.length === 0) void this.loadRooms();
       const result = await this.api.history(100);
       if (!result.ok) {
         if (result.status === 401) return this.onUnauthorized();
@@ -138,7 +187,91 @@ export class HistoryView {
       h("td", { class: "num" }, run.durationMs === null ? "—" : formatDuration(run.durationMs)),
       h("td", { class: "num" }, String(run.moves)),
       h("td", { class: "num" }, String(run.bumps)),
+      h("td", { class: "replay-cell" }, ...this.replayTools(run)),
     );
     return tr;
+  }
+
+  /** Replay, download and pick-for-side-by-side of a run with a recording. */
+  private replayTools(run: RunRecord): Node[] {
+    if (!run.recorded) return [document.createTextNode(run.outcome === "running" ? "…" : "—")];
+    const replay = h("button", { type: "button", class: "replay-run" }, "Replay");
+    replay.addEventListener("click", () => this.openReplay([run.id]));
+    const download = h(
+      "a",
+      {
+        href: `/api/history/${run.id}/recording`,
+        download: `ddr-run-${run.id}.json`,
+        class: "download-run",
+        title: "Download the run file (to import elsewhere, or npm run replay)",
+      },
+      "Download",
+    );
+    const pick = h("input", {
+      type: "checkbox",
+      class: "pick-run",
+      "aria-label": `Pick run ${run.id} for side by side`,
+      checked: this.picked.includes(run.id),
+    });
+    pick.addEventListener("change", () => {
+      this.picked = this.picked.filter((id) => id !== run.id);
+      if (pick.checked) this.picked.push(run.id);
+      // a third pick replaces the oldest
+      if (this.picked.length > 2) {
+        const dropped = this.picked.shift();
+        const box = this.body.querySelector<HTMLInputElement>(`tr[data-run="${dropped}"] .pick-run`);
+        if (box) box.checked = false;
+      }
+      this.sideBySide.disabled = this.picked.length !== 2;
+    });
+    const gap = () => document.createTextNode(" ");
+    return [replay, gap(), download, gap(), pick];
+  }
+
+  private async loadRooms(): Promise<void> {
+    const [rooms, state] = await Promise.all([this.api.rooms(), this.api.robotState()]);
+    if (!rooms.ok) return say(this.toolMessage, `The rooms cannot be read: ${rooms.error}`);
+    const current = state.ok ? state.value.room : null;
+    this.roomSelect.replaceChildren(
+      ...rooms.value.map((r) => h("option", { value: r.id, selected: r.id === current }, r.name)),
+    );
+  }
+
+  /** Both strategies on the room now, simulated; the player opens on the two runs and waits for them. */
+  private async compare(): Promise<void> {
+    const room = this.roomSelect.value;
+    if (!room) return say(this.toolMessage, "Choose a room to compare the strategies in.");
+    this.compareButton.disabled = true;
+    try {
+      const result = await this.api.compare(room, ["seed", "default"]);
+      if (!result.ok) {
+        if (result.status === 401) return this.onUnauthorized();
+        return say(this.toolMessage, `The comparison did not start: ${result.error}`);
+      }
+      say(this.toolMessage, null);
+      this.openReplay(result.value.runIds);
+    } finally {
+      this.compareButton.disabled = false;
+    }
+  }
+
+  /** An admin's import of a run file: it becomes a run of the history, to replay here. */
+  private async importFile(): Promise<void> {
+    const file = this.importInput.files?.[0];
+    this.importInput.value = "";
+    if (!file) return;
+    let body: unknown;
+    try {
+      body = JSON.parse(await file.text());
+    } catch {
+      return say(this.toolMessage, `${file.name} is not a JSON file: nothing was imported.`);
+    }
+    const result = await this.api.importRecording(body);
+    if (!result.ok) {
+      if (result.status === 401) return this.onUnauthorized();
+      return say(this.toolMessage, `${file.name} was not imported: ${result.error}`);
+    }
+    say(this.toolMessage, `${file.name} imported as run ${result.value.runId}.`);
+    await this.refresh();
   }
 }

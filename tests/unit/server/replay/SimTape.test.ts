@@ -1,13 +1,13 @@
 import { describe, expect, it } from "vitest";
 import { VirtualClock } from "../../../../shared/clock.js";
 import { parseScene } from "../../../../shared/scene.js";
-import { RUN_FILE_FORMAT, RUN_FILE_VERSION, type RunFile } from "../../../../shared/runFile.js";
-import { figures } from "../../../../server/replay/RunRecorder.js";
+import type { RunFile } from "../../../../shared/runFile.js";
 import { SimTape } from "../../../../server/replay/SimTape.js";
 import { replayRun } from "../../../../sim/RunReplayer.js";
 import { SimRunner } from "../../../../sim/SimRunner.js";
 import type { WorldCommand } from "../../../../sim/simTypes.js";
 import { World } from "../../../../sim/World.js";
+import { fileOfCut } from "./fileOfCut.js";
 
 const scene = parseScene({
   name: "tape",
@@ -67,28 +67,7 @@ function drive(seed: number, steps: number): { file: RunFile; runner: SimRunner 
   }
   const cut = tape.cut();
   if (!cut) throw new Error("no base");
-  const file: RunFile = {
-    format: RUN_FILE_FORMAT,
-    version: RUN_FILE_VERSION,
-    kind: "simulated",
-    robot: "ddr",
-    recordedAt: 0,
-    strategy: "default",
-    settings: null,
-    scene,
-    savedMap: null,
-    world: cut.world,
-    timeline: cut.timeline,
-    result: {
-      outcome: "stopped",
-      reason: null,
-      startT,
-      endT: runner.simTime(),
-      ...figures(cut.timeline),
-      visitedGrid: cut.visitedGrid,
-      finalPose: cut.finalPose,
-    },
-  };
+  const file: RunFile = fileOfCut(cut, { startT, endT: runner.simTime(), reason: null });
   runner.stop();
   tape.stop();
   return { file, runner };
