@@ -54,8 +54,6 @@ export interface CleanerServiceOptions {
    * house-wide sonar and ctrl topics; every other robot has its own (shared/topics.ts `roomSonar`).
    */
   defaultRobot?: string;
-  /** how often the session checks its timers (sensor timeout, move timeout), ms of clock time */
-  tickMs?: number;
   /** how long a carry-back or room switch waits for the sim's answer, ms of clock time; default 5000 */
   simReplyTimeoutMs?: number;
   /**
@@ -73,7 +71,9 @@ export interface CleanerServiceOptions {
 export class CleanerService {
   private session: Session;
   private queue: Promise<void> = Promise.resolve();
-  private ticker: Timer | null = null;
+  /** the one timer the session asked for (a `timer` effect), and when it is due */
+  private timer: { at: number; handle: Timer } | null = null;
+  private stopped = false;
   private lastPublished = "";
   private queued = 0;
   private lampStatus: { reachable: boolean; error: string | null } | null = null;
@@ -144,16 +144,18 @@ export class CleanerService {
     });
     // The lamp's health never affects cleaning (R-BlinkHue is best effort); it is shown and logged.
     await bus.subscribe(topics.hueLampStatus(), HueLampStatusSchema, (status) => this.onLampStatus(status));
-    this.ticker = this.opts.clock.interval(this.opts.tickMs ?? 250, () =>
-      this.enqueue(() => ({ type: "tick", now: now() })),
-    );
     this.publishState();
   }
 
   async stop(): Promise<void> {
-    this.ticker?.cancel();
-    this.ticker = null;
+    this.stopped = true;
+    this.arm(null);
     await this.queue;
+  }
+
+  /** when the timer the session asked for is due (clock ms), or null: it holds none */
+  get timerAt(): number | null {
+    return this.timer?.at ?? null;
   }
 
   /** events waiting in the queue or being handled (the map load at START is asynchronous) */
@@ -286,6 +288,9 @@ export class CleanerService {
       case "reply":
         bus.send(topics.cmdReply(robotId), effect.reply);
         return;
+      case "timer":
+        this.arm(effect.at);
+        return;
       case "blinker":
         bus.send(topics.robotCtrl(robotId, this.defaultRobot, "blinker"), {
           target: "blinker",
@@ -319,6 +324,20 @@ export class CleanerService {
         return;
       }
     }
+  }
+
+  /** Hold one timer, due exactly at `at` (null: none); it sends the session a tick. None once stopped. */
+  private arm(at: number | null): void {
+    if (this.timer?.at === at && !this.stopped) return;
+    this.timer?.handle.cancel();
+    this.timer = null;
+    if (at === null || this.stopped) return;
+    const { clock } = this.opts;
+    const handle = clock.timeout(Math.max(0, at - clock.now()), () => {
+      this.timer = null;
+      this.enqueue(() => ({ type: "tick", now: clock.now() }));
+    });
+    this.timer = { at, handle };
   }
 
   /** a sonar reading or ctrl message on this robot's topics that is this robot's (server/fleet/addressedTo.ts) */

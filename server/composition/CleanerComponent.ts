@@ -47,7 +47,6 @@ export class CleanerComponent extends ConnectedComponent {
       ),
       lamp: lampOf(config),
       defaultRobot: config.robotId,
-      ...(options.cleanerTickMs !== undefined ? { tickMs: options.cleanerTickMs } : {}),
       ...(options.onCleanerStep ? { onStep: options.onCleanerStep } : {}),
     });
     this.service = cleaner;

@@ -41,8 +41,6 @@ export interface SystemOptions {
    * ends are exact anyway); default SimRunner's 50. Fast simulations raise it.
    */
   simTickMs?: number;
-  /** ms of clock time between the cleaner's timer checks (sensor and move timeouts); default 250 */
-  cleanerTickMs?: number;
   /** told how long each cleaner session step took (npm run simulate's planner timings) */
   onCleanerStep?: CleanerServiceOptions["onStep"];
   /** the console's scrypt cost for new password hashes; default the strong STRONG_SCRYPT (tests: cheap) */

@@ -41,8 +41,6 @@ export interface SimulationOptions {
   maxSimMs?: number;
   /** the sim's tick (snapshots, collision reports), ms of sim time; default 250 */
   simTickMs?: number;
-  /** the cleaner's timer check, ms of sim time; default 250 */
-  cleanerTickMs?: number;
   /** more configuration (BLINK_MS, TEMPERATURE, …); the simulation's own keys win */
   config?: Partial<Config>;
   /** record the run (docs/replay.md): told the run file once the run has ended (not for a refused START) */
@@ -216,7 +214,6 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
     const system = await startSystem(overrides, {
       clock,
       simTickMs: options.simTickMs ?? SIMULATION_SIM_TICK_MS,
-      ...(options.cleanerTickMs !== undefined ? { cleanerTickMs: options.cleanerTickMs } : {}),
       onCleanerStep: ({ effects, ms }) => {
         if (effects.some((e) => e.type === "move")) samples.push(ms);
       },

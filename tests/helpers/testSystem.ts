@@ -14,7 +14,7 @@ export const TEST_PASSWORD = "test-password-1";
 /** Timing of the system under test (see SystemOptions): raise the ticks for fast whole runs; a logger to read. */
 export type TestSystemOptions = Pick<
   SystemOptions,
-  "simTickMs" | "cleanerTickMs" | "onCleanerStep" | "logger"
+  "simTickMs" | "onCleanerStep" | "logger"
 >;
 
 export interface TestSystem {

@@ -10,5 +10,10 @@ export type Effect =
   | { type: "blinker"; payload: "on" | "off" }
   /** x/0 rows, only when a run ends done (R-Map) */
   | { type: "saveMap"; rows: string[] }
+  /**
+   * hold one timer, due at `at` (clock ms; null: none), and send a tick then; it replaces the timer held
+   * before (nextDeadline says when)
+   */
+  | { type: "timer"; at: number | null }
   /** the event log: "bumped into table at (3,2)" */
   | { type: "log"; level: "info" | "warn"; message: string; data?: Record<string, unknown> };

@@ -17,5 +17,5 @@ export type SessionEvent =
   | { type: "lamp"; payload: "on" | "off"; now: number }
   /** the simulated room put the robot on `room`'s start pose (a carry-back, a room switch); `savedMap` is that room's */
   | { type: "placed"; room: RoomInfo; user: string; now: number; savedMap: string[] | null }
-  /** the shell sends one every 250 ms of clock time: sensor, move and sonar2 timeouts, back-offs */
+  /** the timer the session asked for (a `timer` effect) is due: sensor, move and sonar2 timeouts, back-offs */
   | { type: "tick"; now: number };

@@ -1,8 +1,8 @@
 import type { Session } from "./Session.js";
 
 /**
- * "no reading from the thermometer for 7.0 s" when the newest thermometer or clock reading is older than
- * sensorTimeoutMs, else null. A sensor never heard from is not stale here (START refuses it separately).
+ * "no reading from the thermometer for 7.0 s" when the newest thermometer or clock reading is
+ * sensorTimeoutMs old or older, else null. A sensor never heard from is not stale here (START refuses it separately).
  */
 export function staleReading(session: Session, now: number): string | null {
   const { temperature, clock } = session.readings;
@@ -11,7 +11,7 @@ export function staleReading(session: Session, now: number): string | null {
     ["thermometer", temperature],
     ["clock", clock],
   ] as const) {
-    if (r && now - r.at > limit)
+    if (r && now - r.at >= limit)
       return `no reading from the ${name} for ${((now - r.at) / 1000).toFixed(1)} s`;
   }
   return null;

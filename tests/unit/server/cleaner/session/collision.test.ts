@@ -64,7 +64,7 @@ describe("collisions", () => {
     // a table on the tile grid (the bump came before the robot moved): rechecked once, 20 s after
     const first = step(cleaning(), ev.hit(0, 300, 0));
     expect(first.session.waitUntil).toBe(20_300);
-    expect(tickAt(first.session, 20_250).all).toEqual([]);
+    expect(tickAt(first.session, 20_250).all.filter((e) => e.type !== "timer")).toEqual([]);
     const retry = tickAt(first.session, 20_500);
     expect(movesOf(retry.all)).toEqual([{ move: "w", ms: 500, seq: 1 }]);
     expect(retry.session.map.get({ col: 0, row: 1 })).toBe("p");
@@ -116,9 +116,11 @@ describe("collisions", () => {
     const first = step(s, ev.hit(1, 380, 80, "cat"));
     expect(first.effects).toEqual([
       { type: "log", level: "warn", message: "bumped into cat while backing up" },
+      { type: "timer", at: 630 }, // the retry, exactly when it is due
     ]);
     expect(first.session.backing).toEqual({ move: "s", remainingMs: 120, failures: 1, retryAt: 630 });
-    expect(step(first.session, ev.tick(500)).effects).toEqual([]);
+    // a tick before it (a timer a little early) changes nothing but asks for the timer again
+    expect(step(first.session, ev.tick(500)).effects).toEqual([{ type: "timer", at: 630 }]);
     const retry = step(first.session, ev.tick(750));
     expect(movesOf(retry.effects)).toEqual([{ move: "s", ms: 120, seq: 2 }]);
     s = retry.session;
@@ -237,9 +239,10 @@ describe("waiting for a recheck", () => {
     const map = TileMap.fromRows(["111p", "1111", "t111"]);
     const ledger = s.memory.ledger.record(map.index(tile), false, 500).record(3, false, 0);
     const waiting = step({ ...s, map, memory: { ...s.memory, ledger } }, ev.done(0, 600));
-    expect(waiting.effects).toEqual([]);
+    expect(waiting.effects).toEqual([{ type: "timer", at: 1500 }]); // no move: a timer for the wait's end
     expect(waiting.session.waitUntil).toBe(1500);
-    expect(step(waiting.session, ev.tick(1250))).toEqual({ session: waiting.session, effects: [] });
+    const early = step(waiting.session, ev.tick(1250));
+    expect(early).toEqual({ session: waiting.session, effects: [{ type: "timer", at: 1500 }] });
     const retry = step(waiting.session, ev.tick(1500));
     expect(movesOf(retry.effects)).toEqual([{ move: "w", ms: 500, seq: 1 }]);
     expect(retry.session.map.get(tile)).toBe("p");

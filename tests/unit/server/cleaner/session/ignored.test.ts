@@ -12,13 +12,17 @@ const unchanged: Array<[string, () => Session, SessionEvent]> = [
   ["a collision with no move named", () => cleaning(), ev.robot({ type: "collision", object: "cat" }, 300)],
   ["moveDone while idle", () => ready(), ev.done(0, 300)],
   ["a tick while idle", () => ready(), ev.tick(60_000)],
-  ["a tick while cleaning with nothing due", () => cleaning(), ev.tick(400)],
 ];
 
 describe("events that change nothing", () => {
   it.each(unchanged)("%s", (_name, make, event) => {
     const session = make();
     expect(step(session, event)).toEqual({ session, effects: [] });
+  });
+
+  it("a tick while cleaning with nothing due: only the timer asked for again (the tick used it up)", () => {
+    const session = cleaning(); // readings of 0, first move sent at 100
+    expect(step(session, ev.tick(400))).toEqual({ session, effects: [{ type: "timer", at: 5000 }] });
   });
 
   const notRunning: Array<[string, () => Session]> = [

@@ -127,7 +127,8 @@ describe("the end of a run", () => {
     });
     const out = step(far.session, ev.sonar("sonar2", 0.5, 900));
     expect(out.session.phase).toBe("done");
-    expect(typesOf(out.effects)).toEqual(["blinker", "saveMap", "log"]);
+    expect(typesOf(out.effects)).toEqual(["blinker", "saveMap", "log", "timer"]);
+    expect(out.effects.at(-1)).toEqual({ type: "timer", at: null }); // done: the session needs no timer
     expect(out.session.endedAt).toBe(900);
   });
 
@@ -143,13 +144,18 @@ describe("the end of a run", () => {
     ]).session;
     const out = step(s, ev.sonar("sonar2", 0.5, 900));
     expect(out.session.phase).toBe("done");
-    expect(typesOf(out.effects)).toEqual(["blinker", "log"]);
+    expect(typesOf(out.effects)).toEqual(["blinker", "log", "timer"]);
   });
 
   it("gives up when sonar2 never sees the robot", () => {
     const s = feed(atTheEnd(), [ev.temperature(20, 5000), ev.clock("10:00:05", 5000)]).session;
-    expect(step(s, ev.tick(5600)).session.phase).toBe("returning");
-    const out = step(s, ev.tick(5601));
+    // arrived at 600: sonar2 has SENSOR_TIMEOUT_MS, to the ms, and the session's timer is due right then
+    expect(s.arrivedAt).toBe(600);
+    expect(step(s, ev.tick(5599))).toMatchObject({
+      session: { phase: "returning" },
+      effects: [{ type: "timer", at: 5600 }],
+    });
+    const out = step(s, ev.tick(5600));
     expect([out.session.phase, out.session.reason, out.session.message]).toEqual([
       "stopped",
       "robot-lost",

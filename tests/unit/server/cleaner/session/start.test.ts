@@ -114,7 +114,7 @@ describe("START", () => {
 
   it("is accepted when every condition holds: reply, blinker on, the first move", () => {
     const out = step(ready(), ev.start(100));
-    expect(typesOf(out.effects)).toEqual(["reply", "blinker", "log", "move"]);
+    expect(typesOf(out.effects)).toEqual(["reply", "blinker", "log", "move", "timer"]);
     expect(out.effects[0]).toEqual({ type: "reply", reply: { id: "c1", ok: true } });
     expect(out.effects[1]).toEqual({ type: "blinker", payload: "on" });
     expect(movesOf(out.effects)).toEqual([{ move: "w", ms: SETTINGS.tileMs, seq: 0 }]);

@@ -64,7 +64,9 @@ describe("a running session stops", () => {
   it("keeps running while the readings stay fresh and inside the limits", () => {
     const out = feed(cleaning(), [ev.temperature(25, 300), ev.clock("22:59:59", 300), ev.tick(5000)]);
     expect(out.session.phase).toBe("cleaning");
-    expect(out.all).toEqual([]);
+    expect(out.all.filter((e) => e.type !== "timer")).toEqual([]);
+    // each reading moved its deadline: the timer is due when the readings of 300 turn stale
+    expect(out.effects).toEqual([{ type: "timer", at: 5300 }]);
   });
 
   it("also stops while returning to the end-point", () => {
