@@ -127,6 +127,14 @@ export const ConfigSchema = z.object({
   blinkMs: z.coerce.number({ error: "must be a number" }).int().min(100, "must be >= 100").default(500),
   strategy: z.enum(["default", "seed"], { error: "must be default or seed" }).default("default"),
   useMap: bool.default(true),
+  /** run recordings (DATA_DIR/recordings, docs/replay.md): keep the newest this many… */
+  recordingsKeep: z.coerce
+    .number({ error: "must be a number" })
+    .int("must be a whole number")
+    .min(0, "must be >= 0 (0: record nothing)")
+    .default(200),
+  /** …and at most this many MB of them */
+  recordingsMaxMb: z.coerce.number({ error: "must be a number" }).gt(0, "must be > 0").default(200),
   /** the console's idle timeout: a session ends this many minutes after its last request */
   sessionIdleMinutes: z.coerce
     .number({ error: "must be a number" })
@@ -153,6 +161,15 @@ export const ConfigSchema = z.object({
         .min(1, "names no host"),
     )
     .optional(),
+  /** Home Assistant's MQTT discovery (docs/home-assistant.md): off unless asked for */
+  haDiscovery: bool.default(false),
+  haDiscoveryPrefix: z
+    .string()
+    .regex(/^[A-Za-z0-9_-]{1,64}$/, "must be one topic level of letters, digits, '_' or '-'")
+    .default("homeassistant"),
+  /** Home Assistant's account on the embedded broker (command topic only); with an external broker, its own */
+  haMqttUsername: z.string().min(1).optional(),
+  haMqttPassword: z.string().min(12, "must be at least 12 characters").optional(),
   /** the embedded mock Hue bridge's bind address (it runs when HUE_BRIDGE_URL is unset) */
   hueMockHost: z.string().min(1).default("127.0.0.1"),
   /** a real Hue bridge, e.g. http://192.168.1.20; unset: the embedded mock bridge on HUE_MOCK_PORT */
@@ -254,9 +271,15 @@ export const ENV_VARS: Record<string, keyof Config> = {
   BLINK_MS: "blinkMs",
   STRATEGY: "strategy",
   USE_MAP: "useMap",
+  RECORDINGS_KEEP: "recordingsKeep",
+  RECORDINGS_MAX_MB: "recordingsMaxMb",
   SESSION_IDLE_MINUTES: "sessionIdleMinutes",
   TRUST_PROXY: "trustProxy",
   ALLOWED_HOSTS: "allowedHosts",
+  HA_DISCOVERY: "haDiscovery",
+  HA_DISCOVERY_PREFIX: "haDiscoveryPrefix",
+  HA_MQTT_USERNAME: "haMqttUsername",
+  HA_MQTT_PASSWORD: "haMqttPassword",
   HUE_MOCK_HOST: "hueMockHost",
   HUE_BRIDGE_URL: "hueBridgeUrl",
   HUE_USERNAME: "hueUsername",

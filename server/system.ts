@@ -11,6 +11,7 @@ import { ConsoleComponent } from "./composition/ConsoleComponent.js";
 import { DevicesComponent } from "./composition/DevicesComponent.js";
 import { HueComponent } from "./composition/HueComponent.js";
 import { RobotLinkComponent } from "./composition/RobotLinkComponent.js";
+import { RecorderComponent } from "./composition/RecorderComponent.js";
 import { SimComponent } from "./composition/SimComponent.js";
 import {
   createSystemContext,
@@ -32,6 +33,8 @@ export type { SystemOptions } from "./composition/SystemContext.js";
 export const SYSTEM: readonly ComponentLine[] = [
   house("broker", (ctx) => (ctx.config.mqttUrl ? null : new BrokerComponent(ctx))),
   perRobot("sim", (ctx, robot) => new SimComponent(ctx, robot)),
+  // every run of a simulated robot is recorded where its sim runs (docs/replay.md)
+  perRobot("sim", (ctx, robot) => (ctx.config.recordingsKeep > 0 ? new RecorderComponent(ctx, robot) : null)),
   house("devices", (ctx) => new DevicesComponent(ctx)),
   house("devices", (ctx) => new HueComponent(ctx)),
   perRobot("cleaner", (ctx, robot) => new BlinkerComponent(ctx, robot)),

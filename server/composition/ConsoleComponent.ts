@@ -2,7 +2,9 @@ import path from "node:path";
 import { topics } from "../../shared/topics.js";
 import { runtimeSettingsFrom } from "../cleaner/cleanerSettingsFrom.js";
 import { startConsoleRole, type ConsoleRole } from "../console/ConsoleRole.js";
+import { recordingStoreOf } from "../replay/RecordingStore.js";
 import { Presence } from "../fleet/Presence.js";
+import { HomeAssistantBridge } from "../homeassistant/HomeAssistantBridge.js";
 import { ConnectedComponent } from "./ConnectedComponent.js";
 import { ROOT, type SystemContext } from "./SystemContext.js";
 
@@ -12,6 +14,7 @@ import { ROOT, type SystemContext } from "./SystemContext.js";
  */
 export class ConsoleComponent extends ConnectedComponent {
   private role: ConsoleRole | null = null;
+  private homeAssistant: HomeAssistantBridge | null = null;
 
   constructor(ctx: SystemContext) {
     super(ctx, "console");
@@ -24,6 +27,8 @@ export class ConsoleComponent extends ConnectedComponent {
     const bus = await this.connect("console", presence);
     this.role = await startConsoleRole({
       dataDir: config.dataDir,
+      ...(config.recordingsKeep > 0 ? { recordings: recordingStoreOf(config, log) } : {}),
+      scenesDir: path.join(ROOT, "sim", "scenes"),
       host: config.host,
       port: config.port,
       robotId: config.robotId,
@@ -53,6 +58,19 @@ export class ConsoleComponent extends ConnectedComponent {
       }),
     });
     this.ctx.ports.http = this.role.port;
+    // Home Assistant's discovery rides on the console's connection and robot directory (HA_DISCOVERY)
+    if (config.haDiscovery) {
+      this.homeAssistant = new HomeAssistantBridge({
+        bus,
+        directory: this.role.directory,
+        robots: config.robots,
+        prefix: config.haDiscoveryPrefix,
+        version: this.role.version,
+        replyTimeoutMs: 5000,
+        logger: consoleLog.child({ part: "home-assistant" }),
+      });
+      await this.homeAssistant.start();
+    }
     await presence.online(bus);
     consoleLog.info(
       { url: `http://localhost:${this.role.port}`, robot: topics.state(config.robotId) },
@@ -66,6 +84,8 @@ export class ConsoleComponent extends ConnectedComponent {
   }
 
   protected async halt(): Promise<void> {
+    this.homeAssistant?.stop();
+    this.homeAssistant = null;
     await this.role?.stop();
     this.role = null;
   }

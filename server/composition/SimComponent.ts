@@ -1,4 +1,3 @@
-import { RoomCmdSchema } from "../../shared/messages.js";
 import { parseScene, SceneError, type Scene } from "../../shared/scene.js";
 import { topics } from "../../shared/topics.js";
 import { SimRunner } from "../../sim/SimRunner.js";
@@ -82,7 +81,7 @@ async function answerRoomCommands(
   runner: SimRunner,
   viewer: SimViewerPublisher,
 ): Promise<void> {
-  await bus.subscribe(topics.simCtrl(robot), RoomCmdSchema, (cmd) => {
+  await bus.subscribe(topics.simCtrl(robot), (cmd) => {
     const answer = (ok: boolean, reason?: string) =>
       bus.send(topics.simCtrlReply(robot), { id: cmd.id, ok, ...(reason ? { reason } : {}) });
     if (cmd.action === "carryBack") {

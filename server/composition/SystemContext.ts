@@ -19,6 +19,7 @@ import type { Config } from "../config.js";
 import type { ConsoleRoleOptions } from "../console/ConsoleRole.js";
 import type { ScryptCost } from "../console/passwords.js";
 import { loadOrCreateSecrets } from "../credentials.js";
+import { haRights } from "../homeassistant/haRights.js";
 import type { Presence } from "../fleet/Presence.js";
 import { createLogger } from "../logger.js";
 import { MqttBus } from "../mqtt/MqttBus.js";
@@ -124,6 +125,7 @@ export async function createSystemContext(config: Config, options: SystemOptions
     single ?? (role ? secrets.services[role] : toolsAccount);
   const nonce = randomBytes(3).toString("hex");
   const traffic = new Traffic();
+  const ha = config.haDiscovery ? haRights(config.haDiscoveryPrefix) : null;
   // A robot's chosen room outlives a restart; SCENE, SCENES only choose the first boot's rooms.
   const rooms = new RoomLibrary(
     path.join(ROOT, "sim", "scenes"),
@@ -149,9 +151,13 @@ export async function createSystemContext(config: Config, options: SystemOptions
         ...(single ? [single] : []),
         ...SERVICE_ROLES.map((role) => ({
           ...secrets.services[role],
-          publish: SERVICE_PUBLISH[role],
-          subscribe: SERVICE_SUBSCRIBE[role],
+          publish: [...SERVICE_PUBLISH[role], ...(role === "console" && ha ? ha.console.publish : [])],
+          subscribe: [...SERVICE_SUBSCRIBE[role], ...(role === "console" && ha ? ha.console.subscribe : [])],
         })),
+        // Home Assistant's own account: its command topic only (server/homeassistant/haRights.ts)
+        ...(ha && config.haMqttUsername && config.haMqttPassword
+          ? [{ username: config.haMqttUsername, password: config.haMqttPassword, ...ha.homeAssistant }]
+          : []),
         toolsAccount,
       ],
       ownClient: (id) => id.endsWith(`-${nonce}`),

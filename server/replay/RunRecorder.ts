@@ -1,11 +1,5 @@
 import { readFile } from "node:fs/promises";
 import path from "node:path";
-import {
-  ClockReadingSchema,
-  CmdReplySchema,
-  CmdSchema,
-  ThermometerReadingSchema,
-} from "../../shared/messages.js";
 import type { Logger } from "../../shared/logger.js";
 import {
   RUN_FILE_FORMAT,
@@ -15,8 +9,8 @@ import {
   type TimelineEntry,
 } from "../../shared/runFile.js";
 import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
-import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { RuntimeSettings } from "../../shared/settings.js";
+import type { RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 import type { SimRunner } from "../../sim/SimRunner.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -68,6 +62,8 @@ export class RunRecorder {
   private settings: RuntimeSettings | null = null;
   private run: OpenRun | null = null;
   private readonly writes = new Set<Promise<void>>();
+  /** map reads under way (a START's saved map) */
+  private reading = 0;
 
   constructor(private readonly opts: RunRecorderOptions) {
     this.tape = new SimTape(opts.runner);
@@ -76,16 +72,14 @@ export class RunRecorder {
   async start(): Promise<void> {
     const { bus, robot } = this.opts;
     this.tape.start();
-    await bus.subscribe(topics.settings(robot), RuntimeSettingsSchema, (s) => (this.settings = s));
-    await bus.subscribe(topics.cmd(robot), CmdSchema, (cmd) => this.onCmd(cmd.cmd, cmd.id, cmd.user));
-    await bus.subscribe(topics.cmdReply(robot), CmdReplySchema, (r) =>
-      this.onReply(r.id, r.ok, r.reason ?? null),
-    );
-    await bus.subscribe(topics.state(robot), RobotStateSchema, (s) => this.onState(s));
-    await bus.subscribe(topics.sensor("thermometer"), ThermometerReadingSchema, (r) =>
+    await bus.subscribe(topics.settings(robot), (s) => (this.settings = s));
+    await bus.subscribe(topics.cmd(robot), (cmd) => this.onCmd(cmd.cmd, cmd.id, cmd.user));
+    await bus.subscribe(topics.cmdReply(robot), (r) => this.onReply(r.id, r.ok, r.reason ?? null));
+    await bus.subscribe(topics.state(robot), (s) => this.onState(s));
+    await bus.subscribe(topics.sensor("thermometer"), (r) =>
       this.tape.note({ type: "sensor", t: this.tape.now(), origin: "thermometer", value: r.value }),
     );
-    await bus.subscribe(topics.sensor("clock"), ClockReadingSchema, (r) =>
+    await bus.subscribe(topics.sensor("clock"), (r) =>
       this.tape.note({ type: "sensor", t: this.tape.now(), origin: "clock", value: r.value }),
     );
   }
@@ -94,6 +88,14 @@ export class RunRecorder {
   async stop(): Promise<void> {
     this.tape.stop();
     await this.flush();
+  }
+
+  /**
+   * File work under way (a saved map being read, a run's file being written): a Traffic probe, so virtual
+   * time waits for it and a quiet system has no file operation left open.
+   */
+  get pending(): number {
+    return this.writes.size + this.reading;
   }
 
   /** Wait until every finished run's file is with the sink. */
@@ -224,11 +226,14 @@ export class RunRecorder {
 
   private async readMap(): Promise<SavedMap | null> {
     const file = path.resolve(this.opts.mapsDir, `${this.opts.runner.world.scene.name}.json`);
+    this.reading++;
     try {
       const parsed = SavedMapSchema.safeParse(JSON.parse(await readFile(file, "utf8")));
       return parsed.success ? parsed.data : null;
     } catch {
       return null; // no map yet (or an unreadable one, which the cleaner treats as none too)
+    } finally {
+      this.reading--;
     }
   }
 }

@@ -4,15 +4,9 @@ import os from "node:os";
 import path from "node:path";
 import { VirtualClock } from "../../shared/clock.js";
 import { silentLogger } from "../../shared/logger.js";
-import {
-  CmdReplySchema,
-  CmdSchema,
-  MoveSchema,
-  RobotEventSchema,
-  type CmdReply,
-} from "../../shared/messages.js";
+import { CmdSchema, type CmdReply } from "../../shared/messages.js";
 import type { Scene } from "../../shared/scene.js";
-import { RobotStateSchema, type RobotState } from "../../shared/state.js";
+import type { RobotState } from "../../shared/state.js";
 import { describeZodError } from "../../shared/validation.js";
 import { topics } from "../../shared/topics.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
@@ -209,6 +203,8 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
       logLevel: "silent",
       strategy,
       useMap: choice.kind !== "none",
+      // the run is recorded by onRecording's recorder, if at all, not into the throwaway DATA_DIR
+      recordingsKeep: 0,
     };
     const samples: number[] = [];
     const system = await startSystem(overrides, {
@@ -242,14 +238,14 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
       let state: RobotState | null = null;
       let reply: CmdReply | null = null;
       const id = `simulate-${randomBytes(4).toString("hex")}`;
-      await bus.subscribe(topics.state(robot), RobotStateSchema, (s) => (state = s));
-      await bus.subscribe(topics.cmdReply(robot), CmdReplySchema, (r) => {
+      await bus.subscribe(topics.state(robot), (s) => (state = s));
+      await bus.subscribe(topics.cmdReply(robot), (r) => {
         if (r.id === id) reply = r;
       });
-      await bus.subscribe(topics.event(robot), RobotEventSchema, (e) => {
+      await bus.subscribe(topics.event(robot), (e) => {
         if (e.type === "collision") bumps++;
       });
-      await bus.subscribe(topics.move(robot), MoveSchema, (m) => {
+      await bus.subscribe(topics.move(robot), (m) => {
         const key = ({ w: "forward", s: "backward", a: "turnLeft", d: "turnRight", h: null } as const)[
           m.move
         ];
