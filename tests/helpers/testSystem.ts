@@ -13,10 +13,7 @@ import { CHEAP_SCRYPT } from "./cheapScrypt.js";
 export const TEST_PASSWORD = "test-password-1";
 
 /** Timing of the system under test (see SystemOptions): raise the ticks for fast whole runs; a logger to read. */
-export type TestSystemOptions = Pick<
-  SystemOptions,
-  "simTickMs" | "onCleanerStep" | "logger"
->;
+export type TestSystemOptions = Pick<SystemOptions, "simTickMs" | "onCleanerStep" | "logger">;
 
 export interface TestSystem {
   system: System;

@@ -44,10 +44,11 @@ describe("fault: a sensor goes silent mid-run", () => {
       const stopped = rec.state;
       expect(stopped?.reason).toBe("sensor-timeout");
       expect(stopped?.message).toMatch(message);
-      // its last reading came at most a period (1 s) before the silence; the check runs every tick (250 ms)
+      // its last reading came at most a period (1 s) before the silence; the cleaner's timer is due the very
+      // ms that reading turns stale (session/nextDeadline.ts), so the stop is never later than the timeout
       const late = (stopped?.endedAt ?? 0) - silentAt;
       expect(late).toBeGreaterThan(SENSOR_TIMEOUT_MS - 1000);
-      expect(late).toBeLessThanOrEqual(SENSOR_TIMEOUT_MS + 250);
+      expect(late).toBeLessThanOrEqual(SENSOR_TIMEOUT_MS);
 
       // halted: the stop's last word to the robot is `h`, and the robot stays put from then on
       expect(rec.moves.slice(movesBefore).at(-1)?.move).toBe("h");

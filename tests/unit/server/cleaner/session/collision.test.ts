@@ -248,4 +248,16 @@ describe("waiting for a recheck", () => {
     expect(retry.session.map.get(tile)).toBe("p");
     expect(retry.session.waitUntil).toBeNull();
   });
+
+  it("a wait over at a fraction of a ms asks for the timer at the next whole ms (moves are whole ms)", () => {
+    const s = cleaning();
+    const tile = { col: 0, row: 2 };
+    const map = TileMap.fromRows(["111p", "1111", "t111"]);
+    const ledger = s.memory.ledger.record(map.index(tile), false, 500.4).record(3, false, 0);
+    const waiting = step({ ...s, map, memory: { ...s.memory, ledger } }, ev.done(0, 600));
+    expect(waiting.session.waitUntil).toBe(1500.4);
+    expect(waiting.effects).toEqual([{ type: "timer", at: 1501 }]);
+    const retry = step(waiting.session, ev.tick(1501));
+    expect(movesOf(retry.effects)).toEqual([{ move: "w", ms: 500, seq: 1 }]);
+  });
 });

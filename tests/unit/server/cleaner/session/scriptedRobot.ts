@@ -16,7 +16,8 @@ import { step } from "../../../../../server/cleaner/session/step.js";
  * map (`.` or `0` free, any other character an obstacle named by `names`, default "table"); `mobile` adds
  * obstacles that depend on time. Each forward move into an obstacle answers with a collision after
  * `bumpElapsedMs`, every other move with moveDone after its duration; sonar2 sees the robot on the end tile.
- * Time moves in virtual ms; ticks every 250 ms, thermometer and clock readings every second.
+ * Time moves in virtual ms; a tick when the session's timer (its latest `timer` effect) is due, as the shell
+ * sends it; thermometer and clock readings every second.
  */
 export interface ScriptOptions {
   room: RoomInfo;
@@ -82,6 +83,8 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
   let saved: string[] | null = null;
   /** the robot's answer to the move in flight, when it comes */
   const robotSide: { answer: { at: number; events: SessionEvent[] } | null } = { answer: null };
+  /** when the timer the session holds is due (null: none), as CleanerService arms it */
+  let timerAt: number | null = null;
   const fixedAt = (c: Cell): string | null => {
     if (c.col < 0 || c.row < 0 || c.col >= room.cols || c.row >= room.rows) return "floor-border";
     const ch = world[c.row]?.[c.col] ?? ".";
@@ -138,6 +141,7 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
     for (const e of out.effects) {
       effects.push(e);
       if (e.type === "saveMap") saved = e.rows;
+      if (e.type === "timer") timerAt = e.at;
       if (e.type === "move") {
         moves.push(e.move);
         respond(e.move);
@@ -152,12 +156,11 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
   feed({ type: "sensor", reading: { origin: "sonar1", value: { distance: 0.5 }, ts: 0 }, now: 0 });
   readings(0);
   feed({ type: "cmd", cmd: START, now: 0, savedMap: opts.savedMap ?? null });
-  let nextTick = 250;
   let nextReading = 1000;
   for (let n = 0; n < (opts.maxEvents ?? 100_000); n++) {
     if (session.phase !== "cleaning" && session.phase !== "returning") break;
     const pending = robotSide.answer;
-    const t = Math.min(pending?.at ?? Infinity, nextTick, nextReading);
+    const t = Math.min(pending?.at ?? Infinity, timerAt ?? Infinity, nextReading);
     now = t;
     if (pending && pending.at === t) {
       robotSide.answer = null;
@@ -166,7 +169,7 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
       nextReading += 1000;
       readings(t);
     } else {
-      nextTick += 250;
+      timerAt = null; // used up: the session asks for the next one
       feed({ type: "tick", now: t });
     }
   }
