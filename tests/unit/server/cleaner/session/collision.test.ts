@@ -232,13 +232,20 @@ describe("collisions", () => {
 });
 
 describe("waiting for a recheck", () => {
-  it("sends nothing until the back-off is over, then tries the tile again", () => {
+  const tile = { col: 0, row: 2 };
+  /**
+   * The robot will face the t at (0,2), bumped at `bumpedAt` (its recheck due 1 s later); the p at (3,0)
+   * waits: re-checking in place saves the trip. The first move ends at 600.
+   */
+  const waitingFrom = (bumpedAt: number) => {
     const s = cleaning();
-    const tile = { col: 0, row: 2 };
-    // the robot will face the t at (0,2); the p at (3,0) waits: re-checking in place saves the trip
     const map = TileMap.fromRows(["111p", "1111", "t111"]);
-    const ledger = s.memory.ledger.record(map.index(tile), false, 500).record(3, false, 0);
-    const waiting = step({ ...s, map, memory: { ...s.memory, ledger } }, ev.done(0, 600));
+    const ledger = s.memory.ledger.record(map.index(tile), false, bumpedAt).record(3, false, 0);
+    return step({ ...s, map, memory: { ...s.memory, ledger } }, ev.done(0, 600));
+  };
+
+  it("sends nothing until the back-off is over, then tries the tile again", () => {
+    const waiting = waitingFrom(500);
     expect(waiting.effects).toEqual([{ type: "timer", at: 1500 }]); // no move: a timer for the wait's end
     expect(waiting.session.waitUntil).toBe(1500);
     const early = step(waiting.session, ev.tick(1250));
@@ -250,11 +257,7 @@ describe("waiting for a recheck", () => {
   });
 
   it("a wait over at a fraction of a ms asks for the timer at the next whole ms (moves are whole ms)", () => {
-    const s = cleaning();
-    const tile = { col: 0, row: 2 };
-    const map = TileMap.fromRows(["111p", "1111", "t111"]);
-    const ledger = s.memory.ledger.record(map.index(tile), false, 500.4).record(3, false, 0);
-    const waiting = step({ ...s, map, memory: { ...s.memory, ledger } }, ev.done(0, 600));
+    const waiting = waitingFrom(500.4);
     expect(waiting.session.waitUntil).toBe(1500.4);
     expect(waiting.effects).toEqual([{ type: "timer", at: 1501 }]);
     const retry = step(waiting.session, ev.tick(1501));
