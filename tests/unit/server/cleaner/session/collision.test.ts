@@ -64,7 +64,7 @@ describe("collisions", () => {
     // a table on the tile grid (the bump came before the robot moved): rechecked once, 20 s after
     const first = step(cleaning(), ev.hit(0, 300, 0));
     expect(first.session.waitUntil).toBe(20_300);
-    expect(tickAt(first.session, 20_250).all).toEqual([]);
+    expect(tickAt(first.session, 20_250).all.filter((e) => e.type !== "timer")).toEqual([]);
     const retry = tickAt(first.session, 20_500);
     expect(movesOf(retry.all)).toEqual([{ move: "w", ms: 500, seq: 1 }]);
     expect(retry.session.map.get({ col: 0, row: 1 })).toBe("p");
@@ -116,9 +116,11 @@ describe("collisions", () => {
     const first = step(s, ev.hit(1, 380, 80, "cat"));
     expect(first.effects).toEqual([
       { type: "log", level: "warn", message: "bumped into cat while backing up" },
+      { type: "timer", at: 630 }, // the retry, exactly when it is due
     ]);
     expect(first.session.backing).toEqual({ move: "s", remainingMs: 120, failures: 1, retryAt: 630 });
-    expect(step(first.session, ev.tick(500)).effects).toEqual([]);
+    // a tick before it (a timer a little early) changes nothing but asks for the timer again
+    expect(step(first.session, ev.tick(500)).effects).toEqual([{ type: "timer", at: 630 }]);
     const retry = step(first.session, ev.tick(750));
     expect(movesOf(retry.effects)).toEqual([{ move: "s", ms: 120, seq: 2 }]);
     s = retry.session;
@@ -230,19 +232,35 @@ describe("collisions", () => {
 });
 
 describe("waiting for a recheck", () => {
-  it("sends nothing until the back-off is over, then tries the tile again", () => {
+  const tile = { col: 0, row: 2 };
+  /**
+   * The robot will face the t at (0,2), bumped at `bumpedAt` (its recheck due 1 s later); the p at (3,0)
+   * waits: re-checking in place saves the trip. The first move ends at 600.
+   */
+  const waitingFrom = (bumpedAt: number) => {
     const s = cleaning();
-    const tile = { col: 0, row: 2 };
-    // the robot will face the t at (0,2); the p at (3,0) waits: re-checking in place saves the trip
     const map = TileMap.fromRows(["111p", "1111", "t111"]);
-    const ledger = s.memory.ledger.record(map.index(tile), false, 500).record(3, false, 0);
-    const waiting = step({ ...s, map, memory: { ...s.memory, ledger } }, ev.done(0, 600));
-    expect(waiting.effects).toEqual([]);
+    const ledger = s.memory.ledger.record(map.index(tile), false, bumpedAt).record(3, false, 0);
+    return step({ ...s, map, memory: { ...s.memory, ledger } }, ev.done(0, 600));
+  };
+
+  it("sends nothing until the back-off is over, then tries the tile again", () => {
+    const waiting = waitingFrom(500);
+    expect(waiting.effects).toEqual([{ type: "timer", at: 1500 }]); // no move: a timer for the wait's end
     expect(waiting.session.waitUntil).toBe(1500);
-    expect(step(waiting.session, ev.tick(1250))).toEqual({ session: waiting.session, effects: [] });
+    const early = step(waiting.session, ev.tick(1250));
+    expect(early).toEqual({ session: waiting.session, effects: [{ type: "timer", at: 1500 }] });
     const retry = step(waiting.session, ev.tick(1500));
     expect(movesOf(retry.effects)).toEqual([{ move: "w", ms: 500, seq: 1 }]);
     expect(retry.session.map.get(tile)).toBe("p");
     expect(retry.session.waitUntil).toBeNull();
+  });
+
+  it("a wait over at a fraction of a ms asks for the timer at the next whole ms (moves are whole ms)", () => {
+    const waiting = waitingFrom(500.4);
+    expect(waiting.session.waitUntil).toBe(1500.4);
+    expect(waiting.effects).toEqual([{ type: "timer", at: 1501 }]);
+    const retry = step(waiting.session, ev.tick(1501));
+    expect(movesOf(retry.effects)).toEqual([{ move: "w", ms: 500, seq: 1 }]);
   });
 });
