@@ -124,7 +124,9 @@ async function startDeployment(
     MAPS_DIR: mapsDir,
     ROBOTS: robots.join(","),
     SCENES: robots.map((r) => SCENES[r]).join(","),
-    SIM_SPEED: "10",
+    // Three real processes on the real clock: at SIM_SPEED N the cleaner's 5 s move timeout is 5/N s of
+    // wall time, and a busy 2-core machine stalls a process for longer than the 0.55 s that 10 left.
+    SIM_SPEED: "2",
     SIM_PORT: "0",
     HUE_MOCK_PORT: "0",
     PORT: "0",
