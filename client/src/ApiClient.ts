@@ -19,6 +19,7 @@ import {
   type UserRecord,
   type UserUpdateBody,
 } from "../../shared/api.js";
+import { parseScene, type Scene } from "../../shared/scene.js";
 import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { DEFAULT_ROBOT_ID } from "../../shared/topics.js";
@@ -31,6 +32,12 @@ export type ApiResult<T> =
 
 const RobotListSchema = z.array(RobotListEntrySchema);
 const UserListSchema = z.array(UserRecordSchema);
+/** GET /api/rooms: one entry a room of the library */
+const RoomListSchema = z.array(
+  z.object({ id: z.string(), name: z.string(), cols: z.number(), rows: z.number(), builtIn: z.boolean() }),
+);
+export type RoomListEntry = z.infer<typeof RoomListSchema>[number];
+const RoomIdSchema = z.object({ id: z.string() });
 
 /**
  * The browser's client of the console REST API (shared/api.ts). It keeps the session's CSRF token and sends
@@ -129,6 +136,45 @@ export class ApiClient {
     return this.call("POST", "/api/devices/hue/linkbutton", undefined, null, [202]);
   }
 
+  /** the room library (server/console/roomRoutes.ts); every write is the admins' */
+  async rooms(): Promise<ApiResult<RoomListEntry[]>> {
+    return this.call("GET", "/api/rooms", undefined, RoomListSchema, [200]);
+  }
+
+  async room(id: string): Promise<ApiResult<Scene>> {
+    const result = await this.call<unknown>("GET", roomPath(id), undefined, null, [200]);
+    if (!result.ok) return result;
+    try {
+      return { ...result, value: parseScene(result.value, "room") };
+    } catch (err) {
+      const error = `unexpected answer from the server (${(err as Error).message})`;
+      return { ok: false, status: result.status, error, retryAfterS: null };
+    }
+  }
+
+  /** a scene, or `{legacy, name, startDistance}` for a 2018 sceneConfig.js */
+  async createRoom(body: unknown): Promise<ApiResult<{ id: string }>> {
+    return this.call("POST", "/api/rooms", body, RoomIdSchema, [201]);
+  }
+
+  async saveRoom(id: string, scene: Scene): Promise<ApiResult<{ id: string }>> {
+    return this.call("PUT", roomPath(id), scene, RoomIdSchema, [200]);
+  }
+
+  async deleteRoom(id: string): Promise<ApiResult<unknown>> {
+    return this.call("DELETE", roomPath(id), undefined, null, [204]);
+  }
+
+  /** switch robot `robot` to room `room`: the robot's new state */
+  async useRoom(robot: string, room: string): Promise<ApiResult<RobotState>> {
+    const path = `/api/robots/${encodeURIComponent(robot)}/room`;
+    return this.call("PUT", path, { room }, RobotStateSchema, [200]);
+  }
+
+  async forgetMap(room: string): Promise<ApiResult<unknown>> {
+    return this.call("DELETE", `/api/maps/${encodeURIComponent(room)}`, undefined, null, [204]);
+  }
+
   private robotPath(): string {
     return `/api/robots/${encodeURIComponent(this.robotId)}`;
   }
@@ -175,6 +221,10 @@ export class ApiClient {
     }
     return { ok: true, status: response.status, value: parsed.value };
   }
+}
+
+function roomPath(id: string): string {
+  return `/api/rooms/${encodeURIComponent(id)}`;
 }
 
 function failure<T>(response: Response, data: unknown): ApiResult<T> {

@@ -4,21 +4,34 @@ import type { ApiClient } from "./ApiClient.js";
 import { byId, show } from "./dom.js";
 import { Dashboard } from "./views/Dashboard.js";
 import { HistoryView } from "./views/HistoryView.js";
+import { RoomsPage } from "./views/rooms/RoomsPage.js";
 import { SettingsView } from "./views/SettingsView.js";
 
-export type Page = "dashboard" | "history" | "settings";
+export type Page = "dashboard" | "history" | "rooms" | "settings";
 
-const PATHS: Record<Page, string> = { dashboard: "/", history: "/history", settings: "/settings" };
-const TITLES: Record<Page, string> = { dashboard: "Dashboard", history: "History", settings: "Settings" };
+const PATHS: Record<Page, string> = {
+  dashboard: "/",
+  history: "/history",
+  rooms: "/rooms",
+  settings: "/settings",
+};
+const TITLES: Record<Page, string> = {
+  dashboard: "Dashboard",
+  history: "History",
+  rooms: "Rooms",
+  settings: "Settings",
+};
 /** where the focus goes when a page is opened from the menu (screen readers then read its heading) */
 const HEADINGS: Record<Page, string> = {
   dashboard: "dashboard-title",
   history: "history-title",
+  rooms: "rooms-page-title",
   settings: "settings-page-title",
 };
 
 export function pageOf(pathname: string): Page {
   if (pathname.startsWith("/history")) return "history";
+  if (pathname.startsWith("/rooms")) return "rooms";
   if (pathname.startsWith("/settings")) return "settings";
   return "dashboard";
 }
@@ -34,12 +47,15 @@ export class Shell {
   private readonly dashboard: Dashboard;
   private readonly history: HistoryView;
   private readonly settings: SettingsView | null;
+  /** the room library and editor: admins only (operators see neither the entry nor the page) */
+  private readonly rooms: RoomsPage | null;
   private readonly banner = byId("conn-banner", HTMLElement);
   private readonly nav = byId("nav", HTMLElement);
   private readonly logoutButton = byId("logout", HTMLButtonElement);
   private readonly sections: Record<Page, HTMLElement> = {
     dashboard: byId("dashboard", HTMLElement),
     history: byId("history-view", HTMLElement),
+    rooms: byId("rooms-view", HTMLElement),
     settings: byId("settings-view", HTMLElement),
   };
   private readonly abort = new AbortController();
@@ -61,7 +77,9 @@ export class Shell {
       connection: (up) => this.onConnection(up),
     });
     this.history = new HistoryView(api, expired);
-    this.settings = session.user.role === "admin" ? new SettingsView(api, session.user.name, expired) : null;
+    const admin = session.user.role === "admin";
+    this.settings = admin ? new SettingsView(api, session.user.name, expired) : null;
+    this.rooms = admin ? new RoomsPage(api, expired) : null;
   }
 
   start(page: Page): void {
@@ -69,6 +87,7 @@ export class Shell {
     show(this.logoutButton, true);
     show(this.nav, true);
     show(byId("nav-settings", HTMLElement), this.settings !== null);
+    show(byId("nav-rooms", HTMLElement), this.rooms !== null);
     const { signal } = this.abort;
     this.logoutButton.addEventListener("click", () => void this.logout(), { signal });
     for (const link of this.nav.querySelectorAll<HTMLAnchorElement>("a[data-page]"))
@@ -92,6 +111,7 @@ export class Shell {
     this.dashboard.stop();
     this.history.unbind();
     this.settings?.close();
+    this.rooms?.close();
     for (const el of Object.values(this.sections)) show(el, false);
     show(this.banner, false);
     show(this.logoutButton, false);
@@ -102,6 +122,7 @@ export class Shell {
   /** Show one page; `push` adds it to the browser's history (Back works). */
   go(page: Page, push: boolean): void {
     if (page === "settings" && !this.settings) page = "dashboard";
+    if (page === "rooms" && !this.rooms) page = "dashboard";
     const previous = this.page;
     this.page = page;
     if (push && window.location.pathname !== PATHS[page]) window.history.pushState({}, "", PATHS[page]);
@@ -113,8 +134,10 @@ export class Shell {
       else link.removeAttribute("aria-current");
     document.title = `${TITLES[page]} · DDR Cleaner`;
     if (previous === "settings" && page !== "settings") this.settings?.close();
+    if (previous === "rooms" && page !== "rooms") this.rooms?.close();
     if (page === "history") void this.history.refresh();
     if (page === "settings") void this.settings?.open();
+    if (page === "rooms" && previous !== "rooms") void this.rooms?.open();
     if (push) byId(HEADINGS[page], HTMLElement).focus();
   }
 

@@ -1,14 +1,14 @@
 import { promises as fs } from "node:fs";
 import path from "node:path";
 import type { Logger } from "../../shared/logger.js";
-import { parseScene, SceneError, type Scene } from "../../shared/scene.js";
+import { SceneError, type Scene } from "../../shared/scene.js";
 import { beamDistance } from "../../shared/sonarBeam.js";
 import { convertLegacyScene } from "../../sim/legacy/convertLegacyScene.js";
 import { parseLegacyScene } from "../../sim/legacy/LegacySceneSchema.js";
 import { JsLiteralError, parseJsObjectLiteral } from "../../sim/legacy/parseJsObjectLiteral.js";
+import { parseRoom } from "../../sim/parseRoom.js";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
 import { writeFileAtomic } from "../atomicWrite.js";
-import { reachableTiles } from "../tools/groundTruth.js";
 
 /** One room of the library, as GET /api/rooms lists it. */
 export interface RoomEntry {
@@ -187,22 +187,14 @@ export class RoomLibrary {
   }
 }
 
-/**
- * A scene (field and why on failure) that a robot can clean: its end-point reachable from its start over
- * the tiles no permanent furniture touches.
- */
+/** A scene a robot can clean (sim/parseRoom.ts, the editor's own check), else a 400 naming the field. */
 export function checkRoom(body: unknown): Scene {
-  let scene: Scene;
   try {
-    scene = parseScene(body, "scene");
+    return parseRoom(body, "scene");
   } catch (err) {
     if (err instanceof SceneError) throw new RoomError(400, err.message);
     throw err;
   }
-  const { col, row } = scene.end;
-  if (reachableTiles(scene).rows[row]?.[col] !== "1")
-    throw new RoomError(400, `scene: end: the end-point (${col},${row}) cannot be reached from the start`);
-  return scene;
 }
 
 async function jsonFiles(dir: string): Promise<string[]> {
