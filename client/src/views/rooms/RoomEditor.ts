@@ -197,7 +197,9 @@ export class RoomEditor {
   }
 
   private send(cmd: EditCommand): void {
-    this.state = edit(this.state, cmd);
+    const next = edit(this.state, cmd);
+    if (next === this.state) return;
+    this.state = next;
     this.render();
   }
 
@@ -235,7 +237,9 @@ export class RoomEditor {
     ui.problem.className = problem === null ? "ok" : "error";
     const dirty = this.dirty();
     ui.save.disabled = problem !== null || this.savedAs === null || !dirty;
-    ui.save.textContent = this.savedAs ? `Save over ${this.savedAs}` : "Save";
+    // a new room (or a copy of a built-in one) has nothing to save over
+    ui.save.hidden = this.savedAs === null;
+    ui.save.textContent = `Save over ${this.savedAs ?? ""}`;
     ui.saveNew.disabled = problem !== null;
     ui.use.disabled = this.savedAs === null || dirty;
     ui.use.textContent = `Use for ${this.options.robot()}`;

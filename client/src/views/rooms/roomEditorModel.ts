@@ -106,7 +106,9 @@ export function blankRoom(name: string, cols = 6, rows = 6): Scene {
  */
 export function edit(state: EditorState, cmd: EditCommand): EditorState {
   if (cmd.type === "load") return openEditor(cmd.scene);
-  if (cmd.type === "select") return { ...state, selected: cmd.ref, gesture: null };
+  // a selection is no edit: it leaves the gesture alone (a drag refocuses its item while it moves)
+  if (cmd.type === "select")
+    return sameItem(cmd.ref, state.selected) ? state : { ...state, selected: cmd.ref };
   const { scene, selected } = change(state.scene, state.selected, cmd);
   if (scene === state.scene) return { ...state, selected };
   const joins = cmd.gesture !== undefined && cmd.gesture === state.gesture;

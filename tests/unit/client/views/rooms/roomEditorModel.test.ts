@@ -185,3 +185,15 @@ describe("the room editor's model", () => {
     expect(s.past).toHaveLength(1); // 1 column is no room: refused
   });
 });
+
+describe("selection during a drag", () => {
+  it("does not split the drag's undo step (the view refocuses the item it redraws)", () => {
+    let s = run(fresh(), { type: "addFurniture" });
+    s = edit(s, { type: "moveTo", ref: furniture, x: 3, y: 2, free: false, gesture: 1 });
+    s = edit(s, { type: "select", ref: null });
+    s = edit(s, { type: "select", ref: furniture });
+    s = edit(s, { type: "moveTo", ref: furniture, x: 4, y: 2, free: false, gesture: 1 });
+    expect(undo(s).scene.staticObstacles[0]).toMatchObject({ x: 2, y: 2 });
+    expect(edit(s, { type: "select", ref: furniture })).toBe(s);
+  });
+});
