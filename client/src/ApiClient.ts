@@ -19,6 +19,7 @@ import {
   type UserRecord,
   type UserUpdateBody,
 } from "../../shared/api.js";
+import { RunFileSchema, type RunFile } from "../../shared/runFile.js";
 import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
 import { parseScene, type Scene } from "../../shared/scene.js";
 import { RuntimeSettingsSchema, type RuntimeSettings } from "../../shared/settings.js";
@@ -39,6 +40,8 @@ const RoomListSchema = z.array(
 );
 export type RoomListEntry = z.infer<typeof RoomListSchema>[number];
 const RoomIdSchema = z.object({ id: z.string() });
+const RunIdSchema = z.object({ runId: z.number().int() });
+const RunIdsSchema = z.object({ runIds: z.array(z.number().int()) });
 
 /**
  * The browser's client of the console REST API (shared/api.ts). It keeps the session's CSRF token and sends
@@ -109,6 +112,22 @@ export class ApiClient {
   async history(limit = 50): Promise<ApiResult<HistoryReply>> {
     const query = `?robot=${encodeURIComponent(this.robotId)}&limit=${limit}`;
     return this.call("GET", `/api/history${query}`, undefined, HistoryReplySchema, [200]);
+  }
+
+  /** a run's recording, the run file (docs/replay.md), to replay */
+  async recording(runId: number): Promise<ApiResult<RunFile>> {
+    return this.call("GET", `/api/history/${runId}/recording`, undefined, RunFileSchema, [200]);
+  }
+
+  /** import a run file (admin): it becomes a run of the history */
+  async importRecording(file: unknown): Promise<ApiResult<{ runId: number }>> {
+    return this.call("POST", "/api/recordings", file, RunIdSchema, [201]);
+  }
+
+  /** run each strategy on the room in a simulation of its own (never the live robot) */
+  async compare(room: string, strategies: string[]): Promise<ApiResult<{ runIds: number[] }>> {
+    const path = `/api/rooms/${encodeURIComponent(room)}/compare`;
+    return this.call("POST", path, { strategies }, RunIdsSchema, [202]);
   }
 
   async settings(): Promise<ApiResult<RuntimeSettings>> {
