@@ -34,7 +34,94 @@ test("the drawn robot follows the simulated one", async ({ page }) => {
   await expect(page.locator("#phase")).toHaveText("stopped");
   await waitUntilStill(page);
   expect(await gapToSimulated(page), "tiles between drawn and simulated once settled").toBeLessThan(0.3);
+
+  // Nothing moves any more: the view stops drawing (it used to draw at display rate forever).
+  await expect
+    .poll(() => framesOverAnimationFrames(page, 12), { message: "frames drawn over 12 animation frames" })
+    .toBe(0);
+  expect(await page.evaluate(() => window.__ddr?.drawing), "no frame scheduled").toBe(false);
 });
+
+test("the legend opens and closes; dragging, keys and Reset view move the camera and bring it back", async ({
+  page,
+}) => {
+  await logIn(page);
+  await expectRoomDrawn(page);
+  const legendButton = page.getByRole("button", { name: "Legend" });
+  const legend = page.getByRole("complementary", { name: "What the 3D room shows" });
+  // A wide view opens the legend beside the drawing at first.
+  await expect(legendButton).toHaveAttribute("aria-expanded", "true");
+  await expect(legend).toBeVisible();
+  await expect(legend).toContainText("sonar beam: sees robot");
+  await expect(legend).toContainText("planned path");
+  await expectBeside(page);
+  await legendButton.click();
+  await expect(legend).toBeHidden();
+  await legendButton.click();
+  await expect(legend).toBeVisible();
+
+  await expect.poll(() => framesOverAnimationFrames(page, 6), { message: "idle before the drag" }).toBe(0);
+  const home = await cameraPose(page);
+  const canvas = await page.locator("#room canvas").boundingBox();
+  if (!canvas) throw new Error("no canvas");
+  await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
+  await page.mouse.down();
+  // Up and to the right: tilts the camera off the straight-down view and turns it.
+  await page.mouse.move(canvas.x + canvas.width / 2 + 120, canvas.y + canvas.height / 2 - 80, { steps: 6 });
+  await page.mouse.up();
+  await expect
+    .poll(async () => moved(home, await cameraPose(page)), { message: "dragged" })
+    .toBeGreaterThan(0.5);
+  await page.getByRole("button", { name: "Reset view" }).click();
+  await expect.poll(async () => moved(home, await cameraPose(page)), { message: "reset" }).toBeLessThan(1e-3);
+
+  // The keyboard does it too: + zooms in, 0 goes back.
+  await page.locator("#room").focus();
+  await page.keyboard.press("+");
+  await expect
+    .poll(async () => moved(home, await cameraPose(page)), { message: "zoomed" })
+    .toBeGreaterThan(0.5);
+  await page.keyboard.press("0");
+  await expect
+    .poll(async () => moved(home, await cameraPose(page)), { message: "0 resets" })
+    .toBeLessThan(1e-3);
+});
+
+/** Frames the 3D view draws while the page shows `count` animation frames (events, not a timer). */
+function framesOverAnimationFrames(page: Page, count: number): Promise<number> {
+  return page.evaluate(async (n) => {
+    const before = window.__ddr?.framesDrawn ?? 0;
+    for (let k = 0; k < n; k++) await new Promise((r) => requestAnimationFrame(r));
+    return (window.__ddr?.framesDrawn ?? 0) - before;
+  }, count);
+}
+
+type Pose = { position: number[]; target: number[] };
+
+async function cameraPose(page: Page): Promise<Pose> {
+  const pose = await page.evaluate(() => window.__ddr?.camera ?? null);
+  if (!pose) throw new Error("no camera (is WebGL on?)");
+  return pose;
+}
+
+/** The largest difference, world units, between two camera poses. */
+function moved(a: Pose, b: Pose): number {
+  const all = [...a.position, ...a.target];
+  const other = [...b.position, ...b.target];
+  return Math.max(...all.map((v, i) => Math.abs(v - (other[i] ?? Number.NaN))));
+}
+
+/** The open legend never covers the drawing: wide, it is beside it; narrow, under it. */
+async function expectBeside(page: Page): Promise<void> {
+  const canvas = await page.locator("#room canvas").boundingBox();
+  const legend = await page.locator(".room3d-legend").boundingBox();
+  if (!canvas || !legend) throw new Error("canvas or legend not laid out");
+  const apart =
+    legend.x >= canvas.x + canvas.width - 0.5 ||
+    legend.y >= canvas.y + canvas.height - 0.5 ||
+    legend.x + legend.width <= canvas.x + 0.5;
+  expect(apart, `legend ${JSON.stringify(legend)} overlaps canvas ${JSON.stringify(canvas)}`).toBe(true);
+}
 
 /** Tiles between the drawn robot and the newest snapshot's, read at one instant. */
 async function gapToSimulated(page: Page): Promise<number> {
@@ -63,6 +150,14 @@ test.describe("on a phone", () => {
     expect(overflow, "no sideways scrolling").toBeLessThanOrEqual(0);
     await page.locator("#room").scrollIntoViewIfNeeded();
     await expectRoomDrawn(page);
+    // On a phone the legend starts closed and opens under the drawing, which keeps its size.
+    const legendButton = page.getByRole("button", { name: "Legend" });
+    await expect(legendButton).toHaveAttribute("aria-expanded", "false");
+    const before = await page.locator("#room canvas").boundingBox();
+    await legendButton.tap();
+    await expect(page.getByRole("complementary", { name: "What the 3D room shows" })).toBeVisible();
+    await expectBeside(page);
+    expect(await page.locator("#room canvas").boundingBox(), "the drawing keeps its size").toEqual(before);
     await keepScreenshot(testInfo, "phone-dashboard.png", (path) =>
       page.screenshot({ path, fullPage: true }),
     );

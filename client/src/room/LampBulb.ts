@@ -7,11 +7,12 @@ import {
   SphereGeometry,
   type Object3D,
 } from "three";
+import { ROOM_PALETTE } from "./roomPalette.js";
 
 type LampState = "on" | "off" | "unknown";
 
 const LOOK: Record<LampState, { color: string; emissive: string; intensity: number; light: number }> = {
-  on: { color: "#fff3b0", emissive: "#ffd84a", intensity: 2.2, light: 6 },
+  on: { color: "#fff3b0", emissive: ROOM_PALETTE.lampOn, intensity: 2.2, light: 6 },
   off: { color: "#8d8d8d", emissive: "#000000", intensity: 0, light: 0 },
   unknown: { color: "#5f6470", emissive: "#000000", intensity: 0, light: 0 },
 };
@@ -23,7 +24,7 @@ const LOOK: Record<LampState, { color: string; emissive: string; intensity: numb
 export class LampBulb {
   readonly object: Object3D;
   private readonly material = new MeshLambertMaterial({});
-  private readonly light = new PointLight("#ffd84a", 0, 8, 1.5);
+  private readonly light = new PointLight(ROOM_PALETTE.lampOn, 0, 8, 1.5);
   private state: LampState | null = null;
 
   constructor(cols: number) {

@@ -1,4 +1,5 @@
 import { Group, Mesh, MeshLambertMaterial, SphereGeometry, type Object3D } from "three";
+import { ROOM_PALETTE } from "./roomPalette.js";
 
 export interface MovingBox {
   name: string;
@@ -14,7 +15,7 @@ export class MovingObstacles {
   readonly object: Object3D;
   private readonly bodies = new Map<string, Mesh>();
   private readonly geometry = new SphereGeometry(0.5, 24, 16);
-  private readonly material = new MeshLambertMaterial({ color: "#e0457b" });
+  private readonly material = new MeshLambertMaterial({ color: ROOM_PALETTE.moving });
 
   constructor() {
     this.object = new Group();

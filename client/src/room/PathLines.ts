@@ -10,6 +10,7 @@ import {
   MeshBasicMaterial,
   type Object3D,
 } from "three";
+import { ROOM_PALETTE } from "./roomPalette.js";
 
 const TRAIL_CAPACITY = 5000;
 const TRAIL_STEP = 0.05; // tiles between two trail points
@@ -35,19 +36,19 @@ export class PathLines {
     group.name = "paths";
     this.trailGeometry.setAttribute("position", new BufferAttribute(this.trailPositions, 3));
     this.trailGeometry.setDrawRange(0, 0);
-    const trail = new Line(this.trailGeometry, new LineBasicMaterial({ color: "#ffffff" }));
+    const trail = new Line(this.trailGeometry, new LineBasicMaterial({ color: ROOM_PALETTE.trail }));
     trail.name = "trail";
     trail.frustumCulled = false;
     group.add(trail);
 
     this.plan = new Line(
       new BufferGeometry(),
-      new LineDashedMaterial({ color: "#2f6df6", dashSize: 0.25, gapSize: 0.12 }),
+      new LineDashedMaterial({ color: ROOM_PALETTE.plan, dashSize: 0.25, gapSize: 0.12 }),
     );
     this.plan.name = "plan";
     this.plan.frustumCulled = false;
     group.add(this.plan);
-    this.goal = new Mesh(new CircleGeometry(0.12, 20), new MeshBasicMaterial({ color: "#2f6df6" }));
+    this.goal = new Mesh(new CircleGeometry(0.12, 20), new MeshBasicMaterial({ color: ROOM_PALETTE.plan }));
     this.goal.rotation.x = -Math.PI / 2;
     this.goal.visible = false;
     group.add(this.goal);
@@ -70,6 +71,12 @@ export class PathLines {
     this.trailGeometry.setDrawRange(0, this.trailCount);
     const attribute = this.trailGeometry.getAttribute("position") as BufferAttribute;
     attribute.needsUpdate = true;
+  }
+
+  /** Replace the trail with these points (a replay seeking), keeping the newest when there are too many. */
+  setTrail(points: ReadonlyArray<{ x: number; y: number }>): void {
+    this.clearTrail();
+    for (const p of points.slice(-TRAIL_CAPACITY)) this.addTrailPoint(p.x, p.y);
   }
 
   clearTrail(): void {

@@ -1,5 +1,6 @@
 import { ConeGeometry, CylinderGeometry, Group, Mesh, MeshLambertMaterial, type Object3D } from "three";
 import { headingToRotationY } from "./coords.js";
+import { ROOM_PALETTE } from "./roomPalette.js";
 
 const BODY_RADIUS = 0.4;
 const BODY_HEIGHT = 0.22;
@@ -15,13 +16,16 @@ export class RobotModel {
     group.name = "robot";
     const body = new Mesh(
       new CylinderGeometry(BODY_RADIUS, BODY_RADIUS, BODY_HEIGHT, 40),
-      new MeshLambertMaterial({ color: "#e23b3b" }),
+      new MeshLambertMaterial({ color: ROOM_PALETTE.robotBody }),
     );
     body.position.y = BODY_HEIGHT / 2 + 0.02;
     group.add(body);
 
     // Built facing -z (north); the group's rotation turns it to the heading.
-    const marker = new Mesh(new ConeGeometry(0.13, 0.34, 20), new MeshLambertMaterial({ color: "#ffd23f" }));
+    const marker = new Mesh(
+      new ConeGeometry(0.13, 0.34, 20),
+      new MeshLambertMaterial({ color: ROOM_PALETTE.robotHeading }),
+    );
     marker.rotation.x = -Math.PI / 2;
     marker.position.set(0, BODY_HEIGHT + 0.08, -BODY_RADIUS * 0.45);
     marker.name = "heading";

@@ -8,6 +8,7 @@ import {
   type Object3D,
 } from "three";
 import type { Scene } from "../../../shared/scene.js";
+import { ROOM_PALETTE } from "./roomPalette.js";
 
 const WALL_HEIGHT = 0.5;
 const WALL_THICKNESS = 0.15;
@@ -20,7 +21,7 @@ export function buildRoomShell(scene: Scene): Object3D {
   const { cols, rows } = scene.room;
   const group = new Group();
   group.name = "room-shell";
-  const wallMaterial = new MeshLambertMaterial({ color: "#d9dde3" });
+  const wallMaterial = new MeshLambertMaterial({ color: ROOM_PALETTE.wall });
   const t = WALL_THICKNESS;
   const walls: Array<[number, number, number, number]> = [
     // [centre x, centre z, length along x, length along z]
@@ -35,8 +36,8 @@ export function buildRoomShell(scene: Scene): Object3D {
     wall.name = "wall";
     group.add(wall);
   }
-  group.add(marker(scene.start, "#3d7bf2", "start-point"));
-  group.add(marker(scene.end, "#a855f7", "end-point"));
+  group.add(marker(scene.start, ROOM_PALETTE.startPoint, "start-point"));
+  group.add(marker(scene.end, ROOM_PALETTE.endPoint, "end-point"));
   return group;
 }
 

@@ -44,6 +44,23 @@ export class SnapshotInterpolator {
     if (this.entries.length > this.capacity) this.entries.splice(0, this.entries.length - this.capacity);
   }
 
+  /**
+   * Replace everything with one snapshot, drawn exactly from now on (a replay seeking to a moment): no
+   * blending from where the view was, which may be far away in time.
+   */
+  jumpTo(snapshot: SimSnapshot, at: number): void {
+    this.entries = [{ at, snapshot }];
+  }
+
+  /**
+   * True when a frame drawn at `now` shows the newest snapshot exactly, so frames drawn later would look the
+   * same until another snapshot arrives: the render loop may stop.
+   */
+  settled(now: number): boolean {
+    const last = this.entries[this.entries.length - 1];
+    return !last || this.entries.length === 1 || now - this.delayMs >= last.at;
+  }
+
   latest(): SimSnapshot | null {
     return this.entries[this.entries.length - 1]?.snapshot ?? null;
   }

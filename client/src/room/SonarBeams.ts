@@ -1,6 +1,7 @@
 import { BoxGeometry, Group, Mesh, MeshBasicMaterial, MeshLambertMaterial, type Object3D } from "three";
 import type { SonarSpec } from "../../../shared/scene.js";
 import { facingVector } from "./coords.js";
+import { ROOM_PALETTE } from "./roomPalette.js";
 
 const BEAM_HEIGHT = 0.25;
 const BEAM_WIDTH = 0.18;
@@ -20,7 +21,7 @@ export class SonarBeams {
   constructor(sonars: readonly SonarSpec[], cols: number, rows: number) {
     const group = new Group();
     group.name = "sonars";
-    const bodyMaterial = new MeshLambertMaterial({ color: "#1f3b73" });
+    const bodyMaterial = new MeshLambertMaterial({ color: ROOM_PALETTE.sonarBody });
     for (const s of sonars) {
       const { dx, dy } = facingVector(s.facing);
       const body = new Mesh(new BoxGeometry(0.3, 0.3, 0.3), bodyMaterial);
@@ -30,7 +31,11 @@ export class SonarBeams {
 
       // The beam runs from the sonar to the opposite wall.
       const length = dx > 0 ? cols - s.x : dx < 0 ? s.x : dy > 0 ? rows - s.y : s.y;
-      const material = new MeshBasicMaterial({ color: "#ff4d4d", transparent: true, opacity: 0.12 });
+      const material = new MeshBasicMaterial({
+        color: ROOM_PALETTE.beamEmpty,
+        transparent: true,
+        opacity: 0.12,
+      });
       const along = Math.max(length, 0.01);
       const beam = new Mesh(
         new BoxGeometry(dx !== 0 ? along : BEAM_WIDTH, 0.03, dy !== 0 ? along : BEAM_WIDTH),
@@ -51,7 +56,7 @@ export class SonarBeams {
       if (!beam) continue;
       const lit = reading.distance !== null;
       beam.material.opacity = lit ? 0.75 : 0.12;
-      beam.material.color.set(lit ? "#5cff7a" : "#ff4d4d");
+      beam.material.color.set(lit ? ROOM_PALETTE.beamSeeing : ROOM_PALETTE.beamEmpty);
     }
   }
 }

@@ -1,5 +1,6 @@
 import { BoxGeometry, Group, Mesh, MeshLambertMaterial, type Object3D } from "three";
 import type { StaticObstacle } from "../../../shared/scene.js";
+import { ROOM_PALETTE } from "./roomPalette.js";
 
 const HEIGHT = 0.7;
 
@@ -15,7 +16,7 @@ export class StaticObstacles {
   constructor(obstacles: readonly StaticObstacle[]) {
     const group = new Group();
     group.name = "static-obstacles";
-    const material = new MeshLambertMaterial({ color: "#8a5a34" });
+    const material = new MeshLambertMaterial({ color: ROOM_PALETTE.furniture });
     for (const o of obstacles) {
       const box = new Mesh(new BoxGeometry(o.w, HEIGHT, o.h), material);
       box.position.set(o.x + o.w / 2, HEIGHT / 2, o.y + o.h / 2);

@@ -68,4 +68,35 @@ describe("SnapshotInterpolator", () => {
     // only the new snapshot is left: drawn as it is, never blended with the old run's 9.5
     expect(i.sample(120)?.robot.x).toBe(0);
   });
+
+  it("is settled (the render loop may stop) once a frame shows the newest snapshot exactly", () => {
+    const i = new SnapshotInterpolator(100, 100);
+    expect(i.settled(0), "nothing to draw").toBe(true);
+    i.push(snap(0, 0), 0);
+    expect(i.settled(0), "one snapshot is drawn as it is").toBe(true);
+    i.push(snap(50, 1), 50);
+    // drawn 100 ms in the past: still blending until the newest arrival is 100 ms old
+    expect(i.settled(50)).toBe(false);
+    expect(i.settled(149)).toBe(false);
+    expect(i.sample(149)?.robot.x).toBeLessThan(1);
+    expect(i.settled(150)).toBe(true);
+    expect(i.sample(150)?.robot.x).toBe(1);
+    // news starts the blending again
+    i.push(snap(100, 2), 400);
+    expect(i.settled(400)).toBe(false);
+  });
+
+  it("jumpTo shows one moment exactly, without blending from what was drawn before (a replay seeking)", () => {
+    const i = new SnapshotInterpolator(100, 100);
+    for (let k = 0; k < 5; k++) i.push(snap(k * 50, k), k * 50);
+    i.jumpTo(snap(90_000, 7, 90), 260);
+    expect(i.latest()?.t).toBe(90_000);
+    expect(i.settled(260)).toBe(true);
+    expect(i.sample(260)?.robot).toEqual({ x: 7, y: 1, heading: 90 });
+    // playing on from there blends from the moment jumped to, not from before it
+    i.push(snap(90_050, 8, 90), 310);
+    const x = i.sample(360)?.robot.x ?? Number.NaN;
+    expect(x).toBeGreaterThanOrEqual(7);
+    expect(x).toBeLessThanOrEqual(8);
+  });
 });
