@@ -44,7 +44,7 @@ export interface RoomMoment {
 /** The legend's open/closed choice is remembered per browser. */
 const LEGEND_KEY = "ddr.room3d.legend";
 /** Wider than this, the legend opens beside the drawing; narrower, under it. */
-const WIDE_PX = 600;
+const WIDE_PX = 480;
 
 /**
  * The 3D room: the scene's floor, walls, furniture and sonars, the cleaner's map on the tiles, and the
