@@ -32,15 +32,6 @@ export interface RoomFigures {
   camera: { position: [number, number, number]; target: [number, number, number] } | null;
 }
 
-/** One moment of a run to show exactly (a replay seeking), see RoomView.show. */
-export interface RoomMoment {
-  snapshot: SimSnapshot;
-  /** the cleaner's state at that moment: map, plan, lamp */
-  state?: RobotState;
-  /** where the robot has been so far this run, tile units; replaces the drawn trail */
-  trail?: ReadonlyArray<{ x: number; y: number }>;
-}
-
 /** The legend's open/closed choice is remembered per browser. */
 const LEGEND_KEY = "ddr.room3d.legend";
 /** Wider than this, the legend opens beside the drawing; narrower, under it. */
@@ -51,11 +42,11 @@ const WIDE_PX = 480;
  * simulated robot and moving obstacles, blended between snapshots. It only shows what it is given; it never
  * talks to the network. It draws only when something changed (RenderLoop): idle, it draws nothing.
  *
- * Two ways to feed it (the live dashboard uses the first, the replay player may use both):
+ * Two ways to feed it (the live dashboard uses the first, the replay player the second):
  *   live or playing: setScene(scene), then setState(state) and pushSnapshot(snapshot) as they come; motion
  *     is blended between snapshots by their arrival time (SnapshotInterpolator).
- *   seeking: show({ snapshot, state, trail }) draws exactly that moment at once, without blending from what
- *     was shown before.
+ *   replaying: setScene(scene), then setState(state) and showSnapshot(snapshot, trail?) for each instant the
+ *     player computes: drawn exactly as given, without blending.
  * Inside its container it builds the canvas, a Legend and a Reset view button, and takes the keyboard when
  * the container has focus (cameraKeys.ts).
  */
@@ -182,12 +173,15 @@ export class RoomView {
     this.loop.invalidate();
   }
 
-  /** Draw exactly this moment, at once (a replay seeking); see the class comment. */
-  show(moment: RoomMoment): void {
-    if (moment.state) this.setState(moment.state);
-    this.interpolator.jumpTo(moment.snapshot, this.now());
-    this.showSensed(moment.snapshot);
-    if (moment.trail) this.paths.setTrail(moment.trail);
+  /**
+   * A replay's instant (the player, client/src/views/replay, blends its frames itself): drawn as given at
+   * once, with no blending delay, which at 50× would put the robot seconds behind; `trail` (a seek)
+   * replaces the trail. One frame is drawn per call.
+   */
+  showSnapshot(snapshot: SimSnapshot, trail?: ReadonlyArray<{ x: number; y: number }>): void {
+    this.interpolator.jumpTo(snapshot, this.now());
+    this.showSensed(snapshot);
+    if (trail) this.paths.setTrail(trail);
     this.loop.invalidate();
   }
 
