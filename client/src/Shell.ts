@@ -5,19 +5,22 @@ import { byId, show } from "./dom.js";
 import { Dashboard } from "./views/Dashboard.js";
 import { HistoryView } from "./views/HistoryView.js";
 import { ReplayPlayer } from "./views/replay/ReplayPlayer.js";
+import { RoomsPage } from "./views/rooms/RoomsPage.js";
 import { SettingsView } from "./views/SettingsView.js";
 
-export type Page = "dashboard" | "history" | "settings" | "replay";
+export type Page = "dashboard" | "history" | "rooms" | "settings" | "replay";
 
 const PATHS: Record<Page, string> = {
   dashboard: "/",
   history: "/history",
+  rooms: "/rooms",
   settings: "/settings",
   replay: "/replay",
 };
 const TITLES: Record<Page, string> = {
   dashboard: "Dashboard",
   history: "History",
+  rooms: "Rooms",
   settings: "Settings",
   replay: "Replay",
 };
@@ -25,12 +28,14 @@ const TITLES: Record<Page, string> = {
 const HEADINGS: Record<Page, string> = {
   dashboard: "dashboard-title",
   history: "history-title",
+  rooms: "rooms-page-title",
   settings: "settings-page-title",
   replay: "replay-title",
 };
 
 export function pageOf(pathname: string): Page {
   if (pathname.startsWith("/history")) return "history";
+  if (pathname.startsWith("/rooms")) return "rooms";
   if (pathname.startsWith("/settings")) return "settings";
   if (pathname.startsWith("/replay")) return "replay";
   return "dashboard";
@@ -57,6 +62,8 @@ export class Shell {
   private readonly dashboard: Dashboard;
   private readonly history: HistoryView;
   private readonly settings: SettingsView | null;
+  /** the room library and editor: admins only (operators see neither the entry nor the page) */
+  private readonly rooms: RoomsPage | null;
   private readonly player: ReplayPlayer;
   private readonly banner = byId("conn-banner", HTMLElement);
   private readonly nav = byId("nav", HTMLElement);
@@ -64,6 +71,7 @@ export class Shell {
   private readonly sections: Record<Page, HTMLElement> = {
     dashboard: byId("dashboard", HTMLElement),
     history: byId("history-view", HTMLElement),
+    rooms: byId("rooms-view", HTMLElement),
     settings: byId("settings-view", HTMLElement),
     replay: byId("replay-view", HTMLElement),
   };
@@ -89,7 +97,9 @@ export class Shell {
     this.history = new HistoryView(api, expired, session.user.role === "admin", (runIds) =>
       this.openReplay(runIds),
     );
-    this.settings = session.user.role === "admin" ? new SettingsView(api, session.user.name, expired) : null;
+    const admin = session.user.role === "admin";
+    this.settings = admin ? new SettingsView(api, session.user.name, expired) : null;
+    this.rooms = admin ? new RoomsPage(api, expired) : null;
   }
 
   start(page: Page): void {
@@ -97,6 +107,7 @@ export class Shell {
     show(this.logoutButton, true);
     show(this.nav, true);
     show(byId("nav-settings", HTMLElement), this.settings !== null);
+    show(byId("nav-rooms", HTMLElement), this.rooms !== null);
     const { signal } = this.abort;
     this.logoutButton.addEventListener("click", () => void this.logout(), { signal });
     // the menu's links and the pages' own ("Back to the history")
@@ -122,6 +133,7 @@ export class Shell {
     this.history.unbind();
     this.player.close();
     this.settings?.close();
+    this.rooms?.close();
     for (const el of Object.values(this.sections)) show(el, false);
     show(this.banner, false);
     show(this.logoutButton, false);
@@ -132,6 +144,7 @@ export class Shell {
   /** Show one page; `push` adds it to the browser's history (Back works). */
   go(page: Page, push: boolean): void {
     if (page === "settings" && !this.settings) page = "dashboard";
+    if (page === "rooms" && !this.rooms) page = "dashboard";
     const previous = this.page;
     this.page = page;
     if (push && window.location.pathname !== PATHS[page]) window.history.pushState({}, "", PATHS[page]);
@@ -143,10 +156,12 @@ export class Shell {
       else link.removeAttribute("aria-current");
     document.title = `${TITLES[page]} · DDR Cleaner`;
     if (previous === "settings" && page !== "settings") this.settings?.close();
+    if (previous === "rooms" && page !== "rooms") this.rooms?.close();
     if (previous === "replay" && page !== "replay") this.player.close();
     if (page === "replay") void this.player.open(runsOf(window.location.search));
     if (page === "history") void this.history.refresh();
     if (page === "settings") void this.settings?.open();
+    if (page === "rooms" && previous !== "rooms") void this.rooms?.open();
     if (push) byId(HEADINGS[page], HTMLElement).focus();
   }
 
