@@ -1,13 +1,20 @@
 import { existsSync } from "node:fs";
-import { mkdir, mkdtemp, readdir, rm, writeFile } from "node:fs/promises";
+import { mkdir, mkdtemp, readdir, readFile, rm, writeFile } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { describe, expect, it, onTestFinished } from "vitest";
 import { countCleaned, reachableTiles } from "../../server/tools/groundTruth.js";
 import { parseScene } from "../../shared/scene.js";
+import { parseRoom } from "../../sim/parseRoom.js";
 import type { RobotState } from "../../shared/state.js";
 import { ApiClient } from "../helpers/ApiClient.js";
-import { LogLines, publicScene, systemPerTest, type RequirementSystem } from "./support.js";
+import {
+  LogLines,
+  publicScene,
+  startRequirementSystem,
+  systemPerTest,
+  type RequirementSystem,
+} from "./support.js";
 
 /** A 6×6 room with a table and a cat going back and forth, the robot in the top-left corner facing south. */
 const SIX = {
@@ -158,5 +165,116 @@ describe("rooms: a library the user owns", () => {
     const list = await api(sys).json<Array<{ id: string }>>("GET", "/api/rooms");
     expect(list.body.map((r) => r.id)).toContain("my-six");
     expect(list.body.map((r) => r.id)).not.toContain("broken");
+  });
+});
+
+describe("rooms: what outlives a restart, the 2018 import, a physical robot, every bad input", () => {
+  const boot = systemPerTest();
+  const LEGACY = "sim/scenes/legacy/example-2018.js";
+
+  it("the room a robot runs survives a restart (DATA_DIR), whatever SCENE says", async () => {
+    const dataDir = await mkdtemp(path.join(os.tmpdir(), "ddr-rooms-restart-"));
+    onTestFinished(() => rm(dataDir, { recursive: true, force: true }));
+    const first = await startRequirementSystem({ scene: publicScene("fixed-8x8"), dataDir });
+    try {
+      await first.ready();
+      expect((await first.t.api.json("POST", "/api/rooms", SIX)).status).toBe(201);
+      expect((await first.t.api.json("PUT", "/api/robots/ddr/room", { room: "my-six" })).status).toBe(200);
+    } finally {
+      await first.t.stop();
+    }
+    const again = await boot({ scene: publicScene("fixed-8x8"), dataDir });
+    await again.ready();
+    expect(again.world().scene.name).toBe("my-six");
+    expect(again.now()).toMatchObject({ room: "my-six", end: { col: 5, row: 5 } });
+    expect(again.now()?.map).toHaveLength(6);
+  });
+
+  it("imports a 2018 sceneConfig.js with a start distance, converted on the server", async () => {
+    const sys = await boot({ scene: publicScene("fixed-8x8") });
+    const legacy = await readFile(path.resolve(LEGACY), "utf8");
+    const tooShort = await sys.t.api.json<{ error: string }>("POST", "/api/rooms", {
+      legacy,
+      name: "old-room",
+      startDistance: 0.5,
+    });
+    expect(tooShort.status).toBe(400);
+    expect(tooShort.body.error).toMatch(
+      /^startDistance: sonar1 sees the start .* so START would be refused at 0\.5$/,
+    );
+    const made = await sys.t.api.json("POST", "/api/rooms", { legacy, name: "old-room", startDistance: 5 });
+    expect(made).toEqual({ status: 201, body: { id: "old-room" } });
+    const scene = await sys.t.api.json<{ name: string; sonars: Array<{ legacyName?: string }> }>(
+      "GET",
+      "/api/rooms/old-room",
+    );
+    expect(scene.status).toBe(200);
+    expect(scene.body.name).toBe("old-room");
+    // it is a room a robot can clean: the server's own check passes on what it saved
+    expect(() => parseRoom(scene.body)).not.toThrow();
+    expect(scene.body.sonars.some((s) => s.legacyName !== undefined)).toBe(true);
+  });
+
+  it("a physical robot has no simulated room: 409 on a carry-back and on a switch", async () => {
+    const sys = await boot({ scene: publicScene("fixed-8x8"), robot: "physical" });
+    const carry = await sys.t.api.json<{ error: string }>("POST", "/api/robots/ddr/room/reset");
+    expect(carry).toEqual({
+      status: 409,
+      body: { error: "a physical robot has no simulated room: carry it to the start point yourself" },
+    });
+    expect((await sys.t.api.json("PUT", "/api/robots/ddr/room", { room: "empty-8x8" })).status).toBe(409);
+  });
+
+  it("every bad input is a 400 naming the field and why, and nothing is written", async () => {
+    const sys = await boot({ scene: publicScene("fixed-8x8") });
+    const dir = path.join(sys.t.system.config.dataDir, "rooms");
+    const before = existsSync(dir) ? await readdir(dir) : [];
+    const cases: Array<[string, string, unknown, RegExp]> = [
+      ["POST", "/api/rooms", { ...SIX, name: "Not An Id" }, /^scene: name: must be 1-40 lowercase letters/],
+      ["POST", "/api/rooms", { ...SIX, room: { cols: 1, rows: 6 } }, /^scene: room\.cols: must be >= 2$/],
+      [
+        "POST",
+        "/api/rooms",
+        { ...SIX, robot: { col: 9, row: 0, facing: "s" } },
+        /^scene: robot: must be inside the 6×6 room$/,
+      ],
+      [
+        "POST",
+        "/api/rooms",
+        { ...SIX, robot: { col: 0, row: 0, facing: "up" } },
+        /^scene: robot\.facing: must be one of n, e, s, w$/,
+      ],
+      [
+        "POST",
+        "/api/rooms",
+        { ...SIX, staticObstacles: [{ name: "bed", x: 0, y: 0, w: 2, h: 1 }] },
+        /^scene: staticObstacles\[0\]: must not cover the robot's starting tile$/,
+      ],
+      [
+        "POST",
+        "/api/rooms",
+        { ...SIX, movingObstacles: [{ ...SIX.movingObstacles[0], speed: 0 }] },
+        /^scene: movingObstacles\[0\]\.speed: must be > 0$/,
+      ],
+      ["POST", "/api/rooms", { legacy: "floor = {", name: "old" }, /^legacy: /],
+      ["POST", "/api/rooms", { legacy: "x", name: "Old Room" }, /^name: must be 1-40 lowercase letters/],
+      [
+        "POST",
+        "/api/rooms",
+        { legacy: "x", name: "old", startDistance: "far" },
+        /^startDistance: must be a number$/,
+      ],
+      ["PUT", "/api/robots/ddr/room", { room: "Not An Id" }, /^room: must be a room id$/],
+      ["PUT", "/api/robots/ddr/room", {}, /^room: /],
+      ["GET", "/api/rooms/NOT_AN_ID", undefined, /^room id must match/],
+      ["DELETE", "/api/maps/..%2Fusers", undefined, /^room id must match/],
+    ];
+    for (const [method, url, body, words] of cases) {
+      const reply = await sys.t.api.json<{ error: string }>(method, url, body);
+      expect(reply.status, `${method} ${url} ${JSON.stringify(body)}`).toBe(400);
+      expect(reply.body.error, `${method} ${url} ${JSON.stringify(body)}`).toMatch(words);
+    }
+    expect(existsSync(dir) ? await readdir(dir) : []).toEqual(before);
+    expect(sys.now()?.room ?? sys.world().scene.name).toBe("fixed-8x8");
   });
 });
