@@ -2,6 +2,7 @@ import fs from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { test as base, expect } from "@playwright/test";
+import type { Config } from "../../server/config.js";
 import { startSystem, type System } from "../../server/system.js";
 import { CHEAP_SCRYPT } from "../helpers/cheapScrypt.js";
 
@@ -19,6 +20,23 @@ interface WorkerFixtures {
   system: System;
 }
 
+/** The e2e system's configuration: random ports, fresh folders, the sim 4× faster than real time. */
+export function e2eConfig(dataDir: string, mapsDir: string): Partial<Config> {
+  return {
+    host: "127.0.0.1",
+    port: 0,
+    mqttPort: 0,
+    simPort: 0,
+    hueMockPort: 0,
+    dataDir,
+    mapsDir,
+    adminPassword: ADMIN.password,
+    simSpeed: 4,
+    clockStart: "10:00",
+    logLevel: "silent",
+  };
+}
+
 export const test = base.extend<object, WorkerFixtures>({
   systemLabel: ["shared", { scope: "worker", option: true }],
   system: [
@@ -28,22 +46,7 @@ export const test = base.extend<object, WorkerFixtures>({
       const mapsDir = path.join(tmp, "maps");
       await fs.mkdir(dataDir);
       await fs.mkdir(mapsDir);
-      const system = await startSystem(
-        {
-          host: "127.0.0.1",
-          port: 0,
-          mqttPort: 0,
-          simPort: 0,
-          hueMockPort: 0,
-          dataDir,
-          mapsDir,
-          adminPassword: ADMIN.password,
-          simSpeed: 4,
-          clockStart: "10:00",
-          logLevel: "silent",
-        },
-        { passwordCost: CHEAP_SCRYPT },
-      );
+      const system = await startSystem(e2eConfig(dataDir, mapsDir), { passwordCost: CHEAP_SCRYPT });
       try {
         await use(system);
       } finally {

@@ -126,6 +126,10 @@ export class HistoryView {
     const latest = runs.slice(0, CHART_RUNS).reverse();
     if (latest.length === 0) return this.charts.replaceChildren();
     const longest = Math.max(...latest.map((r) => r.durationMs ?? 0), 1000);
+    const ends = {
+      xFirst: formatDateTime(latest[0]?.startedAt ?? 0),
+      xLast: latest.length > 1 ? formatDateTime(latest[latest.length - 1]?.startedAt ?? 0) : "",
+    };
     const tip = (r: RunRecord, what: string) =>
       `${formatDateTime(r.startedAt)} by ${r.user ?? "?"}: ${OUTCOME[r.outcome].word}, ${what}`;
     this.charts.replaceChildren(
@@ -142,6 +146,8 @@ export class HistoryView {
             label: `Coverage of the last ${latest.length} runs, oldest first: ${latest.map((r) => percent(r.coverage)).join(", ")}`,
             max: 1,
             top: "100%",
+            yTitle: "coverage",
+            ...ends,
           },
         ),
         h("figcaption", {}, "Coverage per run"),
@@ -159,6 +165,8 @@ export class HistoryView {
             label: `Duration of the last ${latest.length} runs, oldest first, longest ${formatDuration(longest)}`,
             max: longest,
             top: formatDuration(longest),
+            yTitle: "duration",
+            ...ends,
           },
         ),
         h("figcaption", {}, "Duration per run"),
