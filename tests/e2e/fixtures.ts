@@ -16,6 +16,8 @@ interface WorkerFixtures {
    * sets its own label with `test.use({ systemLabel: "…" })` and gets a system of its own.
    */
   systemLabel: string;
+  /** more configuration for this worker's system (a small scene, for a spec that runs to done) */
+  systemConfig: Partial<Config>;
   /** the whole product, in this worker's process, on random ports, with fresh data and maps folders */
   system: System;
 }
@@ -39,14 +41,18 @@ export function e2eConfig(dataDir: string, mapsDir: string): Partial<Config> {
 
 export const test = base.extend<object, WorkerFixtures>({
   systemLabel: ["shared", { scope: "worker", option: true }],
+  systemConfig: [{}, { scope: "worker", option: true }],
   system: [
-    async ({ systemLabel }, use) => {
+    async ({ systemLabel, systemConfig }, use) => {
       const tmp = await fs.mkdtemp(path.join(os.tmpdir(), `ddr-e2e-${systemLabel}-`));
       const dataDir = path.join(tmp, "data");
       const mapsDir = path.join(tmp, "maps");
       await fs.mkdir(dataDir);
       await fs.mkdir(mapsDir);
-      const system = await startSystem(e2eConfig(dataDir, mapsDir), { passwordCost: CHEAP_SCRYPT });
+      const system = await startSystem(
+        { ...e2eConfig(dataDir, mapsDir), ...systemConfig },
+        { passwordCost: CHEAP_SCRYPT },
+      );
       try {
         await use(system);
       } finally {
