@@ -22,6 +22,23 @@ interface WorkerFixtures {
   system: System;
 }
 
+/** The e2e system's configuration: random ports, fresh folders, the sim 4× faster than real time. */
+export function e2eConfig(dataDir: string, mapsDir: string): Partial<Config> {
+  return {
+    host: "127.0.0.1",
+    port: 0,
+    mqttPort: 0,
+    simPort: 0,
+    hueMockPort: 0,
+    dataDir,
+    mapsDir,
+    adminPassword: ADMIN.password,
+    simSpeed: 4,
+    clockStart: "10:00",
+    logLevel: "silent",
+  };
+}
+
 export const test = base.extend<object, WorkerFixtures>({
   systemLabel: ["shared", { scope: "worker", option: true }],
   systemConfig: [{}, { scope: "worker", option: true }],
@@ -33,20 +50,7 @@ export const test = base.extend<object, WorkerFixtures>({
       await fs.mkdir(dataDir);
       await fs.mkdir(mapsDir);
       const system = await startSystem(
-        {
-          host: "127.0.0.1",
-          port: 0,
-          mqttPort: 0,
-          simPort: 0,
-          hueMockPort: 0,
-          dataDir,
-          mapsDir,
-          adminPassword: ADMIN.password,
-          simSpeed: 4,
-          clockStart: "10:00",
-          logLevel: "silent",
-          ...systemConfig,
-        },
+        { ...e2eConfig(dataDir, mapsDir), ...systemConfig },
         { passwordCost: CHEAP_SCRYPT },
       );
       try {
