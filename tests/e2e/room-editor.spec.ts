@@ -104,8 +104,10 @@ test("an admin builds a 6×6 room in the editor, switches the robot to it, clean
   await expect(page.locator("#event-log")).toContainText("switched to room e2e-six by admin");
   await startCleaning(page);
 
-  // carry it back (the dashboard's button is helper dash's: until it lands, the REST route), clean again
-  expect(await call(page.request, "POST", "/api/robots/ddr/room/reset")).toBe(200);
+  // carry it back with the dashboard's button, clean again
+  const carry = page.getByRole("button", { name: "Carry the robot back" });
+  await expect(carry).toBeEnabled();
+  await carry.click();
   await expect(page.locator("#phase")).toHaveText("idle");
   await startCleaning(page);
 
