@@ -4,7 +4,11 @@ import { defineConfig } from "vitest/config";
 export default defineConfig({
   test: {
     projects: [
-      { test: { name: "unit", include: ["tests/unit/**/*.test.ts"], environment: "node" } },
+      {
+        // Pure modules, no process-wide state between files: one worker runs many files without a fresh
+        // module graph each (isolate: false), which was most of a unit file's time.
+        test: { name: "unit", include: ["tests/unit/**/*.test.ts"], environment: "node", isolate: false },
+      },
       {
         test: {
           name: "integration",
