@@ -33,8 +33,18 @@ export type { SystemOptions } from "./composition/SystemContext.js";
 export const SYSTEM: readonly ComponentLine[] = [
   house("broker", (ctx) => (ctx.config.mqttUrl ? null : new BrokerComponent(ctx))),
   perRobot("sim", (ctx, robot) => new SimComponent(ctx, robot)),
-  // every run of a simulated robot is recorded where its sim runs (docs/replay.md)
-  perRobot("sim", (ctx, robot) => (ctx.config.recordingsKeep > 0 ? new RecorderComponent(ctx, robot) : null)),
+  // every run of a simulated robot is recorded where its sim runs; a physical robot's as it reported it,
+  // where its cleaner runs (docs/replay.md)
+  perRobot("sim", (ctx, robot) =>
+    ctx.config.recordingsKeep > 0 && ctx.config.robot === "virtual"
+      ? new RecorderComponent(ctx, robot)
+      : null,
+  ),
+  perRobot("cleaner", (ctx, robot) =>
+    ctx.config.recordingsKeep > 0 && ctx.config.robot === "physical"
+      ? new RecorderComponent(ctx, robot)
+      : null,
+  ),
   house("devices", (ctx) => new DevicesComponent(ctx)),
   house("devices", (ctx) => new HueComponent(ctx)),
   perRobot("cleaner", (ctx, robot) => new BlinkerComponent(ctx, robot)),

@@ -89,12 +89,15 @@ export const SERVICE_SUBSCRIBE: Record<ServiceRole, readonly string[]> = {
   // the robot adapter and its resync (sonars, the cleaner's presence), or a physical robot and its LED
   robot: ["ddr/+/move", ...SONARS, "ddr/+/presence/cleaner", ...ctrlOf("robotLed")],
   // the sim: carry-backs and room switches from the cleaner; its run recorder (server/replay/RunRecorder.ts)
-  // reads what the cleaner was told and did
+  // reads what the cleaner was told and did, and a physical robot's recorder (PlaybackRecorder) its moves and
+  // what the robot reported
   sim: [
     "ddr/+/sim/ctrl",
     "ddr/+/cmd",
     "ddr/+/cmd/reply",
     "ddr/+/state",
+    "ddr/+/move",
+    "ddr/+/event",
     "ddr/+/settings",
     "ddr/sensors/thermometer",
     "ddr/sensors/clock",

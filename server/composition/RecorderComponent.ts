@@ -1,14 +1,16 @@
+import { PlaybackRecorder } from "../replay/PlaybackRecorder.js";
 import { RecordingStore, recordingStoreOf } from "../replay/RecordingStore.js";
-import { RunRecorder } from "../replay/RunRecorder.js";
+import { RunRecorder, type RunRecorderOptions } from "../replay/RunRecorder.js";
 import { ConnectedComponent } from "./ConnectedComponent.js";
 import type { FleetRobot, SystemContext } from "./SystemContext.js";
 
 /**
- * Records every run of a robot's simulated room (docs/replay.md) into DATA_DIR/recordings: a tape on the
- * sim's runner (so it runs where the sim runs) and the robot's topics on the sim's account.
+ * Records every run of a robot (docs/replay.md) into DATA_DIR/recordings, on the sim's account. A
+ * simulated robot's: a tape on the sim's runner (so it runs where the sim runs) and the robot's topics. A
+ * physical robot's (ROBOT=physical, where its cleaner runs): its topics only, as a playback run.
  */
 export class RecorderComponent extends ConnectedComponent {
-  private recorder: RunRecorder | null = null;
+  private recorder: RunRecorder | PlaybackRecorder | null = null;
   private unprobe: (() => void) | null = null;
 
   constructor(
@@ -19,21 +21,30 @@ export class RecorderComponent extends ConnectedComponent {
   }
 
   async start(): Promise<void> {
-    const { config, log, wallClock } = this.ctx;
-    const robot = this.robot.robot;
-    const runner = this.ctx.sims.get(robot);
-    if (!runner) throw new Error(`recorder-${robot}: the robot's sim does not run in this process`);
+    const { config, log, wallClock, clock } = this.ctx;
+    const { robot, scene } = this.robot;
     const store = recordingStoreOf(config, log);
-    this.recorder = new RunRecorder({
+    const sink: RunRecorderOptions["sink"] = (file, run) =>
+      store.save(RecordingStore.nameOf(run.robot, run.runStarted), file);
+    const common = {
       robot,
-      runner,
       bus: await this.connect("sim"),
-      mapsDir: config.mapsDir,
-      defaults: { strategy: config.strategy, useMap: config.useMap },
       wallNow: () => wallClock.now(),
-      sink: (file, run) => store.save(RecordingStore.nameOf(run.robot, run.runStarted), file),
+      sink,
       logger: log.child({ component: "recorder", robot }),
-    });
+    };
+    const runner = this.ctx.sims.get(robot);
+    if (config.robot === "physical") {
+      this.recorder = new PlaybackRecorder({ ...common, scene, clock, defaultStrategy: config.strategy });
+    } else {
+      if (!runner) throw new Error(`recorder-${robot}: the robot's sim does not run in this process`);
+      this.recorder = new RunRecorder({
+        ...common,
+        runner,
+        mapsDir: config.mapsDir,
+        defaults: { strategy: config.strategy, useMap: config.useMap },
+      });
+    }
     const recorder = this.recorder;
     this.unprobe = this.ctx.inFlight.addProbe(() => recorder.pending);
     await recorder.start();

@@ -14,6 +14,7 @@ import type { RobotState } from "../../shared/state.js";
 import { topics } from "../../shared/topics.js";
 import type { SimRunner } from "../../sim/SimRunner.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
+import { runStateOf } from "./runStateOf.js";
 import { SimTape } from "./SimTape.js";
 
 /** Which run a recording is of: the robot and its cleaner's `startedAt` (the history row's run_started). */
@@ -49,8 +50,6 @@ interface OpenRun {
   lastKey: string;
   last: RobotState | null;
 }
-
-const ENDED = new Set(["done", "stopped", "idle"]);
 
 /**
  * Records every run of one simulated robot (issue 12): a SimTape on the robot's SimRunner for the world,
@@ -140,16 +139,12 @@ export class RunRecorder {
   private onState(s: RobotState): void {
     const run = this.run;
     if (!run) return;
-    if (run.startedAt === null) {
-      if (s.phase !== "cleaning" && s.phase !== "returning") return;
-      run.startedAt = s.startedAt;
-    } else if (s.startedAt !== run.startedAt) {
-      return this.finish(run, s, "interrupted");
-    }
+    const at = runStateOf(run, s);
+    if (at === "before") return;
+    if (at === "other") return this.finish(run, s, "interrupted");
     run.last = s;
     this.noteCleaner(run, s);
-    if (ENDED.has(s.phase))
-      this.finish(run, s, s.phase === "done" ? "done" : s.phase === "stopped" ? "stopped" : "interrupted");
+    if (at !== "on") this.finish(run, s, at);
   }
 
   /** End the run being recorded now, as `outcome` (a simulation that hit its sim-time cap: unfinished). */

@@ -8,7 +8,7 @@ const NOT_READ: Record<ServiceRole, string> = {
   console: "ddr/ddr/move",
   cleaner: "ddr/devices/thermometer/set",
   robot: "ddr/ddr/cmd",
-  sim: "ddr/ddr/move",
+  sim: "ddr/devices/thermometer/set",
   devices: "ddr/ddr/event",
 };
 
