@@ -1,6 +1,6 @@
 import type { Page } from "@playwright/test";
 import { expect, test } from "./fixtures.js";
-import { keepScreenshot, logIn } from "./helpers.js";
+import { cleanToDone, keepScreenshot, logIn } from "./helpers.js";
 
 // A small empty room of its own, so two whole runs to done take seconds (SIM_SPEED 4).
 test.use({ systemLabel: "dashboard-truth", systemConfig: { scene: "sim/scenes/empty-8x8.json" } });
@@ -21,19 +21,6 @@ async function setTemperature(page: Page, value: string): Promise<void> {
   await page.getByLabel("Thermometer (°C)").fill(value);
   await page.getByRole("button", { name: "Set temperature" }).click();
   await expect(page.locator("#devices-message")).toHaveText(`Thermometer set to ${value} °C.`);
-}
-
-async function cleanToDone(page: Page): Promise<void> {
-  await expect(page.locator("#start")).toBeEnabled();
-  await page.locator("#start").click();
-  await expect(page.locator("#cmd-message")).toHaveText("START accepted");
-  await expect(page.locator("#phase")).toHaveText("cleaning");
-  await expect(page.locator("#lamp")).toHaveText("blinking");
-  await expect(page.locator("#stop")).toBeEnabled();
-  await expect(page.locator("#phase")).toHaveText("done", { timeout: 60_000 });
-  // the banner spoke of a run that is over now
-  await expect(page.locator("#cmd-message")).toBeHidden();
-  await expect(page.locator("#stop")).toBeDisabled();
 }
 
 test("a refused START shows every reason beside the last outcome; carry back, START again, done again", async ({

@@ -116,3 +116,20 @@ export async function keepScreenshot(
   await shoot(path);
   await testInfo.attach(name, { path, contentType: "image/png" });
 }
+
+/**
+ * Press START on the dashboard and watch the run to done: accepted, cleaning with the lamp blinking and STOP
+ * offered, then done with the banner gone and nothing left to stop. For small rooms (seconds at SIM_SPEED 4).
+ */
+export async function cleanToDone(page: Page): Promise<void> {
+  await expect(page.locator("#start")).toBeEnabled();
+  await page.locator("#start").click();
+  await expect(page.locator("#cmd-message")).toHaveText("START accepted");
+  await expect(page.locator("#phase")).toHaveText("cleaning");
+  await expect(page.locator("#lamp")).toHaveText("blinking");
+  await expect(page.locator("#stop")).toBeEnabled();
+  await expect(page.locator("#phase")).toHaveText("done", { timeout: 60_000 });
+  // the banner spoke of a run that is over now
+  await expect(page.locator("#cmd-message")).toBeHidden();
+  await expect(page.locator("#stop")).toBeDisabled();
+}

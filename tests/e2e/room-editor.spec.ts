@@ -1,8 +1,8 @@
 import type { APIRequestContext, Locator, Page } from "@playwright/test";
 import { ADMIN, expect, test } from "./fixtures.js";
-import { logIn } from "./helpers.js";
+import { cleanToDone, logIn } from "./helpers.js";
 
-// A system of its own: it adds a room, switches the robot to it and cleans there, twice.
+// A system of its own: it adds a room, switches the robot to it and cleans there to done, twice.
 test.use({ systemLabel: "room-editor", viewport: { width: 1280, height: 900 } });
 
 const OPERATOR = { username: "olga", password: "olga-password-1" };
@@ -29,25 +29,6 @@ async function call(api: APIRequestContext, method: string, url: string, body?: 
   const session = (await (await api.get("/api/session")).json()) as { csrfToken: string };
   const res = await api.fetch(url, { method, headers: { "X-CSRF-Token": session.csrfToken }, data: body });
   return res.status();
-}
-
-/**
- * START, and the run under way. Not to its end: on the real clock of a busy machine (this spec's system runs
- * at SIM_SPEED 4) a move can overrun its time limit and the run stops as robot-lost; whole runs to done,
- * twice with a carry-back between, are R-CleanAgain's, on the virtual clock.
- */
-async function startCleaning(page: Page): Promise<void> {
-  const start = page.getByRole("button", { name: "START" });
-  await expect(start).toBeEnabled();
-  await start.click();
-  await expect(
-    page
-      .locator("#event-log li")
-      .filter({ hasText: /cleaning started by admin/ })
-      .first(),
-  ).toBeVisible();
-  await page.getByRole("button", { name: "STOP" }).click();
-  await expect(page.locator("#phase")).toHaveText(/stopped|done/);
 }
 
 test("an admin builds a 6×6 room in the editor, switches the robot to it, cleans, carries it back, cleans again", async ({
@@ -102,18 +83,21 @@ test("an admin builds a 6×6 room in the editor, switches the robot to it, clean
 
   await page.getByRole("link", { name: "Dashboard" }).click();
   await expect(page.locator("#event-log")).toContainText("switched to room e2e-six by admin");
-  await startCleaning(page);
+  await cleanToDone(page);
 
   // carry it back with the dashboard's button, clean again
   const carry = page.getByRole("button", { name: "Carry the robot back" });
   await expect(carry).toBeEnabled();
   await carry.click();
   await expect(page.locator("#phase")).toHaveText("idle");
-  await startCleaning(page);
+  await cleanToDone(page);
 
   // the robot ran the new room: it is its room in the library
   await page.getByRole("link", { name: "Rooms" }).click();
   await expect(page.locator('#rooms-list li[data-room="e2e-six"]')).toContainText("runs on ddr");
+  // two runs, both done, no restart
+  const history = (await (await page.request.get("/api/history")).json()) as { runs: { outcome: string }[] };
+  expect(history.runs.map((r) => r.outcome)).toEqual(["done", "done"]);
 });
 
 test("an operator sees no Rooms page and cannot reach the room routes", async ({ page, request }) => {
