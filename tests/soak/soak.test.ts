@@ -14,7 +14,9 @@ describe("soak", () => {
     // it exercised the system: many runs, some to the end (map saved and loaded), bumps into both movers
     const { counts, warm } = report;
     expect(counts.refused).toBe(0);
-    expect(counts.stops).toBeGreaterThanOrEqual(25);
+    // (21 STOPs since the known-map tour sweeps the hallway's rows lengthwise: row 0, where a STOP may be
+    // pressed, comes round less often than with lanes across it, which gave 28)
+    expect(counts.stops).toBeGreaterThanOrEqual(15);
     expect(counts.ended.done ?? 0).toBeGreaterThanOrEqual(2);
     expect(counts.collisions.cat ?? 0).toBeGreaterThan(0);
     expect(counts.collisions.ball ?? 0).toBeGreaterThan(0);

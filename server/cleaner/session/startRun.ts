@@ -33,7 +33,8 @@ export function initialMap(
 /**
  * Where the run begins. sonar1 has just seen the robot (START was accepted): when it reads what it reads with
  * the robot on the room's start pose, the robot is there, so the run begins from that pose whatever the last
- * run believed (a carry-back, a 2018 client that drove it, a part-way move: all forgotten). Elsewhere in the
+ * run believed (a carry-back, a 2018 client that drove it, a part-way move: all forgotten; only the facing
+ * is kept when the belief is on that tile already, since sonar1 cannot see it). Elsewhere in the
  * beam (a START_DISTANCE longer than the start's own reading) only dead reckoning knows, so it is kept.
  */
 function startPose(session: Session): Pick<Session, "pose" | "partway" | "halted"> {
@@ -42,7 +43,13 @@ function startPose(session: Session): Pick<Session, "pose" | "partway" | "halted
   const expected = room.startReading;
   const atStart =
     expected === undefined || (expected !== null && seen !== null && Math.abs(seen - expected) < 0.5);
-  return atStart ? { pose: { ...room.robot }, partway: 0, halted: null } : { pose, partway, halted };
+  if (!atStart) return { pose, partway, halted };
+  // sonar1 measures a distance, not a heading: a robot that dead reckoning already has on the start tile
+  // (a run that stopped there, then turned) keeps the facing it believes; one believed elsewhere (carried
+  // or driven back by someone else) is taken to stand as the room starts it
+  const onStartTile = pose.col === room.robot.col && pose.row === room.robot.row;
+  const facing = onStartTile ? pose.facing : room.robot.facing;
+  return { pose: { ...room.robot, facing }, partway: 0, halted: null };
 }
 
 /**

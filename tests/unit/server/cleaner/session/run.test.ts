@@ -195,4 +195,19 @@ describe("the end of a run", () => {
     expect([next.session.moves, next.session.bumps, next.session.user]).toEqual([1, 0, "alice"]);
     expect(movesOf(next.effects)[0]!.seq).toBeGreaterThan(r.moves.at(-1)!.seq);
   });
+
+  it("keeps the facing it believes when it already has the robot on the start tile (sonar1 sees no heading)", () => {
+    // a run stopped on the start tile after a turn there: the robot faces north, not the room's south
+    const room = { ...roomOf(3, 2), startReading: 0.5 };
+    const onStart = feed(createSession(room, SETTINGS), [ev.connected(true, 0)]).session;
+    const turned = { ...onStart, pose: { col: 0, row: 0, facing: "n" as const } };
+    const next = feed(turned, [
+      ev.sonar("sonar1", 0.5, 1000),
+      ev.temperature(20, 1000),
+      ev.clock("10:00:01", 1000),
+      ev.start(1000),
+    ]);
+    expect(next.session.phase).toBe("cleaning");
+    expect(next.session.pose).toEqual({ col: 0, row: 0, facing: "n" });
+  });
 });
