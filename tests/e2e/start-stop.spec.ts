@@ -1,13 +1,5 @@
 import { expect, test } from "./fixtures.js";
-import {
-  distance,
-  drawnRobot,
-  expectRoomDrawn,
-  framesDrawn,
-  keepScreenshot,
-  logIn,
-  waitUntilStill,
-} from "./helpers.js";
+import { distance, drawnRobot, expectRoomDrawn, keepScreenshot, logIn, waitUntilStill } from "./helpers.js";
 
 // A system of its own: START needs the robot on its start-point, which a previous run may have left.
 test.use({ systemLabel: "start-stop" });
@@ -52,12 +44,14 @@ test("START cleans and moves the robot, STOP halts it with reason user", async (
   await expect(page.locator("#reason")).toHaveAttribute("data-reason", "user");
   await expect(page.locator("#reason")).not.toHaveText("—");
 
-  // Stopped means stopped: once at rest, it stays put while many more frames are drawn.
+  // Stopped means stopped: once at rest, it stays put while the system runs on. The 3D room draws only
+  // when something changes, so time passing is read from the clock's readings on the page, not from frames.
   const rest = await waitUntilStill(page);
-  const frames = await framesDrawn(page);
-  await expect
-    .poll(() => framesDrawn(page), { message: "frames drawn after the robot came to rest" })
-    .toBeGreaterThan(frames + 30);
+  const clock = page.locator("#clock");
+  for (let reading = 0; reading < 3; reading++) {
+    const shown = await clock.textContent();
+    await expect(clock).not.toHaveText(shown ?? "");
+  }
   expect(distance(await drawnRobot(page), rest)).toBeLessThan(0.01);
   await expect(page.locator("#phase")).toHaveText("stopped");
   await keepScreenshot(testInfo, "room-stopped.png", (path) => page.screenshot({ path, fullPage: true }));
