@@ -71,10 +71,6 @@ export function drawnRobot(page: Page): Promise<Point> {
   });
 }
 
-export function framesDrawn(page: Page): Promise<number> {
-  return page.evaluate(() => window.__ddr?.framesDrawn ?? 0);
-}
-
 /** The drawn robot and the newest simulated one, read at the same instant. */
 export function drawnAndSimulated(page: Page): Promise<{ drawn: Point; sim: Point | null }> {
   return page.evaluate(() => {

@@ -147,8 +147,8 @@ test("compare strategies opens two views side by side; both finish with their fi
 }, testInfo) => {
   test.setTimeout(240_000);
   const system = systems[0]?.system;
-  test.skip(!system, "needs the first test's system");
-  if (!system) return;
+  // serial: a failed first test skips this one; run alone (-g), it fails instead of passing silently
+  if (!system) throw new Error("needs the first test's system: run the whole file");
   await logIn(page, `${system.url}/history`);
   await expect(page.locator("#compare-room")).toHaveValue("empty-8x8");
   await page.locator("#compare-strategies").click();
@@ -181,10 +181,8 @@ test("compare strategies opens two views side by side; both finish with their fi
 test("export, then import on a fresh data dir: the run replays the same there", async ({ page }) => {
   test.setTimeout(120_000);
   const exported = first;
-  test.skip(!exported, "needs the first test's run");
-  if (!exported) return;
   const system = systems[0]?.system;
-  if (!system) return;
+  if (!exported || !system) throw new Error("needs the first test's run: run the whole file");
   await logIn(page, `${system.url}/history`);
   const row = page.locator('#history-rows tr[data-outcome="done"]').last();
   const [download] = await Promise.all([page.waitForEvent("download"), row.locator(".download-run").click()]);
