@@ -124,6 +124,12 @@ export const ConfigSchema = z.object({
     .int()
     .min(500, "must be >= 500")
     .default(5000),
+  /** a move not answered (moveDone or collision) within its own duration plus this is a lost robot */
+  moveTimeoutMs: z.coerce
+    .number({ error: "must be a number" })
+    .int("must be a whole number")
+    .min(500, "must be >= 500")
+    .default(5000),
   blinkMs: z.coerce.number({ error: "must be a number" }).int().min(100, "must be >= 100").default(500),
   strategy: z.enum(["default", "seed"], { error: "must be default or seed" }).default("default"),
   useMap: bool.default(true),
@@ -268,6 +274,7 @@ export const ENV_VARS: Record<string, keyof Config> = {
   WINDOW_TO: "windowTo",
   START_DISTANCE: "startDistance",
   SENSOR_TIMEOUT_MS: "sensorTimeoutMs",
+  MOVE_TIMEOUT_MS: "moveTimeoutMs",
   BLINK_MS: "blinkMs",
   STRATEGY: "strategy",
   USE_MAP: "useMap",

@@ -3,15 +3,12 @@ import type { RuntimeSettings } from "../../shared/settings.js";
 import type { Config } from "../config.js";
 import type { CleanerSettings } from "./session/index.js";
 
-/** ms: no moveDone or collision within a move's own duration plus this means the robot is lost */
-const MOVE_TIMEOUT_MS = 5000;
-
 /** The cleaner's settings at boot: the config's runtime settings on the robot's fixed timings. */
 export function cleanerSettingsFrom(config: Config): CleanerSettings {
   const fixed = {
     tileMs: TILE_MS,
     turnMs: TURN_MS,
-    moveTimeoutMs: MOVE_TIMEOUT_MS,
+    moveTimeoutMs: config.moveTimeoutMs,
     // a physical robot has a front bumper only: it never backs onto a tile nobody has seen
     reverseIntoUnknown: config.robot === "virtual",
   };

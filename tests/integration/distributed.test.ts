@@ -1,3 +1,4 @@
+import { existsSync } from "node:fs";
 import { mkdtemp, readFile, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
@@ -9,6 +10,7 @@ import { MqttBus } from "../../server/mqtt/MqttBus.js";
 import { silentLogger } from "../../shared/logger.js";
 import { topicFilter } from "../../shared/topicTable.js";
 import { ApiClient } from "../helpers/ApiClient.js";
+import { eventually } from "../helpers/eventually.js";
 import {
   findExecutable,
   MOSQUITTO_MISSING,
@@ -26,8 +28,18 @@ const SCENES = {
 } as const;
 const ROOMS = { ddr: "fleet-hall-5x5", ddr2: "fleet-study-6x4", ddr3: "fleet-kitchen-4x6" } as const;
 type Robot = keyof typeof SCENES;
+const FLEET: Robot[] = ["ddr", "ddr2", "ddr3"];
 /** Real time is what the children run on: generous limits, and the outcome is asserted, never a duration. */
 const RUN_TIMEOUT_MS = 150_000;
+/**
+ * The children's clock runs this many times faster than real time. Nothing they are asked to do depends on
+ * how fast a process gets the CPU: the move and sensor timeouts (clock ms) are raised far beyond any stall
+ * of a busy machine, and the rooms have no moving obstacles (a static room cleans the same whatever the
+ * timing: collisions and move ends come from the sim with its own elapsed times).
+ */
+const SIM_SPEED = 10;
+/** clock ms: 100 s of real time at SIM_SPEED 10 */
+const GENEROUS_TIMEOUT_MS = String(1_000_000);
 
 /**
  * What the broker carries, heard by a client of the test's own: states and presence. `until` waits for a
@@ -107,12 +119,12 @@ async function consoleSees<T>(ask: () => Promise<T>, check: (v: T) => boolean, w
 
 /**
  * A deployment of three processes on one Mosquitto: the console with the devices, the cleaner, and the
- * robot adapter with the sim, each started as `npm start` would be, with its ROLES.
+ * robot adapter with the sim, each started as `npm start` would be, with its ROLES, for every robot of
+ * FLEET.
  */
 async function startDeployment(
   mosquitto: RunningMosquitto,
   root: string,
-  robots: Robot[],
   /** filled as they start, so that afterAll kills them even when a later one fails */
   processes: RoleProcess[],
 ): Promise<{ api: ApiClient; mapsDir: string }> {
@@ -122,18 +134,22 @@ async function startDeployment(
     ...(mosquitto.authenticated ? { MQTT_USERNAME: SITE.username, MQTT_PASSWORD: SITE.password } : {}),
     DATA_DIR: path.join(root, `data-${name}`),
     MAPS_DIR: mapsDir,
-    ROBOTS: robots.join(","),
-    SCENES: robots.map((r) => SCENES[r]).join(","),
-    // Three real processes on the real clock: at SIM_SPEED N the cleaner's 5 s move timeout is 5/N s of
-    // wall time, and a busy 2-core machine stalls a process for longer than the 0.55 s that 10 left.
-    SIM_SPEED: "2",
+    ROBOTS: FLEET.join(","),
+    SCENES: FLEET.map((r) => SCENES[r]).join(","),
+    // Three real processes on the real clock, each on its own: the cleaner's move and sensor timeouts are
+    // clock ms, and at their defaults (5 s, 0.5 s of real time at SIM_SPEED 10) a busy 2-core machine that
+    // stalls one process stops a correct run with robot-lost or sensor-timeout.
+    SIM_SPEED: String(SIM_SPEED),
+    MOVE_TIMEOUT_MS: GENEROUS_TIMEOUT_MS,
+    SENSOR_TIMEOUT_MS: GENEROUS_TIMEOUT_MS,
+    // the lamp is not under test here: a slow blink saves the children thousands of messages
+    BLINK_MS: "5000",
     SIM_PORT: "0",
     HUE_MOCK_PORT: "0",
     PORT: "0",
     HOST: "127.0.0.1",
     ADMIN_PASSWORD,
     CLOCK_START: "10:00",
-    SENSOR_TIMEOUT_MS: "60000",
     LOG_LEVEL: "warn",
   });
   const start = async (name: string, roles: string) => {
@@ -141,8 +157,10 @@ async function startDeployment(
     processes.push(p);
     return p;
   };
+  // One after the other, as the presence asserted below needs: a console started after the robot process
+  // does not show the robot's and the sim's presence (seen here; not this test's business to fix). The
+  // robot side before the cleaner: the cleaner must learn that the robot is there (RobotResync).
   const consoleProcess = await start("console", "console,devices");
-  // The robot side first, the cleaner last: the cleaner must learn that the robot is there (RobotResync).
   await start("robot", "robot,sim");
   await start("cleaner", "cleaner");
   const api = new ApiClient(`http://127.0.0.1:${consoleProcess.ready.ports.http}`);
@@ -157,150 +175,126 @@ const ready = (s: RobotState | undefined) =>
   s.conditions.temperature !== null &&
   s.conditions.clock !== null;
 
+interface SavedMap {
+  room: string;
+  cells: string[];
+}
+
 /**
- * A Mosquitto, a temp folder and the processes of the tests of one describe block: started before them,
- * everything killed and removed after them, also when a test fails.
+ * One deployment for the file (three processes serving three robots, on one Mosquitto): the first test
+ * cleans all three rooms, the second kills the cleaner process after those runs and starts a new one.
  */
-function siteForTheseTests(label: string) {
+describe("roles split across processes on Mosquitto: console+devices, cleaner, robot+sim", () => {
   let root = "";
   let mosquitto: RunningMosquitto | undefined;
   const processes: RoleProcess[] = [];
   const watch = new BrokerWatch();
+  let api: ApiClient;
+  let mapsDir = "";
+  const wait = (check: () => boolean, what: string, ms = 60_000) => watch.until(check, what, ms, processes);
+
   beforeAll(async () => {
-    root = await mkdtemp(path.join(os.tmpdir(), `ddr-${label}-`));
+    // Fails, never skips, without the broker: .ci/run installs it.
+    if (!findExecutable("mosquitto")) throw new Error(MOSQUITTO_MISSING);
+    root = await mkdtemp(path.join(os.tmpdir(), "ddr-distributed-"));
     mosquitto = await startMosquitto({ users: [SITE] });
     await watch.start(mosquitto);
-  }, 60_000);
+    ({ api, mapsDir } = await startDeployment(mosquitto, root, processes));
+  }, 180_000);
   afterAll(async () => {
     await watch.stop();
     for (const p of processes.reverse()) await p.kill();
     await mosquitto?.stop();
     if (root) await rm(root, { recursive: true, force: true });
   }, 60_000);
-  return {
-    get: () => {
-      if (!mosquitto) throw new Error("no mosquitto");
-      return { mosquitto, root, processes, watch };
-    },
-  };
-}
 
-describe("roles split across processes on Mosquitto", () => {
-  beforeAll(() => {
-    // Fails, never skips, without the broker: .ci/run installs it.
-    if (!findExecutable("mosquitto")) throw new Error(MOSQUITTO_MISSING);
-  });
-
-  describe("console+devices, cleaner, robot+sim: three processes", () => {
-    const site = siteForTheseTests("distributed");
-
-    it(
-      "cleans a room to done with the map saved, and shows the cleaner offline when its process dies",
-      async () => {
-        const { mosquitto, root, processes, watch } = site.get();
-        const { api, mapsDir } = await startDeployment(mosquitto, root, ["ddr"], processes);
-        const wait = (check: () => boolean, what: string, ms = 60_000) =>
-          watch.until(check, what, ms, processes);
-
-        await wait(() => ready(watch.state("ddr")), "robot connected, at the start, devices reporting");
+  it(
+    "cleans three rooms at once to done, saves three maps and records the runs in the history",
+    async () => {
+      expect(Object.keys(processes.find((p) => p.name === "robot")?.ready.ports.sims ?? {})).toEqual(FLEET);
+      await wait(() => FLEET.every((r) => ready(watch.state(r))), "every robot connected and at its start");
+      // every component of every robot said it is online, on its own connection
+      for (const r of FLEET)
         for (const c of ["cleaner", "blinker", "robot", "sim"])
-          expect(watch.online(`ddr/presence/${c}`), c).toBe(true);
-        expect(watch.online("presence/console")).toBe(true);
-        expect(watch.online("presence/devices")).toBe(true);
+          expect(watch.online(`${r}/presence/${c}`), `${r} ${c}`).toBe(true);
+      expect(watch.online("presence/console")).toBe(true);
+      expect(watch.online("presence/devices")).toBe(true);
+      const listed = await api.json<RobotListEntry[]>("GET", "/api/robots");
+      expect(listed.body.map((r) => [r.robot, r.room])).toEqual(FLEET.map((r) => [r, ROOMS[r]]));
 
-        const start = await api.json<{ accepted: boolean; reason?: string }>("POST", "/api/robots/ddr/start");
-        expect(start, JSON.stringify(start.body)).toEqual({ status: 202, body: { accepted: true } });
-        await wait(
-          () => ["done", "stopped"].includes(watch.state("ddr")?.phase ?? ""),
-          "the end of the run",
-          RUN_TIMEOUT_MS,
+      for (const r of FLEET) {
+        const start = await api.json<{ accepted: boolean; reason?: string }>(
+          "POST",
+          `/api/robots/${r}/start`,
         );
-        const done = watch.state("ddr");
-        expect(done?.phase, done?.message ?? "").toBe("done");
-        expect(done?.progress).toBe(1);
-
-        const map = JSON.parse(await readFile(path.join(mapsDir, `${ROOMS.ddr}.json`), "utf8")) as {
-          room: string;
-          cells: string[];
-        };
-        expect(map).toMatchObject({ room: ROOMS.ddr, cells: ["00000", "00000", "00000", "00000", "00000"] });
-        const history = await consoleSees(
-          () => api.json<HistoryReply>("GET", "/api/history?robot=ddr"),
-          (h) => h.body.runs[0]?.outcome === "done",
-          "the run done in its history",
-        );
-        expect(history.body.runs[0]).toMatchObject({ robot: "ddr", room: ROOMS.ddr, user: "admin" });
-
-        // kill -9 the cleaner: Mosquitto sends its will, the console shows it offline.
-        const cleaner = processes.find((p) => p.name === "cleaner");
-        await cleaner?.kill();
-        await wait(() => watch.online("ddr/presence/cleaner") === false, "the cleaner's will");
-        // the blinker ran in the same process, on its own connection with its own will
-        await wait(() => watch.online("ddr/presence/blinker") === false, "the blinker's will");
-        expect(watch.online("ddr/presence/robot")).toBe(true);
-        const list = await consoleSees(
-          () => api.json<RobotListEntry[]>("GET", "/api/robots"),
-          (r) => r.body[0]?.presence.cleaner?.online === false,
-          "cleaner offline",
-        );
-        expect(list.body[0]?.presence).toMatchObject({ robot: { online: true }, sim: { online: true } });
-
-        // A new cleaner process: online again, and told by the robot side that the robot is connected.
-        if (!cleaner) throw new Error("no cleaner process");
-        processes.splice(processes.indexOf(cleaner), 1);
-        const again = await startRoleProcess("cleaner-2", cleaner.env);
-        processes.push(again);
-        await wait(() => watch.online("ddr/presence/cleaner") === true, "the new cleaner online");
-        // Its first state is idle (the old one's, retained, was done), and it learns the robot is there.
-        await wait(
-          () => watch.state("ddr")?.phase === "idle" && watch.state("ddr")?.robotConnected === true,
-          "the new cleaner's state, knowing the robot",
-        );
-      },
-      RUN_TIMEOUT_MS + 120_000,
-    );
-  });
-
-  describe("a fleet of three robots across the same three processes", () => {
-    const site = siteForTheseTests("fleet");
-    const fleet: Robot[] = ["ddr", "ddr2", "ddr3"];
-
-    it(
-      "cleans three rooms at once to done and saves three maps",
-      async () => {
-        const { mosquitto, root, processes, watch } = site.get();
-        const { api, mapsDir } = await startDeployment(mosquitto, root, fleet, processes);
-        const wait = (check: () => boolean, what: string, ms = 60_000) =>
-          watch.until(check, what, ms, processes);
-        expect(Object.keys(processes.find((p) => p.name === "robot")?.ready.ports.sims ?? {})).toEqual(fleet);
-
-        await wait(() => fleet.every((r) => ready(watch.state(r))), "every robot connected and at its start");
-        const listed = await api.json<RobotListEntry[]>("GET", "/api/robots");
-        expect(listed.body.map((r) => [r.robot, r.room])).toEqual(fleet.map((r) => [r, ROOMS[r]]));
-
-        for (const r of fleet) {
-          const start = await api.json<{ accepted: boolean }>("POST", `/api/robots/${r}/start`);
-          expect(start.status, `${r}: ${JSON.stringify(start.body)}`).toBe(202);
-        }
-        await wait(
-          () => fleet.every((r) => ["done", "stopped"].includes(watch.state(r)?.phase ?? "")),
-          "the end of every run",
-          RUN_TIMEOUT_MS,
-        );
-        for (const r of fleet) {
-          const s = watch.state(r);
-          expect(s?.phase, `${r}: ${s?.message ?? ""}`).toBe("done");
-          const map = JSON.parse(await readFile(path.join(mapsDir, `${ROOMS[r]}.json`), "utf8")) as {
-            room: string;
-            cells: string[];
-          };
-          expect(map.room).toBe(ROOMS[r]);
-        }
-        expect(JSON.parse(await readFile(path.join(mapsDir, `${ROOMS.ddr2}.json`), "utf8"))).toMatchObject({
-          cells: ["000000", "00xx00", "000000", "000000"],
+        expect(start, `${r}: ${JSON.stringify(start.body)}`).toEqual({
+          status: 202,
+          body: { accepted: true },
         });
-      },
-      RUN_TIMEOUT_MS + 120_000,
+      }
+      await wait(
+        () => FLEET.every((r) => ["done", "stopped"].includes(watch.state(r)?.phase ?? "")),
+        "the end of every run",
+        RUN_TIMEOUT_MS,
+      );
+      const savedMap = async (r: Robot): Promise<SavedMap> => {
+        const file = path.join(mapsDir, `${ROOMS[r]}.json`);
+        // the state says done while the save may still be on its way to the disk (another process)
+        await eventually(() => existsSync(file), `${r}'s map saved`);
+        return JSON.parse(await readFile(file, "utf8")) as SavedMap;
+      };
+      for (const r of FLEET) {
+        const s = watch.state(r);
+        expect(s?.phase, `${r}: ${s?.message ?? ""}`).toBe("done");
+        expect(s?.progress, r).toBe(1);
+        expect((await savedMap(r)).room).toBe(ROOMS[r]);
+      }
+      // the map is what the cleaner learnt: nothing in the hall, the desk in the study
+      expect((await savedMap("ddr")).cells).toEqual(["00000", "00000", "00000", "00000", "00000"]);
+      expect((await savedMap("ddr2")).cells).toEqual(["000000", "00xx00", "000000", "000000"]);
+      for (const r of FLEET) {
+        const history = await consoleSees(
+          () => api.json<HistoryReply>("GET", `/api/history?robot=${r}`),
+          (h) => h.body.runs[0]?.outcome === "done",
+          `${r}'s run done in its history`,
+        );
+        expect(history.body.runs[0]).toMatchObject({ robot: r, room: ROOMS[r], user: "admin" });
+      }
+    },
+    RUN_TIMEOUT_MS + 120_000,
+  );
+
+  it("shows the cleaner offline when its process dies; a new cleaner comes back idle, knowing the robots", async () => {
+    // (after the first test: its runs left each robot's retained state done)
+    expect(FLEET.map((r) => watch.state(r)?.phase)).toEqual(["done", "done", "done"]);
+    // kill -9 the cleaner: Mosquitto sends its wills, the console shows it offline.
+    const cleaner = processes.find((p) => p.name === "cleaner");
+    if (!cleaner) throw new Error("no cleaner process");
+    await cleaner.kill();
+    for (const r of FLEET) {
+      await wait(() => watch.online(`${r}/presence/cleaner`) === false, `${r}'s cleaner's will`);
+      // the blinker ran in the same process, on its own connection with its own will
+      await wait(() => watch.online(`${r}/presence/blinker`) === false, `${r}'s blinker's will`);
+      expect(watch.online(`${r}/presence/robot`), r).toBe(true);
+    }
+    const list = await consoleSees(
+      () => api.json<RobotListEntry[]>("GET", "/api/robots"),
+      (l) => l.body.length === FLEET.length && l.body.every((e) => e.presence.cleaner?.online === false),
+      "every robot's cleaner offline",
     );
-  });
+    for (const entry of list.body)
+      expect(entry.presence, entry.robot).toMatchObject({ robot: { online: true }, sim: { online: true } });
+
+    // A new cleaner process: online again, and told by the robot side that the robot is connected.
+    processes.splice(processes.indexOf(cleaner), 1);
+    processes.push(await startRoleProcess("cleaner-2", cleaner.env));
+    for (const r of FLEET) {
+      await wait(() => watch.online(`${r}/presence/cleaner`) === true, `${r}'s new cleaner online`);
+      // Its first state is idle (the old one's, retained, was done), and it learns the robot is there.
+      await wait(
+        () => watch.state(r)?.phase === "idle" && watch.state(r)?.robotConnected === true,
+        `${r}: the new cleaner's state, knowing the robot`,
+      );
+    }
+  }, 120_000);
 });

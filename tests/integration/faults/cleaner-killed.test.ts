@@ -18,7 +18,7 @@ import { eventually } from "../../helpers/eventually.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const SCENE = "sim/scenes/empty-8x8.json";
-/** both processes run on the real clock at this speed: a tile takes 250 ms, a move timeout 2.5 s */
+/** both processes run on the real clock at this speed: a tile takes 250 ms of real time */
 const SIM_SPEED = 2;
 
 /**
@@ -81,8 +81,10 @@ describe("fault: the cleaner process is killed mid-run", () => {
           MAPS_DIR: path.join(root ?? "", "maps"),
           SCENE,
           SIM_SPEED: String(SIM_SPEED),
-          // the devices live in the other process: a busy machine must not make their readings look stale
-          SENSOR_TIMEOUT_MS: "60000",
+          // the devices and the sim live in the other process: a busy machine that stalls one of the two
+          // must not make their readings look stale nor a move look lost (clock ms: 5 min at SIM_SPEED 2)
+          SENSOR_TIMEOUT_MS: "600000",
+          MOVE_TIMEOUT_MS: "600000",
           LOG_LEVEL: "warn",
         },
         stdio: ["ignore", "ignore", "pipe"],

@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import { cleanerSettingsFrom } from "../../../server/cleaner/cleanerSettingsFrom.js";
 import { ConfigError, loadConfig } from "../../../server/config.js";
 
 describe("config", () => {
@@ -47,9 +48,15 @@ describe("config", () => {
     [{ CLOCK_START: "25:00" }, /^CLOCK_START: must be a time of day/],
     [{ ROBOT_ID: "Robot/1" }, /^ROBOT_ID: /],
     [{ USE_MAP: "yes" }, /^USE_MAP: must be true or false/],
+    [{ MOVE_TIMEOUT_MS: "100" }, /^MOVE_TIMEOUT_MS: must be >= 500 \(got "100"\)$/],
   ])("refuses %j with one line naming the variable", (env, message) => {
     expect(() => loadConfig(env)).toThrow(ConfigError);
     expect(() => loadConfig(env)).toThrow(message);
+  });
+
+  it("gives the cleaner its move timeout: 5 s unless MOVE_TIMEOUT_MS says otherwise", () => {
+    expect(cleanerSettingsFrom(loadConfig({})).moveTimeoutMs).toBe(5000);
+    expect(cleanerSettingsFrom(loadConfig({ MOVE_TIMEOUT_MS: "600000" })).moveTimeoutMs).toBe(600_000);
   });
 
   it("lets programmatic overrides win over the environment", () => {
