@@ -29,3 +29,25 @@ function isParseArgsError(err: unknown): boolean {
   const code = (err as { code?: unknown } | null)?.code;
   return typeof code === "string" && code.startsWith("ERR_PARSE_ARGS_");
 }
+
+/**
+ * The end of every CLI: what `main` resolves to is the exit code; what it throws is the CLI's own failure
+ * (usage errors were answered by `cliArgs`), printed after the CLI's name and exit 1: its message, or its
+ * stack for the tools whose failures are more likely bugs than bad input (`detail: "stack"`).
+ */
+export function runCli(
+  name: string,
+  main: () => Promise<number>,
+  detail: "message" | "stack" = "message",
+): void {
+  main().then(
+    (code) => {
+      process.exitCode = code;
+    },
+    (err: unknown) => {
+      const text = detail === "stack" ? ((err as Error).stack ?? String(err)) : (err as Error).message;
+      process.stderr.write(`${name}: ${text}\n`);
+      process.exitCode = 1;
+    },
+  );
+}

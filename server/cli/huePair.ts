@@ -9,7 +9,7 @@ import { RealClock } from "../../shared/clock.js";
 import { deviceType } from "../devices/hue/hueApi.js";
 import { HueRestClient } from "../devices/hue/HueRestClient.js";
 import { pairBridge } from "../devices/hue/pairBridge.js";
-import { cliArgs } from "./cliArgs.js";
+import { cliArgs, runCli } from "./cliArgs.js";
 
 const USAGE = `usage: npm run hue:pair -- --bridge http://BRIDGE-ADDRESS [--timeout SECONDS]
 
@@ -75,12 +75,4 @@ function parseBridgeUrl(text: string | undefined): string | null {
   }
 }
 
-main().then(
-  (code) => {
-    process.exitCode = code;
-  },
-  (err: unknown) => {
-    process.stderr.write(`hue:pair: ${(err as Error).message}\n`);
-    process.exitCode = 1;
-  },
-);
+runCli("hue:pair", main);

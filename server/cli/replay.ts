@@ -9,7 +9,7 @@ import { readFile } from "node:fs/promises";
 import { parseArgs } from "node:util";
 import { parseRunFile, RunFileError } from "../replay/parseRunFile.js";
 import { replayRun, ReplayError, type ReplayReport } from "../../sim/RunReplayer.js";
-import { cliArgs, UsageError } from "./cliArgs.js";
+import { cliArgs, runCli, UsageError } from "./cliArgs.js";
 
 const USAGE = `usage: npm run replay -- FILE [--verify] [--json]
 
@@ -72,12 +72,4 @@ async function main(): Promise<number> {
   return report.ok ? 0 : 1;
 }
 
-main().then(
-  (code) => {
-    process.exitCode = code;
-  },
-  (err: unknown) => {
-    process.stderr.write(`replay: ${(err as Error).stack ?? String(err)}\n`);
-    process.exitCode = 1;
-  },
-);
+runCli("replay", main, "stack");

@@ -15,7 +15,7 @@ import { loadOrCreateSecrets } from "../credentials.js";
 import { createLogger } from "../logger.js";
 import { MqttBus } from "../mqtt/MqttBus.js";
 import { PhysicalRobotEmulator } from "../robot/PhysicalRobotEmulator.js";
-import { cliArgs } from "./cliArgs.js";
+import { cliArgs, runCli } from "./cliArgs.js";
 
 const USAGE = `usage: npm run robot:emulate -- [--robot ID] [--mqtt-url mqtt://HOST:PORT] [--sim-host HOST] [--sim-port PORT]
 
@@ -130,12 +130,4 @@ async function main(): Promise<number> {
   return 0;
 }
 
-main().then(
-  (code) => {
-    process.exitCode = code;
-  },
-  (err: unknown) => {
-    process.stderr.write(`robot:emulate: ${(err as Error).message}\n`);
-    process.exitCode = 1;
-  },
-);
+runCli("robot:emulate", main);

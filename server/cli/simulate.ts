@@ -15,7 +15,7 @@ import {
   type SimulationOptions,
   type SimulationResult,
 } from "../tools/runSimulation.js";
-import { cliArgs, UsageError } from "./cliArgs.js";
+import { cliArgs, runCli, UsageError } from "./cliArgs.js";
 
 const USAGE = `usage: npm run simulate -- --scene FILE [--strategy default|seed] [--map FILE | --no-map] [--json]
                              [--start-distance N] [--max-sim-ms N]
@@ -136,12 +136,4 @@ async function main(): Promise<number> {
   return result.outcome === "unfinished" ? 1 : 0;
 }
 
-main().then(
-  (code) => {
-    process.exitCode = code;
-  },
-  (err: unknown) => {
-    process.stderr.write(`simulate: ${(err as Error).stack ?? String(err)}\n`);
-    process.exitCode = 1;
-  },
-);
+runCli("simulate", main, "stack");

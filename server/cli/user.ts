@@ -12,6 +12,7 @@ import { ConfigError, loadConfig } from "../config.js";
 import { consoleDatabaseFile, openConsoleDatabase } from "../console/ConsoleDatabase.js";
 import { SqliteSessionStore } from "../console/SqliteSessionStore.js";
 import { UserError, UserStore } from "../console/UserStore.js";
+import { runCli, UsageError } from "./cliArgs.js";
 
 const USAGE = `usage: npm run user -- <command> [NAME] [--role admin|operator]
 
@@ -24,8 +25,6 @@ The password is asked for (hidden), or read from the first line of stdin:
   printf '%s\\n' "$PASSWORD" | npm run user -- add alice
 Users live in DATA_DIR/console.db (default ./data).
 `;
-
-class UsageError extends Error {}
 
 const out = (s: string) => process.stdout.write(s);
 const err = (s: string) => process.stderr.write(s);
@@ -182,12 +181,4 @@ async function main(argv: string[]): Promise<number> {
   }
 }
 
-main(process.argv.slice(2)).then(
-  (code) => {
-    process.exitCode = code;
-  },
-  (e: unknown) => {
-    err(`user: ${(e as Error).message}\n`);
-    process.exitCode = 1;
-  },
-);
+runCli("user", () => main(process.argv.slice(2)));

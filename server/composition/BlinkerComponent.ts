@@ -1,7 +1,6 @@
 import { Blinker } from "../cleaner/Blinker.js";
 import type { Config } from "../config.js";
-import { Presence } from "../fleet/Presence.js";
-import { ConnectedComponent } from "./ConnectedComponent.js";
+import { PerRobotComponent } from "./PerRobotComponent.js";
 import type { FleetRobot, SystemContext } from "./SystemContext.js";
 
 /** The lamp a robot's blinker flashes: R-BlinkHue with the virtual robot, R-BlinkLed (its own LED) with a physical one. */
@@ -10,21 +9,17 @@ export function lampOf(config: Config): "hueLamp" | "robotLed" {
 }
 
 /** A robot's blinker, on a connection (and so a presence) of its own, on the cleaner's account. */
-export class BlinkerComponent extends ConnectedComponent {
+export class BlinkerComponent extends PerRobotComponent {
   private blinker: Blinker | null = null;
 
-  constructor(
-    ctx: SystemContext,
-    private readonly robot: FleetRobot,
-  ) {
-    super(ctx, `blinker-${robot.robot}`);
+  constructor(ctx: SystemContext, robot: FleetRobot) {
+    super(ctx, robot, "blinker");
   }
 
   async start(): Promise<void> {
     const { config, clock, log } = this.ctx;
     const { robot } = this.robot;
-    const presence = Presence.ofRobot(robot, "blinker", clock);
-    const bus = await this.connect("cleaner", presence);
+    const { bus, presence } = await this.connectAs("blinker", "cleaner");
     this.blinker = new Blinker({
       bus,
       clock,

@@ -4,21 +4,17 @@ import { CleanerService } from "../cleaner/CleanerService.js";
 import { cleanerSettingsFrom } from "../cleaner/cleanerSettingsFrom.js";
 import { MapStore } from "../cleaner/MapStore.js";
 import { RunJournal } from "../cleaner/RunJournal.js";
-import { Presence } from "../fleet/Presence.js";
 import { lampOf } from "./BlinkerComponent.js";
-import { ConnectedComponent } from "./ConnectedComponent.js";
+import { PerRobotComponent } from "./PerRobotComponent.js";
 import type { FleetRobot, SystemContext } from "./SystemContext.js";
 
 /** A robot's cleaner: the session shell with its map store and run journal, on its own connection. */
-export class CleanerComponent extends ConnectedComponent {
+export class CleanerComponent extends PerRobotComponent {
   private service: CleanerService | null = null;
   private unprobe: (() => void) | null = null;
 
-  constructor(
-    ctx: SystemContext,
-    private readonly robot: FleetRobot,
-  ) {
-    super(ctx, `cleaner-${robot.robot}`);
+  constructor(ctx: SystemContext, robot: FleetRobot) {
+    super(ctx, robot, "cleaner");
   }
 
   /** the running cleaner (null before start and after stop) */
@@ -29,8 +25,7 @@ export class CleanerComponent extends ConnectedComponent {
   async start(): Promise<void> {
     const { config, clock, log, options } = this.ctx;
     const { robot, scene } = this.robot;
-    const presence = Presence.ofRobot(robot, "cleaner", clock);
-    const bus = await this.connect("cleaner", presence);
+    const { bus, presence } = await this.connectAs("cleaner", "cleaner");
     const cleaner = new CleanerService({
       robotId: robot,
       room: roomInfo(scene),

@@ -1,7 +1,7 @@
 import { PlaybackRecorder } from "../replay/PlaybackRecorder.js";
 import { RecordingStore, recordingStoreOf } from "../replay/RecordingStore.js";
 import { RunRecorder, type RunRecorderOptions } from "../replay/RunRecorder.js";
-import { ConnectedComponent } from "./ConnectedComponent.js";
+import { PerRobotComponent } from "./PerRobotComponent.js";
 import type { FleetRobot, SystemContext } from "./SystemContext.js";
 
 /**
@@ -9,15 +9,12 @@ import type { FleetRobot, SystemContext } from "./SystemContext.js";
  * simulated robot's: a tape on the sim's runner (so it runs where the sim runs) and the robot's topics. A
  * physical robot's (ROBOT=physical, where its cleaner runs): its topics only, as a playback run.
  */
-export class RecorderComponent extends ConnectedComponent {
+export class RecorderComponent extends PerRobotComponent {
   private recorder: RunRecorder | PlaybackRecorder | null = null;
   private unprobe: (() => void) | null = null;
 
-  constructor(
-    ctx: SystemContext,
-    private readonly robot: FleetRobot,
-  ) {
-    super(ctx, `sim-recorder-${robot.robot}`);
+  constructor(ctx: SystemContext, robot: FleetRobot) {
+    super(ctx, robot, "sim-recorder");
   }
 
   async start(): Promise<void> {

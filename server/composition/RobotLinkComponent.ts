@@ -1,8 +1,7 @@
 import { ConfigError } from "../config.js";
-import { Presence } from "../fleet/Presence.js";
 import { RobotResync } from "../fleet/RobotResync.js";
 import { VirtualRobotAdapter } from "../robot/VirtualRobotAdapter.js";
-import { ConnectedComponent } from "./ConnectedComponent.js";
+import { PerRobotComponent } from "./PerRobotComponent.js";
 import { simPortOf } from "./SimComponent.js";
 import type { FleetRobot, SystemContext } from "./SystemContext.js";
 
@@ -11,14 +10,11 @@ import type { FleetRobot, SystemContext } from "./SystemContext.js";
  * SIM_HOST:SIM_PORT + index), and the resync that repeats the link state and sonars to a cleaner that
  * comes online later. A physical robot implements the topics itself (docs/physical-robot.md).
  */
-export class RobotLinkComponent extends ConnectedComponent {
+export class RobotLinkComponent extends PerRobotComponent {
   private adapter: VirtualRobotAdapter | null = null;
 
-  constructor(
-    ctx: SystemContext,
-    private readonly robot: FleetRobot,
-  ) {
-    super(ctx, `robot-${robot.robot}`);
+  constructor(ctx: SystemContext, robot: FleetRobot) {
+    super(ctx, robot, "robot");
   }
 
   async start(): Promise<void> {
@@ -32,8 +28,7 @@ export class RobotLinkComponent extends ConnectedComponent {
         "SIM_PORT: 0 (a random port) works only when the sim runs in the same process (ROLES=robot,sim)",
       );
     const defaultRobot = config.robotId;
-    const presence = Presence.ofRobot(robot, "robot", clock);
-    const bus = await this.connect("robot", presence);
+    const { bus, presence } = await this.connectAs("robot", "robot");
     const logger = log.child({ component: "robot", robot });
     const adapter = new VirtualRobotAdapter({
       robotId: robot,

@@ -5,9 +5,8 @@ import { SimTcpServer } from "../../sim/SimTcpServer.js";
 import { SimViewerPublisher } from "../../sim/SimViewerPublisher.js";
 import { World } from "../../sim/World.js";
 import { ConfigError } from "../config.js";
-import { Presence } from "../fleet/Presence.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
-import { ConnectedComponent } from "./ConnectedComponent.js";
+import { PerRobotComponent } from "./PerRobotComponent.js";
 import type { FleetRobot, SystemContext } from "./SystemContext.js";
 
 /**
@@ -15,15 +14,12 @@ import type { FleetRobot, SystemContext } from "./SystemContext.js";
  * (0: a free one, kept when the sim is replaced, so the robot adapter finds it again), and the viewer
  * stream on `ddr/{robot}/scene|sim`.
  */
-export class SimComponent extends ConnectedComponent {
+export class SimComponent extends PerRobotComponent {
   private runner: SimRunner | null = null;
   private server: SimTcpServer | null = null;
 
-  constructor(
-    ctx: SystemContext,
-    private readonly robot: FleetRobot,
-  ) {
-    super(ctx, `sim-${robot.robot}`);
+  constructor(ctx: SystemContext, robot: FleetRobot) {
+    super(ctx, robot, "sim");
   }
 
   /** the running simulation (null before start and after stop) */
@@ -34,8 +30,7 @@ export class SimComponent extends ConnectedComponent {
   async start(): Promise<void> {
     const { config, clock, log, inFlight, options, ports } = this.ctx;
     const { robot, scene } = this.robot;
-    const presence = Presence.ofRobot(robot, "sim", clock);
-    const bus = await this.connect("sim", presence);
+    const { bus, presence } = await this.connectAs("sim", "sim");
     const viewer = new SimViewerPublisher(robot, scene, bus);
     const runner = new SimRunner({
       world: new World(scene),

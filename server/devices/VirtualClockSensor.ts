@@ -1,42 +1,24 @@
-import type { Clock, Timer } from "../../shared/clock.js";
-import type { Logger } from "../../shared/logger.js";
-import type { ClockReading } from "../../shared/messages.js";
-import { topics } from "../../shared/topics.js";
-import type { MqttBus } from "../mqtt/MqttBus.js";
+import type { ClockSet } from "../../shared/messages.js";
 import { formatTimeOfDay, parseTimeOfDay } from "./timeOfDay.js";
+import { VirtualSensor, type VirtualSensorOptions } from "./VirtualSensor.js";
 
-export interface VirtualClockSensorOptions {
-  bus: Pick<MqttBus, "subscribe" | "send">;
-  clock: Clock;
-  logger: Logger;
+export interface VirtualClockSensorOptions extends VirtualSensorOptions {
   /** time of day at start, ms since midnight */
   startMs: number;
-  periodMs?: number;
 }
 
 /**
  * A simulated wall clock: publishes sensorEvent(clock, "HH:MM:SS") every second. It runs from a set time on
  * the injected clock, so at SIM_SPEED 10 it runs ten times faster, and in tests it follows virtual time.
  */
-export class VirtualClockSensor {
+export class VirtualClockSensor extends VirtualSensor<"clock"> {
   private base: number;
   private setAt: number;
-  private timer: Timer | null = null;
 
-  constructor(private readonly opts: VirtualClockSensorOptions) {
+  constructor(opts: VirtualClockSensorOptions) {
+    super("clock", opts);
     this.base = opts.startMs;
     this.setAt = opts.clock.now();
-  }
-
-  async start(): Promise<void> {
-    await this.opts.bus.subscribe(topics.deviceSet("clock"), (msg) => this.set(msg.time));
-    this.timer = this.opts.clock.interval(this.opts.periodMs ?? 1000, () => this.publish());
-    this.publish();
-  }
-
-  stop(): void {
-    this.timer?.cancel();
-    this.timer = null;
   }
 
   /** the current time of day as HH:MM:SS */
@@ -51,12 +33,7 @@ export class VirtualClockSensor {
     this.publish();
   }
 
-  private publish(): void {
-    const reading: ClockReading = {
-      origin: "clock",
-      value: this.current,
-      ts: Math.round(this.opts.clock.now()),
-    };
-    this.opts.bus.send(topics.sensor("clock"), reading, { retain: true });
+  protected onSet(msg: ClockSet): void {
+    this.set(msg.time);
   }
 }

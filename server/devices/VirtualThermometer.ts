@@ -1,19 +1,12 @@
-import type { Clock, Timer } from "../../shared/clock.js";
-import type { Logger } from "../../shared/logger.js";
-import type { ThermometerReading } from "../../shared/messages.js";
-import { topics } from "../../shared/topics.js";
-import type { MqttBus } from "../mqtt/MqttBus.js";
+import type { ThermometerSet } from "../../shared/messages.js";
 import { constantProfile, MAX_CELSIUS, MIN_CELSIUS, type ThermometerProfile } from "./ThermometerProfile.js";
+import { VirtualSensor, type VirtualSensorOptions } from "./VirtualSensor.js";
 
-export interface VirtualThermometerOptions {
-  bus: Pick<MqttBus, "subscribe" | "send">;
-  clock: Clock;
-  logger: Logger;
+export interface VirtualThermometerOptions extends VirtualSensorOptions {
   /** °C, the constant profile's value (ignored when `profile` is given) */
   initial?: number;
   /** how the temperature moves with time (constant, ramp, CSV); default constant at `initial` */
   profile?: ThermometerProfile;
-  periodMs?: number;
 }
 
 /**
@@ -21,27 +14,16 @@ export interface VirtualThermometerOptions {
  * injected clock. Setting a value (console, `ddr/devices/thermometer/set`) shifts the profile so it passes
  * through that value now and goes on from there: a constant stays at it, a ramp keeps ramping from it.
  */
-export class VirtualThermometer {
+export class VirtualThermometer extends VirtualSensor<"thermometer"> {
   private readonly profile: ThermometerProfile;
   private readonly startedAt: number;
   /** the last set value and when, on the profile's time line (null: never set) */
   private setPoint: { value: number; elapsed: number } | null = null;
-  private timer: Timer | null = null;
 
-  constructor(private readonly opts: VirtualThermometerOptions) {
+  constructor(opts: VirtualThermometerOptions) {
+    super("thermometer", opts);
     this.profile = opts.profile ?? constantProfile(opts.initial ?? 21.5);
     this.startedAt = opts.clock.now();
-  }
-
-  async start(): Promise<void> {
-    await this.opts.bus.subscribe(topics.deviceSet("thermometer"), (msg) => this.set(msg.value));
-    this.timer = this.opts.clock.interval(this.opts.periodMs ?? 1000, () => this.publish());
-    this.publish();
-  }
-
-  stop(): void {
-    this.timer?.cancel();
-    this.timer = null;
   }
 
   /** °C now; right after a set, exactly the value set (the console waits for that reading) */
@@ -60,12 +42,7 @@ export class VirtualThermometer {
     this.publish();
   }
 
-  private publish(): void {
-    const reading: ThermometerReading = {
-      origin: "thermometer",
-      value: this.current,
-      ts: Math.round(this.opts.clock.now()),
-    };
-    this.opts.bus.send(topics.sensor("thermometer"), reading, { retain: true });
+  protected onSet(msg: ThermometerSet): void {
+    this.set(msg.value);
   }
 }

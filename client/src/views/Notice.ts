@@ -1,5 +1,6 @@
 import type { ApiResult } from "../ApiClient.js";
 import { say } from "../dom.js";
+import { sessionLost } from "../sessionLost.js";
 
 export type NoticeKind = "info" | "error";
 
@@ -30,10 +31,7 @@ export class Notice {
 
   /** The answer to one request: `done` when it worked, else `failed: the server's sentence`. */
   report(result: ApiResult<unknown>, done: string, failed = "Not set"): boolean {
-    if (!result.ok && result.status === 401) {
-      this.onUnauthorized();
-      return false;
-    }
+    if (sessionLost(result, this.onUnauthorized)) return false;
     if (result.ok) this.show(done, "info");
     else this.show(`${failed}: ${result.error}`, "error");
     return result.ok;

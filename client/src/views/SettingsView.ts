@@ -4,6 +4,7 @@ import { parseWith } from "../../../shared/validation.js";
 import type { ApiClient, ApiResult } from "../ApiClient.js";
 import { byId, h, say, TIME_OF_DAY_INPUT } from "../dom.js";
 import { formatDateTime } from "../format.js";
+import { sessionLost } from "../sessionLost.js";
 
 /**
  * The admin page: the runtime settings (thresholds, window, strategy, …; the cleaner applies them from its
@@ -43,11 +44,7 @@ export class SettingsView {
   }
 
   private unauthorized(result: ApiResult<unknown>): boolean {
-    if (!result.ok && result.status === 401) {
-      this.onUnauthorized();
-      return true;
-    }
-    return false;
+    return sessionLost(result, this.onUnauthorized);
   }
 
   private settingsForm(s: RuntimeSettings | null, error: string | null): HTMLElement {

@@ -3,6 +3,7 @@ import type { ApiClient, ApiResult, RoomListEntry } from "../../ApiClient.js";
 import { byId, h, say } from "../../dom.js";
 import { blankRoom } from "./roomEditorModel.js";
 import { RoomEditor } from "./RoomEditor.js";
+import { sessionLost } from "../../sessionLost.js";
 
 /** A free room id for a copy or a new room: `base`, `base-2`, `base-3`, … (within the 40 characters). */
 function freeId(base: string, taken: ReadonlySet<string>): string {
@@ -54,11 +55,7 @@ export class RoomsPage {
 
   /** Handles a 401 (the session is gone); true when it did. */
   private unauthorized(result: ApiResult<unknown>): boolean {
-    if (!result.ok && result.status === 401) {
-      this.onUnauthorized();
-      return true;
-    }
-    return false;
+    return sessionLost(result, this.onUnauthorized);
   }
 
   private async refresh(): Promise<void> {

@@ -213,26 +213,12 @@ export class TopView {
     const drag = this.drag;
     if (!drag) return;
     const p = this.point(e);
+    const { ref, gesture } = drag;
     const free = e.altKey;
     if (drag.resize) {
-      const at = this.scenePosition(drag.ref);
-      this.send({
-        type: "resizeTo",
-        ref: drag.ref,
-        w: p.x - at.x,
-        h: p.y - at.y,
-        free,
-        gesture: drag.gesture,
-      });
-    } else
-      this.send({
-        type: "moveTo",
-        ref: drag.ref,
-        x: p.x - drag.dx,
-        y: p.y - drag.dy,
-        free,
-        gesture: drag.gesture,
-      });
+      const at = this.scenePosition(ref);
+      this.send({ type: "resizeTo", ref, w: p.x - at.x, h: p.y - at.y, free, gesture });
+    } else this.send({ type: "moveTo", ref, x: p.x - drag.dx, y: p.y - drag.dy, free, gesture });
   }
 
   /** where the item is now (the page keeps the scene; the view asks it through `position`) */

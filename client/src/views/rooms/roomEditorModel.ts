@@ -190,25 +190,13 @@ type Changed = { scene: Scene; selected: ItemRef | null };
 function change(scene: Scene, selected: ItemRef | null, cmd: EditCommand): Changed {
   const { cols, rows } = scene.room;
   const same = { scene, selected };
-  const mapStatic = (
-    index: number,
-    f: (o: Scene["staticObstacles"][number]) => Scene["staticObstacles"][number],
-  ) => {
-    const o = scene.staticObstacles[index];
+  const mapItem: MapItem = (list, index, f) => {
+    const o = scene[list][index];
     if (!o) return same;
     const next = f(o);
     if (JSON.stringify(next) === JSON.stringify(o)) return same;
-    return { scene: { ...scene, staticObstacles: scene.staticObstacles.with(index, next) }, selected };
-  };
-  const mapMoving = (
-    index: number,
-    f: (o: Scene["movingObstacles"][number]) => Scene["movingObstacles"][number],
-  ) => {
-    const o = scene.movingObstacles[index];
-    if (!o) return same;
-    const next = f(o);
-    if (JSON.stringify(next) === JSON.stringify(o)) return same;
-    return { scene: { ...scene, movingObstacles: scene.movingObstacles.with(index, next) }, selected };
+    const items = (scene[list] as Scene[typeof list][number][]).with(index, next);
+    return { scene: { ...scene, [list]: items }, selected };
   };
   const cell = (x: number, y: number) => ({
     col: clamp(Math.floor(x), 0, cols - 1),
@@ -271,8 +259,7 @@ function change(scene: Scene, selected: ItemRef | null, cmd: EditCommand): Chang
     }
     case "moveTo":
       return moveTo(scene, selected, cmd.ref, cmd.x, cmd.y, cmd.free, {
-        mapStatic,
-        mapMoving,
+        mapItem,
         cell,
         unchangedIf,
       });
@@ -289,18 +276,11 @@ function change(scene: Scene, selected: ItemRef | null, cmd: EditCommand): Chang
     }
     case "resizeTo": {
       const side = (v: number) => Math.max(MIN_SIDE, cmd.free ? round(v) : Math.max(1, Math.round(v)));
+      const size = { w: Math.min(side(cmd.w), cols), h: Math.min(side(cmd.h), rows) };
       if (cmd.ref.kind === "static")
-        return mapStatic(cmd.ref.index, (o) => ({
-          ...o,
-          w: Math.min(side(cmd.w), cols),
-          h: Math.min(side(cmd.h), rows),
-        }));
+        return mapItem("staticObstacles", cmd.ref.index, (o) => ({ ...o, ...size }));
       if (cmd.ref.kind === "moving" || cmd.ref.kind === "waypoint")
-        return mapMoving(cmd.ref.index, (o) => ({
-          ...o,
-          w: Math.min(side(cmd.w), cols),
-          h: Math.min(side(cmd.h), rows),
-        }));
+        return mapItem("movingObstacles", cmd.ref.index, (o) => ({ ...o, ...size }));
       return same;
     }
     case "resizeBy": {
@@ -320,8 +300,10 @@ function change(scene: Scene, selected: ItemRef | null, cmd: EditCommand): Chang
       });
     }
     case "setName":
-      if (cmd.ref.kind === "static") return mapStatic(cmd.ref.index, (o) => ({ ...o, name: cmd.name }));
-      if (cmd.ref.kind === "moving") return mapMoving(cmd.ref.index, (o) => ({ ...o, name: cmd.name }));
+      if (cmd.ref.kind === "static")
+        return mapItem("staticObstacles", cmd.ref.index, (o) => ({ ...o, name: cmd.name }));
+      if (cmd.ref.kind === "moving")
+        return mapItem("movingObstacles", cmd.ref.index, (o) => ({ ...o, name: cmd.name }));
       return same;
     case "setFacing":
       if (cmd.ref.kind === "robot")
@@ -335,19 +317,22 @@ function change(scene: Scene, selected: ItemRef | null, cmd: EditCommand): Chang
       }
       return same;
     case "setActive":
-      return mapStatic(cmd.index, (o) => {
+      return mapItem("staticObstacles", cmd.index, (o) => {
         const { activeMs: _old, ...rest } = o;
         return cmd.activeMs ? { ...rest, activeMs: cmd.activeMs } : rest;
       });
     case "setSpeed":
-      return mapMoving(cmd.index, (o) => ({ ...o, speed: cmd.speed }));
+      return mapItem("movingObstacles", cmd.index, (o) => ({ ...o, speed: cmd.speed }));
     case "addWaypoint": {
       const o = scene.movingObstacles[cmd.index];
       const last = o?.path.at(-1);
       if (!o || !last) return same;
       // one tile on from the last point, back towards the middle when that would leave the room
       const x = last.x + 1 + o.w <= cols ? round(last.x + 1) : round(Math.max(0, last.x - 1));
-      const changed = mapMoving(cmd.index, (m) => ({ ...m, path: [...m.path, { x, y: last.y }] }));
+      const changed = mapItem("movingObstacles", cmd.index, (m) => ({
+        ...m,
+        path: [...m.path, { x, y: last.y }],
+      }));
       return { ...changed, selected: { kind: "waypoint", index: cmd.index, point: o.path.length } };
     }
     case "remove":
@@ -378,15 +363,15 @@ export function position(scene: Scene, ref: ItemRef): { x: number; y: number } |
   }
 }
 
+/** A change to one obstacle of one list, or `same` when there is no such obstacle or nothing changes. */
+type MapItem = <K extends "staticObstacles" | "movingObstacles">(
+  list: K,
+  index: number,
+  f: (o: Scene[K][number]) => Scene[K][number],
+) => Changed;
+
 interface Helpers {
-  mapStatic: (
-    index: number,
-    f: (o: Scene["staticObstacles"][number]) => Scene["staticObstacles"][number],
-  ) => Changed;
-  mapMoving: (
-    index: number,
-    f: (o: Scene["movingObstacles"][number]) => Scene["movingObstacles"][number],
-  ) => Changed;
+  mapItem: MapItem;
   cell: (x: number, y: number) => { col: number; row: number };
   unchangedIf: (next: Scene) => Changed;
 }
@@ -408,10 +393,10 @@ function moveTo(
   });
   switch (ref.kind) {
     case "static":
-      return h.mapStatic(ref.index, (o) => ({ ...o, ...inRoom(o.w, o.h) }));
+      return h.mapItem("staticObstacles", ref.index, (o) => ({ ...o, ...inRoom(o.w, o.h) }));
     case "moving":
       // the whole path moves with its first point
-      return h.mapMoving(ref.index, (o) => {
+      return h.mapItem("movingObstacles", ref.index, (o) => {
         const first = o.path[0] as { x: number; y: number };
         const to = inRoom(o.w, o.h);
         return {
@@ -420,7 +405,10 @@ function moveTo(
         };
       });
     case "waypoint":
-      return h.mapMoving(ref.index, (o) => ({ ...o, path: o.path.with(ref.point, inRoom(o.w, o.h)) }));
+      return h.mapItem("movingObstacles", ref.index, (o) => ({
+        ...o,
+        path: o.path.with(ref.point, inRoom(o.w, o.h)),
+      }));
     case "robot": {
       const at = h.cell(x + 0.5, y + 0.5);
       const robot = { ...scene.robot, ...at };
