@@ -15,7 +15,7 @@ import { seededRandom } from "../../helpers/seededRandom.js";
  * newer maps of a large room with the product's MapStore in a loop; the test kills it with SIGKILL at a
  * seeded random point, KILLS times: in its first or its second save (counted by the child's `saving` lines,
  * so at least every kill of the second kind leaves a newer map, however slow the machine), a random part of
- * a save's time into it. After every kill it reads MAPS_DIR/{room}.json as the cleaner would:
+ * a save's time into it, or (every fourth kill) while the save's temp file is on disk. After every kill it reads MAPS_DIR/{room}.json as the cleaner would:
  * it must parse, pass the schema, be one save whole (generationOf), and be the last save the child
  * reported or the one it was writing, never older than what was on disk before.
  */
@@ -79,6 +79,25 @@ async function generationOnDisk(dir: string): Promise<number> {
 const tempsOf = async (dir: string, pid: number) =>
   (await readdir(dir)).filter((n) => n.startsWith(`.${ROOM}.json.${pid}.`));
 
+/**
+ * Stop the saver (SIGSTOP) while its temp file is on disk: a save is half done and stays so for the kill.
+ * Every fourth kill lands so, however fast or slow the machine: a random point alone may miss every save's
+ * window on a busy one. A save that ended between the look and the stop is let go on to the next.
+ */
+async function freezeMidSave(saver: Saver, dir: string, kill: number): Promise<void> {
+  const pid = saver.child.pid ?? -1;
+  for (;;) {
+    await eventually(
+      async () => (await tempsOf(dir, pid)).length > 0,
+      `kill ${kill}: a save on disk`,
+      120_000,
+    );
+    saver.child.kill("SIGSTOP");
+    if ((await tempsOf(dir, pid)).length > 0) return;
+    saver.child.kill("SIGCONT");
+  }
+}
+
 describe("fault: kill -9 during a map save", () => {
   let build: ChildBuild;
   let dir: string;
@@ -117,8 +136,9 @@ describe("fault: kill -9 during a map save", () => {
       const inSave = random() < 0.5 ? 1 : 2;
       if (inSave === 2) secondSaves++;
       await eventually(() => saver.began() >= inSave, `kill ${kill}: the saver's save ${inSave}`);
+      if (kill % 4 === 3) await freezeMidSave(saver, dir, kill);
       // The kill point is random on purpose (real time: where a crash lands); the check below holds for all.
-      await new Promise((resolve) => setTimeout(resolve, random() * saveMs));
+      else await new Promise((resolve) => setTimeout(resolve, random() * saveMs));
       saver.child.kill("SIGKILL");
       await saver.closed;
       const reported = saver.lastSaved();
@@ -137,8 +157,9 @@ describe("fault: kill -9 during a map save", () => {
     }
     const seconds = (performance.now() - began) / 1000;
 
-    // The kills did land inside saves (else this test proves nothing), and between them.
-    expect(midSave).toBeGreaterThan(0);
+    // The kills did land inside saves (else this test proves nothing: every fourth is made to), and
+    // between them.
+    expect(midSave).toBeGreaterThanOrEqual(Math.floor(KILLS / 4));
     expect(secondSaves).toBeGreaterThan(KILLS / 4);
     expect(onDisk).toBeGreaterThanOrEqual(3 + secondSaves);
     // A load is what a cleaner does at START: the map is whole, and the dead savers' temp files go.
