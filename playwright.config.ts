@@ -1,9 +1,10 @@
 import { defineConfig } from "@playwright/test";
 
 /**
- * Browser tests (tests/e2e). Each worker boots the whole system in-process on random ports (see
- * tests/e2e/fixtures.ts), so nothing needs to be running first; `npm run test:e2e` builds the client, which
- * the console serves, then runs these. Chromium is the system's (`apt-get install -y chromium`), never a
+ * Browser tests (tests/e2e). Each worker boots the whole system in-process on random ports with its own
+ * folders, one per spec file's label (see tests/e2e/fixtures.ts), so nothing needs to be running first and
+ * two workers never share anything; `npm run test:e2e` builds the client, which the console serves, then
+ * runs these. Chromium is the system's (`apt-get install -y chromium`), never a
  * downloaded one: tests/e2e/global-setup.ts fails loudly when it is missing.
  */
 const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? "/usr/bin/chromium";
@@ -17,7 +18,8 @@ export default defineConfig({
   expect: { timeout: 15_000 },
   fullyParallel: false,
   forbidOnly: !!process.env.CI,
-  workers: 1,
+  // Two: much of a spec's time is a page or a run waited for, which the other worker's spec fills.
+  workers: 2,
   retries: 0,
   reporter: [["list"], ["html", { open: "never", outputFolder: "playwright-report" }]],
   use: {

@@ -1,9 +1,12 @@
 import type { Page } from "@playwright/test";
-import { expect, test } from "./fixtures.js";
+import { expect, FAST, test } from "./fixtures.js";
 import { cleanToDone, keepScreenshot, logIn } from "./helpers.js";
 
-// A small empty room of its own, so two whole runs to done take seconds (SIM_SPEED 4).
-test.use({ systemLabel: "dashboard-truth", systemConfig: { scene: "sim/scenes/empty-8x8.json" } });
+// A small empty room of its own at SIM_SPEED 16, so two whole runs to done take seconds.
+test.use({
+  systemLabel: "dashboard-truth",
+  systemConfig: { ...FAST, scene: "sim/scenes/empty-8x8.json" },
+});
 
 /** START as any other client would press it (Home Assistant, a script): the dashboard only watches. */
 function startFromElsewhere(page: Page): Promise<{ status: number; body: unknown }> {
@@ -25,14 +28,15 @@ async function setTemperature(page: Page, value: string): Promise<void> {
 
 test("a refused START shows every reason beside the last outcome; carry back, START again, done again", async ({
   page,
+  simTime,
 }, testInfo) => {
-  // two whole runs on the real clock at SIM_SPEED 4 (about 10 s of wall time each on an idle machine)
+  // generous for a loaded machine, where the paced clock slows the two runs down rather than break them
   test.setTimeout(180_000);
   await logIn(page);
   await expect(page.locator("#phase")).toHaveText("idle");
   await expect(page.locator("#start-why")).toBeHidden();
   await expect(page.locator("#stop")).toBeDisabled();
-  await cleanToDone(page);
+  await cleanToDone(page, simTime);
   const outcome = await page.locator("#reason").textContent();
   expect(outcome).toMatch(/the room is clean/);
 
@@ -67,7 +71,7 @@ test("a refused START shows every reason beside the last outcome; carry back, ST
   await expect(page.locator("#phase")).toHaveText("idle");
   await expect(page.locator("#refusal-row")).toBeHidden();
   await expect(why).toBeHidden();
-  await cleanToDone(page);
+  await cleanToDone(page, simTime);
 
   const history = await page.evaluate(async () => (await (await fetch("/api/history")).json()) as unknown);
   const runs = (history as { runs: Array<{ outcome: string }> }).runs;

@@ -1,5 +1,6 @@
 import type { Page, TestInfo } from "@playwright/test";
 import { ADMIN, expect } from "./fixtures.js";
+import type { PacedTimeDriver } from "./PacedTimeDriver.js";
 
 export interface Point {
   x: number;
@@ -115,15 +116,18 @@ export async function keepScreenshot(
 
 /**
  * Press START on the dashboard and watch the run to done: accepted, cleaning with the lamp blinking and STOP
- * offered, then done with the banner gone and nothing left to stop. For small rooms (seconds at SIM_SPEED 4).
+ * offered, then done with the banner gone and nothing left to stop. The run's time is held while the page is
+ * read at its start, so a high SIM_SPEED cannot end it before a slow page has shown it running.
  */
-export async function cleanToDone(page: Page): Promise<void> {
+export async function cleanToDone(page: Page, time: PacedTimeDriver): Promise<void> {
   await expect(page.locator("#start")).toBeEnabled();
-  await page.locator("#start").click();
-  await expect(page.locator("#cmd-message")).toHaveText("START accepted");
-  await expect(page.locator("#phase")).toHaveText("cleaning");
-  await expect(page.locator("#lamp")).toHaveText("blinking");
-  await expect(page.locator("#stop")).toBeEnabled();
+  await time.whileHeld(async () => {
+    await page.locator("#start").click();
+    await expect(page.locator("#cmd-message")).toHaveText("START accepted");
+    await expect(page.locator("#phase")).toHaveText("cleaning");
+    await expect(page.locator("#lamp")).toHaveText("blinking");
+    await expect(page.locator("#stop")).toBeEnabled();
+  });
   await expect(page.locator("#phase")).toHaveText("done", { timeout: 60_000 });
   // the banner spoke of a run that is over now
   await expect(page.locator("#cmd-message")).toBeHidden();

@@ -1,41 +1,18 @@
 import fs from "node:fs/promises";
-import os from "node:os";
-import path from "node:path";
-import { expect, test, type Page } from "@playwright/test";
-import { startSystem, type System } from "../../server/system.js";
+import type { Page } from "@playwright/test";
 import type { HistoryReply } from "../../shared/api.js";
 import { RunFileSchema, type RunFile } from "../../shared/runFile.js";
 import { replayRun } from "../../sim/RunReplayer.js";
-import { CHEAP_SCRYPT } from "../helpers/cheapScrypt.js";
-import { ADMIN, e2eConfig } from "./fixtures.js";
+import { ADMIN, bootE2eSystem, expect, FAST, test } from "./fixtures.js";
 
 /**
- * Replay in the browser (issue 12), on one system of its own (an 8×8 room, the sim 4× faster than real time):
+ * Replay in the browser (issue 12), on one system of its own (an 8×8 room, the sim 16× faster than real time):
  * a run to done, then History → Replay, seek to the middle and play to the end; compare strategies opens two
  * views that both finish; export, then import on a second system with a fresh data dir, replays the same.
  */
 test.describe.configure({ mode: "serial" });
 
-const systems: Array<{ system: System; tmp: string }> = [];
-
-async function boot(): Promise<System> {
-  const tmp = await fs.mkdtemp(path.join(os.tmpdir(), "ddr-e2e-replay-"));
-  await fs.mkdir(path.join(tmp, "data"));
-  await fs.mkdir(path.join(tmp, "maps"));
-  const system = await startSystem(
-    { ...e2eConfig(path.join(tmp, "data"), path.join(tmp, "maps")), scene: "sim/scenes/empty-8x8.json" },
-    { passwordCost: CHEAP_SCRYPT },
-  );
-  systems.push({ system, tmp });
-  return system;
-}
-
-test.afterAll(async () => {
-  for (const { system, tmp } of systems.splice(0)) {
-    await system.stop();
-    await fs.rm(tmp, { recursive: true, force: true });
-  }
-});
+test.use({ systemLabel: "replay", systemConfig: { ...FAST, scene: "sim/scenes/empty-8x8.json" } });
 
 async function logIn(page: Page, url: string): Promise<void> {
   await page.goto(url);
@@ -82,12 +59,16 @@ let first: { mid: number; x: number; y: number; file: string } | null = null;
 
 test("a run to done, then History → Replay: seek to the middle shows that moment, play runs to the end", async ({
   page,
+  system,
+  simTime,
 }, testInfo) => {
   test.setTimeout(180_000);
-  const system = await boot();
   await logIn(page, system.url);
-  await page.locator("#start").click();
-  await expect(page.locator("#cmd-message")).toHaveText("START accepted");
+  // held until the page has shown the answer, which goes once the run is over (seconds at SIM_SPEED 16)
+  await simTime.whileHeld(async () => {
+    await page.locator("#start").click();
+    await expect(page.locator("#cmd-message")).toHaveText("START accepted");
+  });
   await expect(page.locator("#phase")).toHaveText("done", { timeout: 120_000 });
 
   await page.getByRole("link", { name: "History" }).click();
@@ -144,11 +125,9 @@ test("a run to done, then History → Replay: seek to the middle shows that mome
 
 test("compare strategies opens two views side by side; both finish with their figures", async ({
   page,
+  system,
 }, testInfo) => {
   test.setTimeout(240_000);
-  const system = systems[0]?.system;
-  // serial: a failed first test skips this one; run alone (-g), it fails instead of passing silently
-  if (!system) throw new Error("needs the first test's system: run the whole file");
   await logIn(page, `${system.url}/history`);
   await expect(page.locator("#compare-room")).toHaveValue("empty-8x8");
   await page.locator("#compare-strategies").click();
@@ -178,11 +157,11 @@ test("compare strategies opens two views side by side; both finish with their fi
   await keepShot(page, testInfo, "side-by-side-360.png");
 });
 
-test("export, then import on a fresh data dir: the run replays the same there", async ({ page }) => {
+test("export, then import on a fresh data dir: the run replays the same there", async ({ page, system }) => {
   test.setTimeout(120_000);
   const exported = first;
-  const system = systems[0]?.system;
-  if (!exported || !system) throw new Error("needs the first test's run: run the whole file");
+  // serial: a failed first test skips this one; run alone (-g), it fails instead of passing silently
+  if (!exported) throw new Error("needs the first test's run: run the whole file");
   await logIn(page, `${system.url}/history`);
   const row = page.locator('#history-rows tr[data-outcome="done"]').last();
   const [download] = await Promise.all([page.waitForEvent("download"), row.locator(".download-run").click()]);
@@ -190,18 +169,24 @@ test("export, then import on a fresh data dir: the run replays the same there", 
   await download.saveAs(saved);
   expect(await fs.readFile(saved, "utf8")).toBe(exported.file);
 
-  const other = await boot();
-  await logIn(page, `${other.url}/history`);
-  await page.locator("#import-run").setInputFiles(saved);
-  await expect(page.locator("#history-tool-message")).toHaveText("exported-run.json imported as run 1.");
-  const imported = page.locator('#history-rows tr[data-run="1"]');
-  await expect(imported.locator(".outcome")).toHaveText("done");
-  await imported.locator(".replay-run").click();
-  await expect(page.locator(".replay-kind")).toHaveText("re-simulated and checked against the recording");
-  await seekTo(page, exported.mid);
-  const shown = await paneFigures(page);
-  expect(shown.x).toBe(exported.x);
-  expect(shown.y).toBe(exported.y);
+  const other = await bootE2eSystem("replay-import", { scene: "sim/scenes/empty-8x8.json" });
+  try {
+    await logIn(page, `${other.system.url}/history`);
+    await page.locator("#import-run").setInputFiles(saved);
+    await expect(page.locator("#history-tool-message")).toHaveText("exported-run.json imported as run 1.");
+    const imported = page.locator('#history-rows tr[data-run="1"]');
+    await expect(imported.locator(".outcome")).toHaveText("done");
+    await imported.locator(".replay-run").click();
+    await expect(page.locator(".replay-kind")).toHaveText("re-simulated and checked against the recording");
+    await seekTo(page, exported.mid);
+    const shown = await paneFigures(page);
+    expect(shown.x).toBe(exported.x);
+    expect(shown.y).toBe(exported.y);
+  } finally {
+    // the page first: a browser still connected to its live view holds a system's stop for over a minute
+    await page.close();
+    await other.stop();
+  }
 });
 
 function testInfo() {

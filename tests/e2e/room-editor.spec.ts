@@ -1,9 +1,14 @@
 import type { APIRequestContext, Locator, Page } from "@playwright/test";
-import { ADMIN, expect, test } from "./fixtures.js";
+import { ADMIN, expect, FAST, test } from "./fixtures.js";
 import { cleanToDone, logIn } from "./helpers.js";
 
 // A system of its own: it adds a room, switches the robot to it and cleans there to done, twice.
-test.use({ systemLabel: "room-editor", viewport: { width: 1280, height: 900 } });
+// SIM_SPEED 16: the two runs to done take seconds.
+test.use({
+  systemLabel: "room-editor",
+  systemConfig: FAST,
+  viewport: { width: 1280, height: 900 },
+});
 
 const OPERATOR = { username: "olga", password: "olga-password-1" };
 
@@ -33,6 +38,7 @@ async function call(api: APIRequestContext, method: string, url: string, body?: 
 
 test("an admin builds a 6×6 room in the editor, switches the robot to it, cleans, carries it back, cleans again", async ({
   page,
+  simTime,
 }) => {
   test.setTimeout(300_000);
   await logIn(page);
@@ -83,14 +89,14 @@ test("an admin builds a 6×6 room in the editor, switches the robot to it, clean
 
   await page.getByRole("link", { name: "Dashboard" }).click();
   await expect(page.locator("#event-log")).toContainText("switched to room e2e-six by admin");
-  await cleanToDone(page);
+  await cleanToDone(page, simTime);
 
   // carry it back with the dashboard's button, clean again
   const carry = page.getByRole("button", { name: "Carry the robot back" });
   await expect(carry).toBeEnabled();
   await carry.click();
   await expect(page.locator("#phase")).toHaveText("idle");
-  await cleanToDone(page);
+  await cleanToDone(page, simTime);
 
   // the robot ran the new room: it is its room in the library
   await page.getByRole("link", { name: "Rooms" }).click();
