@@ -50,6 +50,8 @@ export class MqttBus {
   /** the latest payload published retained, per topic: published again after every reconnect */
   private readonly retainedSent = new Map<string, { payload: string | Buffer; qos: 0 | 1 }>();
   private connects = 0;
+  /** publishes not yet acknowledged by the broker: `stop` waits for them while the link is up */
+  private readonly unacked = new Set<Promise<unknown>>();
 
   constructor(private readonly opts: MqttBusOptions) {}
 
@@ -106,7 +108,13 @@ export class MqttBus {
     this.client = null;
     this.handlers.clear();
     this.announcement = null;
-    if (client) await client.endAsync();
+    if (!client) return;
+    // A graceful end waits for the acks of the QoS 1 messages in flight (the last state, the presence's
+    // goodbye): with the broker gone it would wait for ever, reconnecting (a whole deployment stopped at
+    // once hung so), and a later forced end is ignored. So: wait for them only while the link is up, then
+    // end gracefully if it still is, else at once (the broker's will says the component went offline).
+    await acksOrLinkDown(client, [...this.unacked]);
+    await client.endAsync(!client.connected);
   }
 
   get connected(): boolean {
@@ -137,7 +145,13 @@ export class MqttBus {
     const client = this.requireClient();
     if (opts.retain) this.retainedSent.set(topic, { payload, qos: opts.qos ?? 1 });
     if (this.opts.inFlight) this.opts.inFlight.published++;
-    await client.publishAsync(topic, payload, { qos: opts.qos ?? 1, retain: opts.retain ?? false });
+    const sent = client.publishAsync(topic, payload, { qos: opts.qos ?? 1, retain: opts.retain ?? false });
+    this.unacked.add(sent);
+    try {
+      await sent;
+    } finally {
+      this.unacked.delete(sent);
+    }
   }
 
   /**
@@ -264,4 +278,17 @@ export function topicMatches(filter: string, topic: string): boolean {
     if (part !== "+" && part !== t[i]) return false;
   }
   return f.length === t.length;
+}
+
+/** Resolves once every publish in `pending` is acknowledged (or failed), or `client`'s link is down. */
+function acksOrLinkDown(client: MqttClient, pending: readonly Promise<unknown>[]): Promise<void> {
+  if (!client.connected || pending.length === 0) return Promise.resolve();
+  return new Promise((resolve) => {
+    const done = () => {
+      client.removeListener("close", done);
+      resolve();
+    };
+    client.on("close", done);
+    void Promise.allSettled(pending).then(done);
+  });
 }
