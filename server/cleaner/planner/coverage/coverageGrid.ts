@@ -1,5 +1,6 @@
 import type { Cell } from "../../../../shared/tiles.js";
 import { TILE_CODE, type TileMap } from "../TileMap.js";
+import { FloodCache } from "./FloodCache.js";
 
 const { free: ZERO, clean: CLEAN } = TILE_CODE;
 
@@ -31,7 +32,7 @@ export function coverageGrid(map: TileMap, from: Cell): CoverageGrid {
   }
   // the start's own tile is walkable whatever the map says of it: the robot stands there
   free[from.row * cols + from.col] = 1;
-  const dist = flood(free, cols, from.row * cols + from.col, new Int32Array(n));
+  const dist = flood(free, cols, from.row * cols + from.col);
   const todo = new Uint8Array(n);
   let tiles = 0;
   for (let i = 0; i < n; i++)
@@ -42,36 +43,10 @@ export function coverageGrid(map: TileMap, from: Cell): CoverageGrid {
   return { cols, rows, free, todo, clean, tiles };
 }
 
-/** Tile distances over the tiles `free` marks, from tile `from` (-1: unreachable); `queue` holds n entries. */
-export function flood(free: Uint8Array, cols: number, from: number, queue: Int32Array): Int32Array {
-  const n = free.length;
-  const dist = new Int32Array(n).fill(-1);
-  let head = 0;
-  let tail = 0;
-  dist[from] = 0;
-  queue[tail++] = from;
-  while (head < tail) {
-    const i = queue[head++] as number;
-    const d = (dist[i] as number) + 1;
-    const c = i % cols;
-    // the four neighbours, inline (no closure in the loop: this runs for every sweep end)
-    for (let k = 0; k < 4; k++) {
-      const j =
-        k === 0
-          ? c > 0
-            ? i - 1
-            : -1
-          : k === 1
-            ? c < cols - 1
-              ? i + 1
-              : -1
-            : k === 2
-              ? i - cols
-              : i + cols;
-      if (j < 0 || j >= n || free[j] !== 1 || dist[j] !== -1) continue;
-      dist[j] = d;
-      queue[tail++] = j;
-    }
-  }
+/** Tile distances over the tiles `free` marks, from tile `from` (-1: unreachable). */
+export function flood(free: Uint8Array, cols: number, from: number): Int32Array {
+  const reached = new FloodCache({ cols, rows: free.length / cols, free }, Infinity).get(from);
+  const dist = new Int32Array(free.length).fill(-1);
+  for (let k = 0; k < reached.tiles.length; k++) dist[reached.tiles[k] as number] = reached.dist[k] as number;
   return dist;
 }

@@ -5,12 +5,24 @@ import { coverageGrid, type CoverageGrid } from "./coverageGrid.js";
 import {
   DECOMPOSITIONS,
   orientation,
+  SMALL_DECOMPOSITIONS,
+  SMALL_ROOM,
   segmentsOf,
   tileOf,
   type Decomposition,
   type Segment,
 } from "./segments.js";
-import { endsOf, greedyOrder, improveOrder, legTurns, orderCost, TourCosts } from "./tourOrder.js";
+import { fewestSegments } from "./fewestSegments.js";
+import { FloodCache } from "./FloodCache.js";
+import {
+  endsOf,
+  FLOOD_RADIUS,
+  greedyOrder,
+  improveOrder,
+  legTurns,
+  orderCost,
+  TourCosts,
+} from "./tourOrder.js";
 
 const DC = [0, 1, 0, -1] as const;
 const DR = [-1, 0, 1, 0] as const;
@@ -54,13 +66,15 @@ export interface TourOptions {
 
 /** The unit-cost search over (tile, heading) that drives the tour from sweep to sweep; owns its arrays. */
 class Driver {
-  readonly moves: DriveMove[] = [];
-  readonly poses: Pose[] = [];
+  /** the state (tile × 4 + heading) after each move, and the move (index into MOVE) */
+  readonly states: number[] = [];
+  readonly how: number[] = [];
   private readonly clean: Uint8Array;
   private readonly seen: Uint32Array;
   private readonly parent: Int32Array;
   private readonly via: Uint8Array;
   private readonly queue: Int32Array;
+  private readonly path: Int32Array;
   private gen = 0;
   state: number;
 
@@ -75,6 +89,7 @@ class Driver {
     this.parent = new Int32Array(n);
     this.via = new Uint8Array(n);
     this.queue = new Int32Array(n);
+    this.path = new Int32Array(n);
     this.state = (start.row * grid.cols + start.col) * 4 + FACINGS.indexOf(start.facing);
     this.clean[this.state >> 2] = 1;
   }
@@ -85,51 +100,49 @@ class Driver {
 
   /** Drive the fewest moves to `tile` facing `heading` (-1: any). False when it cannot be reached. */
   driveTo(tile: number, heading: number): boolean {
-    const goal = (s: number): boolean => s >> 2 === tile && (heading < 0 || (s & 3) === heading);
-    if (goal(this.state)) return true;
+    const start = this.state;
+    if (start >> 2 === tile && (heading < 0 || (start & 3) === heading)) return true;
     const { cols, rows, free } = this.grid;
     const gen = ++this.gen;
-    const { seen, parent, via, queue } = this;
+    const { seen, parent, via, queue, clean } = this;
+    const anyWay = this.backwardOntoUncleaned;
     let head = 0;
     let tail = 0;
-    seen[this.state] = gen;
-    parent[this.state] = -1;
-    queue[tail++] = this.state;
+    seen[start] = gen;
+    parent[start] = -1;
+    queue[tail++] = start;
     let found = -1;
-    const push = (from: number, to: number, how: number): boolean => {
-      if (seen[to] === gen) return false;
-      seen[to] = gen;
-      parent[to] = from;
-      via[to] = how;
-      queue[tail++] = to;
-      return goal(to);
-    };
+    // breadth first over the four moves; no closures (this is the drive of every sweep of every plan)
     while (head < tail && found < 0) {
       const s = queue[head++] as number;
       const cell = s >> 2;
       const f = s & 3;
       const col = cell % cols;
       const row = (cell / cols) | 0;
-      const fc = col + (DC[f] as number);
-      const fr = row + (DR[f] as number);
-      if (fc >= 0 && fr >= 0 && fc < cols && fr < rows && free[fr * cols + fc] === 1)
-        if (push(s, (fr * cols + fc) * 4 + f, 0)) found = (fr * cols + fc) * 4 + f;
-      if (found >= 0) break;
-      const bc = col - (DC[f] as number);
-      const br = row - (DR[f] as number);
-      const behind = br * cols + bc;
-      if (bc >= 0 && br >= 0 && bc < cols && br < rows && free[behind] === 1)
-        if (this.backwardOntoUncleaned || this.clean[behind] === 1)
-          if (push(s, behind * 4 + f, 1)) found = behind * 4 + f;
-      if (found >= 0) break;
-      if (push(s, cell * 4 + ((f + 3) & 3), 2)) found = cell * 4 + ((f + 3) & 3);
-      else if (push(s, cell * 4 + ((f + 1) & 3), 3)) found = cell * 4 + ((f + 1) & 3);
+      for (let k = 0; k < 4 && found < 0; k++) {
+        let to: number;
+        if (k === 0 || k === 1) {
+          const sign = k === 0 ? 1 : -1;
+          const c = col + sign * (DC[f] as number);
+          const r = row + sign * (DR[f] as number);
+          if (c < 0 || r < 0 || c >= cols || r >= rows) continue;
+          const t = r * cols + c;
+          if (free[t] !== 1 || (k === 1 && !anyWay && clean[t] !== 1)) continue;
+          to = t * 4 + f;
+        } else to = cell * 4 + (k === 2 ? (f + 3) & 3 : (f + 1) & 3);
+        if (seen[to] === gen) continue;
+        seen[to] = gen;
+        parent[to] = s;
+        via[to] = k;
+        queue[tail++] = to;
+        if (to >> 2 === tile && (heading < 0 || (to & 3) === heading)) found = to;
+      }
     }
     if (found < 0) return false;
-    const path: number[] = [];
-    for (let s = found; s !== this.state; s = parent[s] as number) path.push(s);
-    for (let k = path.length - 1; k >= 0; k--)
-      this.record(path[k] as number, MOVE[via[path[k] as number] as number] as DriveMove);
+    const path = this.path;
+    let len = 0;
+    for (let s = found; s !== start; s = parent[s] as number) path[len++] = s;
+    for (let k = len - 1; k >= 0; k--) this.record(path[k] as number, via[path[k] as number] as number);
     return true;
   }
 
@@ -138,19 +151,28 @@ class Driver {
     const f = this.state & 3;
     const cell = this.state >> 2;
     const next = cell + (DR[f] as number) * this.grid.cols + (DC[f] as number);
-    this.record(next * 4 + f, "w");
+    this.record(next * 4 + f, 0);
   }
 
-  private record(s: number, move: DriveMove): void {
+  private record(s: number, move: number): void {
     this.state = s;
     this.clean[s >> 2] = 1;
-    const cell = s >> 2;
-    this.poses.push({
-      col: cell % this.grid.cols,
-      row: (cell / this.grid.cols) | 0,
-      facing: FACINGS[s & 3] as Pose["facing"],
-    });
-    this.moves.push(move);
+    this.states.push(s);
+    this.how.push(move);
+  }
+
+  /** The moves and poses driven so far. */
+  route(): { moves: DriveMove[]; poses: Pose[] } {
+    const cols = this.grid.cols;
+    const moves: DriveMove[] = [];
+    const poses: Pose[] = [];
+    for (let k = 0; k < this.states.length; k++) {
+      const s = this.states[k] as number;
+      const cell = s >> 2;
+      poses.push({ col: cell % cols, row: (cell / cols) | 0, facing: FACINGS[s & 3] as Pose["facing"] });
+      moves.push(MOVE[this.how[k] as number] as DriveMove);
+    }
+    return { moves, poses };
   }
 }
 
@@ -164,10 +186,9 @@ function drive(
   order: readonly Queued[],
   start: Pose,
   end: Cell | null,
-  decomposition: Decomposition,
   backwardOntoUncleaned: boolean,
   limit = Infinity,
-): CoverageTour {
+): { driver: Driver; sweeps: Sweep[]; queued: Queued[] } {
   const driver = new Driver(grid, start, backwardOntoUncleaned);
   const sweeps: Sweep[] = [];
   let k = 0;
@@ -183,27 +204,28 @@ function drive(
     // a single tile is entered any way round
     if (!driver.driveTo(tileOf(grid, segment, from), from === to ? -1 : heading)) continue;
     for (let a = from; a !== to; a += step) driver.forward();
-    sweeps.push({ segment, reverse, doneAt: driver.moves.length });
+    sweeps.push({ segment, reverse, doneAt: driver.states.length });
   }
   const queued = order.slice(k);
   if (queued.length === 0 && end !== null && grid.free[end.row * grid.cols + end.col] === 1)
     driver.driveTo(end.row * grid.cols + end.col, -1);
-  return { start, moves: driver.moves, poses: driver.poses, sweeps, queued, decomposition };
+  return { driver, sweeps, queued };
 }
 
-function bestOrder(costs: TourCosts, budget: number, seeds: readonly number[][]): number[] {
-  let best: number[] = [];
-  let bestCost = Infinity;
-  for (const seed of seeds) {
-    const order = improveOrder(costs, seed, budget);
-    const c = orderCost(costs, order);
-    if (c < bestCost) {
-      best = order;
-      bestCost = c;
-    }
-  }
-  return best;
+/** The driven route as a tour. */
+function tourOf(
+  driven: { driver: Driver; sweeps: Sweep[]; queued: Queued[] },
+  start: Pose,
+  decomposition: Decomposition,
+): CoverageTour {
+  const { moves, poses } = driven.driver.route();
+  return { start, moves, poses, sweeps: driven.sweeps, queued: driven.queued, decomposition };
 }
+
+/** Local-search moves evaluated per decomposition (a count: the same plan on every machine). */
+const DEFAULT_BUDGET = 50_000;
+/** Orders estimated within this factor of the cheapest are driven to see which really is. */
+const DRIVE_WITHIN = 1.03;
 
 /** Above this many tiles no tour is planned (the estimate matrix grows with the square of the sweeps). */
 export const TOUR_MAX_TILES = 10_000;
@@ -223,19 +245,34 @@ export function planTour(
   if (map.size > TOUR_MAX_TILES) return null;
   const grid = coverageGrid(map, start);
   if (grid.tiles === 0) return null;
-  const budget = options.budget ?? 200_000;
+  const budget = options.budget ?? DEFAULT_BUDGET;
   const back = options.backwardOntoUncleaned ?? true;
-  let best: CoverageTour | null = null;
-  const floods = new Map<number, Int32Array>();
-  for (const kind of DECOMPOSITIONS) {
-    const segments = segmentsOf(grid, orientation(grid, kind));
+  const floods = new FloodCache(grid, FLOOD_RADIUS);
+  const cut = fewestSegments(grid);
+  const planned: Array<{ kind: Decomposition; sweeps: Queued[]; estimate: number }> = [];
+  for (const kind of grid.tiles <= SMALL_ROOM ? SMALL_DECOMPOSITIONS : DECOMPOSITIONS) {
+    const segments = segmentsOf(grid, orientation(grid, kind, cut));
     const costs = new TourCosts(grid, endsOf(grid, segments), start, end, floods);
-    const order = bestOrder(costs, budget, [greedyOrder(costs)]);
+    const order = improveOrder(costs, greedyOrder(costs), budget);
+    let estimate = orderCost(costs, order);
+    for (const s of segments) estimate += s.hi - s.lo;
     const sweeps = order.map((id) => ({ segment: segments[id >> 1] as Segment, reverse: (id & 1) === 1 }));
-    const tour = drive(grid, sweeps, start, end, kind, back);
-    if (best === null || tour.moves.length < best.moves.length) best = tour;
+    planned.push({ kind, sweeps, estimate });
   }
-  return best;
+  // only the orders estimated near the best are driven (driving is the dearest step after the search)
+  let cheapest = Infinity;
+  for (const p of planned) cheapest = Math.min(cheapest, p.estimate);
+  let best: ReturnType<typeof drive> | null = null;
+  let bestKind: Decomposition = "col";
+  for (const p of planned) {
+    if (p.estimate > cheapest * DRIVE_WITHIN) continue;
+    const driven = drive(grid, p.sweeps, start, end, back);
+    if (best === null || driven.driver.states.length < best.driver.states.length) {
+      best = driven;
+      bestKind = p.kind;
+    }
+  }
+  return best === null ? null : tourOf(best, start, bestKind);
 }
 
 /**
@@ -287,15 +324,8 @@ export function repairTour(
   keyed.sort((a, b) => a.key - b.key);
   const order = keyed.map((x) => x.q);
   for (const q of fresh) insertCheapest(grid, order, q, pose);
-  return drive(
-    grid,
-    order,
-    pose,
-    end,
-    tour.decomposition,
-    options.backwardOntoUncleaned ?? true,
-    REPAIR_AHEAD,
-  );
+  const driven = drive(grid, order, pose, end, options.backwardOntoUncleaned ?? true, REPAIR_AHEAD);
+  return tourOf(driven, pose, tour.decomposition);
 }
 
 /** Where a sweep is entered and left, and its heading. */

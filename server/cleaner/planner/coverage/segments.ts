@@ -1,4 +1,5 @@
 import type { CoverageGrid } from "./coverageGrid.js";
+import { fewestSegments } from "./fewestSegments.js";
 
 /**
  * A straight stretch of tiles swept in one go: column `lane` from row `lo` to row `hi` (vertical, the robot
@@ -12,13 +13,17 @@ export interface Segment {
 }
 
 /**
- * How the free space is cut into lanes: all along the columns, all along the rows, or per tile along the
- * longer of its two free runs (a cell decomposition in the spirit of boustrophedon: a wide region gets
- * rows, a tall one columns, each tile the orientation of the region it lies in), ties to columns or rows.
+ * How the free space is cut into lanes: all along the columns, all along the rows, per tile so that the
+ * segments are as few as possible (`fewestSegments`: a minimum cut; a wide region gets rows, a tall one
+ * columns, a pillar's shadow the orientation that does not cut it), or per tile along the longer of its two
+ * free runs; ties to columns or to rows.
  */
-export type Decomposition = "col" | "row" | "mixed-col" | "mixed-row";
+export type Decomposition = "col" | "row" | "cut-col" | "cut-row" | "mixed-col" | "mixed-row";
 
-export const DECOMPOSITIONS: readonly Decomposition[] = ["col", "row", "mixed-col", "mixed-row"];
+/** The decompositions a plan tries; rooms up to `SMALL_ROOM` tiles try the longer-run ones too. */
+export const DECOMPOSITIONS: readonly Decomposition[] = ["cut-col", "cut-row", "col", "row"];
+export const SMALL_DECOMPOSITIONS: readonly Decomposition[] = [...DECOMPOSITIONS, "mixed-col", "mixed-row"];
+export const SMALL_ROOM = 1200;
 
 export function tileOf(grid: CoverageGrid, s: Segment, along: number): number {
   return s.vertical ? along * grid.cols + s.lane : s.lane * grid.cols + along;
@@ -44,12 +49,21 @@ function runLengths(grid: CoverageGrid, vertical: boolean): Int32Array {
 
 /**
  * Which tiles are swept along the columns (1) or the rows (0), for a decomposition. Only free tiles matter.
+ * `cut`: the fewest-segments labellings when already computed (one flow serves both cut decompositions).
  */
-export function orientation(grid: CoverageGrid, kind: Decomposition): Uint8Array {
+export function orientation(
+  grid: CoverageGrid,
+  kind: Decomposition,
+  cut: { col: Uint8Array; row: Uint8Array } | null = null,
+): Uint8Array {
   const n = grid.cols * grid.rows;
   const out = new Uint8Array(n);
   if (kind === "col") return out.fill(1);
   if (kind === "row") return out;
+  if (kind === "cut-col" || kind === "cut-row") {
+    const both = cut ?? fewestSegments(grid);
+    return kind === "cut-col" ? both.col : both.row;
+  }
   const across = runLengths(grid, false);
   const down = runLengths(grid, true);
   const tie = kind === "mixed-col" ? 1 : 0;

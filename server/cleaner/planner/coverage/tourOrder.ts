@@ -1,6 +1,7 @@
 import type { Cell, Pose } from "../../../../shared/tiles.js";
 import { FACINGS } from "../../../../shared/tiles.js";
-import { flood, type CoverageGrid } from "./coverageGrid.js";
+import type { CoverageGrid } from "./coverageGrid.js";
+import type { FloodCache } from "./FloodCache.js";
 import { tileOf, type Segment } from "./segments.js";
 
 /**
@@ -68,78 +69,155 @@ export function legTurns(ha: number, dc: number, dr: number, hb: number): number
   return best;
 }
 
-/** Above this many (endpoints × tiles) the estimate uses Manhattan distances instead of floods. */
-const FLOOD_BUDGET = 8_000_000;
+/** How far the exact distances reach from a sweep end, in tiles; beyond, the estimate is Manhattan-based. */
+export const FLOOD_RADIUS = 14;
+/** How many cheapest successors each sweep keeps for the order search (its neighbour list). */
+const NEIGHBOURS = 8;
+/** Above this many matrix entries ((ids + 1)², two bytes each) costs are computed on every call, not kept. */
+const MATRIX_MAX = 4_000_000;
+/** The price of a transition between tiles that do not reach each other: no order wants it, sums stay finite. */
+const UNREACHABLE = 30_000;
 
 /**
- * The estimated moves between sweeps, as a matrix over oriented ids plus one more node (index m = 2 ×
- * segments): row m is the start pose, column m the end tile. cost(a, b) estimates the drive from where
- * sweep a ends (its exit tile and heading) to where sweep b starts (its entry tile, its heading): the tile
- * distance around obstacles, plus the turns of an L on an empty grid, plus two when obstacles force a
- * detour (a way round costs turns). Symmetric under reversal: cost(a, b) = cost(b ^ 1, a ^ 1), which 2-opt
- * relies on.
+ * The estimated moves between sweeps over oriented ids plus one more node (index m = 2 × segments): as a
+ * source the start pose, as a target the end tile. cost(a, b) estimates the drive from where sweep a ends
+ * (its exit tile and heading) to where sweep b starts (its entry tile, its heading): the tile distance
+ * around obstacles (exact within `FLOOD_RADIUS` of the exit, else at least the radius and the Manhattan
+ * distance), plus the turns of an L on an empty grid, plus two when obstacles force a detour (a way round
+ * costs turns). Symmetric under reversal: cost(a, b) = cost(b ^ 1, a ^ 1), which 2-opt relies on.
+ * Each id keeps its `NEIGHBOURS` cheapest successors (`neighbours`), read off its exit's flood, nearest
+ * first: the order search tries those, so a plan costs about ids × neighbours evaluations per pass, not ids².
  */
 export class TourCosts {
   readonly size: number;
-  private readonly cost: Int32Array;
+  /** per source id (and m, the start): its cheapest successors, `first[a]` to `first[a + 1]` in `list` */
+  readonly first: Int32Array;
+  readonly list: Int32Array;
+  private readonly cost: Int16Array | null;
+  private readonly n: number;
+  private readonly cols: number;
+  private readonly srcTile: Int32Array;
+  private readonly srcHeading: Int32Array;
+  private readonly srcComplete: Uint8Array;
+  private readonly dstTile: Int32Array;
+  private readonly dstHeading: Int32Array;
+  private readonly radius: number;
 
-  /**
-   * `floods`: the tile distances from each tile already flooded, shared by the decompositions one plan
-   * tries (most sweep ends are the same tiles); null: Manhattan distances only.
-   */
+  /** `floods`: the plan's flood cache (shared by the decompositions it tries); null: Manhattan only. */
   constructor(
     grid: CoverageGrid,
     ends: Ends,
     start: Pose,
     end: Cell | null,
-    floods: Map<number, Int32Array> | null = new Map(),
+    floods: FloodCache | null = null,
   ) {
     const m = ends.entry.length;
     this.size = m;
     const n = m + 1;
+    this.n = n;
     const { cols } = grid;
-    const startTile = start.row * cols + start.col;
-    const startHeading = FACINGS.indexOf(start.facing);
-    const endTile = end === null ? -1 : end.row * cols + end.col;
-    const tiles = new Set<number>([startTile]);
-    for (let a = 0; a < m; a++) tiles.add(ends.exit[a] as number);
-    const dists = new Map<number, Int32Array>();
-    if (floods && tiles.size * grid.free.length <= FLOOD_BUDGET) {
-      const queue = new Int32Array(grid.free.length);
-      for (const t of tiles) {
-        let d = floods.get(t);
-        if (d === undefined) {
-          d = flood(grid.free, grid.cols, t, queue);
-          floods.set(t, d);
-        }
-        dists.set(t, d);
-      }
+    this.cols = cols;
+    this.radius = floods ? floods.radius : 0;
+    this.srcTile = new Int32Array(n);
+    this.srcHeading = new Int32Array(n);
+    this.dstTile = new Int32Array(n);
+    this.dstHeading = new Int32Array(n);
+    this.srcComplete = new Uint8Array(n);
+    this.srcTile.set(ends.exit);
+    this.srcHeading.set(ends.heading);
+    this.dstTile.set(ends.entry);
+    this.dstHeading.set(ends.heading);
+    this.srcTile[m] = start.row * cols + start.col;
+    this.srcHeading[m] = FACINGS.indexOf(start.facing);
+    this.dstTile[m] = end === null ? -1 : end.row * cols + end.col;
+    this.dstHeading[m] = -1;
+    this.cost = n * n <= MATRIX_MAX ? new Int16Array(n * n).fill(-1) : null;
+    // the ids entered at each tile (a linked list through `next`), the end node among them
+    const byTile = new Int32Array(grid.free.length).fill(-1);
+    const next = new Int32Array(n).fill(-1);
+    for (let b = n - 1; b >= 0; b--) {
+      const t = this.dstTile[b] as number;
+      if (t < 0) continue;
+      next[b] = byTile[t] as number;
+      byTile[t] = b;
     }
-    const cost = new Int32Array(n * n);
+    this.first = new Int32Array(n + 1);
+    const list: number[] = [];
+    const candId: number[] = [];
+    const candCost: number[] = [];
     for (let a = 0; a <= m; a++) {
-      const from = a < m ? (ends.exit[a] as number) : startTile;
-      const h = a < m ? (ends.heading[a] as number) : startHeading;
-      const fc = from % cols;
-      const fr = (from / cols) | 0;
-      const row = dists.get(from);
-      for (let b = 0; b <= m; b++) {
-        const to = b < m ? (ends.entry[b] as number) : endTile;
-        if (to < 0) continue;
-        const dc = (to % cols) - fc;
-        const dr = ((to / cols) | 0) - fr;
-        const manhattan = Math.abs(dc) + Math.abs(dr);
-        const d = row === undefined ? manhattan : (row[to] as number);
-        // unreachable: a price no order wants, still finite so sums do not overflow; a detour costs turns
-        const between = d < 0 ? 100_000 : d + (d > manhattan ? 2 : 0);
-        cost[a * n + b] = between + legTurns(h, dc, dr, b < m ? (ends.heading[b] as number) : -1);
+      this.first[a] = list.length;
+      candId.length = 0;
+      candCost.length = 0;
+      if (floods) {
+        const f = floods.get(this.srcTile[a] as number);
+        // without a matrix a pair the flood reached is not told apart: no pair is called unreachable
+        this.srcComplete[a] = f.complete && this.cost !== null ? 1 : 0;
+        for (let k = 0; k < f.tiles.length; k++) {
+          for (let b = byTile[f.tiles[k] as number] as number; b >= 0; b = next[b] as number) {
+            const c = this.price(a, b, f.dist[k] as number);
+            if (this.cost) this.cost[a * n + b] = c;
+            if (b < m && (a === m || b >> 1 !== a >> 1)) {
+              candId.push(b);
+              candCost.push(c);
+            }
+          }
+        }
+      } else
+        for (let b = 0; b < m; b++) {
+          if (a < m && b >> 1 === a >> 1) continue;
+          candId.push(b);
+          candCost.push(this.price(a, b, -1));
+        }
+      // the cheapest successors: a selection over the flood's finds (nearest first, so ties keep distance)
+      const take = Math.min(NEIGHBOURS, candId.length);
+      for (let k = 0; k < take; k++) {
+        let best = k;
+        for (let j = k + 1; j < candId.length; j++)
+          if ((candCost[j] as number) < (candCost[best] as number)) best = j;
+        const id = candId[best] as number;
+        const c = candCost[best] as number;
+        candId[best] = candId[k] as number;
+        candCost[best] = candCost[k] as number;
+        candId[k] = id;
+        candCost[k] = c;
+        list.push(id);
       }
     }
-    this.cost = cost;
+    this.first[n] = list.length;
+    this.list = Int32Array.from(list);
+  }
+
+  /** The estimate from source a to target b whose tile distance is `d` (-1: not known from a flood). */
+  private price(a: number, b: number, d: number): number {
+    const from = this.srcTile[a] as number;
+    const to = this.dstTile[b] as number;
+    const cols = this.cols;
+    const dc = (to % cols) - (from % cols);
+    const dr = ((to / cols) | 0) - ((from / cols) | 0);
+    const manhattan = (dc < 0 ? -dc : dc) + (dr < 0 ? -dr : dr);
+    let dist = d;
+    if (dist < 0) {
+      if (this.radius === 0) dist = manhattan;
+      else if (this.srcComplete[a] === 1) return UNREACHABLE;
+      // beyond the flood: further than its radius, and at least Manhattan
+      else dist = manhattan > this.radius ? manhattan : this.radius + 1;
+    }
+    const between = dist + (dist > manhattan ? 2 : 0);
+    return between + legTurns(this.srcHeading[a] as number, dc, dr, this.dstHeading[b] as number);
   }
 
   /** From the exit of `a` (m: the start) to the entry of `b` (m: the end tile). */
   at(a: number, b: number): number {
-    return this.cost[a * (this.size + 1) + b] as number;
+    if (b === this.size && (this.dstTile[b] as number) < 0) return 0;
+    const cost = this.cost;
+    if (cost === null) return this.price(a, b, -1);
+    const k = a * this.n + b;
+    const c = cost[k] as number;
+    if (c >= 0) return c;
+    const v = this.price(a, b, -1);
+    cost[k] = v;
+    return v;
   }
 }
 
@@ -160,11 +238,14 @@ export function greedyOrder(costs: TourCosts): number[] {
   const m = costs.size;
   const used = new Uint8Array(m >> 1);
   const order: number[] = [];
+  const { first, list } = costs;
   let prev = m;
   for (let k = 0; k < m >> 1; k++) {
     let best = -1;
     let bestCost = Infinity;
-    for (let id = 0; id < m; id++) {
+    // the neighbour list first; a scan of every sweep only when all of those are swept already
+    for (let q = first[prev] as number; q < (first[prev + 1] as number); q++) {
+      const id = list[q] as number;
       if (used[id >> 1] === 1) continue;
       const c = costs.at(prev, id);
       if (c < bestCost) {
@@ -172,6 +253,15 @@ export function greedyOrder(costs: TourCosts): number[] {
         best = id;
       }
     }
+    if (best < 0)
+      for (let id = 0; id < m; id++) {
+        if (used[id >> 1] === 1) continue;
+        const c = costs.at(prev, id);
+        if (c < bestCost) {
+          bestCost = c;
+          best = id;
+        }
+      }
     used[best >> 1] = 1;
     order.push(best);
     prev = best;
@@ -180,88 +270,266 @@ export function greedyOrder(costs: TourCosts): number[] {
 }
 
 /**
- * Local search on an order within `budget` evaluated moves (deterministic: a count, not a clock): 2-opt
- * (reverse a stretch of the order, each sweep in it turned the other way) and or-opt (move one to three
- * consecutive sweeps elsewhere, either way round, which includes turning one sweep round in place), first
- * improvement, until no move improves or the budget is spent. Returns the improved order.
+ * An order being improved: oriented ids in `order`, `pos` the index of each segment, start and end node m
+ * before and after. Owns its arrays (one per search); no closures, as the search evaluates millions of moves.
  */
-export function improveOrder(costs: TourCosts, start: readonly number[], budget: number): number[] {
-  let order = [...start];
-  const m = costs.size;
-  const at = (a: number, b: number): number => costs.at(a, b);
-  let left = budget;
-  let improved = true;
-  while (improved && left > 0) {
-    improved = false;
-    const len = order.length;
-    // 2-opt
-    for (let i = 0; i < len && left > 0; i++) {
-      const prev = i === 0 ? m : (order[i - 1] as number);
-      const first = order[i] as number;
-      for (let j = i; j < len; j++) {
-        left--;
-        const last = order[j] as number;
-        const next = j === len - 1 ? m : (order[j + 1] as number);
-        const delta = at(prev, last ^ 1) + at(first ^ 1, next) - at(prev, first) - at(last, next);
-        if (delta < 0) {
-          const middle = order
-            .slice(i, j + 1)
-            .reverse()
-            .map((id) => id ^ 1);
-          order.splice(i, j - i + 1, ...middle);
-          improved = true;
-          break;
+class OrderSearch {
+  readonly order: Int32Array;
+  private readonly pos: Int32Array;
+  private readonly scratch: Int32Array;
+  private readonly len: number;
+  private readonly m: number;
+  /** segments whose neighbourhood is to be searched (a queue, `queued` marking who is in it) */
+  private readonly active: Int32Array;
+  private readonly queued: Uint8Array;
+  private qHead = 0;
+  private qSize = 0;
+  /** the kicks' pseudo-random state (xorshift): the same plan on every run */
+  private seed = 0x2545f491;
+  left: number;
+
+  constructor(
+    private readonly costs: TourCosts,
+    start: readonly number[],
+    budget: number,
+  ) {
+    this.m = costs.size;
+    this.len = start.length;
+    this.order = Int32Array.from(start);
+    this.pos = new Int32Array(this.m >> 1).fill(-1);
+    this.scratch = new Int32Array(this.len);
+    for (let i = 0; i < this.len; i++) this.pos[(start[i] as number) >> 1] = i;
+    this.active = new Int32Array(Math.max(1, this.len));
+    this.queued = new Uint8Array(this.m >> 1);
+    this.left = budget;
+  }
+
+  /** Queue the segment at index i for another look (out of range: nothing). */
+  private touch(i: number): void {
+    if (i < 0 || i >= this.len) return;
+    const s = (this.order[i] as number) >> 1;
+    if (this.queued[s] === 1) return;
+    this.queued[s] = 1;
+    this.active[(this.qHead + this.qSize) % this.len] = s;
+    this.qSize++;
+  }
+
+  private prevOf(i: number): number {
+    return i === 0 ? this.m : (this.order[i - 1] as number);
+  }
+
+  private nextOf(i: number): number {
+    return i === this.len - 1 ? this.m : (this.order[i + 1] as number);
+  }
+
+  /** The index of `id` when it is in the order that way round, else -1 (m: -1 too; it is no sweep). */
+  private indexOf(id: number): number {
+    if (id >= this.m) return -1;
+    const i = this.pos[id >> 1] as number;
+    return i >= 0 && this.order[i] === id ? i : -1;
+  }
+
+  /** Reverse order[i..j], each sweep turned round. */
+  private reverse(i: number, j: number): void {
+    const { order, pos } = this;
+    for (let a = i, b = j; a <= b; a++, b--) {
+      const x = (order[a] as number) ^ 1;
+      const y = (order[b] as number) ^ 1;
+      order[a] = y;
+      order[b] = x;
+    }
+    for (let a = i; a <= j; a++) pos[(order[a] as number) >> 1] = a;
+  }
+
+  /** 2-opt: reversing order[i..j] gives prev(i) → order[j]^1 and order[i]^1 → next(j); true when it paid. */
+  private tryReverse(i: number, j: number): boolean {
+    this.left--;
+    const c = this.costs;
+    const prev = this.prevOf(i);
+    const next = this.nextOf(j);
+    const a = this.order[i] as number;
+    const b = this.order[j] as number;
+    const delta = c.at(prev, b ^ 1) + c.at(a ^ 1, next) - c.at(prev, a) - c.at(b, next);
+    if (delta >= 0) return false;
+    this.reverse(i, j);
+    this.touch(i - 1);
+    this.touch(i);
+    this.touch(j);
+    this.touch(j + 1);
+    return true;
+  }
+
+  /** 2-opt moves whose new edge leaves `i`'s predecessor for one of its neighbours, or enters `j`'s successor. */
+  private twoOpt(i: number): boolean {
+    const { first, list } = this.costs;
+    const prev = this.prevOf(i);
+    for (let q = first[prev] as number; q < (first[prev + 1] as number); q++) {
+      // the neighbour c after prev: order[j] = c ^ 1 reversed brings it there
+      const j = this.indexOf((list[q] as number) ^ 1);
+      if (j >= i && this.tryReverse(i, j)) return true;
+    }
+    // by symmetry, the cheapest predecessors of x are the neighbours of x ^ 1, turned round
+    const x = this.order[i] as number;
+    for (let q = first[x ^ 1] as number; q < (first[(x ^ 1) + 1] as number); q++) {
+      // reversing order[k..i-1] puts order[k] ^ 1 just before x
+      const k = this.indexOf(list[q] as number);
+      if (k >= 0 && k < i && this.tryReverse(k, i - 1)) return true;
+    }
+    return false;
+  }
+
+  /**
+   * Or-opt: the block order[i..i+k-1] moved into the gap before index g (0..len, outside the block), as it
+   * is or turned round; true when it paid.
+   */
+  private tryMove(i: number, k: number, g: number, removed: number): boolean {
+    if (g >= i && g <= i + k) return false;
+    this.left--;
+    const c = this.costs;
+    const head = this.order[i] as number;
+    const tail = this.order[i + k - 1] as number;
+    const a = g === 0 ? this.m : (this.order[g - 1] as number);
+    const b = g === this.len ? this.m : (this.order[g] as number);
+    const kept = c.at(a, b);
+    const straight = c.at(a, head) + c.at(tail, b) - kept;
+    const flipped = c.at(a, tail ^ 1) + c.at(head ^ 1, b) - kept;
+    const flip = flipped < straight;
+    if ((flip ? flipped : straight) - removed >= 0) return false;
+    // the segments whose edges change: around the block's old place and its new one
+    const around = [i - 1, i + k, g - 1, g];
+    for (let t = 0; t < 4; t++) this.touch(around[t] as number);
+    this.move(i, k, g, flip);
+    const at = g > i ? g - k : g;
+    this.touch(at);
+    this.touch(at + k - 1);
+    return true;
+  }
+
+  private move(i: number, k: number, g: number, flip: boolean): void {
+    const { order, pos, scratch } = this;
+    // the block, in its new direction
+    for (let t = 0; t < k; t++)
+      scratch[t] = flip ? (order[i + k - 1 - t] as number) ^ 1 : (order[i + t] as number);
+    if (g > i) {
+      // shift order[i+k..g-1] left by k, the block after them
+      order.copyWithin(i, i + k, g);
+      for (let t = 0; t < k; t++) order[g - k + t] = scratch[t] as number;
+      for (let a = i; a < g; a++) pos[(order[a] as number) >> 1] = a;
+    } else {
+      order.copyWithin(g + k, g, i);
+      for (let t = 0; t < k; t++) order[g + t] = scratch[t] as number;
+      for (let a = g; a < i + k; a++) pos[(order[a] as number) >> 1] = a;
+    }
+  }
+
+  /** Or-opt moves of the block starting at i whose new edges are neighbour edges, or the ends of the order. */
+  private orOpt(i: number, k: number): boolean {
+    if (i + k > this.len) return false;
+    const c = this.costs;
+    const { first, list } = c;
+    const head = this.order[i] as number;
+    const tail = this.order[i + k - 1] as number;
+    const prev = this.prevOf(i);
+    const next = i + k === this.len ? this.m : (this.order[i + k] as number);
+    const removed = c.at(prev, head) + c.at(tail, next) - c.at(prev, next);
+    // gaps after a sweep that has the block's head (or tail turned round) among its cheap successors: by
+    // symmetry those sweeps are the neighbours of head ^ 1 (or of tail) turned round
+    for (let t = 0; t < 2; t++) {
+      const from = t === 0 ? head ^ 1 : tail;
+      for (let q = first[from] as number; q < (first[from + 1] as number); q++) {
+        const a = this.indexOf((list[q] as number) ^ 1);
+        if (a >= 0 && this.tryMove(i, k, a + 1, removed)) return true;
+      }
+      // gaps before a cheap successor of the block's tail (or of its head turned round)
+      const to = t === 0 ? tail : head ^ 1;
+      for (let q = first[to] as number; q < (first[to + 1] as number); q++) {
+        const b = this.indexOf(list[q] as number);
+        if (b >= 0 && this.tryMove(i, k, b, removed)) return true;
+      }
+    }
+    return this.tryMove(i, k, 0, removed) || this.tryMove(i, k, this.len, removed);
+  }
+
+  /** 2-opt and or-opt (one to three sweeps) round every queued segment until none improves or the budget ends. */
+  private descend(): void {
+    while (this.qSize > 0 && this.left > 0) {
+      const s = this.active[this.qHead] as number;
+      this.qHead = (this.qHead + 1) % this.len;
+      this.qSize--;
+      this.queued[s] = 0;
+      const i = this.pos[s] as number;
+      if (this.twoOpt(i)) continue;
+      for (let k = 1; k <= 3; k++) if (this.orOpt(this.pos[s] as number, k)) break;
+    }
+  }
+
+  private random(bound: number): number {
+    let x = this.seed;
+    x ^= x << 13;
+    x ^= x >>> 17;
+    x ^= x << 5;
+    this.seed = x >>> 0;
+    return this.seed % bound;
+  }
+
+  /** The estimated moves of the order as it stands. */
+  total(): number {
+    let sum = 0;
+    let prev = this.m;
+    for (let i = 0; i < this.len; i++) {
+      sum += this.costs.at(prev, this.order[i] as number);
+      prev = this.order[i] as number;
+    }
+    return sum + this.costs.at(prev, this.m);
+  }
+
+  /**
+   * The local search from every segment, then iterated: a kick (a short stretch moved past the next one,
+   * sometimes turned round: a double bridge, which 2-opt and or-opt cannot undo in one move), the local
+   * search round it, kept when the order got no dearer, else undone; until the budget is spent.
+   */
+  run(): void {
+    for (let i = 0; i < this.len; i++) this.touch(i);
+    this.descend();
+    if (this.len < 4) return;
+    const best = this.order.slice();
+    let bestCost = this.total();
+    while (this.left > 0) {
+      const span = Math.min(8, this.len >> 1);
+      const k1 = 1 + this.random(span);
+      const k2 = 1 + this.random(span);
+      const p = this.random(this.len - k1 - k2 + 1);
+      this.move(p, k1, p + k1 + k2, this.random(2) === 1);
+      for (let i = p - 1; i <= p + k1 + k2; i++) this.touch(i);
+      this.descend();
+      this.left -= this.len;
+      const c = this.total();
+      if (c <= bestCost) {
+        bestCost = c;
+        best.set(this.order);
+      } else {
+        this.order.set(best);
+        for (let i = 0; i < this.len; i++) this.pos[(this.order[i] as number) >> 1] = i;
+        // an undone kick leaves nothing queued that matters
+        while (this.qSize > 0) {
+          this.queued[this.active[this.qHead] as number] = 0;
+          this.qHead = (this.qHead + 1) % this.len;
+          this.qSize--;
         }
       }
     }
-    // or-opt: the block order[i..i+k-1] moved between order[p-1] and order[p]
-    for (let k = 1; k <= 3 && left > 0; k++)
-      for (let i = 0; i + k <= order.length && left > 0; i++) {
-        const len2 = order.length;
-        const prev = i === 0 ? m : (order[i - 1] as number);
-        const next = i + k === len2 ? m : (order[i + k] as number);
-        const head = order[i] as number;
-        const tail = order[i + k - 1] as number;
-        const removed = at(prev, head) + at(tail, next) - at(prev, next);
-        let best = 0;
-        let bestAt = -1;
-        let bestFlip = false;
-        for (let p = 0; p <= len2; p++) {
-          if (p >= i && p <= i + k) continue;
-          left--;
-          const a = p === 0 ? m : (order[p - 1] as number);
-          const b = p === len2 ? m : (order[p] as number);
-          const kept = at(a, b);
-          const straight = at(a, head) + at(tail, b) - kept - removed;
-          const flipped = at(a, tail ^ 1) + at(head ^ 1, b) - kept - removed;
-          if (straight < best) {
-            best = straight;
-            bestAt = p;
-            bestFlip = false;
-          }
-          if (flipped < best) {
-            best = flipped;
-            bestAt = p;
-            bestFlip = true;
-          }
-        }
-        // a lone sweep turned round where it is
-        if (k === 1) {
-          const flip = at(prev, head ^ 1) + at(head ^ 1, next) - at(prev, head) - at(head, next);
-          if (flip < best) bestAt = -2;
-        }
-        if (bestAt === -1) continue;
-        improved = true;
-        if (bestAt === -2) {
-          order[i] = head ^ 1;
-          continue;
-        }
-        const block = order.slice(i, i + k);
-        const moved = bestFlip ? block.reverse().map((id) => id ^ 1) : block;
-        const rest = [...order.slice(0, i), ...order.slice(i + k)];
-        const p = bestAt > i ? bestAt - k : bestAt;
-        order = [...rest.slice(0, p), ...moved, ...rest.slice(p)];
-      }
   }
-  return order;
+}
+
+/**
+ * Local search on an order within `budget` evaluated moves (deterministic: a count, not a clock): 2-opt
+ * (reverse a stretch of the order, each sweep in it turned the other way) and or-opt (move one to three
+ * consecutive sweeps elsewhere, either way round), first improvement, trying only moves whose new edge is a
+ * neighbour-list edge (and the two ends of the order), until no move improves or the budget is spent. Each
+ * move is priced by its delta (the edges it removes and adds), never by re-costing the whole order.
+ */
+export function improveOrder(costs: TourCosts, start: readonly number[], budget: number): number[] {
+  const search = new OrderSearch(costs, start, budget);
+  search.run();
+  return Array.from(search.order);
 }

@@ -131,13 +131,11 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const { end } = input.room;
       const alongLane = (lanes.axis === "col") === (pose.facing === "n" || pose.facing === "s");
       const { ledger } = memory;
-      // the whole route when the run began on a known map, while no suspect is waiting for its recheck
-      // (a moving object met makes the map no longer known: the goal-by-goal rules steer round it)
-      const touring =
-        tourMode === "known" &&
-        mapKnown &&
-        !/[tp]/.test(map.cells) &&
-        !ledger.objects.some((o) => o.moving || !o.fixed);
+      // the whole route when the run began on a known map, while no suspect is waiting for its recheck: a
+      // moving object met is steered round by the goal-by-goal rules while its tiles are suspect, then the
+      // tour is repaired from where they left the robot (yielding for good cost more: example-2018 334
+      // moves with the map against 311)
+      const touring = tourMode === "known" && mapKnown && !/[tp]/.test(map.cells);
       const near = nextToRobot({ map, ledger, pose, end, alongLane, costs, rechecks, touring });
       if (near) return out(near);
       if (touring) {

@@ -146,9 +146,11 @@ describe("the sweep order", () => {
     const better = improveOrder(costs, scrambled, 1_000_000);
     expect(orderCost(costs, better)).toBeLessThan(orderCost(costs, scrambled));
     expect(orderCost(costs, better)).toBeLessThanOrEqual(orderCost(costs, greedyOrder(costs)));
-    // the boustrophedon: lanes 0..7 left to right, down, up, down, ...
-    expect(better).toEqual([0, 3, 4, 7, 8, 11, 12, 15]);
-    expect(improveOrder(costs, better, 1_000_000)).toEqual(better);
+    // as cheap as the boustrophedon (lanes 0..7 left to right, down, up, down, ...), the best there is here
+    const boustrophedon = [0, 3, 4, 7, 8, 11, 12, 15];
+    expect(orderCost(costs, better)).toBe(orderCost(costs, boustrophedon));
+    expect(new Set(better.map((id) => id >> 1)).size).toBe(8);
+    expect(orderCost(costs, improveOrder(costs, better, 1_000_000))).toBe(orderCost(costs, better));
   });
 });
 
