@@ -32,7 +32,7 @@ import { fork } from "node:child_process";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
 import { runSimulation, type SimulationResult } from "../../server/tools/runSimulation.js";
 import { runPlannerMicro, type MicroResult } from "./plannerMicro.js";
-import { runGeneratedRoom, truthRows, type GeneratedRow } from "./runGeneratedRoom.js";
+import { runGeneratedRoom, staticRechecks, truthRows, type GeneratedRow } from "./runGeneratedRoom.js";
 import { tourTimings, type TourTimings } from "./tourTimings.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
@@ -292,6 +292,8 @@ function floorTargets(
   generated: GeneratedRow[],
   scenes: Map<string, Scene>,
   tour: TourTimings | null,
+  /** per static scene: the most rechecks one of its static objects cost on a first run */
+  rechecks: Map<string, number>,
 ): Target[] {
   const out: Target[] = [];
   const get = (file: string, s: Strategy) => rows.find((r) => r.file === file && r.strategy === s);
@@ -339,6 +341,12 @@ function floorTargets(
         detail: `${moves} vs ${lanes} (bound ${bound}; ×${fixed(moves / lanes, 3)})`,
       });
   }
+  for (const [file, n] of rechecks)
+    out.push({
+      what: `${file}: a static object met once costs at most one recheck (first run)`,
+      met: n <= 1,
+      detail: `at most ${n} rechecks of one object`,
+    });
   const furnished = generated.filter((g) => !g.ball);
   const ratio = (g: GeneratedRow, s: Strategy) => g.runs[s].moves / g.bound;
   if (furnished.length > 0) {
@@ -353,6 +361,12 @@ function floorTargets(
       what: `${furnished.length} generated furnished rooms: first run, median ≤ 1.3× the bound`,
       met: median(firstRun) <= 1.3,
       detail: `median ×${fixed(median(firstRun))}, worst ×${fixed(Math.max(...firstRun))}`,
+    });
+    const clumsy = furnished.filter((g) => g.staticRechecksMax > 1);
+    out.push({
+      what: `${furnished.length} generated furnished rooms: a static object met once costs at most one recheck`,
+      met: clumsy.length === 0,
+      detail: clumsy.length === 0 ? "in every room" : `more in ${clumsy.map((g) => g.scene).join(", ")}`,
     });
     const worse = furnished.filter((g) => g.runs.default.moves > g.runs.seed.moves);
     out.push({
@@ -460,6 +474,7 @@ async function main(): Promise<void> {
   const rows: Row[] = [];
   const micro: Array<{ file: string; strategy: Strategy; result: MicroResult }> = [];
   const scenes = new Map<string, Scene>();
+  const rechecks = new Map<string, number>();
   const mapsDir = await mkdtemp(path.join(os.tmpdir(), "ddr-bench-maps-"));
   for (const file of await sceneFiles()) {
     if (values.only && !file.includes(values.only)) continue;
@@ -470,6 +485,12 @@ async function main(): Promise<void> {
     const bound = microOnly ? null : boundOf(scene);
     const mapFile = path.join(mapsDir, `${scene.name}.json`);
     if (!microOnly) await writeFile(mapFile, JSON.stringify(truthMap(scene)));
+    // bumps per static object need the tile of each bump: a pure first run (micro) tells them
+    if (!microOnly && kindOf(scene) !== "mobile") {
+      const settings = file.endsWith(".js") ? { startDistance: LEGACY_START_DISTANCE } : {};
+      const r = runPlannerMicro(scene, "default", Infinity, null, settings);
+      rechecks.set(file, staticRechecks(scene, r.rechecksByObject));
+    }
     for (const strategy of [...STRATEGIES, "map" as const]) {
       if ((microOnly || size === "50x50") && strategy !== "map") {
         const result = runPlannerMicro(scene, strategy);
@@ -501,7 +522,7 @@ async function main(): Promise<void> {
   process.stdout.write(`\n${table(rows)}\n\n`);
   const fifty = [...scenes.entries()].find(([, sc]) => sc.room.cols === 50 && sc.room.rows === 50)?.[1];
   const tour = fifty ? tourTimings(fifty) : null;
-  const checked = [...targets(rows, micro), ...floorTargets(rows, generated, scenes, tour)];
+  const checked = [...targets(rows, micro), ...floorTargets(rows, generated, scenes, tour, rechecks)];
   for (const t of checked) process.stdout.write(`${t.met ? "met   " : "MISSED"}  ${t.what}: ${t.detail}\n`);
   const missed = checked.filter((t) => !t.met).length;
   process.stdout.write(`\n${checked.length - missed} targets met, ${missed} missed\n`);

@@ -1,6 +1,10 @@
 import type { Move, RobotEvent } from "../../shared/messages.js";
 import { roomInfo, type Scene } from "../../shared/scene.js";
-import { DEFAULT_CLEANER_SETTINGS } from "../../server/cleaner/session/CleanerSettings.js";
+import { FACING_DELTA } from "../../shared/tiles.js";
+import {
+  DEFAULT_CLEANER_SETTINGS,
+  type CleanerSettings,
+} from "../../server/cleaner/session/CleanerSettings.js";
 import { createSession, step, type Session, type SessionEvent } from "../../server/cleaner/session/index.js";
 import { countCleaned, reachableTiles } from "../../server/tools/groundTruth.js";
 import { percentile, type PlannerTimings } from "../../server/tools/runSimulation.js";
@@ -20,6 +24,11 @@ export interface MicroResult {
   capped: boolean;
   /** collisions per object name, as the World reported them */
   bumpsByObject: Record<string, number>;
+  /**
+   * per object name, the bumps of a tile that object had already been bumped at (rechecks: each tile's
+   * first bump is discovery, every later one a recheck)
+   */
+  rechecksByObject: Record<string, number>;
 }
 
 const KIND: Record<Exclude<Move["move"], "h">, WorldCommand["kind"]> = {
@@ -42,12 +51,20 @@ export function runPlannerMicro(
   maxMoves = Number.POSITIVE_INFINITY,
   /** the saved map START loads (rows of 0 and x), as `npm run simulate -- --map` gives it; null: none */
   savedMap: string[] | null = null,
+  /** settings other than the defaults (a 2018 scene's START_DISTANCE) */
+  settings: Partial<CleanerSettings> = {},
 ): MicroResult {
   const began = performance.now();
   const world = new World(scene);
-  let session: Session = createSession(roomInfo(scene), { ...DEFAULT_CLEANER_SETTINGS, strategy });
+  let session: Session = createSession(roomInfo(scene), {
+    ...DEFAULT_CLEANER_SETTINGS,
+    ...settings,
+    strategy,
+  });
   const samples: number[] = [];
   const bumpsByObject: Record<string, number> = {};
+  const rechecksByObject: Record<string, number> = {};
+  const bumpedTiles = new Set<string>();
   let moves = 0;
   let now = 0;
   let pending: Move[] = [];
@@ -60,6 +77,13 @@ export function runPlannerMicro(
     if (sent.length > 0) samples.push(ms);
     pending.push(...sent);
   };
+  // the tile a translation bumped into: next to the tile the robot stands on, ahead or behind
+  const countRecheck = (object: string, sign: number): void => {
+    const { dc, dr } = FACING_DELTA[session.pose.facing];
+    const key = `${object} ${session.pose.col + sign * dc},${session.pose.row + sign * dr}`;
+    if (bumpedTiles.has(key)) rechecksByObject[object] = (rechecksByObject[object] ?? 0) + 1;
+    bumpedTiles.add(key);
+  };
   const robot = (event: RobotEvent, at: number): SessionEvent => ({ type: "robot", event, now: at });
   const fromWorld = (e: SimEvent): SessionEvent | null => {
     switch (e.type) {
@@ -67,6 +91,7 @@ export function runPlannerMicro(
         return e.id === undefined ? null : robot({ type: "moveDone", seq: e.id }, e.at);
       case "collision":
         bumpsByObject[e.objectName] = (bumpsByObject[e.objectName] ?? 0) + 1;
+        countRecheck(e.objectName, e.kind === "forward" ? 1 : -1);
         return robot(
           {
             type: "collision",
@@ -145,5 +170,6 @@ export function runPlannerMicro(
     },
     capped: running(),
     bumpsByObject,
+    rechecksByObject,
   };
 }

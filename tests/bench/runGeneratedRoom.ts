@@ -16,6 +16,8 @@ export interface GeneratedRow {
   runs: Record<GeneratedStrategy, { moves: number; cleaned: number; reachable: number }>;
   /** the longest planning step of the run with the map (the whole-route plan is one of them), ms */
   mapPlanMaxMs: number;
+  /** first run: the most rechecks any one static object cost (bumps of a tile it was already bumped at) */
+  staticRechecksMax: number;
 }
 
 /** The scene's true map as a saved map's rows (x on every tile a robot cannot clean), for `--map`. */
@@ -23,15 +25,22 @@ export function truthRows(scene: Scene): string[] {
   return reachableTiles(scene).rows.map((l) => l.replace(/0/g, "x").replace(/1/g, "0"));
 }
 
+/** The most rechecks one of the scene's static objects cost in a run (its rechecksByObject). */
+export function staticRechecks(scene: Scene, rechecksByObject: Record<string, number>): number {
+  return Math.max(0, ...scene.staticObstacles.map((o) => rechecksByObject[o.name] ?? 0));
+}
+
 /** Generated room `seed` (with a ball or not) through the pure session + World, the three ways. */
 export function runGeneratedRoom(seed: number, ball: boolean): GeneratedRow {
   const scene = generateBenchScene(seed, ball);
   const bound = lowerBound({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end }).moves;
   let mapPlanMaxMs = 0;
+  let staticRechecksMax = 0;
   const one = (s: GeneratedStrategy) => {
     const r =
       s === "map" ? runPlannerMicro(scene, "default", Infinity, truthRows(scene)) : runPlannerMicro(scene, s);
     if (s === "map") mapPlanMaxMs = r.planner.maxMs;
+    if (s === "default") staticRechecksMax = staticRechecks(scene, r.rechecksByObject);
     return { moves: r.moves, cleaned: r.cells.cleaned, reachable: r.cells.reachable };
   };
   const runs = {
@@ -46,5 +55,6 @@ export function runGeneratedRoom(seed: number, ball: boolean): GeneratedRow {
     bound,
     runs,
     mapPlanMaxMs,
+    staticRechecksMax,
   };
 }

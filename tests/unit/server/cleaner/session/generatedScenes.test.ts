@@ -36,6 +36,24 @@ describe("generated scenes in the simulator", () => {
     },
   );
 
+  it.each([
+    ["grid", 1],
+    ["off-grid", 3],
+    ["tiny", 3],
+  ] as const)(
+    "%s: a static object costs at most %i recheck(s) in all, however many of its tiles were met",
+    (kind, most) => {
+      // each tile's first bump is discovery, a later one a recheck: one round per object (RecheckPolicy),
+      // once on the grid, maxRechecks off it (a plant and a ball that is back by chance look the same)
+      const mine = cases.filter((c) => c.kind === kind);
+      for (const c of mine)
+        for (const [object, n] of Object.entries(runsOf(c).ours.rechecksByObject))
+          expect(n, `${c.scene.name}: ${object}`).toBeLessThanOrEqual(most);
+      const met = mine.flatMap((c) => Object.values(runsOf(c).ours.rechecksByObject));
+      expect(met.length).toBeGreaterThan(10);
+    },
+  );
+
   it.each(["grid", "off-grid", "ball"] as const)(
     "%s: fewer moves than the seed in every room, ≤ 0.6× in all",
     (kind) => {
