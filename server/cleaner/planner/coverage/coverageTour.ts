@@ -12,6 +12,7 @@ import {
   type Decomposition,
   type Segment,
 } from "./segments.js";
+import { DriveScratch } from "./DriveScratch.js";
 import { fewestSegments } from "./fewestSegments.js";
 import { FloodCache } from "./FloodCache.js";
 import {
@@ -46,6 +47,8 @@ export interface CoverageTour {
   /** sweeps in order still to be driven after `moves` (a repaired tour drives only the next few) */
   readonly queued: readonly Queued[];
   readonly decomposition: Decomposition;
+  /** the drive searches' memory, handed on to the repairs of this tour */
+  readonly scratch: DriveScratch;
 }
 
 /** A sweep planned but not driven yet: a segment and the way round. */
@@ -70,26 +73,15 @@ class Driver {
   readonly states: number[] = [];
   readonly how: number[] = [];
   private readonly clean: Uint8Array;
-  private readonly seen: Uint32Array;
-  private readonly parent: Int32Array;
-  private readonly via: Uint8Array;
-  private readonly queue: Int32Array;
-  private readonly path: Int32Array;
-  private gen = 0;
   state: number;
 
   constructor(
     private readonly grid: CoverageGrid,
     start: Pose,
     private readonly backwardOntoUncleaned: boolean,
+    private readonly scratch: DriveScratch,
   ) {
-    const n = grid.cols * grid.rows * 4;
     this.clean = grid.clean.slice();
-    this.seen = new Uint32Array(n);
-    this.parent = new Int32Array(n);
-    this.via = new Uint8Array(n);
-    this.queue = new Int32Array(n);
-    this.path = new Int32Array(n);
     this.state = (start.row * grid.cols + start.col) * 4 + FACINGS.indexOf(start.facing);
     this.clean[this.state >> 2] = 1;
   }
@@ -103,8 +95,9 @@ class Driver {
     const start = this.state;
     if (start >> 2 === tile && (heading < 0 || (start & 3) === heading)) return true;
     const { cols, rows, free } = this.grid;
-    const gen = ++this.gen;
-    const { seen, parent, via, queue, clean } = this;
+    const gen = ++this.scratch.gen;
+    const { seen, parent, via, queue } = this.scratch;
+    const clean = this.clean;
     const anyWay = this.backwardOntoUncleaned;
     let head = 0;
     let tail = 0;
@@ -139,7 +132,7 @@ class Driver {
       }
     }
     if (found < 0) return false;
-    const path = this.path;
+    const path = this.scratch.path;
     let len = 0;
     for (let s = found; s !== start; s = parent[s] as number) path[len++] = s;
     for (let k = len - 1; k >= 0; k--) this.record(path[k] as number, via[path[k] as number] as number);
@@ -187,9 +180,10 @@ function drive(
   start: Pose,
   end: Cell | null,
   backwardOntoUncleaned: boolean,
+  scratch: DriveScratch,
   limit = Infinity,
 ): { driver: Driver; sweeps: Sweep[]; queued: Queued[] } {
-  const driver = new Driver(grid, start, backwardOntoUncleaned);
+  const driver = new Driver(grid, start, backwardOntoUncleaned, scratch);
   const sweeps: Sweep[] = [];
   let k = 0;
   for (; k < order.length && sweeps.length < limit; k++) {
@@ -217,9 +211,10 @@ function tourOf(
   driven: { driver: Driver; sweeps: Sweep[]; queued: Queued[] },
   start: Pose,
   decomposition: Decomposition,
+  scratch: DriveScratch,
 ): CoverageTour {
   const { moves, poses } = driven.driver.route();
-  return { start, moves, poses, sweeps: driven.sweeps, queued: driven.queued, decomposition };
+  return { start, moves, poses, sweeps: driven.sweeps, queued: driven.queued, decomposition, scratch };
 }
 
 /** Local-search moves evaluated per decomposition (a count: the same plan on every machine). */
@@ -249,6 +244,7 @@ export function planTour(
   const back = options.backwardOntoUncleaned ?? true;
   const floods = new FloodCache(grid, FLOOD_RADIUS);
   const cut = fewestSegments(grid);
+  const scratch = new DriveScratch(grid.free.length * 4);
   const planned: Array<{ kind: Decomposition; sweeps: Queued[]; estimate: number }> = [];
   for (const kind of grid.tiles <= SMALL_ROOM ? SMALL_DECOMPOSITIONS : DECOMPOSITIONS) {
     const segments = segmentsOf(grid, orientation(grid, kind, cut));
@@ -266,13 +262,13 @@ export function planTour(
   let bestKind: Decomposition = "col";
   for (const p of planned) {
     if (p.estimate > cheapest * DRIVE_WITHIN) continue;
-    const driven = drive(grid, p.sweeps, start, end, back);
+    const driven = drive(grid, p.sweeps, start, end, back, scratch);
     if (best === null || driven.driver.states.length < best.driver.states.length) {
       best = driven;
       bestKind = p.kind;
     }
   }
-  return best === null ? null : tourOf(best, start, bestKind);
+  return best === null ? null : tourOf(best, start, bestKind, scratch);
 }
 
 /**
@@ -295,7 +291,11 @@ export function repairTour(
   if (grid.tiles === 0) return null;
   const { cols } = grid;
   const n = cols * grid.rows;
-  const fallback = orientation(grid, tour.decomposition);
+  // tiles no pending sweep covers take a plain orientation (a new minimum cut is a plan's cost, not a repair's)
+  const fallback = orientation(
+    grid,
+    tour.decomposition === "cut-row" ? "row" : tour.decomposition === "cut-col" ? "col" : tour.decomposition,
+  );
   const vertical = fallback.slice();
   const rank = new Int32Array(n).fill(-1);
   const reversed = new Uint8Array(n);
@@ -323,44 +323,79 @@ export function repairTour(
   }
   keyed.sort((a, b) => a.key - b.key);
   const order = keyed.map((x) => x.q);
-  for (const q of fresh) insertCheapest(grid, order, q, pose);
-  const driven = drive(grid, order, pose, end, options.backwardOntoUncleaned ?? true, REPAIR_AHEAD);
-  return tourOf(driven, pose, tour.decomposition);
+  insertAll(grid, order, fresh, pose);
+  const scratch =
+    tour.scratch.states === grid.free.length * 4 ? tour.scratch : new DriveScratch(grid.free.length * 4);
+  const driven = drive(grid, order, pose, end, options.backwardOntoUncleaned ?? true, scratch, REPAIR_AHEAD);
+  return tourOf(driven, pose, tour.decomposition, scratch);
 }
 
-/** Where a sweep is entered and left, and its heading. */
-function endsOfSweep(grid: CoverageGrid, q: Queued): { entry: number; exit: number; heading: number } {
-  const lo = tileOf(grid, q.segment, q.segment.lo);
-  const hi = tileOf(grid, q.segment, q.segment.hi);
-  const heading = q.segment.vertical ? (q.reverse ? 0 : 2) : q.reverse ? 3 : 1;
-  return q.reverse ? { entry: hi, exit: lo, heading } : { entry: lo, exit: hi, heading };
+/** Manhattan distance plus the turns of an L between two poses (tiles, headings; -1: any heading). */
+function estimate(cols: number, from: number, h: number, to: number, hb: number): number {
+  const dc = (to % cols) - (from % cols);
+  const dr = ((to / cols) | 0) - ((from / cols) | 0);
+  return (dc < 0 ? -dc : dc) + (dr < 0 ? -dr : dr) + legTurns(h, dc, dr, hb);
 }
 
-/** Put `q` (either way round) where it adds the fewest estimated moves (Manhattan and turns) to `order`. */
-function insertCheapest(grid: CoverageGrid, order: Queued[], q: Queued, pose: Pose): void {
+/**
+ * Sweeps no pending sweep covers, each put (either way round) where it adds the fewest estimated moves
+ * (Manhattan and turns) to `order`. The ends of the order are kept in flat arrays (entry, exit, heading per
+ * place), so each insertion is one scan, with no allocation per place tried.
+ */
+function insertAll(grid: CoverageGrid, order: Queued[], fresh: readonly Queued[], pose: Pose): void {
+  if (fresh.length === 0) return;
   const { cols } = grid;
-  const est = (from: number, h: number, to: number, hb: number): number => {
-    const dc = (to % cols) - (from % cols);
-    const dr = ((to / cols) | 0) - ((from / cols) | 0);
-    return Math.abs(dc) + Math.abs(dr) + legTurns(h, dc, dr, hb);
+  const entry: number[] = [];
+  const exit: number[] = [];
+  const heading: number[] = [];
+  const endsOf = (q: Queued, reverse: boolean, out: number[]): void => {
+    const lo = tileOf(grid, q.segment, q.segment.lo);
+    const hi = tileOf(grid, q.segment, q.segment.hi);
+    out[0] = reverse ? hi : lo;
+    out[1] = reverse ? lo : hi;
+    out[2] = q.segment.vertical ? (reverse ? 0 : 2) : reverse ? 3 : 1;
   };
+  const e = [0, 0, 0];
+  for (const q of order) {
+    endsOf(q, q.reverse, e);
+    entry.push(e[0] as number);
+    exit.push(e[1] as number);
+    heading.push(e[2] as number);
+  }
   const startTile = pose.row * cols + pose.col;
   const startHeading = FACINGS.indexOf(pose.facing);
-  const options = [q, { ...q, reverse: !q.reverse }].map((o) => ({ o, e: endsOfSweep(grid, o) }));
-  let best = { cost: Infinity, at: order.length, o: q };
-  for (let p = 0; p <= order.length; p++) {
-    const before = p === 0 ? null : endsOfSweep(grid, order[p - 1] as Queued);
-    const after = p === order.length ? null : endsOfSweep(grid, order[p] as Queued);
-    const from = before ? before.exit : startTile;
-    const h = before ? before.heading : startHeading;
-    const kept = after ? est(from, h, after.entry, after.heading) : 0;
-    for (const { o, e } of options) {
-      const added =
-        est(from, h, e.entry, e.heading) +
-        (after ? est(e.exit, e.heading, after.entry, after.heading) : 0) -
-        kept;
-      if (added < best.cost) best = { cost: added, at: p, o };
+  const way = [
+    [0, 0, 0],
+    [0, 0, 0],
+  ];
+  for (const q of fresh) {
+    endsOf(q, false, way[0] as number[]);
+    endsOf(q, true, way[1] as number[]);
+    let bestCost = Infinity;
+    let bestAt = order.length;
+    let bestWay = 0;
+    for (let p = 0; p <= order.length; p++) {
+      const from = p === 0 ? startTile : (exit[p - 1] as number);
+      const h = p === 0 ? startHeading : (heading[p - 1] as number);
+      const last = p === order.length;
+      const kept = last ? 0 : estimate(cols, from, h, entry[p] as number, heading[p] as number);
+      for (let w = 0; w < 2; w++) {
+        const [en, ex, hd] = way[w] as [number, number, number];
+        const added =
+          estimate(cols, from, h, en, hd) +
+          (last ? 0 : estimate(cols, ex, hd, entry[p] as number, heading[p] as number)) -
+          kept;
+        if (added < bestCost) {
+          bestCost = added;
+          bestAt = p;
+          bestWay = w;
+        }
+      }
     }
+    const [en, ex, hd] = way[bestWay] as [number, number, number];
+    order.splice(bestAt, 0, { segment: q.segment, reverse: bestWay === 1 });
+    entry.splice(bestAt, 0, en);
+    exit.splice(bestAt, 0, ex);
+    heading.splice(bestAt, 0, hd);
   }
-  order.splice(best.at, 0, best.o);
 }

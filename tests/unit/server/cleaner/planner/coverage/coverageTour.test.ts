@@ -166,6 +166,8 @@ describe("repairTour and followTour (an obstacle learnt on the way)", () => {
     // furniture in the middle of what is left
     learnt = learnt.confirm({ col: 3, row: 2 }).confirm({ col: 3, row: 3 });
     const mended = repairTour(tour, at, learnt, pose, { col: 5, row: 5 }) as CoverageTour;
+    // the repair searches in the plan's memory (no new arrays of tiles × headings per repair)
+    expect(mended.scratch).toBe(tour.scratch);
     // a repair drives the next few sweeps; reaching their end drives the next few (the same repair)
     let part: CoverageTour | null = mended;
     let map2 = learnt;
