@@ -1,6 +1,6 @@
 import type { Page, TestInfo } from "@playwright/test";
 import { expect } from "./fixtures.js";
-import { keepScreenshot, logIn } from "./helpers.js";
+import { keepScreenshot, logIn, SIM_WAIT_MS } from "./helpers.js";
 
 /**
  * The operator's whole round, as the issue tells it: log in → dashboard → START → the progress bar grows,
@@ -50,16 +50,16 @@ export async function fullRound(page: Page, testInfo: TestInfo, prefix: string):
 
   // The bar grows: two readings, the second larger.
   await expect
-    .poll(() => progress(page), { message: "progress after START", timeout: 20_000 })
+    .poll(() => progress(page), { message: "progress after START", timeout: SIM_WAIT_MS })
     .toBeGreaterThan(0);
   const early = await progress(page);
   await expect
-    .poll(() => progress(page), { message: "progress growing", timeout: 20_000 })
+    .poll(() => progress(page), { message: "progress growing", timeout: SIM_WAIT_MS })
     .toBeGreaterThan(early + 0.05);
 
   // The lamp blinks: on, off and on again while cleaning.
   await expect
-    .poll(async () => (await lampSeen(page)).join(","), { message: "lamp values seen", timeout: 15_000 })
+    .poll(async () => (await lampSeen(page)).join(","), { message: "lamp values seen", timeout: SIM_WAIT_MS })
     .toMatch(/on,off,on/);
   // The 2D map shows cleaned tiles.
   await expect(page.locator("#tile-map")).toHaveAttribute("aria-label", /[1-9]\d* tiles cleaned/);

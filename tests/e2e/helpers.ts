@@ -16,6 +16,13 @@ export interface CanvasStats {
   dominantShare: number;
 }
 
+/**
+ * How long a test waits for the sim to get somewhere (the robot moved, the bar grew, the run is done). The
+ * paced clock (PacedTimeDriver) slows the world down on a busy machine instead of breaking the run, so this
+ * only bounds a run that is broken; it costs nothing when the run is fine.
+ */
+export const SIM_WAIT_MS = 90_000;
+
 /** Open the page and log in through the form, as a person would. */
 export async function logIn(page: Page, user: { username: string; password: string } = ADMIN): Promise<void> {
   await page.goto("/");
@@ -128,7 +135,7 @@ export async function cleanToDone(page: Page, time: PacedTimeDriver): Promise<vo
     await expect(page.locator("#lamp")).toHaveText("blinking");
     await expect(page.locator("#stop")).toBeEnabled();
   });
-  await expect(page.locator("#phase")).toHaveText("done", { timeout: 60_000 });
+  await expect(page.locator("#phase")).toHaveText("done", { timeout: SIM_WAIT_MS });
   // the banner spoke of a run that is over now
   await expect(page.locator("#cmd-message")).toBeHidden();
   await expect(page.locator("#stop")).toBeDisabled();

@@ -4,6 +4,7 @@ import type { HistoryReply } from "../../shared/api.js";
 import { RunFileSchema, type RunFile } from "../../shared/runFile.js";
 import { replayRun } from "../../sim/RunReplayer.js";
 import { ADMIN, bootE2eSystem, expect, FAST, test } from "./fixtures.js";
+import { SIM_WAIT_MS } from "./helpers.js";
 
 /**
  * Replay in the browser (issue 12), on one system of its own (an 8×8 room, the sim 16× faster than real time):
@@ -69,7 +70,7 @@ test("a run to done, then History → Replay: seek to the middle shows that mome
     await page.locator("#start").click();
     await expect(page.locator("#cmd-message")).toHaveText("START accepted");
   });
-  await expect(page.locator("#phase")).toHaveText("done", { timeout: 120_000 });
+  await expect(page.locator("#phase")).toHaveText("done", { timeout: SIM_WAIT_MS });
 
   await page.getByRole("link", { name: "History" }).click();
   const row = page.locator("#history-rows tr").first();
@@ -158,7 +159,6 @@ test("compare strategies opens two views side by side; both finish with their fi
 });
 
 test("export, then import on a fresh data dir: the run replays the same there", async ({ page, system }) => {
-  test.setTimeout(120_000);
   const exported = first;
   // serial: a failed first test skips this one; run alone (-g), it fails instead of passing silently
   if (!exported) throw new Error("needs the first test's run: run the whole file");

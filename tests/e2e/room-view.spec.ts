@@ -7,6 +7,7 @@ import {
   expectRoomDrawn,
   keepScreenshot,
   logIn,
+  SIM_WAIT_MS,
   waitUntilStill,
 } from "./helpers.js";
 
@@ -25,7 +26,10 @@ test("the drawn robot follows the simulated one", async ({ page }) => {
   await page.locator("#start").click();
   await expect(page.locator("#cmd-message")).toHaveText("START accepted");
   await expect
-    .poll(async () => distance(await drawnRobot(page), before), { message: "tiles moved", timeout: 20_000 })
+    .poll(async () => distance(await drawnRobot(page), before), {
+      message: "tiles moved",
+      timeout: SIM_WAIT_MS,
+    })
     .toBeGreaterThan(1);
 
   // While it moves the view runs a little behind (it blends the last two snapshots); once it stops, the

@@ -1,5 +1,13 @@
 import { expect, test } from "./fixtures.js";
-import { distance, drawnRobot, expectRoomDrawn, keepScreenshot, logIn, waitUntilStill } from "./helpers.js";
+import {
+  distance,
+  drawnRobot,
+  expectRoomDrawn,
+  keepScreenshot,
+  logIn,
+  SIM_WAIT_MS,
+  waitUntilStill,
+} from "./helpers.js";
 
 // A system of its own: START needs the robot on its start-point, which a previous run may have left.
 test.use({ systemLabel: "start-stop" });
@@ -34,7 +42,7 @@ test("START cleans and moves the robot, STOP halts it with reason user", async (
   await expect
     .poll(async () => distance(await drawnRobot(page), before), {
       message: "tiles the drawn robot has moved since START",
-      timeout: 20_000,
+      timeout: SIM_WAIT_MS,
     })
     .toBeGreaterThan(0.5);
 
