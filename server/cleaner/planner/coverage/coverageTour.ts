@@ -219,7 +219,7 @@ function tourOf(
 
 /** Local-search moves evaluated per decomposition (a count: the same plan on every machine). */
 const DEFAULT_BUDGET = 50_000;
-/** Orders estimated within this factor of the cheapest are driven to see which really is. */
+/** Orders estimated within this factor of the cheapest are driven to see which really is (small rooms: all). */
 const DRIVE_WITHIN = 1.03;
 
 /** Above this many tiles no tour is planned (the estimate matrix grows with the square of the sweeps). */
@@ -255,13 +255,14 @@ export function planTour(
     const sweeps = order.map((id) => ({ segment: segments[id >> 1] as Segment, reverse: (id & 1) === 1 }));
     planned.push({ kind, sweeps, estimate });
   }
-  // only the orders estimated near the best are driven (driving is the dearest step after the search)
+  // only the orders estimated near the best are driven in a large room (driving is the dearest step after
+  // the search); in a small one every order is
   let cheapest = Infinity;
   for (const p of planned) cheapest = Math.min(cheapest, p.estimate);
   let best: ReturnType<typeof drive> | null = null;
   let bestKind: Decomposition = "col";
   for (const p of planned) {
-    if (p.estimate > cheapest * DRIVE_WITHIN) continue;
+    if (grid.tiles > SMALL_ROOM && p.estimate > cheapest * DRIVE_WITHIN) continue;
     const driven = drive(grid, p.sweeps, start, end, back, scratch);
     if (best === null || driven.driver.states.length < best.driver.states.length) {
       best = driven;
