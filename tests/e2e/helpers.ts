@@ -1,5 +1,6 @@
 import type { Page, TestInfo } from "@playwright/test";
 import { ADMIN, expect } from "./fixtures.js";
+import type { PacedTimeDriver } from "./PacedTimeDriver.js";
 
 export interface Point {
   x: number;
@@ -14,6 +15,13 @@ export interface CanvasStats {
   /** share of the sampled pixels that have the most common colour, 0..1 */
   dominantShare: number;
 }
+
+/**
+ * How long a test waits for the sim to get somewhere (the robot moved, the bar grew, the run is done). The
+ * paced clock (PacedTimeDriver) slows the world down on a busy machine instead of breaking the run, so this
+ * only bounds a run that is broken; it costs nothing when the run is fine.
+ */
+export const SIM_WAIT_MS = 90_000;
 
 /** Open the page and log in through the form, as a person would. */
 export async function logIn(page: Page, user: { username: string; password: string } = ADMIN): Promise<void> {
@@ -115,16 +123,19 @@ export async function keepScreenshot(
 
 /**
  * Press START on the dashboard and watch the run to done: accepted, cleaning with the lamp blinking and STOP
- * offered, then done with the banner gone and nothing left to stop. For small rooms (seconds at SIM_SPEED 4).
+ * offered, then done with the banner gone and nothing left to stop. The run's time is held while the page is
+ * read at its start, so a high SIM_SPEED cannot end it before a slow page has shown it running.
  */
-export async function cleanToDone(page: Page): Promise<void> {
+export async function cleanToDone(page: Page, time: PacedTimeDriver): Promise<void> {
   await expect(page.locator("#start")).toBeEnabled();
-  await page.locator("#start").click();
-  await expect(page.locator("#cmd-message")).toHaveText("START accepted");
-  await expect(page.locator("#phase")).toHaveText("cleaning");
-  await expect(page.locator("#lamp")).toHaveText("blinking");
-  await expect(page.locator("#stop")).toBeEnabled();
-  await expect(page.locator("#phase")).toHaveText("done", { timeout: 60_000 });
+  await time.whileHeld(async () => {
+    await page.locator("#start").click();
+    await expect(page.locator("#cmd-message")).toHaveText("START accepted");
+    await expect(page.locator("#phase")).toHaveText("cleaning");
+    await expect(page.locator("#lamp")).toHaveText("blinking");
+    await expect(page.locator("#stop")).toBeEnabled();
+  });
+  await expect(page.locator("#phase")).toHaveText("done", { timeout: SIM_WAIT_MS });
   // the banner spoke of a run that is over now
   await expect(page.locator("#cmd-message")).toBeHidden();
   await expect(page.locator("#stop")).toBeDisabled();

@@ -5,12 +5,25 @@ import { coverageGrid, type CoverageGrid } from "./coverageGrid.js";
 import {
   DECOMPOSITIONS,
   orientation,
+  SMALL_DECOMPOSITIONS,
+  SMALL_ROOM,
   segmentsOf,
   tileOf,
   type Decomposition,
   type Segment,
 } from "./segments.js";
-import { endsOf, greedyOrder, improveOrder, legTurns, orderCost, TourCosts } from "./tourOrder.js";
+import { DriveScratch } from "./DriveScratch.js";
+import { fewestSegments } from "./fewestSegments.js";
+import { FloodCache } from "./FloodCache.js";
+import {
+  endsOf,
+  FLOOD_RADIUS,
+  greedyOrder,
+  improveOrder,
+  legTurns,
+  orderCost,
+  TourCosts,
+} from "./tourOrder.js";
 
 const DC = [0, 1, 0, -1] as const;
 const DR = [-1, 0, 1, 0] as const;
@@ -34,6 +47,8 @@ export interface CoverageTour {
   /** sweeps in order still to be driven after `moves` (a repaired tour drives only the next few) */
   readonly queued: readonly Queued[];
   readonly decomposition: Decomposition;
+  /** the drive searches' memory, handed on to the repairs of this tour */
+  readonly scratch: DriveScratch;
 }
 
 /** A sweep planned but not driven yet: a segment and the way round. */
@@ -54,27 +69,19 @@ export interface TourOptions {
 
 /** The unit-cost search over (tile, heading) that drives the tour from sweep to sweep; owns its arrays. */
 class Driver {
-  readonly moves: DriveMove[] = [];
-  readonly poses: Pose[] = [];
+  /** the state (tile × 4 + heading) after each move, and the move (index into MOVE) */
+  readonly states: number[] = [];
+  readonly how: number[] = [];
   private readonly clean: Uint8Array;
-  private readonly seen: Uint32Array;
-  private readonly parent: Int32Array;
-  private readonly via: Uint8Array;
-  private readonly queue: Int32Array;
-  private gen = 0;
   state: number;
 
   constructor(
     private readonly grid: CoverageGrid,
     start: Pose,
     private readonly backwardOntoUncleaned: boolean,
+    private readonly scratch: DriveScratch,
   ) {
-    const n = grid.cols * grid.rows * 4;
     this.clean = grid.clean.slice();
-    this.seen = new Uint32Array(n);
-    this.parent = new Int32Array(n);
-    this.via = new Uint8Array(n);
-    this.queue = new Int32Array(n);
     this.state = (start.row * grid.cols + start.col) * 4 + FACINGS.indexOf(start.facing);
     this.clean[this.state >> 2] = 1;
   }
@@ -85,51 +92,50 @@ class Driver {
 
   /** Drive the fewest moves to `tile` facing `heading` (-1: any). False when it cannot be reached. */
   driveTo(tile: number, heading: number): boolean {
-    const goal = (s: number): boolean => s >> 2 === tile && (heading < 0 || (s & 3) === heading);
-    if (goal(this.state)) return true;
+    const start = this.state;
+    if (start >> 2 === tile && (heading < 0 || (start & 3) === heading)) return true;
     const { cols, rows, free } = this.grid;
-    const gen = ++this.gen;
-    const { seen, parent, via, queue } = this;
+    const gen = ++this.scratch.gen;
+    const { seen, parent, via, queue } = this.scratch;
+    const clean = this.clean;
+    const anyWay = this.backwardOntoUncleaned;
     let head = 0;
     let tail = 0;
-    seen[this.state] = gen;
-    parent[this.state] = -1;
-    queue[tail++] = this.state;
+    seen[start] = gen;
+    parent[start] = -1;
+    queue[tail++] = start;
     let found = -1;
-    const push = (from: number, to: number, how: number): boolean => {
-      if (seen[to] === gen) return false;
-      seen[to] = gen;
-      parent[to] = from;
-      via[to] = how;
-      queue[tail++] = to;
-      return goal(to);
-    };
+    // breadth first over the four moves; no closures (this is the drive of every sweep of every plan)
     while (head < tail && found < 0) {
       const s = queue[head++] as number;
       const cell = s >> 2;
       const f = s & 3;
       const col = cell % cols;
       const row = (cell / cols) | 0;
-      const fc = col + (DC[f] as number);
-      const fr = row + (DR[f] as number);
-      if (fc >= 0 && fr >= 0 && fc < cols && fr < rows && free[fr * cols + fc] === 1)
-        if (push(s, (fr * cols + fc) * 4 + f, 0)) found = (fr * cols + fc) * 4 + f;
-      if (found >= 0) break;
-      const bc = col - (DC[f] as number);
-      const br = row - (DR[f] as number);
-      const behind = br * cols + bc;
-      if (bc >= 0 && br >= 0 && bc < cols && br < rows && free[behind] === 1)
-        if (this.backwardOntoUncleaned || this.clean[behind] === 1)
-          if (push(s, behind * 4 + f, 1)) found = behind * 4 + f;
-      if (found >= 0) break;
-      if (push(s, cell * 4 + ((f + 3) & 3), 2)) found = cell * 4 + ((f + 3) & 3);
-      else if (push(s, cell * 4 + ((f + 1) & 3), 3)) found = cell * 4 + ((f + 1) & 3);
+      for (let k = 0; k < 4 && found < 0; k++) {
+        let to: number;
+        if (k === 0 || k === 1) {
+          const sign = k === 0 ? 1 : -1;
+          const c = col + sign * (DC[f] as number);
+          const r = row + sign * (DR[f] as number);
+          if (c < 0 || r < 0 || c >= cols || r >= rows) continue;
+          const t = r * cols + c;
+          if (free[t] !== 1 || (k === 1 && !anyWay && clean[t] !== 1)) continue;
+          to = t * 4 + f;
+        } else to = cell * 4 + (k === 2 ? (f + 3) & 3 : (f + 1) & 3);
+        if (seen[to] === gen) continue;
+        seen[to] = gen;
+        parent[to] = s;
+        via[to] = k;
+        queue[tail++] = to;
+        if (to >> 2 === tile && (heading < 0 || (to & 3) === heading)) found = to;
+      }
     }
     if (found < 0) return false;
-    const path: number[] = [];
-    for (let s = found; s !== this.state; s = parent[s] as number) path.push(s);
-    for (let k = path.length - 1; k >= 0; k--)
-      this.record(path[k] as number, MOVE[via[path[k] as number] as number] as DriveMove);
+    const path = this.scratch.path;
+    let len = 0;
+    for (let s = found; s !== start; s = parent[s] as number) path[len++] = s;
+    for (let k = len - 1; k >= 0; k--) this.record(path[k] as number, via[path[k] as number] as number);
     return true;
   }
 
@@ -138,19 +144,28 @@ class Driver {
     const f = this.state & 3;
     const cell = this.state >> 2;
     const next = cell + (DR[f] as number) * this.grid.cols + (DC[f] as number);
-    this.record(next * 4 + f, "w");
+    this.record(next * 4 + f, 0);
   }
 
-  private record(s: number, move: DriveMove): void {
+  private record(s: number, move: number): void {
     this.state = s;
     this.clean[s >> 2] = 1;
-    const cell = s >> 2;
-    this.poses.push({
-      col: cell % this.grid.cols,
-      row: (cell / this.grid.cols) | 0,
-      facing: FACINGS[s & 3] as Pose["facing"],
-    });
-    this.moves.push(move);
+    this.states.push(s);
+    this.how.push(move);
+  }
+
+  /** The moves and poses driven so far. */
+  route(): { moves: DriveMove[]; poses: Pose[] } {
+    const cols = this.grid.cols;
+    const moves: DriveMove[] = [];
+    const poses: Pose[] = [];
+    for (let k = 0; k < this.states.length; k++) {
+      const s = this.states[k] as number;
+      const cell = s >> 2;
+      poses.push({ col: cell % cols, row: (cell / cols) | 0, facing: FACINGS[s & 3] as Pose["facing"] });
+      moves.push(MOVE[this.how[k] as number] as DriveMove);
+    }
+    return { moves, poses };
   }
 }
 
@@ -164,11 +179,11 @@ function drive(
   order: readonly Queued[],
   start: Pose,
   end: Cell | null,
-  decomposition: Decomposition,
   backwardOntoUncleaned: boolean,
+  scratch: DriveScratch,
   limit = Infinity,
-): CoverageTour {
-  const driver = new Driver(grid, start, backwardOntoUncleaned);
+): { driver: Driver; sweeps: Sweep[]; queued: Queued[] } {
+  const driver = new Driver(grid, start, backwardOntoUncleaned, scratch);
   const sweeps: Sweep[] = [];
   let k = 0;
   for (; k < order.length && sweeps.length < limit; k++) {
@@ -183,27 +198,29 @@ function drive(
     // a single tile is entered any way round
     if (!driver.driveTo(tileOf(grid, segment, from), from === to ? -1 : heading)) continue;
     for (let a = from; a !== to; a += step) driver.forward();
-    sweeps.push({ segment, reverse, doneAt: driver.moves.length });
+    sweeps.push({ segment, reverse, doneAt: driver.states.length });
   }
   const queued = order.slice(k);
   if (queued.length === 0 && end !== null && grid.free[end.row * grid.cols + end.col] === 1)
     driver.driveTo(end.row * grid.cols + end.col, -1);
-  return { start, moves: driver.moves, poses: driver.poses, sweeps, queued, decomposition };
+  return { driver, sweeps, queued };
 }
 
-function bestOrder(costs: TourCosts, budget: number, seeds: readonly number[][]): number[] {
-  let best: number[] = [];
-  let bestCost = Infinity;
-  for (const seed of seeds) {
-    const order = improveOrder(costs, seed, budget);
-    const c = orderCost(costs, order);
-    if (c < bestCost) {
-      best = order;
-      bestCost = c;
-    }
-  }
-  return best;
+/** The driven route as a tour. */
+function tourOf(
+  driven: { driver: Driver; sweeps: Sweep[]; queued: Queued[] },
+  start: Pose,
+  decomposition: Decomposition,
+  scratch: DriveScratch,
+): CoverageTour {
+  const { moves, poses } = driven.driver.route();
+  return { start, moves, poses, sweeps: driven.sweeps, queued: driven.queued, decomposition, scratch };
 }
+
+/** Local-search moves evaluated per decomposition (a count: the same plan on every machine). */
+const DEFAULT_BUDGET = 50_000;
+/** Orders estimated within this factor of the cheapest are driven to see which really is (small rooms: all). */
+const DRIVE_WITHIN = 1.03;
 
 /** Above this many tiles no tour is planned (the estimate matrix grows with the square of the sweeps). */
 export const TOUR_MAX_TILES = 10_000;
@@ -223,19 +240,36 @@ export function planTour(
   if (map.size > TOUR_MAX_TILES) return null;
   const grid = coverageGrid(map, start);
   if (grid.tiles === 0) return null;
-  const budget = options.budget ?? 200_000;
+  const budget = options.budget ?? DEFAULT_BUDGET;
   const back = options.backwardOntoUncleaned ?? true;
-  let best: CoverageTour | null = null;
-  const floods = new Map<number, Int32Array>();
-  for (const kind of DECOMPOSITIONS) {
-    const segments = segmentsOf(grid, orientation(grid, kind));
+  const floods = new FloodCache(grid, FLOOD_RADIUS);
+  const cut = fewestSegments(grid);
+  const scratch = new DriveScratch(grid.free.length * 4);
+  const planned: Array<{ kind: Decomposition; sweeps: Queued[]; estimate: number }> = [];
+  for (const kind of grid.tiles <= SMALL_ROOM ? SMALL_DECOMPOSITIONS : DECOMPOSITIONS) {
+    const segments = segmentsOf(grid, orientation(grid, kind, cut));
     const costs = new TourCosts(grid, endsOf(grid, segments), start, end, floods);
-    const order = bestOrder(costs, budget, [greedyOrder(costs)]);
+    const order = improveOrder(costs, greedyOrder(costs), budget);
+    let estimate = orderCost(costs, order);
+    for (const s of segments) estimate += s.hi - s.lo;
     const sweeps = order.map((id) => ({ segment: segments[id >> 1] as Segment, reverse: (id & 1) === 1 }));
-    const tour = drive(grid, sweeps, start, end, kind, back);
-    if (best === null || tour.moves.length < best.moves.length) best = tour;
+    planned.push({ kind, sweeps, estimate });
   }
-  return best;
+  // only the orders estimated near the best are driven in a large room (driving is the dearest step after
+  // the search); in a small one every order is
+  let cheapest = Infinity;
+  for (const p of planned) cheapest = Math.min(cheapest, p.estimate);
+  let best: ReturnType<typeof drive> | null = null;
+  let bestKind: Decomposition = "col";
+  for (const p of planned) {
+    if (grid.tiles > SMALL_ROOM && p.estimate > cheapest * DRIVE_WITHIN) continue;
+    const driven = drive(grid, p.sweeps, start, end, back, scratch);
+    if (best === null || driven.driver.states.length < best.driver.states.length) {
+      best = driven;
+      bestKind = p.kind;
+    }
+  }
+  return best === null ? null : tourOf(best, start, bestKind, scratch);
 }
 
 /**
@@ -258,7 +292,11 @@ export function repairTour(
   if (grid.tiles === 0) return null;
   const { cols } = grid;
   const n = cols * grid.rows;
-  const fallback = orientation(grid, tour.decomposition);
+  // tiles no pending sweep covers take a plain orientation (a new minimum cut is a plan's cost, not a repair's)
+  const fallback = orientation(
+    grid,
+    tour.decomposition === "cut-row" ? "row" : tour.decomposition === "cut-col" ? "col" : tour.decomposition,
+  );
   const vertical = fallback.slice();
   const rank = new Int32Array(n).fill(-1);
   const reversed = new Uint8Array(n);
@@ -286,51 +324,79 @@ export function repairTour(
   }
   keyed.sort((a, b) => a.key - b.key);
   const order = keyed.map((x) => x.q);
-  for (const q of fresh) insertCheapest(grid, order, q, pose);
-  return drive(
-    grid,
-    order,
-    pose,
-    end,
-    tour.decomposition,
-    options.backwardOntoUncleaned ?? true,
-    REPAIR_AHEAD,
-  );
+  insertAll(grid, order, fresh, pose);
+  const scratch =
+    tour.scratch.states === grid.free.length * 4 ? tour.scratch : new DriveScratch(grid.free.length * 4);
+  const driven = drive(grid, order, pose, end, options.backwardOntoUncleaned ?? true, scratch, REPAIR_AHEAD);
+  return tourOf(driven, pose, tour.decomposition, scratch);
 }
 
-/** Where a sweep is entered and left, and its heading. */
-function endsOfSweep(grid: CoverageGrid, q: Queued): { entry: number; exit: number; heading: number } {
-  const lo = tileOf(grid, q.segment, q.segment.lo);
-  const hi = tileOf(grid, q.segment, q.segment.hi);
-  const heading = q.segment.vertical ? (q.reverse ? 0 : 2) : q.reverse ? 3 : 1;
-  return q.reverse ? { entry: hi, exit: lo, heading } : { entry: lo, exit: hi, heading };
+/** Manhattan distance plus the turns of an L between two poses (tiles, headings; -1: any heading). */
+function estimate(cols: number, from: number, h: number, to: number, hb: number): number {
+  const dc = (to % cols) - (from % cols);
+  const dr = ((to / cols) | 0) - ((from / cols) | 0);
+  return (dc < 0 ? -dc : dc) + (dr < 0 ? -dr : dr) + legTurns(h, dc, dr, hb);
 }
 
-/** Put `q` (either way round) where it adds the fewest estimated moves (Manhattan and turns) to `order`. */
-function insertCheapest(grid: CoverageGrid, order: Queued[], q: Queued, pose: Pose): void {
+/**
+ * Sweeps no pending sweep covers, each put (either way round) where it adds the fewest estimated moves
+ * (Manhattan and turns) to `order`. The ends of the order are kept in flat arrays (entry, exit, heading per
+ * place), so each insertion is one scan, with no allocation per place tried.
+ */
+function insertAll(grid: CoverageGrid, order: Queued[], fresh: readonly Queued[], pose: Pose): void {
+  if (fresh.length === 0) return;
   const { cols } = grid;
-  const est = (from: number, h: number, to: number, hb: number): number => {
-    const dc = (to % cols) - (from % cols);
-    const dr = ((to / cols) | 0) - ((from / cols) | 0);
-    return Math.abs(dc) + Math.abs(dr) + legTurns(h, dc, dr, hb);
+  const entry: number[] = [];
+  const exit: number[] = [];
+  const heading: number[] = [];
+  const endsOf = (q: Queued, reverse: boolean, out: number[]): void => {
+    const lo = tileOf(grid, q.segment, q.segment.lo);
+    const hi = tileOf(grid, q.segment, q.segment.hi);
+    out[0] = reverse ? hi : lo;
+    out[1] = reverse ? lo : hi;
+    out[2] = q.segment.vertical ? (reverse ? 0 : 2) : reverse ? 3 : 1;
   };
+  const e = [0, 0, 0];
+  for (const q of order) {
+    endsOf(q, q.reverse, e);
+    entry.push(e[0] as number);
+    exit.push(e[1] as number);
+    heading.push(e[2] as number);
+  }
   const startTile = pose.row * cols + pose.col;
   const startHeading = FACINGS.indexOf(pose.facing);
-  const options = [q, { ...q, reverse: !q.reverse }].map((o) => ({ o, e: endsOfSweep(grid, o) }));
-  let best = { cost: Infinity, at: order.length, o: q };
-  for (let p = 0; p <= order.length; p++) {
-    const before = p === 0 ? null : endsOfSweep(grid, order[p - 1] as Queued);
-    const after = p === order.length ? null : endsOfSweep(grid, order[p] as Queued);
-    const from = before ? before.exit : startTile;
-    const h = before ? before.heading : startHeading;
-    const kept = after ? est(from, h, after.entry, after.heading) : 0;
-    for (const { o, e } of options) {
-      const added =
-        est(from, h, e.entry, e.heading) +
-        (after ? est(e.exit, e.heading, after.entry, after.heading) : 0) -
-        kept;
-      if (added < best.cost) best = { cost: added, at: p, o };
+  const way = [
+    [0, 0, 0],
+    [0, 0, 0],
+  ];
+  for (const q of fresh) {
+    endsOf(q, false, way[0] as number[]);
+    endsOf(q, true, way[1] as number[]);
+    let bestCost = Infinity;
+    let bestAt = order.length;
+    let bestWay = 0;
+    for (let p = 0; p <= order.length; p++) {
+      const from = p === 0 ? startTile : (exit[p - 1] as number);
+      const h = p === 0 ? startHeading : (heading[p - 1] as number);
+      const last = p === order.length;
+      const kept = last ? 0 : estimate(cols, from, h, entry[p] as number, heading[p] as number);
+      for (let w = 0; w < 2; w++) {
+        const [en, ex, hd] = way[w] as [number, number, number];
+        const added =
+          estimate(cols, from, h, en, hd) +
+          (last ? 0 : estimate(cols, ex, hd, entry[p] as number, heading[p] as number)) -
+          kept;
+        if (added < bestCost) {
+          bestCost = added;
+          bestAt = p;
+          bestWay = w;
+        }
+      }
     }
+    const [en, ex, hd] = way[bestWay] as [number, number, number];
+    order.splice(bestAt, 0, { segment: q.segment, reverse: bestWay === 1 });
+    entry.splice(bestAt, 0, en);
+    exit.splice(bestAt, 0, ex);
+    heading.splice(bestAt, 0, hd);
   }
-  order.splice(best.at, 0, best.o);
 }

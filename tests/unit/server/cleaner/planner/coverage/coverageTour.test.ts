@@ -146,9 +146,11 @@ describe("the sweep order", () => {
     const better = improveOrder(costs, scrambled, 1_000_000);
     expect(orderCost(costs, better)).toBeLessThan(orderCost(costs, scrambled));
     expect(orderCost(costs, better)).toBeLessThanOrEqual(orderCost(costs, greedyOrder(costs)));
-    // the boustrophedon: lanes 0..7 left to right, down, up, down, ...
-    expect(better).toEqual([0, 3, 4, 7, 8, 11, 12, 15]);
-    expect(improveOrder(costs, better, 1_000_000)).toEqual(better);
+    // as cheap as the boustrophedon (lanes 0..7 left to right, down, up, down, ...), the best there is here
+    const boustrophedon = [0, 3, 4, 7, 8, 11, 12, 15];
+    expect(orderCost(costs, better)).toBe(orderCost(costs, boustrophedon));
+    expect(new Set(better.map((id) => id >> 1)).size).toBe(8);
+    expect(orderCost(costs, improveOrder(costs, better, 1_000_000))).toBe(orderCost(costs, better));
   });
 });
 
@@ -164,6 +166,8 @@ describe("repairTour and followTour (an obstacle learnt on the way)", () => {
     // furniture in the middle of what is left
     learnt = learnt.confirm({ col: 3, row: 2 }).confirm({ col: 3, row: 3 });
     const mended = repairTour(tour, at, learnt, pose, { col: 5, row: 5 }) as CoverageTour;
+    // the repair searches in the plan's memory (no new arrays of tiles × headings per repair)
+    expect(mended.scratch).toBe(tour.scratch);
     // a repair drives the next few sweeps; reaching their end drives the next few (the same repair)
     let part: CoverageTour | null = mended;
     let map2 = learnt;
