@@ -272,11 +272,20 @@ export class MqttBroker {
     return set.size;
   }
 
-  async stop(): Promise<void> {
-    this.gate.stop();
+  /**
+   * Cut every browser's MQTT-over-WebSocket connection and stop taking new ones. The console calls it
+   * before closing its HTTP server: an upgraded socket is no longer the HTTP server's to close, and
+   * `close()` would wait for it (about 80 s, until the browser's keep-alive gave up).
+   */
+  closeWebSockets(): void {
     for (const set of this.sockets.values()) for (const ws of set) ws.terminate();
     this.sockets.clear();
     this.wss?.close();
+  }
+
+  async stop(): Promise<void> {
+    this.gate.stop();
+    this.closeWebSockets();
     const tcp = this.tcp;
     const aedes = this.aedes;
     this.tcp = null;

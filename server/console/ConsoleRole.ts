@@ -185,7 +185,9 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
       await comparer?.idle();
       sweeper?.cancel();
       sweeper = null;
-      await bridge?.stop(); // first: it closes the browsers' upgraded sockets, which the HTTP server does not
+      // first the browsers' upgraded sockets, which the HTTP server does not close and would wait for
+      if (bridge) await bridge.stop();
+      else broker.closeWebSockets();
       await new Promise<void>((resolve) => {
         httpServer.closeAllConnections();
         httpServer.close(() => resolve());
