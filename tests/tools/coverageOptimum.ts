@@ -205,14 +205,13 @@ function tileCuts(
  * The exact optimum of the coverage problem the lower bound is about, from a real MILP solver (HiGHS,
  * compiled to WebAssembly): the reference heuristics are judged by on rooms of up to about 8×8.
  *
- * Model: one integer variable per move of the state graph (how often the route makes it), one binary per
- * end state; flow balance at every state (the route leaves the start once and stops on one end state);
- * every tile but the start's entered at least once; the total capped by a greedy route. A solution of that
- * model can be several walks apart; each round finds the parts not connected to the start and cuts them
- * off: a part whose tiles the main walk never visits must be entered (Σ entering ≥ 1, on all states of those
- * tiles), any other part must be entered when used (greedy · Σ entering ≥ Σ inside). The model is solved
- * again until the route is one walk: it is then an Euler walk from the start (balance + connected), so it
- * is a route, and no route is shorter. docs/performance.md, "The reference optimum".
+ * Model: one integer variable per move of the (tile, facing) state graph (how often the route makes it),
+ * one binary per end state; flow balance at every state (the route leaves the start once and stops on one
+ * end state); every tile but the start's entered at least once. Its relaxation is strengthened by cuts
+ * from maximum flows (every tile must be reached from the start by one whole unit). The integer model is
+ * then solved; when its moves are one walk from the start it is a route (an Euler walk: balanced and
+ * connected), and no route is shorter. Otherwise the parts apart get cuts and it is solved again, and as a
+ * last resort a flow formulation keeps the route in one piece. docs/performance.md, "The reference optimum".
  */
 export async function coverageOptimum(
   room: CoverageRoom,
@@ -265,6 +264,7 @@ export async function coverageOptimum(
   }
   arcs.forEach((_, i) => flowRows.push(`c${i}: ${diff([`${states} x${i}`], [`f${i}`])} >= 0`));
   const cuts: number[][] = [];
+  const weighted: { into: number[]; within: number[] }[] = [];
   const model = (withFlow: boolean, integral: boolean): string =>
     [
       "Minimize",
@@ -272,6 +272,13 @@ export async function coverageOptimum(
       "Subject To",
       ...routeRows.map((r) => ` ${r}`),
       ...cuts.map((c, k) => ` k${k}: ${sum(c.map((i) => `x${i}`))} >= 1`),
+      ...weighted.map(
+        (w, k) =>
+          ` w${k}: ${diff(
+            w.into.map((i) => `${greedy} x${i}`),
+            w.within.map((i) => `x${i}`),
+          )} >= 0`,
+      ),
       ...(withFlow ? flowRows.map((r) => ` ${r}`) : []),
       "Bounds",
       ...arcs.map((_, i) => ` 0 <= x${i} <= ${greedy}`),
@@ -333,10 +340,12 @@ export async function coverageOptimum(
     if (cuts.length === before) break;
   }
   // 2. The integer route without the flow: when its moves are one walk from the start, it is the optimum
-  // (an Euler walk: balanced and connected); a part apart on tiles the walk never visits gets its cut.
-  for (let round = 0; round < 50; round++) {
+  // (an Euler walk: balanced and connected); each part apart from the start gets a cut every route meets
+  // (every route of at most the greedy route's moves, which an optimal one is).
+  for (let round = 0; round < 200; round++) {
     let x: number[] = [];
     const r = solve(model(false, true), (v) => (x = v));
+    if (process.env.OPT_DEBUG) process.stderr.write(`integer round ${round}: ${r.value}\n`);
     if (!r.optimal) break;
     const apart = partsApart(states, arcs, x, start);
     if (apart.length === 0) return { moves: Math.round(r.value), exact: true, lpRelaxation: lp, greedy };
@@ -346,11 +355,24 @@ export async function coverageOptimum(
     arcs.forEach((a, i) => {
       if ((x[i] as number) > 0.5 && inApart[a.from] === 0) mainTiles.add(a.from >> 2).add(a.to >> 2);
     });
-    const own = apart.filter((part) => part.every((v) => !mainTiles.has(v >> 2)));
-    if (own.length < apart.length) break;
-    for (const part of own) {
-      const inside = new Set(part.map((v) => v >> 2));
-      cuts.push(arcs.flatMap((a, i) => (!inside.has(a.from >> 2) && inside.has(a.to >> 2) ? [i] : [])));
+    for (const part of apart) {
+      const partTiles = new Set(part.map((v) => v >> 2));
+      if ([...partTiles].every((t) => !mainTiles.has(t))) {
+        // tiles the walk never visits: every route enters them
+        cuts.push(
+          arcs.flatMap((a, i) => (!partTiles.has(a.from >> 2) && partTiles.has(a.to >> 2) ? [i] : [])),
+        );
+      } else {
+        // states of tiles the walk does visit, in other facings: a route that uses a move among them must
+        // enter them (no route is longer than the greedy one, so greedy · entries ≥ moves inside)
+        const inside = new Set(part);
+        const into: number[] = [];
+        const within: number[] = [];
+        arcs.forEach((a, i) => {
+          if (inside.has(a.to)) (inside.has(a.from) ? within : into).push(i);
+        });
+        weighted.push({ into, within });
+      }
     }
   }
   // 3. The whole model, with the flow that keeps the route in one piece.
