@@ -237,9 +237,8 @@ export function planTour(
   end: Cell,
   options: TourOptions = {},
 ): CoverageTour | null {
-  if (map.size > TOUR_MAX_TILES) return null;
-  const grid = coverageGrid(map, start);
-  if (grid.tiles === 0) return null;
+  const grid = gridToCover(map, start);
+  if (grid === null) return null;
   const budget = options.budget ?? DEFAULT_BUDGET;
   const back = options.backwardOntoUncleaned ?? true;
   const floods = new FloodCache(grid, FLOOD_RADIUS);
@@ -272,6 +271,13 @@ export function planTour(
   return best === null ? null : tourOf(best, start, bestKind, scratch);
 }
 
+/** What is left to clean from `pose`, or null when nothing is or the room is too big to plan whole. */
+function gridToCover(map: TileMap, pose: Pose): CoverageGrid | null {
+  if (map.size > TOUR_MAX_TILES) return null;
+  const grid = coverageGrid(map, pose);
+  return grid.tiles === 0 ? null : grid;
+}
+
 /**
  * The tour mended after the map changed at move `at` (the robot at `pose`, an obstacle learnt, or the end
  * of what was driven so far): the sweeps not yet done keep their order and direction, cut where the map now
@@ -287,9 +293,8 @@ export function repairTour(
   end: Cell,
   options: TourOptions = {},
 ): CoverageTour | null {
-  if (map.size > TOUR_MAX_TILES) return null;
-  const grid = coverageGrid(map, pose);
-  if (grid.tiles === 0) return null;
+  const grid = gridToCover(map, pose);
+  if (grid === null) return null;
   const { cols } = grid;
   const n = cols * grid.rows;
   // tiles no pending sweep covers take a plain orientation (a new minimum cut is a plan's cost, not a repair's)

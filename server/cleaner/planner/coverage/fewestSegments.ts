@@ -49,19 +49,7 @@ export function fewestSegments(grid: CoverageGrid): { col: Uint8Array; row: Uint
   const stackArc = new Int32Array(n + 2);
   for (;;) {
     // levels by breadth first over arcs with capacity left
-    level.fill(-1);
-    let head = 0;
-    let tail = 0;
-    level[source] = 0;
-    queue[tail++] = source;
-    while (head < tail) {
-      const u = queue[head++] as number;
-      for (let a = headArc[u] as number; a >= 0; a = nextArc[a] as number)
-        if ((cap[a] as number) > 0 && level[to[a] as number] === -1) {
-          level[to[a] as number] = (level[u] as number) + 1;
-          queue[tail++] = to[a] as number;
-        }
-    }
+    residualLevels(source, false, headArc, nextArc, to, cap, queue, level);
     if (level[sink] === -1) break;
     iter.set(headArc);
     // blocking flow: depth-first paths along rising levels, one unit each (every capacity is one)
@@ -99,18 +87,21 @@ export function fewestSegments(grid: CoverageGrid): { col: Uint8Array; row: Uint
   }
   // the smallest source side of a minimum cut: what the source still reaches; the largest: every node that
   // does not reach the sink
-  const row = residualReach(source, false, headArc, nextArc, to, cap, queue);
-  const toSink = residualReach(sink, true, headArc, nextArc, to, cap, queue);
+  const row = new Uint8Array(n);
+  residualLevels(source, false, headArc, nextArc, to, cap, queue, level);
+  for (let i = 0; i < n; i++) row[i] = (level[i] as number) >= 0 ? 1 : 0;
   const col = new Uint8Array(n);
-  for (let i = 0; i < n; i++) col[i] = toSink[i] === 1 ? 0 : 1;
-  return { col, row: row.subarray(0, n) };
+  residualLevels(sink, true, headArc, nextArc, to, cap, queue, level);
+  for (let i = 0; i < n; i++) col[i] = (level[i] as number) >= 0 ? 0 : 1;
+  return { col, row };
 }
 
 /**
- * The nodes `from` reaches over arcs with capacity left (`backward`: the nodes that reach `from`, walked
- * backwards: an arc u → v with capacity left is the twin of the arc v → u listed at v).
+ * Breadth-first levels from `from` over arcs with capacity left, −1 where it does not reach (`backward`:
+ * the nodes that reach `from`, walked backwards: an arc u → v with capacity left is the twin of the arc
+ * v → u listed at v). Dinic's phases and both sides of the final cut use it.
  */
-function residualReach(
+function residualLevels(
   from: number,
   backward: boolean,
   headArc: Int32Array,
@@ -118,21 +109,21 @@ function residualReach(
   to: Int32Array,
   cap: Int32Array,
   queue: Int32Array,
-): Uint8Array {
-  const out = new Uint8Array(headArc.length);
+  level: Int32Array,
+): void {
+  level.fill(-1);
   let head = 0;
   let tail = 0;
-  out[from] = 1;
+  level[from] = 0;
   queue[tail++] = from;
   while (head < tail) {
     const u = queue[head++] as number;
     for (let a = headArc[u] as number; a >= 0; a = nextArc[a] as number) {
       const v = to[a] as number;
-      if ((cap[backward ? a ^ 1 : a] as number) > 0 && out[v] === 0) {
-        out[v] = 1;
+      if ((cap[backward ? a ^ 1 : a] as number) > 0 && level[v] === -1) {
+        level[v] = (level[u] as number) + 1;
         queue[tail++] = v;
       }
     }
   }
-  return out;
 }

@@ -47,11 +47,13 @@ export type StrategyDecision =
   | { kind: "done" };
 
 /** A decision, with the map and memory it was taken on (a strategy may recheck tiles or give up). */
-export interface StrategyOutcome {
+export interface Outcome<D> {
   map: TileMap;
   memory: StrategyMemory;
-  decision: StrategyDecision;
+  decision: D;
 }
+
+export type StrategyOutcome = Outcome<StrategyDecision>;
 
 export type EndDecision =
   | { kind: "goal"; goal: Cell; path: Path }
@@ -60,11 +62,7 @@ export type EndDecision =
   | { kind: "blocked" };
 
 /** The way to the end-point, with the map and memory it was found on. */
-export interface EndOutcome {
-  map: TileMap;
-  memory: StrategyMemory;
-  decision: EndDecision;
-}
+export type EndOutcome = Outcome<EndDecision>;
 
 /** Chooses where the robot cleans next. Pure: called after every move with the current map and pose. */
 export interface GoalStrategy {
