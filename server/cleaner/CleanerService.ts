@@ -56,6 +56,8 @@ export interface CleanerServiceOptions {
 export class CleanerService {
   private session: Session;
   private queue: Promise<void> = Promise.resolve();
+  /** > 0 while a step's effects are being carried out (its state is not published before they are done) */
+  private settling = 0;
   /** the one timer the session asked for (a `timer` effect), and when it is due */
   private timer: { at: number; handle: Timer } | null = null;
   private stopped = false;
@@ -215,8 +217,15 @@ export class CleanerService {
         user: session.user,
         startedAt: session.startedAt ?? this.opts.clock.now(),
       });
-    for (const effect of effects) await this.run(effect);
-    if (journal && isRunning(before) && !isRunning(session)) await journal.end();
+    // the state says what the effects did only once they are done: a lamp status arriving during the map
+    // save would otherwise publish "done" before the map is on disk
+    this.settling++;
+    try {
+      for (const effect of effects) await this.run(effect);
+      if (journal && isRunning(before) && !isRunning(session)) await journal.end();
+    } finally {
+      this.settling--;
+    }
     this.applyPendingSettings();
     this.publishState();
   }
@@ -357,6 +366,7 @@ export class CleanerService {
 
   /** Retained, and only when something other than the timestamp changed. */
   private publishState(): void {
+    if (this.settling > 0) return; // dispatch publishes when its effects are done
     const state = this.state;
     const key = JSON.stringify({ ...state, ts: 0 });
     if (key === this.lastPublished) return;
