@@ -318,13 +318,13 @@ export async function coverageOptimum(
   // 1. The relaxation, strengthened: every tile must be reached from the start by a whole unit of route,
   // so each cut a maximum flow finds short of one unit is a constraint every route meets.
   let lp = NaN;
+  const seen = new Set<string>();
   for (let round = 0; round < 1000; round++) {
     let x: number[] = [];
     const r = solve(model(false, false), (v) => (x = v));
     if (!r.optimal) throw new Error("the relaxation did not solve");
     lp = r.value;
     const before = cuts.length;
-    const seen = new Set(cuts.map((c) => c.join(",")));
     for (let t = 0; t < tiles; t++) {
       if (t === startTile) continue;
       for (const side of tileCuts(states, arcs, x, start, t) ?? []) {
@@ -335,8 +335,6 @@ export async function coverageOptimum(
         cuts.push(crossing);
       }
     }
-    if (process.env.OPT_DEBUG)
-      process.stderr.write(`round ${round}: lp ${lp} +${cuts.length - before} cuts\n`);
     if (cuts.length === before) break;
   }
   // 2. The integer route without the flow: when its moves are one walk from the start, it is the optimum
@@ -345,7 +343,6 @@ export async function coverageOptimum(
   for (let round = 0; round < 200; round++) {
     let x: number[] = [];
     const r = solve(model(false, true), (v) => (x = v));
-    if (process.env.OPT_DEBUG) process.stderr.write(`integer round ${round}: ${r.value}\n`);
     if (!r.optimal) break;
     const apart = partsApart(states, arcs, x, start);
     if (apart.length === 0) return { moves: Math.round(r.value), exact: true, lpRelaxation: lp, greedy };
