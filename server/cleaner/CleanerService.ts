@@ -46,6 +46,11 @@ export interface CleanerServiceOptions {
    * planner runs inside steps): for benchmarks. The session itself is never timed when this is unset.
    */
   onStep?: (step: { event: SessionEvent; effects: readonly Effect[]; ms: number }) => void;
+  /**
+   * Told every state as it is published, in order: an observer in this process (npm run simulate) reads
+   * them here instead of subscribing to the retained topic, which would add a delivery and a parse per state.
+   */
+  onState?: (state: RobotState) => void;
 }
 
 /**
@@ -372,5 +377,6 @@ export class CleanerService {
     if (key === this.lastPublished) return;
     this.lastPublished = key;
     this.opts.bus.send(topics.state(this.opts.robotId), state, { retain: true });
+    this.opts.onState?.(state);
   }
 }

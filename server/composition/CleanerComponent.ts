@@ -43,6 +43,7 @@ export class CleanerComponent extends PerRobotComponent {
       lamp: lampOf(config),
       defaultRobot: config.robotId,
       ...(options.onCleanerStep ? { onStep: options.onCleanerStep } : {}),
+      ...(options.onCleanerState ? { onState: options.onCleanerState } : {}),
     });
     this.service = cleaner;
     this.unprobe = this.ctx.inFlight.addProbe(() => cleaner.pending);

@@ -44,6 +44,8 @@ export interface SystemOptions {
   simTickMs?: number;
   /** told how long each cleaner session step took (npm run simulate's planner timings) */
   onCleanerStep?: CleanerServiceOptions["onStep"];
+  /** told every state a cleaner publishes, in order (npm run simulate watches the run with it) */
+  onCleanerState?: CleanerServiceOptions["onState"];
   /** the console's scrypt cost for new password hashes; default the strong STRONG_SCRYPT (tests: cheap) */
   passwordCost?: ScryptCost;
   /** wraps the console's login password check (tests hold hashes to control how many run at once) */

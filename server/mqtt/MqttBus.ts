@@ -269,6 +269,8 @@ export class MqttBus {
 
 /** MQTT 3.1.1 §4.7: `+` matches one level, `#` the rest. */
 export function topicMatches(filter: string, topic: string): boolean {
+  // most filters name one topic: equal strings are equal levels, no need to split them
+  if (!filter.includes("+") && !filter.includes("#")) return filter === topic;
   const f = filter.split("/");
   const t = topic.split("/");
   for (let i = 0; i < f.length; i++) {

@@ -110,6 +110,9 @@ const HOUR = 3_600_000;
 const SIMULATION_SIM_TICK_MS = 250;
 const SIMULATION_BLINK_MS = 5000;
 
+/** A move's letter as counted in MoveCounts; a halt is not a move. */
+const MOVE_KEYS = { w: "forward", s: "backward", a: "turnLeft", d: "turnRight", h: null } as const;
+
 export function percentile(sorted: readonly number[], p: number): number {
   if (sorted.length === 0) return 0;
   const rank = Math.min(sorted.length - 1, Math.max(0, Math.ceil(p * sorted.length) - 1));
@@ -209,11 +212,31 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
       recordingsKeep: 0,
     };
     const samples: number[] = [];
+    const moves: MoveCounts = { forward: 0, backward: 0, turnLeft: 0, turnRight: 0, total: 0 };
+    let bumps = 0;
+    let state: RobotState | null = null;
+    // The run is watched inside the process, as the cleaner steps and publishes, not as another MQTT
+    // subscriber: its moves, the events it was told and its states are the ones on the topics, and each
+    // would otherwise cost the broker a delivery and this process a parse.
     const system = await startSystem(overrides, {
       clock,
       simTickMs: options.simTickMs ?? SIMULATION_SIM_TICK_MS,
-      onCleanerStep: ({ effects, ms }) => {
-        if (effects.some((e) => e.type === "move")) samples.push(ms);
+      onCleanerStep: ({ event, effects, ms }) => {
+        if (event.type === "robot" && event.event.type === "collision") bumps++;
+        let moved = false;
+        for (const effect of effects) {
+          if (effect.type !== "move") continue;
+          moved = true;
+          const key = MOVE_KEYS[effect.move.move];
+          if (key === null) continue;
+          moves[key]++;
+          moves.total++;
+        }
+        if (moved) samples.push(ms);
+      },
+      onCleanerState: (s) => {
+        state = s;
+        options.onState?.(s);
       },
     });
     try {
@@ -235,28 +258,10 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
         : null;
       await recorder?.start();
       const bus = await system.connectBus("simulate");
-      const moves: MoveCounts = { forward: 0, backward: 0, turnLeft: 0, turnRight: 0, total: 0 };
-      let bumps = 0;
-      let state: RobotState | null = null;
       let reply: CmdReply | null = null;
       const id = `simulate-${randomBytes(4).toString("hex")}`;
-      await bus.subscribe(topics.state(robot), (s) => {
-        state = s;
-        options.onState?.(s);
-      });
       await bus.subscribe(topics.cmdReply(robot), (r) => {
         if (r.id === id) reply = r;
-      });
-      await bus.subscribe(topics.event(robot), (e) => {
-        if (e.type === "collision") bumps++;
-      });
-      await bus.subscribe(topics.move(robot), (m) => {
-        const key = ({ w: "forward", s: "backward", a: "turnLeft", d: "turnRight", h: null } as const)[
-          m.move
-        ];
-        if (key === null) return;
-        moves[key]++;
-        moves.total++;
       });
       const driver = new VirtualTimeDriver({ clock, inFlight: system.inFlight });
       const current = (): RobotState | null => state;
