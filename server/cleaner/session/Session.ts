@@ -114,6 +114,7 @@ function checkSettings(s: CleanerSettings): void {
 function strategyFor(settings: CleanerSettings): GoalStrategy {
   if (settings.strategy === "seed") return seedStrategy();
   return defaultStrategy({
+    tileMs: settings.tileMs,
     ...(settings.maxRechecks !== undefined ? { maxRechecks: settings.maxRechecks } : {}),
     ...(settings.recheckBackoffMs !== undefined ? { recheckBackoffMs: settings.recheckBackoffMs } : {}),
     ...(settings.reverseIntoUnknown !== undefined ? { reverseIntoUnknown: settings.reverseIntoUnknown } : {}),

@@ -17,6 +17,32 @@ function samePose(a: Pose | undefined, b: Pose): boolean {
   return a !== undefined && a.col === b.col && a.row === b.row && a.facing === b.facing;
 }
 
+/**
+ * How far from the expected move the robot may be found on the tour and still follow it: one move back (its
+ * last move bumped into something and did not happen) or one on (the tile ahead was entered by another rule,
+ * a recheck of a suspect the tour drives onto).
+ */
+const RESYNC = 1;
+
+/**
+ * The index of the tour's next move for a robot at `pose`: `at` when it stands where the tour expects, else
+ * the nearest index within RESYNC moves whose expected pose it stands on; null when it is off the tour.
+ */
+export function tourIndex(progress: TourProgress, pose: Pose): number | null {
+  const { tour, at } = progress;
+  const expectedAt = (k: number) => (k === 0 ? tour.start : tour.poses[k - 1]);
+  for (let d = 0; d <= RESYNC; d++)
+    for (const k of d === 0 ? [at] : [at - d, at + d])
+      if (k >= 0 && k <= tour.moves.length && samePose(expectedAt(k), pose)) return k;
+  return null;
+}
+
+/** Whether the tour's next move for a robot at `pose` is forward onto the tile ahead (the robot is on it). */
+export function tourGoesAhead(progress: TourProgress | null | undefined, pose: Pose): boolean {
+  const at = progress ? tourIndex(progress, pose) : null;
+  return at !== null && progress?.tour.moves[at] === "w";
+}
+
 /** Whether the tour's move `at` can still be driven on `map`: the tile it drives onto is 0 or 1. */
 function drivable(map: TileMap, tour: CoverageTour, at: number): boolean {
   const move = tour.moves[at];
@@ -61,11 +87,11 @@ export function followTour(
 ): { leg: { goal: Cell; path: Path }; progress: TourProgress } | null {
   let current: TourProgress | null = null;
   if (progress) {
-    const { tour, at } = progress;
-    const expected = at === 0 ? tour.start : tour.poses[at - 1];
-    if (samePose(expected, pose) && drivable(map, tour, at)) current = { tour, at, how: "followed" };
+    const { tour } = progress;
+    const at = tourIndex(progress, pose);
+    if (at !== null && drivable(map, tour, at)) current = { tour, at, how: "followed" };
     else {
-      const mended = repairTour(tour, at, map, pose, end, options);
+      const mended = repairTour(tour, at ?? progress.at, map, pose, end, options);
       if (mended) current = { tour: mended, at: 0, how: "repaired" };
     }
   } else {

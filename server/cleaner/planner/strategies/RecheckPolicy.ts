@@ -14,6 +14,13 @@ const SAME_EDGE_MS = 15;
  * the object is known to leave, the tile is floor, and a ball rolling to and fro is there half the time.
  */
 const MOVING_PATIENCE = 2;
+/**
+ * A moving object's tile is re-checked after a back-off doubled at each failed recheck, at most this many
+ * times: an object that kept blocking the tile so often rolls to and fro across it, and a longer wait makes
+ * the next try no likelier to find it gone (only the run longer). The robot often waits for it where it
+ * stands (nextToRobot), so each failed recheck is a move.
+ */
+const MOVING_DOUBLINGS = 3;
 /** the k-th of n rechecks of an object not known to move comes at fixedAfterMs × (k/n)^SPREAD */
 const SPREAD = 1.5;
 
@@ -171,8 +178,11 @@ export class RecheckPolicy {
     const obj = ledger.objectAtTile(index);
     if (!this.byObject || obj === null) return byBackoff;
     // a moving object kept blocking it through all its rechecks: given up for this run
-    if (obj.moving)
-      return ledger.failedRechecks(index) >= this.maxRechecks * MOVING_PATIENCE ? Infinity : byBackoff;
+    if (obj.moving) {
+      const failed = ledger.failedRechecks(index);
+      if (failed >= this.maxRechecks * MOVING_PATIENCE) return Infinity;
+      return ledger.lastBumpAt(index) + this.backoffMs * 2 ** Math.min(failed, MOVING_DOUBLINGS);
+    }
     // not known to move: its rechecks spread over fixedAfterMs from when it was met, at uneven intervals
     // (growing), so that a ball rolling to and fro is not found back each time by chance
     const n = this.rechecksToFix(ledger, index);

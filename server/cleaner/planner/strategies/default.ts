@@ -2,6 +2,7 @@ import { FACING_DELTA } from "../../../../shared/tiles.js";
 import { plan } from "../astar.js";
 import { nearest } from "../nearest.js";
 import { DEFAULT_COSTS, type MoveCosts } from "../Path.js";
+import { TILE_MS } from "../../../../shared/robot.js";
 import { reachable } from "../reachable.js";
 import { SearchScratch } from "../SearchScratch.js";
 import { TILE_CODE, type TileMap } from "../TileMap.js";
@@ -12,10 +13,11 @@ import type {
   StrategyInput,
   StrategyOutcome,
 } from "./GoalStrategy.js";
-import { followTour } from "../coverage/followTour.js";
+import { followTour, tourGoesAhead } from "../coverage/followTour.js";
 import { goalScore, type GoalPenalties } from "./goalScore.js";
 import { planLanes } from "./lanePlan.js";
 import { nextToRobot } from "./nextToRobot.js";
+import { recedingMoverClearsAt } from "./recedingMover.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
 
@@ -58,6 +60,8 @@ export interface DefaultStrategyOptions {
    * "known")
    */
   tour?: "known" | "off";
+  /** ms of a one-tile forward move (the session's tileMs), to tell how fast a moving object rolls away */
+  tileMs?: number;
 }
 
 const { free: ZERO, clean: CLEAN } = TILE_CODE;
@@ -100,9 +104,11 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   };
   // the searches' memory, reused from one decision to the next of this strategy's session
   const scratch = new SearchScratch();
+  const fixedAfterMs = options.fixedAfterMs ?? 20_000;
   const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000, {
-    fixedAfterMs: options.fixedAfterMs ?? 20_000,
+    fixedAfterMs,
   });
+  const tileMs = options.tileMs ?? TILE_MS;
   const tourMode = options.tour ?? "known";
   const penalties: GoalPenalties = {
     edge: options.edgePenalty ?? 0.5,
@@ -127,25 +133,37 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const mapKnown = input.memory.mapKnown ?? input.map.cells.includes("x");
       const memory = { ...input.memory, ledger: seen.ledger, lanes, mapKnown };
       const { map, nextDue } = rechecks.recheckDue(seen.map, memory.ledger, now);
-      const out = (decision: StrategyDecision): StrategyOutcome => ({ map, memory, decision });
+      const { ledger } = memory;
+      // a forward move into the way of a moving object rolling on ahead waits until it has passed the tile
+      // (its rolling extrapolated as long as an object must stay to count as fixed: it may turn)
+      const held = (decision: StrategyDecision): StrategyDecision | null => {
+        if (decision.kind !== "goal" || decision.path.moves[0] !== "w") return null;
+        const clear = recedingMoverClearsAt(ledger, map.cols, pose, now, tileMs, fixedAfterMs);
+        return clear !== null && clear > now ? { kind: "wait", until: Math.ceil(clear) } : null;
+      };
+      const out = (decision: StrategyDecision): StrategyOutcome => ({
+        map,
+        memory,
+        decision: held(decision) ?? decision,
+      });
       const { end } = input.room;
       const alongLane = (lanes.axis === "col") === (pose.facing === "n" || pose.facing === "s");
-      const { ledger } = memory;
-      // the whole route when the run began on a known map, while no suspect is waiting for its recheck: a
-      // moving object met is steered round by the goal-by-goal rules while its tiles are suspect, then the
-      // tour is repaired from where they left the robot (yielding for good cost more: example-2018 334
-      // moves with the map against 311)
-      const touring = tourMode === "known" && mapKnown && !/[tp]/.test(map.cells);
-      const near = nextToRobot({ map, ledger, pose, end, alongLane, costs, rechecks, touring });
+      // the whole route when the run began on a known map, suspects or not: a moving object in the tour's
+      // way is waited for where the robot stands (nextToRobot), a tile given up is gone round by a repair.
+      // Yielding to the goal-by-goal rules while a suspect was on the map cost more: 421 moves over the
+      // static rooms on 40 generated ball rooms with the map, against 177 (mobile-8x8 103 against 89)
+      const touring = tourMode === "known" && mapKnown;
+      // touring, "along the lane" is where the tour goes next: a moving object in its way is waited for
+      const onLane = touring ? tourGoesAhead(memory.tour, pose) : alongLane;
+      const near = nextToRobot({ map, ledger, pose, end, alongLane: onLane, costs, rechecks, touring });
       if (near) return out(near);
       if (touring) {
         const step = followTour(memory.tour, map, pose, end, { backwardOntoUncleaned: mapKnown });
-        if (step)
-          return {
-            map,
-            memory: { ...memory, tour: step.progress },
-            decision: { kind: "goal", goal: step.leg.goal, path: step.leg.path },
-          };
+        if (step) {
+          const decision: StrategyDecision = { kind: "goal", goal: step.leg.goal, path: step.leg.path };
+          const wait = held(decision);
+          return wait ? out(wait) : { map, memory: { ...memory, tour: step.progress }, decision };
+        }
       }
       // a 0 behind suspected tiles is not known to be reachable: it waits for their rechecks
       const known = reachable(map, pose, (code) => code === ZERO || code === CLEAN, scratch);

@@ -18,7 +18,7 @@ export interface Surroundings {
   readonly ledger: ObstacleLedger;
   readonly pose: Pose;
   readonly end: Cell;
-  /** whether the robot faces along the sweep's lanes */
+  /** whether the robot faces along the sweep's lanes (touring: whether the tour's next move is forward) */
   readonly alongLane: boolean;
   readonly costs: MoveCosts;
   readonly rechecks: RecheckPolicy;
@@ -53,8 +53,9 @@ function isNextTo(a: Cell, b: Cell): boolean {
  *    move tells whether that way to the end-point is open (R-Obstacle), where finding out later costs a
  *    trip;
  * 3. straight on along the lane while the tile ahead is uncleaned (the boustrophedon);
- * 4. facing a suspect (t) of an object just met, or of a moving one in the lane: wait where the robot
- *    stands for its recheck, time and no moves, rather than come back for it.
+ * 4. facing a suspect (t) of an object just met, or of a moving one in the lane (touring: where the tour goes
+ *    next): wait where the robot stands for its recheck, time and no moves, rather than come back for it or
+ *    drive round it (a moving object moves on; going round it cost more on the generated ball rooms).
  */
 export function nextToRobot(s: Surroundings): StrategyDecision | null {
   const { map, pose, end, costs } = s;

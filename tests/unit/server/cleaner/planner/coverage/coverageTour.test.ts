@@ -6,7 +6,7 @@ import {
   type CoverageTour,
 } from "../../../../../../server/cleaner/planner/coverage/coverageTour.js";
 import { coverageGrid } from "../../../../../../server/cleaner/planner/coverage/coverageGrid.js";
-import { followTour } from "../../../../../../server/cleaner/planner/coverage/followTour.js";
+import { followTour, tourGoesAhead } from "../../../../../../server/cleaner/planner/coverage/followTour.js";
 import { orientation, segmentsOf } from "../../../../../../server/cleaner/planner/coverage/segments.js";
 import {
   endsOf,
@@ -210,5 +210,29 @@ describe("repairTour and followTour (an obstacle learnt on the way)", () => {
     const third = followTour({ tour, at: blockedAt, how: "followed" }, seen, here, end, {});
     expect(third?.progress.how).toBe("repaired");
     expect(third?.leg.path.poses.some((p) => p.col === blocked.col && p.row === blocked.row)).toBe(false);
+  });
+
+  it("picks the tour up a move back (the last move bumped) or a move on (another rule drove it)", () => {
+    const start: Pose = { col: 0, row: 0, facing: "s" };
+    const end = { col: 4, row: 4 };
+    const map = TileMap.empty(5, 5).visit(start);
+    const first = followTour(null, map, start, end, {});
+    const tour = first?.progress.tour as CoverageTour;
+    const k = tour.moves.findIndex((m, i) => i >= 2 && m === "w" && tour.moves[i + 1] === "w");
+    const before = tour.poses[k - 1] as Pose;
+    let seen = map;
+    for (let i = 0; i < k; i++) seen = seen.visit(tour.poses[i] as Pose);
+    // the session sent move k and asked again: the robot is still where it was (a bump stopped it)
+    const bumped = followTour({ tour, at: k + 1, how: "followed" }, seen, before, end, {});
+    expect(bumped?.progress).toMatchObject({ how: "followed", at: k + 1 });
+    expect(bumped?.leg.path.moves[0]).toBe("w");
+    expect(tourGoesAhead({ tour, at: k + 1, how: "followed" }, before)).toBe(true);
+    // move k was driven by another rule (a recheck straight ahead) before the tour was asked
+    const on = tour.poses[k] as Pose;
+    const driven = followTour({ tour, at: k, how: "followed" }, seen.visit(on), on, end, {});
+    expect(driven?.progress).toMatchObject({ how: "followed", at: k + 2 });
+    // two moves off is off the tour: repaired
+    const far = followTour({ tour, at: k + 2, how: "followed" }, seen, before, end, {});
+    expect(far?.progress.how).toBe("repaired");
   });
 });

@@ -262,7 +262,7 @@ describe("RecheckPolicy, learning per object (default strategy)", () => {
     expect(ledger.objects[0]?.moving).toBe(true);
   });
 
-  it("re-checks a moving object's tile with back-off, gives it up after 2 × maxRechecks, and never makes it x", () => {
+  it("re-checks a moving object's tile with back-off (doubled up to 8 s), gives it up after 2 × maxRechecks, never x", () => {
     let map = TileMap.fromRows(["0"]);
     let ledger = ObstacleLedger.empty(1).sawMove("ball");
     const ball = { object: "ball", elapsedMs: 100, facing: "s" } as const;
@@ -276,7 +276,7 @@ describe("RecheckPolicy, learning per object (default strategy)", () => {
       states.push(map.get({ col: 0, row: 0 }));
     }
     expect(states).toEqual(["t", "t", "t", "t", "t", "t", "t"]);
-    expect(due).toEqual([0, 1000, 3000, 7000, 15_000, 31_000, 63_000]);
+    expect(due).toEqual([0, 1000, 3000, 7000, 15_000, 23_000, 31_000]);
     expect(policy.dueAt(ledger, 0)).toBe(Infinity);
     // given up: no wait for it
     expect(policy.recheckDue(map, ledger, 1e9)).toEqual({ map, rechecked: 0, nextDue: null });

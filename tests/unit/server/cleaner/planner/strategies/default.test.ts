@@ -9,10 +9,13 @@ import { goalsInOrder, inputFor } from "./drive.js";
 
 const strategy = defaultStrategy();
 
-/** The input with the run's lanes planned from (0,0) facing s (columns), not from where the robot is now. */
+/**
+ * The input of a first run (begun with no map: obstacles on the map were learnt) with the run's lanes planned
+ * from (0,0) facing s (columns), not from where the robot is now.
+ */
 const columns = (input: StrategyInput): StrategyInput => ({
   ...input,
-  memory: { ...input.memory, lanes: planLanes(input.room, { col: 0, row: 0, facing: "s" }) },
+  memory: { ...input.memory, lanes: planLanes(input.room, { col: 0, row: 0, facing: "s" }), mapKnown: false },
 });
 
 describe("default strategy", () => {
@@ -124,6 +127,57 @@ describe("default strategy", () => {
     });
     // bumped twice, once a failed recheck, the last time at 1000: due at 1000 + 1000 × 2
     expect(out.decision).toEqual({ kind: "wait", until: 3000 });
+  });
+
+  it("on a known map, waits where it stands for a moving object on the tour's next tile, not going round", () => {
+    let map = TileMap.fromRows(["000000", "000000", "000000", "00000x"]);
+    let pose = { col: 0, row: 0, facing: "s" } as const as StrategyInput["pose"];
+    let memory: StrategyInput["memory"] = { ledger: ObstacleLedger.empty(24, 6), gaveUp: false };
+    // follow the tour to its second forward move
+    let forwards = 0;
+    for (let k = 0; k < 40; k++) {
+      const out = strategy.next({ ...inputFor(map, pose, 0), memory });
+      if (out.decision.kind !== "goal") throw new Error(`the tour stopped: ${out.decision.kind}`);
+      const move = out.decision.path.moves[0];
+      if (move === "w" && ++forwards === 2) break;
+      ({ map, memory } = out);
+      pose = out.decision.path.poses[0] as StrategyInput["pose"];
+      map = map.visit(pose);
+    }
+    expect(memory.tour?.how).toBe("followed");
+    // the ball is bumped on the tile ahead (rolling: it was seen to move)
+    const { dc, dr } = {
+      n: { dc: 0, dr: -1 },
+      e: { dc: 1, dr: 0 },
+      s: { dc: 0, dr: 1 },
+      w: { dc: -1, dr: 0 },
+    }[pose.facing];
+    const ahead = { col: pose.col + dc, row: pose.row + dr };
+    const ledger = memory.ledger.record(map.index(ahead), false, 2000, "ball").sawMove("ball");
+    // the tour decides, not the lanes of the goal-by-goal rules: the robot waits even facing across them
+    const across = pose.facing === "e" || pose.facing === "w" ? "col" : "row";
+    const lanes = {
+      ...(memory.lanes as NonNullable<StrategyInput["memory"]["lanes"]>),
+      axis: across,
+    } as const;
+    const at = { ...inputFor(map.suspect(ahead), pose, 2100), memory: { ...memory, ledger, lanes } };
+    expect(strategy.next(at).decision).toEqual({ kind: "wait", until: 3000 });
+  });
+
+  it("waits before driving into the way of a moving object rolling on ahead in the lane", () => {
+    // a first run sweeping row 0 eastward (lanes along the rows); the ball met at (2,0) at 0 and at (4,0)
+    // 5 s later from the west, its edge 0.4 tiles a second on: (1,0) is clean, the robot on (3,0) after it
+    const map = TileMap.fromRows(["1110000000", "0000000000"]);
+    const ledger = ObstacleLedger.empty(20, 10)
+      .record(2, false, 0, "ball", { elapsedMs: 100, facing: 1 })
+      .record(4, false, 5000, "ball", { elapsedMs: 100, facing: 1 })
+      .sawMove("ball");
+    const input = inputFor(map.visit({ col: 3, row: 0 }), { col: 3, row: 0, facing: "e" }, 5600);
+    const lanes = planLanes(input.room, { col: 0, row: 0, facing: "e" });
+    const out = strategy.next({ ...input, memory: { ledger, gaveUp: false, lanes, mapKnown: false } });
+    // (4,0) is clear once the edge (4.2 at 5 s) is past 5: at 5000 + 0.8 / 0.0004 = 7000
+    expect(lanes.axis).toBe("row");
+    expect(out.decision).toEqual({ kind: "wait", until: 7000 });
   });
 
   it("waits in place for the recheck of an object it has just met, even with floor left to clean", () => {
