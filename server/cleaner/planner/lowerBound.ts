@@ -1,4 +1,5 @@
 import { FACING_DELTA, type Cell, type Pose } from "../../../shared/tiles.js";
+import { laneMatching } from "./laneMatching.js";
 
 /** A room as the bound sees it: the tiles to clean, where the robot starts and where it must end. */
 export interface CoverageRoom {
@@ -60,7 +61,7 @@ export function lowerBound(room: CoverageRoom): LowerBound {
   const endTile = at(end.col, end.row) ? end : null;
   const backtrack = deadEndReturns(free, cols, rows, start, endTile);
   const translations = translationsNeeded(tiles, black, start, endTile, backtrack);
-  const matching = tiles > 1 ? maxLaneMatching(free, cols, rows) : 0;
+  const matching = tiles > 1 ? laneMatching(free, cols, rows) : 0;
   const biclique = tiles > 1 ? largestBiclique(free, cols, rows) : 0;
   const { dc, dr } = FACING_DELTA[start.facing];
   const stuck = !at(start.col + dc, start.row + dr) && !at(start.col - dc, start.row - dr);
@@ -163,76 +164,6 @@ function corridor(chain: number[], s: number, e: number): number {
   const b = chain.indexOf(e);
   // out to one end, along to the other, back to the end tile: a + (n − 1) + (n − 1 − b), or mirrored
   return Math.min(a + (n - 1 - b), n - 1 - a + b);
-}
-
-/**
- * A maximum matching between row lanes (maximal horizontal runs of tiles) and column lanes, one edge per
- * tile (its row lane and its column lane): by König's theorem its size is the fewest lanes that together
- * cover every tile. Kuhn's augmenting paths with an explicit stack (a lane chain can be long).
- */
-function maxLaneMatching(free: Uint8Array, cols: number, rows: number): number {
-  const rowLane = new Int32Array(cols * rows).fill(-1);
-  const colLane = new Int32Array(cols * rows).fill(-1);
-  let rowLanes = 0;
-  let colLanes = 0;
-  for (let r = 0; r < rows; r++)
-    for (let c = 0; c < cols; c++) {
-      const i = r * cols + c;
-      if (free[i] !== 1) continue;
-      rowLane[i] = c > 0 && free[i - 1] === 1 ? (rowLane[i - 1] as number) : rowLanes++;
-    }
-  for (let c = 0; c < cols; c++)
-    for (let r = 0; r < rows; r++) {
-      const i = r * cols + c;
-      if (free[i] !== 1) continue;
-      colLane[i] = r > 0 && free[i - cols] === 1 ? (colLane[i - cols] as number) : colLanes++;
-    }
-  const adjacency: number[][] = Array.from({ length: rowLanes }, () => []);
-  for (let i = 0; i < free.length; i++)
-    if (free[i] === 1) adjacency[rowLane[i] as number]?.push(colLane[i] as number);
-  const partnerOfCol = new Int32Array(colLanes).fill(-1);
-  const partnerOfRow = new Int32Array(rowLanes).fill(-1);
-  const seen = new Int32Array(colLanes).fill(-1);
-  let size = 0;
-  for (let root = 0; root < rowLanes; root++) {
-    // depth-first search for an augmenting path from row lane `root`; `next` is each row's edge cursor
-    const stackRow: number[] = [root];
-    const stackCol: number[] = [];
-    const cursor: number[] = [0];
-    let found = false;
-    while (stackRow.length > 0 && !found) {
-      const depth = stackRow.length - 1;
-      const row = stackRow[depth] as number;
-      const edges = adjacency[row] as number[];
-      const k = cursor[depth] as number;
-      if (k >= edges.length) {
-        stackRow.pop();
-        cursor.pop();
-        stackCol.pop();
-        continue;
-      }
-      cursor[depth] = k + 1;
-      const col = edges[k] as number;
-      if (seen[col] === root) continue;
-      seen[col] = root;
-      stackCol[depth] = col;
-      const owner = partnerOfCol[col] as number;
-      if (owner < 0) found = true;
-      else {
-        stackRow.push(owner);
-        cursor.push(0);
-      }
-    }
-    if (!found) continue;
-    for (let d = 0; d < stackRow.length; d++) {
-      const row = stackRow[d] as number;
-      const col = stackCol[d] as number;
-      partnerOfRow[row] = col;
-      partnerOfCol[col] = row;
-    }
-    size++;
-  }
-  return size;
 }
 
 /**

@@ -9,8 +9,11 @@ const DR = [-1, 0, 1, 0] as const;
  * entered) with the moves forward, backward (onto a tile to clean), turn left, turn right, one each, to
  * the first state that has entered every tile and stands on the end tile (any tile when the end is not
  * one to clean). Written apart from the bound (no lanes, no colours): only for rooms of ≤ 14 tiles.
+ * With `bumps` (the first-run floor's offline problem), a forward or backward move into a tile of the
+ * grid that is not one to clean is a failed move (one move, the robot stays), and the route must also
+ * have made one into every such tile next to a tile to clean; then at most 18 tiles and such tiles.
  */
-export function exhaustiveOptimum(room: CoverageRoom): number {
+export function exhaustiveOptimum(room: CoverageRoom, { bumps = false } = {}): number {
   const rows = room.tiles.length;
   const cols = Math.max(...room.tiles.map((r) => r.length));
   const ids = new Map<number, number>();
@@ -19,13 +22,26 @@ export function exhaustiveOptimum(room: CoverageRoom): number {
   });
   const n = ids.size;
   if (n > 14) throw new RangeError(`${n} tiles: too many for the exhaustive search`);
-  const id = (c: number, r: number): number =>
-    c < 0 || r < 0 || c >= cols || r >= rows ? -1 : (ids.get(r * cols + c) ?? -1);
+  const inGrid = (c: number, r: number): boolean => c >= 0 && r >= 0 && c < cols && r < rows;
+  const id = (c: number, r: number): number => (inGrid(c, r) ? (ids.get(r * cols + c) ?? -1) : -1);
+  // bit of each tile to bump (not to clean, next to one), after the n tiles' bits
+  const bumpBit = new Map<number, number>();
+  if (bumps)
+    for (const i of ids.keys())
+      for (const [dc, dr] of DC.map((d, k) => [d, DR[k] as number] as const)) {
+        const c = (i % cols) + dc;
+        const r = Math.floor(i / cols) + dr;
+        if (inGrid(c, r) && !ids.has(r * cols + c) && !bumpBit.has(r * cols + c))
+          bumpBit.set(r * cols + c, n + bumpBit.size);
+      }
+  const bits = n + bumpBit.size;
+  if (bits > 18) throw new RangeError(`${bits} tiles to enter or bump: too many for the exhaustive search`);
+  const bumpOf = (c: number, r: number): number => (inGrid(c, r) ? (bumpBit.get(r * cols + c) ?? -1) : -1);
   const cellOf = [...ids.entries()]
     .sort((a, b) => a[1] - b[1])
     .map(([i]) => ({ col: i % cols, row: (i / cols) | 0 }));
   const endId = id(room.end.col, room.end.row);
-  const full = (1 << n) - 1;
+  const full = (1 << bits) - 1;
   const stateOf = (tile: number, f: number, mask: number): number => (mask * n + tile) * 4 + f;
   const seen = new Uint8Array((full + 1) * n * 4);
   const startTile = id(room.start.col, room.start.row);
@@ -39,18 +55,26 @@ export function exhaustiveOptimum(room: CoverageRoom): number {
       const mask = Math.floor((s >> 2) / n);
       if (mask === full && (endId < 0 || tile === endId)) return depth;
       const { col, row } = cellOf[tile] as { col: number; row: number };
-      const push = (t: number, g: number): void => {
-        if (t < 0) return;
-        const to = stateOf(t, g, mask | (1 << t));
+      // forward and backward: onto a tile to clean, or (with bumps) a failed move into a tile to bump,
+      // after which the robot stands where it was; then the two turns
+      for (const sign of [1, -1]) {
+        const c = col + sign * (DC[f] as number);
+        const r = row + sign * (DR[f] as number);
+        const t = id(c, r);
+        const b = bumps && t < 0 ? bumpOf(c, r) : -1;
+        const to = t >= 0 ? stateOf(t, f, mask | (1 << t)) : b >= 0 ? stateOf(tile, f, mask | (1 << b)) : -1;
+        if (to >= 0 && seen[to] === 0) {
+          seen[to] = 1;
+          next.push(to);
+        }
+      }
+      for (const g of [(f + 1) & 3, (f + 3) & 3]) {
+        const to = stateOf(tile, g, mask);
         if (seen[to] === 0) {
           seen[to] = 1;
           next.push(to);
         }
-      };
-      push(id(col + (DC[f] as number), row + (DR[f] as number)), f);
-      push(id(col - (DC[f] as number), row - (DR[f] as number)), f);
-      push(tile, (f + 1) & 3);
-      push(tile, (f + 3) & 3);
+      }
     }
     frontier = next;
   }

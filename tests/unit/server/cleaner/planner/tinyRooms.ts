@@ -15,8 +15,11 @@ function component(grid: string[], col: number, row: number): string[] {
   return keep.map((l) => l.join(""));
 }
 
-/** Tiny rooms with random furniture, a random start pose and a random end (sometimes a cut-off one). */
-export function tinyRooms(count: number, seed: number): CoverageRoom[] {
+/**
+ * Tiny rooms with random furniture (each tile blocked with probability `furniture`), a random start pose
+ * and a random end (sometimes a cut-off one).
+ */
+export function tinyRooms(count: number, seed: number, furniture = 0.25): CoverageRoom[] {
   const next = seededRandom(seed);
   const pick = (n: number): number => Math.floor(next() * n);
   const out: CoverageRoom[] = [];
@@ -24,7 +27,7 @@ export function tinyRooms(count: number, seed: number): CoverageRoom[] {
     const cols = 1 + pick(5);
     const rows = 1 + pick(4);
     const grid = Array.from({ length: rows }, () =>
-      Array.from({ length: cols }, () => (next() < 0.25 ? "x" : "1")).join(""),
+      Array.from({ length: cols }, () => (next() < furniture ? "x" : "1")).join(""),
     );
     const col = pick(cols);
     const row = pick(rows);
