@@ -25,7 +25,8 @@ import * as prettier from "prettier";
 import type { Scene } from "../../shared/scene.js";
 import type { Pose } from "../../shared/tiles.js";
 import { plan } from "../../server/cleaner/planner/astar.js";
-import { lowerBound, type LowerBound } from "../../server/cleaner/planner/lowerBound.js";
+import { firstRunFloor, type FirstRunFloor } from "../../server/cleaner/planner/firstRunFloor.js";
+import type { LowerBound } from "../../server/cleaner/planner/lowerBound.js";
 import { TileMap } from "../../server/cleaner/planner/TileMap.js";
 import { reachableTiles } from "../../server/tools/groundTruth.js";
 import { fork } from "node:child_process";
@@ -66,11 +67,13 @@ interface Row {
   strategy: Strategy;
   result: Omit<SimulationResult, "visitedGrid" | "map">;
   bound: LowerBound;
+  /** the first-run floor; null with moving or timed objects (its proof is for furniture that stays) */
+  floor: FirstRunFloor | null;
 }
 
-/** The bound of the room the scene really is: its reachable tiles, the robot's pose, the end-point. */
-function boundOf(scene: Scene): LowerBound {
-  return lowerBound({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end });
+/** The floor (and in it the bound) of the room the scene really is: its reachable tiles, pose, end-point. */
+function floorOf(scene: Scene): FirstRunFloor {
+  return firstRunFloor({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end });
 }
 
 /** The scene's true map as a saved map (x on every tile a robot cannot clean), for `--map`. */
@@ -161,6 +164,8 @@ function table(rows: Row[]): string {
     "def/seed",
     "bound",
     "×bound",
+    "floor",
+    "×floor",
   ];
   const seedMoves = new Map(
     rows.filter((r) => r.strategy === "seed").map((r) => [r.file, r.result.moves.total]),
@@ -184,6 +189,9 @@ function table(rows: Row[]): string {
       ratio === null ? "" : fixed(ratio),
       String(r.bound.moves),
       fixed(x.moves.total / r.bound.moves),
+      // the floor is for runs without a map: only the first run is judged by it
+      r.floor === null ? "" : String(r.floor.moves),
+      r.floor === null || r.strategy !== "default" ? "" : fixed(x.moves.total / r.floor.moves),
     ];
   });
   const all = [head, ...lines];
@@ -321,11 +329,20 @@ function floorTargets(
         out.push({ what: `${file}: mobile-8x8 ≤ 85 moves`, met: moves <= 85, detail: `${moves}` });
       continue;
     }
-    out.push({
-      what: `${file}: first run ≤ 1.45× the bound`,
-      met: moves <= 1.45 * bound,
-      detail: `${moves} vs bound ${bound} (×${fixed(moves / bound)})`,
-    });
+    const floor = first.floor?.moves ?? bound;
+    // where no first run can reach 1.45× the bound, the same slack over the floor is the honest target
+    if (floor > 1.45 * bound)
+      out.push({
+        what: `${file}: first run ≤ 1.45× the bound is impossible (floor ${floor} > ${fixed(1.45 * bound, 1)}); first run ≤ floor + 0.45× the bound`,
+        met: moves <= floor + 0.45 * bound,
+        detail: `${moves} vs ${fixed(floor + 0.45 * bound, 1)} (bound ${bound}, ×${fixed(moves / bound)}; ×${fixed(moves / floor)} the floor)`,
+      });
+    else
+      out.push({
+        what: `${file}: first run ≤ 1.45× the bound`,
+        met: moves <= 1.45 * bound,
+        detail: `${moves} vs bound ${bound} (×${fixed(moves / bound)}; floor ${floor}, ×${fixed(moves / floor)} the floor)`,
+      });
     if (seed)
       out.push({
         what: `${file}: first run never worse than seed`,
@@ -357,10 +374,12 @@ function floorTargets(
       met: median(withMap) <= 1.15,
       detail: `median ×${fixed(median(withMap))}, worst ×${fixed(Math.max(...withMap))}`,
     });
+    const overFloor = furnished.map((g) => g.runs.default.moves / g.floor);
+    const floors = furnished.map((g) => g.floor / g.bound);
     out.push({
       what: `${furnished.length} generated furnished rooms: first run, median ≤ 1.3× the bound`,
       met: median(firstRun) <= 1.3,
-      detail: `median ×${fixed(median(firstRun))}, worst ×${fixed(Math.max(...firstRun))}`,
+      detail: `median ×${fixed(median(firstRun))}, worst ×${fixed(Math.max(...firstRun))}; first run ÷ floor median ×${fixed(median(overFloor))}, worst ×${fixed(Math.max(...overFloor))}; floor median ×${fixed(median(floors))} the bound`,
     });
     const clumsy = furnished.filter((g) => g.staticRechecksMax > 1);
     out.push({
@@ -482,7 +501,8 @@ async function main(): Promise<void> {
     scenes.set(file, scene);
     const size = `${scene.room.cols}x${scene.room.rows}`;
     const microOnly = path.basename(file).startsWith("planner-");
-    const bound = microOnly ? null : boundOf(scene);
+    const floor = microOnly ? null : floorOf(scene);
+    const bound = floor?.bound ?? null;
     const mapFile = path.join(mapsDir, `${scene.name}.json`);
     if (!microOnly) await writeFile(mapFile, JSON.stringify(truthMap(scene)));
     // bumps per static object need the tile of each bump: a pure first run (micro) tells them
@@ -511,7 +531,19 @@ async function main(): Promise<void> {
         // a 2018 scene starts the robot where its player stood, which sonar1 sees a few tiles away
         ...(file.endsWith(".js") ? { config: { startDistance: LEGACY_START_DISTANCE } } : {}),
       });
-      rows.push({ file, scene: scene.name, kind: kindOf(scene), size, strategy, result, bound });
+      const kind = kindOf(scene);
+      // the floor's proof needs furniture that stays: no moving objects, no timed ones
+      const lasting = kind !== "mobile" && scene.staticObstacles.every((o) => !o.activeMs);
+      rows.push({
+        file,
+        scene: scene.name,
+        kind,
+        size,
+        strategy,
+        result,
+        bound,
+        floor: lasting ? floor : null,
+      });
       process.stdout.write(
         `${file} ${strategy}: ${result.outcome}, ${result.moves.total} moves, ${result.cells.cleaned}/${result.cells.reachable}, bound ${bound.moves}, ${fixed(result.wallTimeMs / 1000)} s\n`,
       );

@@ -1,5 +1,5 @@
 import type { Scene } from "../../shared/scene.js";
-import { lowerBound } from "../../server/cleaner/planner/lowerBound.js";
+import { firstRunFloor } from "../../server/cleaner/planner/firstRunFloor.js";
 import { reachableTiles } from "../../server/tools/groundTruth.js";
 import { generateBenchScene } from "./generatedBenchRooms.js";
 import { runPlannerMicro } from "./plannerMicro.js";
@@ -13,6 +13,8 @@ export interface GeneratedRow {
   size: string;
   ball: boolean;
   bound: number;
+  /** the first-run floor (firstRunFloor): no run without a map can do better */
+  floor: number;
   runs: Record<GeneratedStrategy, { moves: number; cleaned: number; reachable: number }>;
   /** the longest planning step of the run with the map (the whole-route plan is one of them), ms */
   mapPlanMaxMs: number;
@@ -33,7 +35,8 @@ export function staticRechecks(scene: Scene, rechecksByObject: Record<string, nu
 /** Generated room `seed` (with a ball or not) through the pure session + World, the three ways. */
 export function runGeneratedRoom(seed: number, ball: boolean): GeneratedRow {
   const scene = generateBenchScene(seed, ball);
-  const bound = lowerBound({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end }).moves;
+  const floorOf = firstRunFloor({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end });
+  const bound = floorOf.bound.moves;
   let mapPlanMaxMs = 0;
   let staticRechecksMax = 0;
   const one = (s: GeneratedStrategy) => {
@@ -53,6 +56,7 @@ export function runGeneratedRoom(seed: number, ball: boolean): GeneratedRow {
     size: `${scene.room.cols}x${scene.room.rows}`,
     ball,
     bound,
+    floor: floorOf.moves,
     runs,
     mapPlanMaxMs,
     staticRechecksMax,
