@@ -358,6 +358,24 @@ function floorTargets(
         detail: `${moves} vs ${lanes} (bound ${bound}; ×${fixed(moves / lanes, 3)})`,
       });
   }
+  // a first run below its floor would mean the floor's proof or the run's coverage is wrong
+  const below = [
+    ...rows
+      .filter((r) => r.strategy === "default" && r.floor !== null && r.result.moves.total < r.floor.moves)
+      .map((r) => `${r.file} ${r.result.moves.total} < ${r.floor?.moves}`),
+    ...generated
+      .filter((g) => !g.ball && g.runs.default.moves < g.floor)
+      .map((g) => `${g.scene} ${g.runs.default.moves} < ${g.floor}`),
+  ];
+  const judged = rows.filter((r) => r.strategy === "default" && r.floor !== null).length;
+  out.push({
+    what: "every first run at or above its first-run floor (scenes of lasting furniture, generated furnished rooms)",
+    met: below.length === 0,
+    detail:
+      below.length === 0
+        ? `${judged} scenes and ${generated.filter((g) => !g.ball).length} rooms`
+        : below.join(", "),
+  });
   for (const [file, n] of rechecks)
     out.push({
       what: `${file}: a static object met once costs at most one recheck (first run)`,
