@@ -104,11 +104,12 @@ const HOUR = 3_600_000;
 /**
  * Timing tuned for speed, not meaning. The sim ticks every 250 ms instead of 50 (fewer snapshots; a
  * collision is noticed up to a tick later, the robot standing still meanwhile; motion ends stay exact).
- * The lamp blinks every 5 s instead of 0.5 s: a blink costs three messages and a Hue HTTP request, as
- * much as a move, and the lamp is no part of a run's result.
+ * The lamp blinks every 30 s instead of 0.5 s: a blink costs four messages and a Hue HTTP request through
+ * axios and the mock bridge, measured at about seven moves' worth of real time (at 5 s the 20x20 run spent a
+ * sixth of its wall time on the lamp), and the lamp is no part of a run's result.
  */
 const SIMULATION_SIM_TICK_MS = 250;
-const SIMULATION_BLINK_MS = 5000;
+const SIMULATION_BLINK_MS = 30_000;
 
 /** A move's letter as counted in MoveCounts; a halt is not a move. */
 const MOVE_KEYS = { w: "forward", s: "backward", a: "turnLeft", d: "turnRight", h: null } as const;
