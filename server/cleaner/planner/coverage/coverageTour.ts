@@ -65,6 +65,11 @@ export interface TourOptions {
   budget?: number;
   /** backward moves onto tiles not cleaned yet (a known map: true; a map still being learnt: false) */
   backwardOntoUncleaned?: boolean;
+  /**
+   * On a map still being learnt: when the tour cannot be followed, plan it anew instead of repairing it (a
+   * repair keeps sweeps cut on guesses: on a first run it made routes far longer, median ×2.0 of the bound)
+   */
+  replan?: boolean;
 }
 
 /** The unit-cost search over (tile, heading) that drives the tour from sweep to sweep; owns its arrays. */

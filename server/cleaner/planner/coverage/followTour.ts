@@ -48,7 +48,8 @@ function nextLeg(map: TileMap, tour: CoverageTour, at: number): { goal: Cell; pa
 /**
  * The whole-route step of the default strategy: follow the tour while the robot stands where the tour
  * expects it and the next move is still open; else repair it from where the robot stands (a bump, a
- * detour for a recheck, an obstacle learnt on the way); with no tour yet, plan one. Returns the leg to the
+ * detour for a recheck, an obstacle learnt on the way), or plan it anew with `options.replan`; with no
+ * tour yet, plan one. Returns the leg to the
  * next 0 and the progress to remember (at + 1: the session sends one move, then asks again), or null when
  * the tour has no 0 left to clean (the strategy's other rules decide then).
  */
@@ -60,18 +61,20 @@ export function followTour(
   options: TourOptions,
 ): { leg: { goal: Cell; path: Path }; progress: TourProgress } | null {
   let current: TourProgress | null = null;
+  const plan = (): void => {
+    const fresh = planTour(map, pose, end, options);
+    if (fresh) current = { tour: fresh, at: 0, how: "planned" };
+  };
   if (progress) {
     const { tour, at } = progress;
     const expected = at === 0 ? tour.start : tour.poses[at - 1];
     if (samePose(expected, pose) && drivable(map, tour, at)) current = { tour, at, how: "followed" };
+    else if (options.replan) plan();
     else {
       const mended = repairTour(tour, at, map, pose, end, options);
       if (mended) current = { tour: mended, at: 0, how: "repaired" };
     }
-  } else {
-    const fresh = planTour(map, pose, end, options);
-    if (fresh) current = { tour: fresh, at: 0, how: "planned" };
-  }
+  } else plan();
   if (current === null) return null;
   const leg = nextLeg(map, current.tour, current.at);
   if (leg === null) return null;

@@ -54,13 +54,33 @@ export interface DefaultStrategyOptions {
   endTilePenalty?: number;
   /**
    * When to plan the whole remaining route (coverage/coverageTour.ts) instead of one goal at a time: "known"
-   * once the map holds obstacles (a saved map, or furniture learnt on the way), "off" never (default
-   * "known")
+   * when the run began on a saved map; "learnt" as well on a first run, once LEARNT_SHARE of the tiles not
+   * known to be blocked are clean: a tour over the map learnt so far (tiles not met yet taken as free),
+   * planned anew whenever it cannot be followed (docs/performance.md, "When it is used": not better than
+   * the goal-by-goal rules on the generated rooms, so not the default); "off" never (default "known")
    */
-  tour?: "known" | "off";
+  tour?: "known" | "learnt" | "off";
 }
 
+/** tour "learnt": the share of the 0 and 1 tiles that must be 1 before a first run follows a tour */
+const LEARNT_SHARE = 0.6;
+/** tour "learnt": local-search moves per decomposition of each plan (a fifth of a known map's: one per bump) */
+const LEARNT_BUDGET = 10_000;
+
 const { free: ZERO, clean: CLEAN } = TILE_CODE;
+
+/** Whether at least `share` of the tiles not known to be blocked (0 and 1) are cleaned. */
+function cleanedAtLeast(map: TileMap, share: number): boolean {
+  const { cells } = map;
+  let zero = 0;
+  let clean = 0;
+  for (let i = 0; i < cells.length; i++) {
+    const code = cells.charCodeAt(i);
+    if (code === ZERO) zero++;
+    else if (code === CLEAN) clean++;
+  }
+  return clean >= share * (zero + clean);
+}
 
 /** Whether a 0 is left that known free tiles lead to. */
 function hasKnownZero(map: TileMap, known: Uint8Array): boolean {
@@ -135,11 +155,23 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       // moving object met is steered round by the goal-by-goal rules while its tiles are suspect, then the
       // tour is repaired from where they left the robot (yielding for good cost more: example-2018 334
       // moves with the map against 311)
-      const touring = tourMode === "known" && mapKnown && !/[tp]/.test(map.cells);
+      // tour "learnt": a first run follows a tour too, once most of the room is clean (planned earlier, on
+      // guesses, it made first runs longer: median ×1.49 of the bound against ×1.46), with suspects on the
+      // map (the tour goes round them; the rules above recheck them)
+      const learning = tourMode === "learnt" && !mapKnown && cleanedAtLeast(map, LEARNT_SHARE);
+      const touring = learning || (tourMode !== "off" && mapKnown && !/[tp]/.test(map.cells));
       const near = nextToRobot({ map, ledger, pose, end, alongLane, costs, rechecks, touring });
       if (near) return out(near);
       if (touring) {
-        const step = followTour(memory.tour, map, pose, end, { backwardOntoUncleaned: mapKnown });
+        const step = followTour(
+          memory.tour,
+          map,
+          pose,
+          end,
+          learning
+            ? { backwardOntoUncleaned: true, replan: true, budget: LEARNT_BUDGET }
+            : { backwardOntoUncleaned: mapKnown },
+        );
         if (step)
           return {
             map,
