@@ -56,15 +56,35 @@ export interface DefaultStrategyOptions {
   endTilePenalty?: number;
   /**
    * When to plan the whole remaining route (coverage/coverageTour.ts) instead of one goal at a time: "known"
-   * once the map holds obstacles (a saved map, or furniture learnt on the way), "off" never (default
-   * "known")
+   * when the run began on a saved map; "learnt" as well on a first run, once LEARNT_SHARE of the tiles not
+   * known to be blocked are clean: a tour over the map learnt so far (tiles not met yet taken as free),
+   * planned anew whenever it cannot be followed (docs/performance.md, "When it is used": not better than
+   * the goal-by-goal rules on the generated rooms, so not the default); "off" never (default "known")
    */
-  tour?: "known" | "off";
+  tour?: "known" | "learnt" | "off";
   /** ms of a one-tile forward move (the session's tileMs), to tell how fast a moving object rolls away */
   tileMs?: number;
 }
 
+/** tour "learnt": the share of the 0 and 1 tiles that must be 1 before a first run follows a tour */
+const LEARNT_SHARE = 0.6;
+/** tour "learnt": local-search moves per decomposition of each plan (a fifth of a known map's: one per bump) */
+const LEARNT_BUDGET = 10_000;
+
 const { free: ZERO, clean: CLEAN } = TILE_CODE;
+
+/** Whether at least `share` of the tiles not known to be blocked (0 and 1) are cleaned. */
+function cleanedAtLeast(map: TileMap, share: number): boolean {
+  const { cells } = map;
+  let zero = 0;
+  let clean = 0;
+  for (let i = 0; i < cells.length; i++) {
+    const code = cells.charCodeAt(i);
+    if (code === ZERO) zero++;
+    else if (code === CLEAN) clean++;
+  }
+  return clean >= share * (zero + clean);
+}
 
 /** Whether a 0 is left that known free tiles lead to. */
 function hasKnownZero(map: TileMap, known: Uint8Array): boolean {
@@ -151,14 +171,26 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       // the whole route when the run began on a known map, suspects or not: a moving object in the tour's
       // way is waited for where the robot stands (nextToRobot), a tile given up is gone round by a repair.
       // Yielding to the goal-by-goal rules while a suspect was on the map cost more: 421 moves over the
-      // static rooms on 40 generated ball rooms with the map, against 177 (mobile-8x8 103 against 89)
-      const touring = tourMode === "known" && mapKnown;
+      // static rooms on 40 generated ball rooms with the map, against 177 (mobile-8x8 103 against 89).
+      // tour "learnt": a first run follows a tour too, once most of the room is clean (planned earlier, on
+      // guesses, it made first runs longer: median ×1.49 of the bound against ×1.46), planned anew whenever
+      // it cannot be followed
+      const learning = tourMode === "learnt" && !mapKnown && cleanedAtLeast(map, LEARNT_SHARE);
+      const touring = learning || (tourMode !== "off" && mapKnown);
       // touring, "along the lane" is where the tour goes next: a moving object in its way is waited for
       const onLane = touring ? tourGoesAhead(memory.tour, pose) : alongLane;
       const near = nextToRobot({ map, ledger, pose, end, alongLane: onLane, costs, rechecks, touring });
       if (near) return out(near);
       if (touring) {
-        const step = followTour(memory.tour, map, pose, end, { backwardOntoUncleaned: mapKnown });
+        const step = followTour(
+          memory.tour,
+          map,
+          pose,
+          end,
+          learning
+            ? { backwardOntoUncleaned: true, replan: true, budget: LEARNT_BUDGET }
+            : { backwardOntoUncleaned: mapKnown },
+        );
         if (step) {
           const decision: StrategyDecision = { kind: "goal", goal: step.leg.goal, path: step.leg.path };
           const wait = held(decision);
