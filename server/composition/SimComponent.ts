@@ -38,7 +38,7 @@ export class SimComponent extends PerRobotComponent {
       ...(options.simTickMs !== undefined ? { tickMs: options.simTickMs } : {}),
     });
     this.runner = runner;
-    runner.onSnapshot((s) => viewer.publishSnapshot(s));
+    if (options.simSnapshots !== false) runner.onSnapshot((s) => viewer.publishSnapshot(s));
     this.server = new SimTcpServer({
       runner,
       host: config.simHost,

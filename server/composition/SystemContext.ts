@@ -42,6 +42,11 @@ export interface SystemOptions {
    * ends are exact anyway); default SimRunner's 50. Fast simulations raise it.
    */
   simTickMs?: number;
+  /**
+   * false: the sims publish the scene and their first snapshot but not one per tick: for a process that runs
+   * no console (npm run simulate), where no browser can subscribe to them; default true
+   */
+  simSnapshots?: boolean;
   /** told how long each cleaner session step took (npm run simulate's planner timings) */
   onCleanerStep?: CleanerServiceOptions["onStep"];
   /** told every state a cleaner publishes, in order (npm run simulate watches the run with it) */

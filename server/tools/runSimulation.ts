@@ -104,6 +104,8 @@ const HOUR = 3_600_000;
 /**
  * Timing tuned for speed, not meaning. The sim ticks every 250 ms instead of 50 (fewer snapshots; a
  * collision is noticed up to a tick later, the robot standing still meanwhile; motion ends stay exact).
+ * No snapshot goes out per tick: no console runs, so no browser can watch them, and they were 2,184 retained
+ * publishes of 840 bytes in the 20x20 run (15 % of its CPU time) that the broker stored for nobody.
  * The lamp blinks every 30 s instead of 0.5 s: a blink costs four messages and a Hue HTTP request through
  * axios and the mock bridge, measured at about seven moves' worth of real time (at 5 s the 20x20 run spent a
  * sixth of its wall time on the lamp), and the lamp is no part of a run's result.
@@ -222,6 +224,7 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
     const system = await startSystem(overrides, {
       clock,
       simTickMs: options.simTickMs ?? SIMULATION_SIM_TICK_MS,
+      simSnapshots: false,
       onCleanerStep: ({ event, effects, ms }) => {
         if (event.type === "robot" && event.event.type === "collision") bumps++;
         let moved = false;
