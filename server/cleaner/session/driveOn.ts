@@ -7,8 +7,8 @@ import type { Session, Transition } from "./Session.js";
 import { stopRun } from "./stopRun.js";
 
 function inputOf(session: Session, now: number): StrategyInput {
-  const { map, pose, room, memory } = session;
-  return { map, pose, room, memory, now };
+  const { map, pose, room, memory, partway } = session;
+  return { map, pose, room, memory, now, partway };
 }
 
 /** The robot stands part-way into a tile (Session.partway): back up onto its own tile first. */
@@ -21,15 +21,17 @@ function realign(session: Session, now: number, effects: Effect[]): Transition {
 
 /**
  * Send the first move of a fresh plan; the rest is re-planned after it (the map may change meanwhile). A
- * robot part-way into the tile ahead resumes a forward move for the rest of its time, and backs up before
- * any other move (and is planned again once back).
+ * robot part-way into the tile ahead resumes a forward move for the rest of its time, goes backward onto
+ * the tile behind in one move that long (backing up and the step back are one motion along the lane: a
+ * move saved), and backs up before a turn (and is planned again once back).
  */
 function follow(session: Session, path: Path, now: number, effects: Effect[]): Transition {
   const move = path.moves[0];
   if (move === undefined) throw new Error(`the ${session.strategy.name} strategy returned an empty path`);
   const { tileMs, turnMs } = session.settings;
-  if (session.partway > 0 && move !== "w") return realign(session, now, effects);
-  const ms = move === "w" ? Math.max(1, tileMs - session.partway) : move === "s" ? tileMs : turnMs;
+  if (session.partway > 0 && move !== "w" && move !== "s") return realign(session, now, effects);
+  const ms =
+    move === "w" ? Math.max(1, tileMs - session.partway) : move === "s" ? tileMs + session.partway : turnMs;
   const sent = sendMove({ ...session, plan: pathCells(path) }, move, ms, now);
   return { session: sent.session, effects: [...effects, ...sent.effects] };
 }

@@ -32,14 +32,18 @@ export function bumped(session: Session, hit: Collision, move: InFlight, now: nu
   const { dc, dr } = FACING_DELTA[heading];
   const cell = { col: pose.col + dc, row: pose.row + dr };
   // how far from its tile's border the robot stopped: this move's time, plus what it stood into it before
+  // (a backward move from part-way ahead first went that far back onto its own tile)
   const elapsed = hit.elapsedMs ?? Math.min(move.ms, Math.max(0, now - move.sentAt));
-  const depth = (forward ? partway : 0) + Math.round(elapsed);
+  const into = forward ? partway + Math.round(elapsed) : Math.round(elapsed) - partway;
+  // hit from behind while still part-way ahead: it stands there still (nothing fixed is on its own tile)
+  const ahead = into < 0 ? -into : 0;
+  const depth = Math.max(0, into);
   let { map, memory } = session;
   let log: Effect;
   if (map.contains(cell)) {
     const marked = session.strategy.rechecks.bump(map, memory.ledger, cell, now, {
       object: hit.object,
-      elapsedMs: hit.elapsedMs === undefined && partway === 0 ? null : depth,
+      elapsedMs: (hit.elapsedMs === undefined && partway === 0) || ahead > 0 ? null : depth,
       facing: heading,
     });
     map = marked.map;
@@ -64,7 +68,7 @@ export function bumped(session: Session, hit: Collision, move: InFlight, now: nu
   const backing = { move: back, remainingMs: depth, failures: 0, retryAt: null } as const;
   const after = backNow
     ? sendMove({ ...next, backing }, back, depth, now)
-    : driveOn({ ...next, partway: depth }, now);
+    : driveOn({ ...next, partway: forward ? depth : ahead }, now);
   return { session: after.session, effects: [log, ...after.effects] };
 }
 

@@ -36,6 +36,11 @@ export interface StrategyInput {
   readonly memory: StrategyMemory;
   /** the session's clock, for recheck back-off */
   readonly now: number;
+  /**
+   * ms the robot stands into the tile ahead, where a bump stopped it (Session.partway; absent: 0): it
+   * backs up before a turn, a move a plan that starts backward does not need
+   */
+  readonly partway?: number;
 }
 
 export type StrategyDecision =

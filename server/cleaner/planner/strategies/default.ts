@@ -16,6 +16,7 @@ import { followTour } from "../coverage/followTour.js";
 import { goalScore, type GoalPenalties } from "./goalScore.js";
 import { planLanes } from "./lanePlan.js";
 import { nextToRobot } from "./nextToRobot.js";
+import { backwardFirst } from "./backwardFirst.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
 
@@ -87,7 +88,8 @@ function hasKnownZero(map: TileMap, known: Uint8Array): boolean {
  *    fixedAfterMs; an object found fixed makes all its tiles x (and the tiles between, never bumped); one
  *    seen to move keeps per-tile rechecks with back-off, and a tile it keeps blocking is given up as t,
  *    never x. A bump part-way into a tile leaves the robot there: it waits and resumes the move, and backs
- *    up only before any other move (session/driveOn.ts).
+ *    up only before a turn (session/driveOn.ts): a move backward goes from where it stands, and a plan that
+ *    starts with one wins when it ranks better with the back-up counted (backwardFirst).
  * 5. Nothing left: done, unless suspected tiles are still backing off (wait for the first of them), or only
  *    suspects are left and one is ahead (wait for it where the robot stands: a move saved).
  */
@@ -156,7 +158,11 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         const due = rechecks.dueAt(ledger, map.index(ahead));
         if (due < Infinity) return out({ kind: "wait", until: due });
       }
-      const path = nearest(map, pose, goalScore(map, known, lanes, end, penalties), costs, scratch);
+      const score = goalScore(map, known, lanes, end, penalties);
+      const found = nearest(map, pose, score, costs, scratch);
+      // part-way into the tile ahead, backing up before a turn is a move a plan that starts backward spares
+      const path =
+        found && (input.partway ?? 0) > 0 ? backwardFirst(map, pose, found, score, costs, scratch) : found;
       const last = path?.poses[path.poses.length - 1];
       if (path && last) return out({ kind: "goal", goal: { col: last.col, row: last.row }, path });
       return out(nextDue === null ? { kind: "done" } : { kind: "wait", until: nextDue });

@@ -111,6 +111,31 @@ describe("collisions", () => {
     expect(cat.session.backing).toMatchObject({ move: "s", remainingMs: 150, failures: 1 });
   });
 
+  it("from part-way into a tile, a plan that starts backward is one move: back onto its tile and on", () => {
+    // (0,1) facing s, 200 ms into (0,2), which is known blocked: backward onto (0,0) spares backing up first
+    const at01 = step(cleaning(), ev.done(0, 600)).session;
+    const stopped = step(at01, ev.hit(1, 900, 200)).session;
+    const blocked: Session = { ...stopped, map: stopped.map.confirm({ col: 0, row: 2 }), waitUntil: 1000 };
+    const back = tickAt(blocked, 1000);
+    expect(movesOf(back.all)).toEqual([{ move: "s", ms: 700, seq: 2 }]);
+    expect(back.session.backing).toBeNull();
+    expect(back.session.partway).toBe(200);
+    const there = step(back.session, ev.done(2, 1700));
+    expect(there.session.pose).toEqual({ col: 0, row: 0, facing: "s" });
+    expect(there.session.partway).toBe(0);
+    // a cat behind, met 300 ms past the robot's own tile: it is marked, and the robot moves back that far
+    const cat = step(back.session, ev.hit(2, 1500, 500, "cat"));
+    expect(cat.session.map.get({ col: 0, row: 0 })).toBe("t");
+    expect(movesOf(cat.effects)).toEqual([{ move: "w", ms: 300, seq: 3 }]);
+    expect(cat.session.backing).toMatchObject({ move: "w", remainingMs: 300 });
+    // met before the robot was back on its tile: it still stands 50 ms into (0,2), so with the way back
+    // taken it backs up those 50 ms before it turns
+    const early = step(back.session, ev.hit(2, 1150, 150, "cat"));
+    expect(movesOf(early.effects)).toEqual([{ move: "s", ms: 50, seq: 3 }]);
+    expect(early.session.backing).toMatchObject({ move: "s", remainingMs: 50 });
+    expect(early.session.memory.ledger.aligned(0)).toBe(false);
+  });
+
   it("while backing up: wait longer after each blocked try (at most 4 s); lost after 16 tries", () => {
     let s = step(cleaning({ strategy: "seed" }), ev.hit(0, 300, 200)).session;
     const first = step(s, ev.hit(1, 380, 80, "cat"));

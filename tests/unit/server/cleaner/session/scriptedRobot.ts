@@ -97,11 +97,23 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
     if (move.move === "a" || move.move === "d") {
       if (into !== 0) throw new Error(`turn ${move.seq} sent with the robot ${into} ms into a tile`);
       truth = { ...truth, facing: move.move === "a" ? turnLeft(truth.facing) : turnRight(truth.facing) };
-    } else if ((move.move === "s" && into > 0) || (move.move === "w" && into < 0)) {
-      // back onto the tile from part-way into the next one, never beyond
-      if (move.ms > Math.abs(into))
+    }
+    // a move back from part-way into a tile first goes back onto the robot's tile: that far, or on through
+    // it to the tile beyond in one motion (driveOn's backward from part-way), never to between two tiles
+    let lead = 0;
+    let backOnly = false;
+    if ((move.move === "s" && into > 0) || (move.move === "w" && into < 0)) {
+      backOnly = move.ms <= Math.abs(into);
+      if (backOnly) into += move.move === "s" ? -move.ms : move.ms;
+      else if (move.ms - Math.abs(into) !== settings.tileMs)
         throw new Error(`move ${move.seq} goes ${move.ms} ms back, ${into} ms in`);
-      into += move.move === "s" ? -move.ms : move.ms;
+      else {
+        lead = Math.abs(into);
+        into = 0;
+      }
+    }
+    if (move.move === "a" || move.move === "d" || backOnly) {
+      // a turn, or a move back that ended on the robot's tile or short of it
     } else if (move.move === "s" && move.ms === 0) {
       // a backward of no time (the seed's realigning after a bump that stopped the robot on its tile)
     } else if (move.move === "w" || move.move === "s") {
@@ -113,13 +125,13 @@ export function runScripted(opts: ScriptOptions): ScriptResult {
       if (hit !== null) {
         // the obstacle's edge is `reach` ms into the tile: from `into` the robot gets that far, no further
         const reach = fixed !== null ? bumpMs : (opts.mobileElapsedMs ?? bumpMs);
-        const ms = Math.max(0, reach - sign * into);
+        const ms = lead + Math.max(0, reach - sign * into);
         into = sign * Math.max(sign * into, reach);
         const event = { type: "collision", object: hit, seq: move.seq, elapsedMs: ms } as const;
         robotSide.answer = { at: now + ms, events: [robot(event, now + ms)] };
         return;
       }
-      if (sign * into + move.ms < settings.tileMs)
+      if (sign * into + move.ms - lead < settings.tileMs)
         throw new Error(`move ${move.seq} (${move.ms} ms from ${into} ms in) ends between two tiles`);
       into = 0;
       truth = { ...truth, ...ahead };
