@@ -1,4 +1,4 @@
-import mqtt, { type MqttClient } from "mqtt";
+import mqtt, { type ISubscriptionMap, type MqttClient } from "mqtt";
 import { z } from "zod";
 import type { Logger } from "../../shared/logger.js";
 import { rejectedInput, type RejectedInput } from "../../shared/rejectedInput.js";
@@ -31,6 +31,12 @@ export interface MqttBusOptions {
 
 type Handler = (topic: string, payload: Buffer) => void;
 
+/** A handler and the topics it has had a message on (dispatch skips the retained copies of those). */
+interface Subscriber {
+  onMessage: Handler;
+  heard: Set<string>;
+}
+
 /** Longest reason logged for a dropped payload. */
 const MAX_LOGGED_ERROR = 500;
 
@@ -41,7 +47,7 @@ const MAX_LOGGED_ERROR = 500;
  */
 export class MqttBus {
   private client: MqttClient | null = null;
-  private readonly handlers = new Map<string, Handler[]>();
+  private readonly handlers = new Map<string, Subscriber[]>();
   /** payloads dropped because they failed their schema, per topic filter */
   readonly rejected = new Map<string, number>();
 
@@ -70,16 +76,20 @@ export class MqttBus {
         : {}),
     });
     this.client = client;
-    client.on("message", (topic, payload) => {
+    client.on("message", (topic, payload, packet) => {
       if (this.opts.inFlight) this.opts.inFlight.received++;
-      this.dispatch(topic, payload);
+      this.dispatch(topic, payload, packet.retain);
     });
     client.on("error", (err) => this.opts.logger.warn({ err: err.message }, "mqtt error"));
     // Re-subscribe after a broker restart; clean sessions forget subscriptions.
     client.on("connect", (ack) => {
       // Small messages must not wait for Nagle's algorithm (up to 40 ms with delayed ACKs on Linux).
       (client.stream as { setNoDelay?: (on: boolean) => void }).setNoDelay?.(true);
-      if (!ack.sessionPresent && this.handlers.size > 0) void this.resubscribe();
+      if (!ack.sessionPresent && this.handlers.size > 0) {
+        // new subscriptions: the retained messages the broker sends now are what every handler should have
+        for (const list of this.handlers.values()) for (const s of list) s.heard.clear();
+        void this.resubscribe();
+      }
     });
     // After the subscriptions (same connection, so in order): while we were away the broker may have sent
     // our will, or lost its retained messages in a restart; say again that we are here.
@@ -238,10 +248,17 @@ export class MqttBus {
    * `online` on its status topic, an empty retained message that deletes a config). The handler checks them.
    */
   async subscribeRaw(filter: string, onMessage: (topic: string, payload: Buffer) => void): Promise<void> {
-    const list = this.handlers.get(filter) ?? [];
-    list.push(onMessage);
-    this.handlers.set(filter, list);
-    await this.requireClient().subscribeAsync(filter, { qos: 1 });
+    const list = this.handlers.get(filter);
+    const subscriber = { onMessage, heard: new Set<string>() };
+    if (list) list.push(subscriber);
+    else this.handlers.set(filter, [subscriber]);
+    // mqtt.js sends no SUBSCRIBE for a filter this client already has, and only a SUBSCRIBE makes the
+    // broker send what is retained: a second handler on a filter would never hear a message retained before
+    // it came (a console started after the cleaner listed no presence). So subscribe again; the handlers
+    // that have those messages already skip the copies (dispatch).
+    // (mqtt.js types the map as an index signature and `resubscribe` at once, which no literal satisfies)
+    const again = { [filter]: { qos: 1 }, resubscribe: true } as unknown as ISubscriptionMap;
+    await this.requireClient().subscribeAsync(list ? again : filter, { qos: 1 });
   }
 
   private async resubscribe(): Promise<void> {
@@ -254,10 +271,19 @@ export class MqttBus {
     }
   }
 
-  private dispatch(topic: string, payload: Buffer): void {
+  /**
+   * Hands a message to every handler whose filter matches. A retained copy (`retained`: the broker sends
+   * those only for a new subscription, MQTT 3.1.1 §3.3.1.3) goes only to the handlers that have heard nothing
+   * on its topic yet: the others have it, or something newer, from their own subscription.
+   */
+  private dispatch(topic: string, payload: Buffer, retained: boolean): void {
     for (const [filter, list] of this.handlers) {
       if (!topicMatches(filter, topic)) continue;
-      for (const h of list) h(topic, payload);
+      for (const s of list) {
+        if (retained && s.heard.has(topic)) continue;
+        s.heard.add(topic);
+        s.onMessage(topic, payload);
+      }
     }
   }
 

@@ -30,8 +30,12 @@ function user(dataDir: string, args: string[], stdin = ""): Promise<Run> {
   });
 }
 
-/** The user CLI against a running console: its changes apply at the server's next request. */
-describe("npm run user", () => {
+/**
+ * The user CLI against a running console: its changes apply at the server's next request. Each CLI run is a
+ * process of its own (tsx compiles it at start: seconds on a busy machine), and a test runs up to six, so the
+ * tests get three minutes each: at load 23 one took 60 s.
+ */
+describe("npm run user", { timeout: 180_000 }, () => {
   let t: ConsoleSystem;
 
   beforeAll(async () => {
