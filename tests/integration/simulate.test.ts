@@ -42,7 +42,8 @@ const KEYS = [
   "planner",
 ];
 
-describe("npm run simulate", () => {
+// Each case starts tsx processes of its own (two at once in the first): seconds each idle, a minute at load 20.
+describe("npm run simulate", { timeout: 180_000 }, () => {
   it("prints exactly one JSON object of issue 4's shape, the same twice over", async () => {
     const args = ["--scene", `${SCENES}/fixed-8x8.json`, "--strategy", "seed", "--json"];
     const [a, b] = await Promise.all([simulate(args), simulate(args)]);
