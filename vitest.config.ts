@@ -13,7 +13,15 @@ export default defineConfig({
       {
         // Pure modules, no process-wide state between files: one worker runs many files without a fresh
         // module graph each (isolate: false), which was most of a unit file's time.
-        test: { name: "unit", include: ["tests/unit/**/*.test.ts"], environment: "node", isolate: false },
+        // 30 s, not vitest's 5 s: a unit test that plans whole rooms takes 2 s idle and 7 s at load 23, and
+        // a test must pass on a busy machine (none measures time).
+        test: {
+          name: "unit",
+          include: ["tests/unit/**/*.test.ts"],
+          environment: "node",
+          isolate: false,
+          testTimeout: 30_000,
+        },
       },
       {
         // Each file boots its own system (random ports, its own temp folders) and stops it: files share a
