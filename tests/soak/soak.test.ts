@@ -15,8 +15,9 @@ describe("soak", () => {
     const { counts, warm } = report;
     expect(counts.refused).toBe(0);
     // (21 STOPs since the known-map tour sweeps the hallway's rows lengthwise: row 0, where a STOP may be
-    // pressed, comes round less often than with lanes across it, which gave 28)
-    expect(counts.stops).toBeGreaterThanOrEqual(15);
+    // pressed, comes round less often than with lanes across it, which gave 28; 17 in the 10 minutes before
+    // the cleaner waited for a moving object in its way instead of bumping it, 14 since)
+    expect(counts.stops).toBeGreaterThanOrEqual(12);
     expect(counts.ended.done ?? 0).toBeGreaterThanOrEqual(2);
     expect(counts.collisions.cat ?? 0).toBeGreaterThan(0);
     expect(counts.collisions.ball ?? 0).toBeGreaterThan(0);

@@ -198,7 +198,10 @@ export async function runSoak(opts: SoakOptions): Promise<SoakReport> {
     const problems = probeProblems(warm, end, { heapGrowth: 0.1 });
     const minutes = (end.simMs - warm.simMs) / 60_000;
     const accepted = counts.starts - counts.refused;
-    if (accepted < 2 * minutes)
+    // (a cycle ends when the route brings the robot into sonar1's beam, so how many fit a minute depends on
+    // the route: 19 in 8 minutes before the cleaner waited for moving objects instead of bumping them, 16
+    // since; a START refused or a run hung gives far fewer)
+    if (accepted < 1.5 * minutes)
       problems.push(
         `only ${accepted} STARTs accepted in ${minutes.toFixed(1)} sim minutes: the soak did not exercise the system`,
       );
