@@ -1,26 +1,32 @@
 /**
- * `npm test`: every check, in two phases. First vitest (unit, integration, requirement and fuzz projects),
- * whose two workers want both cores. Then the browser tests (`npm run test:e2e`: the client build and
- * Playwright) with the lint and the typecheck beside them: Playwright's systems and Chromium spend much of
- * their time waiting on their paced clocks and on each other (about 0.9 of the machine's 2 cores, measured
- * with /usr/bin/time), while `npm run lint` and `npm run typecheck` are single processes, so the second core
- * does them in the browser tests' time instead of a minute and a quarter before everything else.
+ * `npm test`: every check. First the static ones, side by side: ESLint (type-checked rules) beside Prettier
+ * then the TypeScript check (each a single process, so two cores run them in the time of the longest, ESLint,
+ * instead of one after the other). Then vitest (unit, integration, requirement, fuzz and soak projects, two
+ * workers) and then the browser tests (`npm run test:e2e`: the client build and Playwright), each of which
+ * keeps both cores busy: run beside each other or beside the lint they took as long as one after the other
+ * (measured idle on this 2-core machine), so they go in turn.
  *
  * Every step runs, even after one failed, so one run reports every failure; the exit code is non-zero when
- * any failed. The browser tests' output streams; the lint and typecheck print theirs whole when each ends.
+ * any failed. The static checks print their output whole when each ends; vitest's and Playwright's stream.
  */
 import { runStep, runSteps, type Step } from "./runStep.js";
 
-const npmRun = (script: string): Step => ({ name: script, cmd: "npm", args: ["run", "--silent", script] });
-const VITEST: Step = { name: "vitest", cmd: "npx", args: ["vitest", "run"] };
+const npx = (name: string, ...args: string[]): Step => ({ name, cmd: "npx", args });
+const ESLINT = npx("eslint", "eslint", ".");
+const PRETTIER = npx("prettier", "prettier", "--check", ".");
+const TYPECHECK: Step = { name: "typecheck", cmd: "npm", args: ["run", "--silent", "typecheck"] };
+const VITEST = npx("vitest", "vitest", "run");
+const BROWSER: Step = { name: "test:e2e", cmd: "npm", args: ["run", "--silent", "test:e2e"] };
 
+const label = "npm test";
 const started = performance.now();
-const tests = await runStep("npm test", VITEST, false);
-const [browser, checks] = await Promise.all([
-  runStep("npm test", npmRun("test:e2e"), false),
-  runSteps("npm test", [npmRun("lint"), npmRun("typecheck")], true),
+const checks = await Promise.all([
+  runStep(label, ESLINT, true),
+  runSteps(label, [PRETTIER, TYPECHECK], true),
 ]);
-const ok = tests && browser && checks;
+const tests = await runStep(label, VITEST, false);
+const browser = await runStep(label, BROWSER, false);
+const ok = checks.every(Boolean) && tests && browser;
 const minutes = ((performance.now() - started) / 60_000).toFixed(1);
-process.stdout.write(`npm test: ${ok ? "passed" : "FAILED"} in ${minutes} min\n`);
+process.stdout.write(`${label}: ${ok ? "passed" : "FAILED"} in ${minutes} min\n`);
 process.exit(ok ? 0 : 1);
