@@ -35,8 +35,8 @@ export function staticRechecks(scene: Scene, rechecksByObject: Record<string, nu
 /** Generated room `seed` (with a ball or not) through the pure session + World, the three ways. */
 export function runGeneratedRoom(seed: number, ball: boolean): GeneratedRow {
   const scene = generateBenchScene(seed, ball);
-  const floorOf = firstRunFloor({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end });
-  const bound = floorOf.bound.moves;
+  const floor = firstRunFloor({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end });
+  const bound = floor.bound.moves;
   let mapPlanMaxMs = 0;
   let staticRechecksMax = 0;
   const one = (s: GeneratedStrategy) => {
@@ -56,7 +56,7 @@ export function runGeneratedRoom(seed: number, ball: boolean): GeneratedRow {
     size: `${scene.room.cols}x${scene.room.rows}`,
     ball,
     bound,
-    floor: floorOf.moves,
+    floor: floor.moves,
     runs,
     mapPlanMaxMs,
     staticRechecksMax,

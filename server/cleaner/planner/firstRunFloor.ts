@@ -1,6 +1,6 @@
 import { FACING_DELTA } from "../../../shared/tiles.js";
 import { laneMatching, type LaneCondition } from "./laneMatching.js";
-import { lowerBound, type CoverageRoom, type LowerBound } from "./lowerBound.js";
+import { lowerBound, stuckAtStart, tileGrid, type CoverageRoom, type LowerBound } from "./lowerBound.js";
 
 /** The first-run floor and what it is made of (docs/performance.md, "The first-run floor", proves each). */
 export interface FirstRunFloor {
@@ -28,17 +28,11 @@ export interface FirstRunFloor {
  */
 export function firstRunFloor(room: CoverageRoom): FirstRunFloor {
   const bound = lowerBound(room);
-  const rows = room.tiles.length;
-  const cols = Math.max(0, ...room.tiles.map((r) => r.length));
-  const free = new Uint8Array(cols * rows);
-  room.tiles.forEach((line, r) => {
-    for (let c = 0; c < line.length; c++) if (line[c] === "1") free[r * cols + c] = 1;
-  });
-  const at = (c: number, r: number): boolean =>
-    c >= 0 && r >= 0 && c < cols && r < rows && free[r * cols + c] === 1;
+  const grid = tileGrid(room.tiles);
+  const { cols, rows, free, at } = grid;
   const { start } = room;
   const { dc, dr } = FACING_DELTA[start.facing];
-  const stuck = !at(start.col + dc, start.row + dr) && !at(start.col - dc, start.row - dr);
+  const stuck = stuckAtStart(grid, start);
   // a stuck start's first phase stands on its tile along its facing: it may try the tiles ahead and behind
   const triedFirst = (c: number, r: number): boolean =>
     stuck && Math.abs(c - start.col) === Math.abs(dc) && Math.abs(r - start.row) === Math.abs(dr);

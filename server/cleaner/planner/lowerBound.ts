@@ -30,6 +30,33 @@ export interface LowerBound {
   readonly startTurn: number;
 }
 
+/** A room's tiles as a grid: `free` is 1 on each tile to clean (`r * cols + c`), `at` says whether (c, r) is one. */
+export interface TileGrid {
+  readonly cols: number;
+  readonly rows: number;
+  readonly free: Uint8Array;
+  readonly at: (c: number, r: number) => boolean;
+}
+
+/** The grid of `tiles` (one string per row, "1" on each tile to clean; rows may differ in length). */
+export function tileGrid(tiles: readonly string[]): TileGrid {
+  const rows = tiles.length;
+  const cols = Math.max(0, ...tiles.map((r) => r.length));
+  const free = new Uint8Array(cols * rows);
+  tiles.forEach((line, r) => {
+    for (let c = 0; c < line.length; c++) if (line[c] === "1") free[r * cols + c] = 1;
+  });
+  const at = (c: number, r: number): boolean =>
+    c >= 0 && r >= 0 && c < cols && r < rows && free[r * cols + c] === 1;
+  return { cols, rows, free, at };
+}
+
+/** Whether the start's facing cannot move the robot: neither neighbour along it is a tile to clean. */
+export function stuckAtStart(grid: TileGrid, start: Pose): boolean {
+  const { dc, dr } = FACING_DELTA[start.facing];
+  return !grid.at(start.col + dc, start.row + dr) && !grid.at(start.col - dc, start.row - dr);
+}
+
 /** How big a room may be for the biclique search (it is O(cols² · rows² · cols) before pruning). */
 const BICLIQUE_MAX_TILES = 4000;
 
@@ -40,21 +67,15 @@ const BICLIQUE_MAX_TILES = 4000;
  * the biclique search. The proof is docs/performance.md, "The lower bound".
  */
 export function lowerBound(room: CoverageRoom): LowerBound {
-  const rows = room.tiles.length;
-  const cols = Math.max(0, ...room.tiles.map((r) => r.length));
-  const free = new Uint8Array(cols * rows);
+  const grid = tileGrid(room.tiles);
+  const { cols, rows, free, at } = grid;
   let tiles = 0;
   let black = 0;
-  room.tiles.forEach((line, r) => {
-    for (let c = 0; c < line.length; c++)
-      if (line[c] === "1") {
-        free[r * cols + c] = 1;
-        tiles++;
-        if ((r + c) % 2 === 0) black++;
-      }
-  });
-  const at = (c: number, r: number): boolean =>
-    c >= 0 && r >= 0 && c < cols && r < rows && free[r * cols + c] === 1;
+  for (let i = 0; i < free.length; i++)
+    if (free[i] === 1) {
+      tiles++;
+      if (((i % cols) + Math.floor(i / cols)) % 2 === 0) black++;
+    }
   const { start, end } = room;
   if (!at(start.col, start.row))
     throw new RangeError(`the start (${start.col},${start.row}) is not one of the tiles to clean`);
@@ -63,9 +84,7 @@ export function lowerBound(room: CoverageRoom): LowerBound {
   const translations = translationsNeeded(tiles, black, start, endTile, backtrack);
   const matching = tiles > 1 ? laneMatching(free, cols, rows) : 0;
   const biclique = tiles > 1 ? largestBiclique(free, cols, rows) : 0;
-  const { dc, dr } = FACING_DELTA[start.facing];
-  const stuck = !at(start.col + dc, start.row + dr) && !at(start.col - dc, start.row - dr);
-  const startTurn = tiles > 1 && stuck ? 1 : 0;
+  const startTurn = tiles > 1 && stuckAtStart(grid, start) ? 1 : 0;
   const turns = tiles > 1 ? Math.max(matching - 1, 2 * (biclique - 1)) + startTurn : 0;
   return {
     moves: translations + turns,

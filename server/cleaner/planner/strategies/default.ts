@@ -196,7 +196,9 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         if (step) {
           const decision: StrategyDecision = { kind: "goal", goal: step.leg.goal, path: step.leg.path };
           const wait = held(decision);
-          return wait ? out(wait) : { map, memory: { ...memory, tour: step.progress }, decision };
+          return wait
+            ? { map, memory, decision: wait }
+            : { map, memory: { ...memory, tour: step.progress }, decision };
         }
       }
       // a 0 behind suspected tiles is not known to be reachable: it waits for their rechecks

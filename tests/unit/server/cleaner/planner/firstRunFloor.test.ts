@@ -4,6 +4,13 @@ import type { CoverageRoom } from "../../../../../server/cleaner/planner/lowerBo
 import { exhaustiveOptimum } from "./exhaustiveCoverage.js";
 import { tinyRooms } from "./tinyRooms.js";
 
+/** The floor of a room where the proof says it is tight: it equals the exhaustive optimum there. */
+function tightFloor(room: CoverageRoom): ReturnType<typeof firstRunFloor> {
+  const floor = firstRunFloor(room);
+  expect(exhaustiveOptimum(room, { bumps: true })).toBe(floor.moves);
+  return floor;
+}
+
 describe("firstRunFloor (docs/performance.md, the first-run floor)", () => {
   it("is never above the exact optimum of enter-every-tile-and-bump-every-blocked-one on 240 tiny rooms", () => {
     // two furniture densities: the denser one makes corridors, whose walls force lanes of their own
@@ -31,9 +38,8 @@ describe("firstRunFloor (docs/performance.md, the first-run floor)", () => {
       start: { col: 0, row: 0, facing: "e" },
       end: { col: 0, row: 1 },
     };
-    const floor = firstRunFloor(room);
+    const floor = tightFloor(room);
     expect(floor).toMatchObject({ bumps: 0, moves: floor.bound.moves });
-    expect(exhaustiveOptimum(room, { bumps: true })).toBe(floor.moves);
   });
 
   it("is exact on a corridor with furniture at both ends: one bump backward, two steps, one bump forward", () => {
@@ -42,8 +48,7 @@ describe("firstRunFloor (docs/performance.md, the first-run floor)", () => {
       start: { col: 1, row: 0, facing: "e" },
       end: { col: 3, row: 0 },
     };
-    expect(firstRunFloor(room)).toMatchObject({ bumps: 2, turns: 0, moves: 4 });
-    expect(exhaustiveOptimum(room, { bumps: true })).toBe(4);
+    expect(tightFloor(room)).toMatchObject({ bumps: 2, turns: 0, moves: 4 });
   });
 
   it("turns for a tile boxed in on all four sides: both of its lanes must be driven", () => {
@@ -53,8 +58,7 @@ describe("firstRunFloor (docs/performance.md, the first-run floor)", () => {
       end: { col: 1, row: 1 },
     };
     // bump ahead, bump behind, turn, bump ahead, bump behind
-    expect(firstRunFloor(room)).toMatchObject({ bumps: 4, turns: 1, moves: 5 });
-    expect(exhaustiveOptimum(room, { bumps: true })).toBe(5);
+    expect(tightFloor(room)).toMatchObject({ bumps: 4, turns: 1, moves: 5 });
   });
 
   it("is exact on a corridor walled in on both sides: each tile is a column lane of its own", () => {
@@ -64,10 +68,9 @@ describe("firstRunFloor (docs/performance.md, the first-run floor)", () => {
       start: { col: 1, row: 1, facing: "e" },
       end: { col: 3, row: 1 },
     };
-    const floor = firstRunFloor(room);
+    const floor = tightFloor(room);
     expect(floor).toMatchObject({ bumps: 8, forcedLanes: 3, turns: 5, moves: 15 });
     expect(floor.bound.moves + floor.bumps).toBe(10);
-    expect(exhaustiveOptimum(room, { bumps: true })).toBe(15);
   });
 
   it("lets a start that faces furniture on both sides bump it before its first turn", () => {
@@ -77,8 +80,6 @@ describe("firstRunFloor (docs/performance.md, the first-run floor)", () => {
       start: { col: 0, row: 1, facing: "s" },
       end: { col: 2, row: 1 },
     };
-    const floor = firstRunFloor(room);
-    expect(floor.bound.startTurn).toBe(1);
-    expect(floor.moves).toBe(exhaustiveOptimum(room, { bumps: true }));
+    expect(tightFloor(room).bound.startTurn).toBe(1);
   });
 });
