@@ -101,7 +101,7 @@ function hasKnownZero(map: TileMap, known: Uint8Array): boolean {
  *    START to the end-point (planLanes: either axis, a middle start sweeps one side, then the other).
  * 2. Rules about the tiles next to the robot first, with no search (nextToRobot): re-check a due suspect
  *    ahead or beside, look at an uncleaned way to the end-point ahead or behind, straight on along the
- *    lane, wait where it stands for the recheck of an object just met (or a moving one in the lane).
+ *    lane, wait where it stands for the recheck of an object just met or a moving one.
  * 3. Else the goal with the lowest score (goalScore, one Dijkstra): path cost, turns included, with
  *    backward moves over cleaned tiles (and, dearer, onto uncleaned ones: what is behind is not known),
  *    plus penalties for lanes beyond the first one with a 0, for arriving across the lanes, per uncleaned

@@ -53,9 +53,12 @@ function isNextTo(a: Cell, b: Cell): boolean {
  *    move tells whether that way to the end-point is open (R-Obstacle), where finding out later costs a
  *    trip;
  * 3. straight on along the lane while the tile ahead is uncleaned (the boustrophedon);
- * 4. facing a suspect (t) of an object just met, or of a moving one in the lane (touring: where the tour goes
- *    next): wait where the robot stands for its recheck, time and no moves, rather than come back for it or
- *    drive round it (a moving object moves on; going round it cost more on the generated ball rooms).
+ * 4. facing a suspect (t) of an object just met, or of a moving one (touring: only where the tour goes next):
+ *    wait where the robot stands for its recheck, time and no moves, rather than come back for it or drive
+ *    round it (a moving object moves on; going round it cost more on the generated ball rooms). Across the
+ *    lanes too on a first run: the robot faces the tile because it tried to drive onto it, and a goal beside
+ *    it lies on the ball's way (a ball rolling along a row, met from the row beside, was met again at the
+ *    next tile, and the next: over the 100 generated ball rooms, 129 moves more than waiting).
  */
 export function nextToRobot(s: Surroundings): StrategyDecision | null {
   const { map, pose, end, costs } = s;
@@ -88,7 +91,7 @@ export function nextToRobot(s: Surroundings): StrategyDecision | null {
     const index = map.index(ahead);
     const obj = s.ledger.objectAtTile(index);
     const due = s.rechecks.dueAt(s.ledger, index);
-    if (obj && !obj.fixed && (!obj.moving || (s.alongLane && due < Infinity)))
+    if (obj && !obj.fixed && (!obj.moving || ((s.alongLane || !s.touring) && due < Infinity)))
       return { kind: "wait", until: due };
   }
   return null;

@@ -196,14 +196,15 @@ describe("default strategy", () => {
       memory: { ledger: moving, gaveUp: false },
     });
     expect(inLane.decision).toEqual({ kind: "wait", until: 1500 });
-    // … not across it: the robot cleans on
+    // … and across it on a first run: the robot bumped into it there, and a goal beside it meets the ball
+    // again further on its way (cleaning on cost 129 more moves over the 100 generated ball rooms)
     const across = TileMap.fromRows(["1000", "t000", "0000"]);
     const ball = ObstacleLedger.empty(12, 4).record(4, false, 500, "ball").sawMove("ball");
     const on = strategy.next({
       ...inputFor(across, { col: 0, row: 0, facing: "s" }, 600),
       memory: { ledger: ball, gaveUp: false },
     });
-    expect(on.decision.kind).toBe("goal");
+    expect(on.decision).toEqual({ kind: "wait", until: 1500 });
   });
 
   it("looks at a way to the end-point right ahead, across the lanes, or right behind, backward", () => {
