@@ -1,4 +1,4 @@
-import { FACING_DELTA } from "../../../../shared/tiles.js";
+import { FACING_DELTA, turnLeft } from "../../../../shared/tiles.js";
 import { plan } from "../astar.js";
 import { nearest } from "../nearest.js";
 import { DEFAULT_COSTS, type MoveCosts } from "../Path.js";
@@ -156,11 +156,15 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const memory = { ...input.memory, ledger: seen.ledger, lanes, mapKnown };
       const { map, nextDue } = rechecks.recheckDue(seen.map, memory.ledger, now);
       const { ledger } = memory;
-      // a forward move into the way of a moving object rolling on ahead waits until it has passed the tile
-      // (its rolling extrapolated as long as an object must stay to count as fixed: it may turn)
+      // a forward (or backward) move into the way of a moving object rolling on ahead (behind) waits until it
+      // has passed the tile (its rolling extrapolated as long as an object must stay to count as fixed: it may
+      // turn). Backward too: a robot backing along a ball's row met it at every tile (room 164, +30 moves)
       const held = (decision: StrategyDecision): StrategyDecision | null => {
-        if (decision.kind !== "goal" || decision.path.moves[0] !== "w") return null;
-        const clear = recedingMoverClearsAt(ledger, map.cols, pose, now, tileMs, fixedAfterMs);
+        const move = decision.kind === "goal" ? decision.path.moves[0] : undefined;
+        if (move !== "w" && move !== "s") return null;
+        // going backward, the robot's back is its front: the object rolls on along the way it backs
+        const facing = move === "w" ? pose.facing : turnLeft(turnLeft(pose.facing));
+        const clear = recedingMoverClearsAt(ledger, map.cols, { ...pose, facing }, now, tileMs, fixedAfterMs);
         return clear !== null && clear > now ? { kind: "wait", until: Math.ceil(clear) } : null;
       };
       const out = (decision: StrategyDecision): StrategyOutcome => ({
@@ -181,7 +185,18 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const touring = learning || (tourMode !== "off" && mapKnown);
       // touring, "along the lane" is where the tour goes next: a moving object in its way is waited for
       const onLane = touring ? tourGoesAhead(memory.tour, pose) : alongLane;
-      const near = nextToRobot({ map, ledger, pose, end, alongLane: onLane, costs, rechecks, touring });
+      const { partway } = input;
+      const near = nextToRobot({
+        map,
+        ledger,
+        pose,
+        end,
+        alongLane: onLane,
+        costs,
+        rechecks,
+        touring,
+        partway,
+      });
       if (near) return out(near);
       if (touring) {
         const step = followTour(

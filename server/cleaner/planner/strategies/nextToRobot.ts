@@ -1,5 +1,6 @@
 import {
   FACING_DELTA,
+  FACINGS,
   turnLeft,
   turnRight,
   type Cell,
@@ -24,6 +25,8 @@ export interface Surroundings {
   readonly rechecks: RecheckPolicy;
   /** a whole-route tour is being followed: it decides the sweep, so rules 2 and 3 stand aside */
   readonly touring?: boolean;
+  /** ms the robot stands into the tile ahead (StrategyInput.partway; absent: 0) */
+  readonly partway?: number;
 }
 
 /** The tile next to `c` in heading `f`, `k` tiles on (negative: behind). */
@@ -47,8 +50,9 @@ function isNextTo(a: Cell, b: Cell): boolean {
 /**
  * The default strategy's decisions that need no search, about the tiles right next to the robot, in this
  * order (null: none applies, search):
- * 1. a due suspect (p) ahead is re-checked at once, and one beside the robot with a turn: where the robot
- *    stands it costs one or two moves, once it has swept on, a trip back;
+ * 1. a due suspect (p) ahead is re-checked at once, one of a moving object behind that the robot met
+ *    backing into it (backward: see 4), and one beside the robot with a turn: where the robot stands it
+ *    costs one or two moves, once it has swept on, a trip back;
  * 2. an uncleaned neighbour of the end-point right ahead or behind is looked at (forward, or backward): one
  *    move tells whether that way to the end-point is open (R-Obstacle), where finding out later costs a
  *    trip;
@@ -58,7 +62,9 @@ function isNextTo(a: Cell, b: Cell): boolean {
  *    round it (a moving object moves on; going round it cost more on the generated ball rooms). Across the
  *    lanes too on a first run: the robot faces the tile because it tried to drive onto it, and a goal beside
  *    it lies on the ball's way (a ball rolling along a row, met from the row beside, was met again at the
- *    next tile, and the next: over the 100 generated ball rooms, 129 moves more than waiting).
+ *    next tile, and the next: over the 100 generated ball rooms, 129 moves more than waiting). Behind it as
+ *    well, for a moving object the robot met backing into it (movingBehind): 106 moves fewer over those
+ *    rooms, with the wait for a ball rolling on ahead (recedingMover) applied to backward moves too.
  */
 export function nextToRobot(s: Surroundings): StrategyDecision | null {
   const { map, pose, end, costs } = s;
@@ -66,6 +72,14 @@ export function nextToRobot(s: Surroundings): StrategyDecision | null {
   const aheadState = stateOf(map, ahead);
   const forward = { moves: ["w" as const], poses: [{ ...pose, ...ahead }], cost: costs.forward };
   if (aheadState === "p") return goal(ahead, { ...forward, cost: costs.forward + (costs.suspect ?? 0) });
+  const behind = step(pose, pose.facing, -1);
+  const backward = costs.backward === undefined ? null : movingBehind(s, behind);
+  if (backward === "p")
+    return goal(behind, {
+      moves: ["s"],
+      poses: [{ ...pose, ...behind }],
+      cost: (costs.backward ?? 0) + (costs.suspect ?? 0),
+    });
   for (const turn of ["a", "d"] as const) {
     const facing = turn === "a" ? turnLeft(pose.facing) : turnRight(pose.facing);
     const side = step(pose, facing);
@@ -77,7 +91,6 @@ export function nextToRobot(s: Surroundings): StrategyDecision | null {
     return goal(side, { moves: [turn, "w"], poses, cost: costs.turn + costs.forward + (costs.suspect ?? 0) });
   }
   const probeAhead = !s.touring && aheadState === "0" && isNextTo(ahead, end);
-  const behind = step(pose, pose.facing, -1);
   if (
     !s.touring &&
     !probeAhead &&
@@ -94,5 +107,25 @@ export function nextToRobot(s: Surroundings): StrategyDecision | null {
     if (obj && !obj.fixed && (!obj.moving || ((s.alongLane || !s.touring) && due < Infinity)))
       return { kind: "wait", until: due };
   }
+  if (backward === "t") return { kind: "wait", until: s.rechecks.dueAt(s.ledger, s.map.index(behind)) };
   return null;
+}
+
+/**
+ * Whether the tile behind is a suspect (t or p) of a moving object that the robot last met there going
+ * backward, on a first run: a ball met backing into its row rolls on, and the robot, waiting for it where
+ * it stands and backing into the tile at its recheck, does not meet it again at the next tile.
+ */
+function movingBehind(s: Surroundings, behind: Cell): "t" | "p" | null {
+  // back on its tile after the bump (the session backs up at once after a backward one); part-way ahead, the
+  // robot was met on its way back onto its own tile, and the way it takes next is the search's
+  if (s.touring || (s.partway ?? 0) > 0) return null;
+  const state = stateOf(s.map, behind);
+  if (state !== "t" && state !== "p") return null;
+  const index = s.map.index(behind);
+  const obj = s.ledger.objectAtTile(index);
+  if (!obj || !obj.moving || obj.fixed) return null;
+  if (s.ledger.lastHit(index).facing !== FACINGS.indexOf(turnLeft(turnLeft(s.pose.facing)))) return null;
+  if (state === "t" && s.rechecks.dueAt(s.ledger, index) === Infinity) return null;
+  return state;
 }

@@ -8,9 +8,10 @@ const EDGE_SLACK = 0.05;
 
 /**
  * When the tile ahead of the robot is clear of a moving object that rolls away along the robot's heading,
- * or null when no such object is known. Each bump of a forward move tells where the object's near edge was
+ * or null when no such object is known. Each bump of a translation tells where the object's near edge was
  * at that instant (the robot's front, `elapsedMs` into the tile); two bumps of one moving object from this
- * heading, on the robot's line, give its speed along it. The robot, faster, would catch up and bump again
+ * heading, on the robot's line, give its speed along it (`pose.facing` is the heading of the move: for a
+ * backward move, the way the robot backs, whose bumps the ledger records with that heading). The robot, faster, would catch up and bump again
  * at every tile (a move each); waiting where it stands until the edge has passed the tile ahead costs only
  * time. Conservative on purpose: the whole tile must be clear at the start of the move, not at its end, so
  * a robot part-way into its move (a bump leaves it there) does not reach the edge either. A prediction is

@@ -18,6 +18,16 @@ const columns = (input: StrategyInput): StrategyInput => ({
   memory: { ...input.memory, lanes: planLanes(input.room, { col: 0, row: 0, facing: "s" }), mapKnown: false },
 });
 
+/**
+ * A ball seen to move on row 0 of a 10×2 room, met at tile `first` at 0 and at `then` 5 s later, 0.2 tiles
+ * into each, both going `facing` (its index in FACINGS): its edge rolls on 0.4 tiles a second.
+ */
+const rollingBall = (first: number, then: number, facing: number): ObstacleLedger =>
+  ObstacleLedger.empty(20, 10)
+    .record(first, false, 0, "ball", { elapsedMs: 100, facing })
+    .record(then, false, 5000, "ball", { elapsedMs: 100, facing })
+    .sawMove("ball");
+
 describe("default strategy", () => {
   it("keeps going straight along a lane while the tile ahead is 0, with no search", () => {
     // 3×2, lanes along the columns: facing s, (0,1) ahead
@@ -168,16 +178,30 @@ describe("default strategy", () => {
     // a first run sweeping row 0 eastward (lanes along the rows); the ball met at (2,0) at 0 and at (4,0)
     // 5 s later from the west, its edge 0.4 tiles a second on: (1,0) is clean, the robot on (3,0) after it
     const map = TileMap.fromRows(["1110000000", "0000000000"]);
-    const ledger = ObstacleLedger.empty(20, 10)
-      .record(2, false, 0, "ball", { elapsedMs: 100, facing: 1 })
-      .record(4, false, 5000, "ball", { elapsedMs: 100, facing: 1 })
-      .sawMove("ball");
+    const ledger = rollingBall(2, 4, 1);
     const input = inputFor(map.visit({ col: 3, row: 0 }), { col: 3, row: 0, facing: "e" }, 5600);
     const lanes = planLanes(input.room, { col: 0, row: 0, facing: "e" });
     const out = strategy.next({ ...input, memory: { ledger, gaveUp: false, lanes, mapKnown: false } });
     // (4,0) is clear once the edge (4.2 at 5 s) is past 5: at 5000 + 0.8 / 0.0004 = 7000
     expect(lanes.axis).toBe("row");
     expect(out.decision).toEqual({ kind: "wait", until: 7000 });
+  });
+
+  it("waits for a moving object met backing into it, and backs in once it has rolled on", () => {
+    // backing west along row 0 (facing e) behind a ball rolling west: met at (7,0) at 0 and at (5,0) 5 s
+    // later, going backward, its edge 0.4 tiles a second on; the robot is back on (6,0)
+    const map = TileMap.fromRows(["00000t1111", "0000000000"]);
+    const ledger = rollingBall(7, 5, 3);
+    const memory = { ledger, gaveUp: false, mapKnown: false };
+    const pose = { col: 6, row: 0, facing: "e" } as const;
+    // its recheck: the moving object's back-off (1 s), waited for where the robot stands, not driven round
+    const before = strategy.next({ ...inputFor(map, pose, 5600), memory });
+    expect(before.decision).toEqual({ kind: "wait", until: 6000 });
+    // then the tile is due, but the ball is still in it: (5,0) is clear once the edge (-5.8 at 5 s) is past -5
+    const due = strategy.next({ ...inputFor(map, pose, 6000), memory });
+    expect(due.decision).toEqual({ kind: "wait", until: 7000 });
+    const after = strategy.next({ ...inputFor(map, pose, 7000), memory });
+    expect(after.decision).toMatchObject({ kind: "goal", goal: { col: 5, row: 0 }, path: { moves: ["s"] } });
   });
 
   it("waits in place for the recheck of an object it has just met, even with floor left to clean", () => {
