@@ -1,6 +1,7 @@
 import { spawn, type ChildProcess } from "node:child_process";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import type { ChildBuild } from "./childBuild.js";
 import { stopProcess } from "./Mosquitto.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
@@ -27,15 +28,16 @@ export interface RoleProcess {
 }
 
 /**
- * `npm start` as a child process (node --import tsx server/main.ts) with only the given environment (and
- * PATH/HOME): resolves once it prints its ready line, rejects with its output if it exits or stays silent.
+ * `npm start` as a child process (`main`: server/main.ts built by buildChild) with only the given environment
+ * (and PATH/HOME): resolves once it prints its ready line, rejects with its output if it exits or stays silent.
  */
 export function startRoleProcess(
+  main: ChildBuild,
   name: string,
   env: Record<string, string>,
   timeoutMs = 90_000,
 ): Promise<RoleProcess> {
-  const child = spawn(process.execPath, ["--import", "tsx", "server/main.ts"], {
+  const child = spawn(process.execPath, [main.entry], {
     cwd: ROOT,
     env: { PATH: process.env.PATH ?? "/usr/bin:/bin", HOME: process.env.HOME ?? "/tmp", ...env },
     stdio: ["ignore", "pipe", "pipe"],

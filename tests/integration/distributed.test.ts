@@ -10,6 +10,7 @@ import { MqttBus } from "../../server/mqtt/MqttBus.js";
 import { silentLogger } from "../../shared/logger.js";
 import { topicFilter } from "../../shared/topicTable.js";
 import { ApiClient } from "../helpers/ApiClient.js";
+import { buildChild, type ChildBuild } from "../helpers/childBuild.js";
 import { eventually } from "../helpers/eventually.js";
 import {
   findExecutable,
@@ -123,6 +124,7 @@ async function consoleSees<T>(ask: () => Promise<T>, check: (v: T) => boolean, w
  * FLEET.
  */
 async function startDeployment(
+  main: ChildBuild,
   mosquitto: RunningMosquitto,
   root: string,
   /** filled as they start, so that afterAll kills them even when a later one fails */
@@ -153,7 +155,7 @@ async function startDeployment(
     LOG_LEVEL: "warn",
   });
   const start = async (name: string, roles: string) => {
-    const p = await startRoleProcess(name, { ...common(name), ROLES: roles });
+    const p = await startRoleProcess(main, name, { ...common(name), ROLES: roles });
     processes.push(p);
     return p;
   };
@@ -191,20 +193,23 @@ describe("roles split across processes on Mosquitto: console+devices, cleaner, r
   const watch = new BrokerWatch();
   let api: ApiClient;
   let mapsDir = "";
+  let main: ChildBuild;
   const wait = (check: () => boolean, what: string, ms = 60_000) => watch.until(check, what, ms, processes);
 
   beforeAll(async () => {
     // Fails, never skips, without the broker: .ci/run installs it.
     if (!findExecutable("mosquitto")) throw new Error(MOSQUITTO_MISSING);
     root = await mkdtemp(path.join(os.tmpdir(), "ddr-distributed-"));
+    main = await buildChild("server/main.ts");
     mosquitto = await startMosquitto({ users: [SITE] });
     await watch.start(mosquitto);
-    ({ api, mapsDir } = await startDeployment(mosquitto, root, processes));
+    ({ api, mapsDir } = await startDeployment(main, mosquitto, root, processes));
   }, 180_000);
   afterAll(async () => {
     await watch.stop();
     for (const p of processes.reverse()) await p.kill();
     await mosquitto?.stop();
+    await main?.remove();
     if (root) await rm(root, { recursive: true, force: true });
   }, 60_000);
 
@@ -287,7 +292,7 @@ describe("roles split across processes on Mosquitto: console+devices, cleaner, r
 
     // A new cleaner process: online again, and told by the robot side that the robot is connected.
     processes.splice(processes.indexOf(cleaner), 1);
-    processes.push(await startRoleProcess("cleaner-2", cleaner.env));
+    processes.push(await startRoleProcess(main, "cleaner-2", cleaner.env));
     for (const r of FLEET) {
       await wait(() => watch.online(`${r}/presence/cleaner`) === true, `${r}'s new cleaner online`);
       // Its first state is idle (the old one's, retained, was done), and it learns the robot is there.

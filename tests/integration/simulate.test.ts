@@ -3,22 +3,22 @@ import { writeFile, mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { promisify } from "node:util";
-import { describe, expect, it } from "vitest";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { runSimulation } from "../../server/tools/runSimulation.js";
+import { buildChild, type ChildBuild } from "../helpers/childBuild.js";
 
 const run = promisify(execFile);
 const SCENES = "tests/bench/scenes/public";
 
-/** `npm run simulate` as a user runs it (tsx, a process of its own). */
-async function simulate(args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
+/** `npm run simulate` as a user runs it: a process of its own, server/cli/simulate.ts built for this file. */
+async function simulate(
+  cli: ChildBuild,
+  args: string[],
+): Promise<{ code: number; stdout: string; stderr: string }> {
   try {
-    const { stdout, stderr } = await run(
-      process.execPath,
-      ["--import", "tsx", "server/cli/simulate.ts", ...args],
-      {
-        cwd: path.resolve(import.meta.dirname, "../.."),
-      },
-    );
+    const { stdout, stderr } = await run(process.execPath, [cli.entry, ...args], {
+      cwd: path.resolve(import.meta.dirname, "../.."),
+    });
     return { code: 0, stdout, stderr };
   } catch (err) {
     const e = err as { code: number; stdout: string; stderr: string };
@@ -42,11 +42,19 @@ const KEYS = [
   "planner",
 ];
 
-// Each case starts tsx processes of its own (two at once in the first): seconds each idle, a minute at load 20.
+// Each case starts processes of its own (up to four at once): seconds each idle, a minute at load 20.
 describe("npm run simulate", { timeout: 180_000 }, () => {
+  let cli: ChildBuild;
+  beforeAll(async () => {
+    cli = await buildChild("server/cli/simulate.ts");
+  });
+  afterAll(async () => {
+    await cli?.remove();
+  });
+
   it("prints exactly one JSON object of issue 4's shape, the same twice over", async () => {
     const args = ["--scene", `${SCENES}/fixed-8x8.json`, "--strategy", "seed", "--json"];
-    const [a, b] = await Promise.all([simulate(args), simulate(args)]);
+    const [a, b] = await Promise.all([simulate(cli, args), simulate(cli, args)]);
     expect(a.code, a.stderr).toBe(0);
     expect(b.code, b.stderr).toBe(0);
     expect(a.stdout.trim().split("\n")).toHaveLength(1);
@@ -72,14 +80,14 @@ describe("npm run simulate", { timeout: 180_000 }, () => {
     expect(ra.cells).toEqual({ reachable: 56, cleaned: 56 });
     for (const key of ["moves", "bumps", "cells", "visitedGrid", "map", "simTimeMs"])
       expect(rb[key]).toEqual(ra[key]);
-  }, 60_000);
+  });
 
   it("refuses bad arguments with the flag's name and exit code 2", async () => {
     const [strategy, unknown, missing, distance] = await Promise.all([
-      simulate(["--scene", `${SCENES}/empty-8x8.json`, "--strategy", "fast"]),
-      simulate(["--scene", `${SCENES}/empty-8x8.json`, "--speed", "2"]),
-      simulate(["--json"]),
-      simulate(["--scene", `${SCENES}/empty-8x8.json`, "--start-distance", "0"]),
+      simulate(cli, ["--scene", `${SCENES}/empty-8x8.json`, "--strategy", "fast"]),
+      simulate(cli, ["--scene", `${SCENES}/empty-8x8.json`, "--speed", "2"]),
+      simulate(cli, ["--json"]),
+      simulate(cli, ["--scene", `${SCENES}/empty-8x8.json`, "--start-distance", "0"]),
     ]);
     expect(strategy).toMatchObject({ code: 2, stdout: "" });
     expect(strategy.stderr).toMatch(/^simulate: --strategy must be default or seed \(got "fast"\)/);
@@ -91,11 +99,14 @@ describe("npm run simulate", { timeout: 180_000 }, () => {
     expect(distance.stderr).toMatch(
       /^simulate: --start-distance must be a number of tiles > 0 and <= 10 \(got "0"\)/,
     );
-  }, 60_000);
+  });
 
   it("--start-distance sets how far sonar1 may see the robot at START ([BR] starts it 2 tiles away)", async () => {
     const br = ["--scene", "sim/scenes/legacy/br-2018.js", "--json"];
-    const [near, far] = await Promise.all([simulate(br), simulate([...br, "--start-distance", "2"])]);
+    const [near, far] = await Promise.all([
+      simulate(cli, br),
+      simulate(cli, [...br, "--start-distance", "2"]),
+    ]);
     expect(near.code, near.stderr).toBe(0);
     expect(JSON.parse(near.stdout)).toMatchObject({
       outcome: "refused",
@@ -103,7 +114,7 @@ describe("npm run simulate", { timeout: 180_000 }, () => {
     });
     expect(far.code, far.stderr).toBe(0);
     expect(JSON.parse(far.stdout)).toMatchObject({ outcome: "done", cells: { reachable: 60, cleaned: 60 } });
-  }, 60_000);
+  });
 });
 
 describe("runSimulation", () => {

@@ -1,12 +1,13 @@
 import { spawn } from "node:child_process";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { afterEach, describe, expect, it } from "vitest";
+import { afterAll, afterEach, beforeAll, describe, expect, it } from "vitest";
 import { HueRestClient } from "../../../server/devices/hue/HueRestClient.js";
 import { pairBridge, type PairResult } from "../../../server/devices/hue/pairBridge.js";
 import { MockHueBridge } from "../../../server/devices/hue-mock/MockHueBridge.js";
 import { RealClock, VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
+import { buildChild, type ChildBuild } from "../../helpers/childBuild.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const bridges: MockHueBridge[] = [];
@@ -107,16 +108,16 @@ describe("pairing (the link-button flow)", () => {
   });
 });
 
-function runCli(args: string[]): Promise<{ code: number | null; stdout: string; stderr: string }> {
+/** `npm run hue:pair -- …` as its own process (server/cli/huePair.ts built for this file). */
+function runCli(
+  cli: ChildBuild,
+  args: string[],
+): Promise<{ code: number | null; stdout: string; stderr: string }> {
   return new Promise((resolve, reject) => {
-    const child = spawn(
-      process.execPath,
-      [path.join(ROOT, "node_modules/tsx/dist/cli.mjs"), "server/cli/huePair.ts", ...args],
-      {
-        cwd: ROOT,
-        env: { ...process.env, NO_COLOR: "1" },
-      },
-    );
+    const child = spawn(process.execPath, [cli.entry, ...args], {
+      cwd: ROOT,
+      env: { ...process.env, NO_COLOR: "1" },
+    });
     let stdout = "";
     let stderr = "";
     child.stdout.on("data", (c: Buffer) => (stdout += c.toString()));
@@ -127,10 +128,18 @@ function runCli(args: string[]): Promise<{ code: number | null; stdout: string; 
 }
 
 describe("npm run hue:pair", () => {
+  let cli: ChildBuild;
+  beforeAll(async () => {
+    cli = await buildChild("server/cli/huePair.ts");
+  });
+  afterAll(async () => {
+    await cli?.remove();
+  });
+
   it("prints the username to configure once the button is pressed", async () => {
     const bridge = await startBridge(new RealClock(1));
     bridge.model.pressLinkButton();
-    const { code, stdout } = await runCli(["--bridge", bridge.url]);
+    const { code, stdout } = await runCli(cli, ["--bridge", bridge.url]);
     expect(code).toBe(0);
     const username = /HUE_USERNAME=([0-9a-f]{40})/.exec(stdout)?.[1] ?? "";
     expect(stdout).toContain(`HUE_BRIDGE_URL=${bridge.url}`);
@@ -140,10 +149,10 @@ describe("npm run hue:pair", () => {
   }, 30_000);
 
   it("refuses a missing or bad --bridge with the usage and exit code 2", async () => {
-    const none = await runCli([]);
+    const none = await runCli(cli, []);
     expect(none.code).toBe(2);
     expect(none.stderr).toMatch(/--bridge must be a URL[\s\S]*usage: npm run hue:pair/);
-    const bad = await runCli(["--bridge", "http://x", "--timeout", "0"]);
+    const bad = await runCli(cli, ["--bridge", "http://x", "--timeout", "0"]);
     expect(bad.code).toBe(2);
     expect(bad.stderr).toMatch(/--timeout must be 1-300 seconds/);
   }, 30_000);

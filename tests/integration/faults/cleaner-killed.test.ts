@@ -5,11 +5,12 @@ import { mkdir, mkdtemp, readFile, rm, writeFile } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { afterEach, describe, expect, it } from "vitest";
+import { afterAll, afterEach, beforeAll, describe, expect, it } from "vitest";
 import type { RunRecord } from "../../../shared/api.js";
 import { startSystem, type System } from "../../../server/system.js";
 import type { SimEvent } from "../../../sim/simTypes.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
+import { buildChild, type ChildBuild } from "../../helpers/childBuild.js";
 import { RecordingLogger } from "../../helpers/RecordingLogger.js";
 import { startTestSystem, TEST_PASSWORD } from "../../helpers/testSystem.js";
 import { FaultRecorder, faultSystemConfig } from "./faultSupport.js";
@@ -33,6 +34,13 @@ describe("fault: the cleaner process is killed mid-run", () => {
   let system: System | undefined;
   let root: string | undefined;
   const children: ChildProcess[] = [];
+  let main: ChildBuild;
+  beforeAll(async () => {
+    main = await buildChild("server/main.ts");
+  });
+  afterAll(async () => {
+    await main?.remove();
+  });
   afterEach(async () => {
     for (const child of children)
       if (child.exitCode === null && child.signalCode === null) child.kill("SIGKILL");
@@ -69,7 +77,7 @@ describe("fault: the cleaner process is killed mid-run", () => {
 
     let stderr = "";
     const startCleaner = () => {
-      const child = spawn(process.execPath, ["--import", "tsx", "server/main.ts"], {
+      const child = spawn(process.execPath, [main.entry], {
         cwd: ROOT,
         env: {
           ...process.env,
@@ -102,7 +110,12 @@ describe("fault: the cleaner process is killed mid-run", () => {
 
     // 1. the cleaner runs in its own process and cleans
     const first = startCleaner();
-    await eventually(() => rec.ready && rec.state?.phase === "idle", `the child cleaner ready (${stderr})`);
+    // a process start: more than the default 20 s at load 25
+    await eventually(
+      () => rec.ready && rec.state?.phase === "idle",
+      () => `the child cleaner ready (${stderr})`,
+      90_000,
+    );
     expect((await api.json("POST", "/api/robots/ddr/start")).status).toBe(202);
     await eventually(() => rec.state?.phase === "cleaning" && rec.moves.length >= 3, "3 moves");
     const journal = path.join(cleanerData, "cleaner-run-ddr.json");
@@ -122,7 +135,8 @@ describe("fault: the cleaner process is killed mid-run", () => {
     startCleaner();
     await eventually(
       () => rec.state?.phase === "idle" && /interrupted/.test(rec.state.message ?? ""),
-      `the restarted cleaner's state (${stderr})`,
+      () => `the restarted cleaner's state (${stderr})`,
+      90_000,
     );
     expect(rec.state?.message).toBe(
       "the run started by admin was interrupted: the cleaner restarted mid-run; the robot was halted",

@@ -5,7 +5,7 @@ import path from "node:path";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { MapStore, SavedMapSchema } from "../../../server/cleaner/MapStore.js";
 import { silentLogger } from "../../../shared/logger.js";
-import { buildChild, type ChildBuild } from "./childBuild.js";
+import { buildChild, type ChildBuild } from "../../helpers/childBuild.js";
 import { generationMap, generationOf } from "./generationMap.js";
 import { eventually } from "../../helpers/eventually.js";
 import { seededRandom } from "../../helpers/seededRandom.js";

@@ -3,18 +3,19 @@ import { mkdtemp, readFile, rm, writeFile } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { promisify } from "node:util";
-import { afterAll, describe, expect, it } from "vitest";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { buildChild, type ChildBuild } from "../../helpers/childBuild.js";
 
 const run = promisify(execFile);
 const ROOT = path.resolve(import.meta.dirname, "../../..");
 
-/** A CLI as a user runs it (tsx, a process of its own). */
+/** A CLI as a user runs it: a process of its own, built for this file (tests/helpers/childBuild.ts). */
 async function cli(
-  script: string,
+  script: ChildBuild,
   args: string[],
 ): Promise<{ code: number; stdout: string; stderr: string }> {
   try {
-    const { stdout, stderr } = await run(process.execPath, ["--import", "tsx", script, ...args], {
+    const { stdout, stderr } = await run(process.execPath, [script.entry, ...args], {
       cwd: ROOT,
     });
     return { code: 0, stdout, stderr };
@@ -26,24 +27,27 @@ async function cli(
 
 describe("npm run simulate -- --record, npm run replay", () => {
   let dir = "";
+  let simulate: ChildBuild;
+  let replay: ChildBuild;
+  beforeAll(async () => {
+    [simulate, replay] = await Promise.all([
+      buildChild("server/cli/simulate.ts"),
+      buildChild("server/cli/replay.ts"),
+    ]);
+  });
   afterAll(async () => {
+    await Promise.all([simulate?.remove(), replay?.remove()]);
     if (dir) await rm(dir, { recursive: true, force: true });
   });
 
   it("records a run that replays (exit 0), an edited one diverges (exit 1), a bad file is refused (exit 2)", async () => {
     dir = await mkdtemp(path.join(os.tmpdir(), "ddr-replay-cli-"));
     const file = path.join(dir, "run.json");
-    const sim = await cli("server/cli/simulate.ts", [
-      "--scene",
-      "sim/scenes/mobile-8x8.json",
-      "--record",
-      file,
-      "--json",
-    ]);
+    const sim = await cli(simulate, ["--scene", "sim/scenes/mobile-8x8.json", "--record", file, "--json"]);
     expect(sim.code, sim.stderr).toBe(0);
     const result = JSON.parse(sim.stdout) as { moves: unknown; bumps: number };
 
-    const ok = await cli("server/cli/replay.ts", [file, "--json"]);
+    const ok = await cli(replay, [file, "--json"]);
     expect(ok.code, ok.stderr).toBe(0);
     const report = JSON.parse(ok.stdout) as { ok: boolean; divergence: unknown; got: { bumps: number } };
     expect(report).toMatchObject({ ok: true, divergence: null, got: { bumps: result.bumps } });
@@ -58,7 +62,7 @@ describe("npm run simulate -- --record, npm run replay", () => {
     turn.cmd.kind = "turnRight";
     const edited = path.join(dir, "edited.json");
     await writeFile(edited, JSON.stringify(data));
-    const bad = await cli("server/cli/replay.ts", [edited, "--verify"]);
+    const bad = await cli(replay, [edited, "--verify"]);
     expect(bad.code).toBe(1);
     expect(bad.stdout).toMatch(
       /^diverges at sim time \d+(\.\d+)? ms\n {2}expected \{.*\}\n {2}got {6}\{.*\}\n$/,
@@ -68,12 +72,12 @@ describe("npm run simulate -- --record, npm run replay", () => {
 
     const broken = path.join(dir, "broken.json");
     await writeFile(broken, JSON.stringify({ ...data, version: 2, timeline: [{ type: "command", t: -1 }] }));
-    const refused = await cli("server/cli/replay.ts", [broken]);
+    const refused = await cli(replay, [broken]);
     expect(refused.code).toBe(2);
     expect(refused.stderr).toContain("version: must be 1");
     expect(refused.stderr).toContain("timeline[0].t: must be >= 0");
-    const missing = await cli("server/cli/replay.ts", []);
+    const missing = await cli(replay, []);
     expect(missing.code).toBe(2);
     expect(missing.stderr).toContain("FILE is required");
-  }, 120_000);
+  }, 180_000);
 });
