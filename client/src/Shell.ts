@@ -2,6 +2,7 @@ import type { SessionInfo } from "../../shared/api.js";
 import type { RobotState } from "../../shared/state.js";
 import type { ApiClient } from "./ApiClient.js";
 import { byId, show } from "./dom.js";
+import { installTestHook, removeTestHook } from "./testHook.js";
 import { Dashboard } from "./views/Dashboard.js";
 import { HistoryView } from "./views/HistoryView.js";
 import { ReplayPlayer } from "./views/replay/ReplayPlayer.js";
@@ -124,12 +125,14 @@ export class Shell {
     window.addEventListener("popstate", () => this.go(pageOf(window.location.pathname), false), { signal });
     this.history.bind();
     this.dashboard.start();
+    installTestHook(() => ({ ...this.dashboard.figures, replay: this.player.figures }));
     this.go(page, false);
   }
 
   stop(): void {
     this.abort.abort();
     this.dashboard.stop();
+    removeTestHook();
     this.history.unbind();
     this.player.close();
     this.settings?.close();

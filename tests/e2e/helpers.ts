@@ -88,6 +88,29 @@ export function drawnAndSimulated(page: Page): Promise<{ drawn: Point; sim: Poin
   });
 }
 
+/**
+ * 3D frames the page renders while it shows `count` animation frames (events, not a timer): the
+ * dashboard's view, or the replay page's runs (window.__ddr test hook).
+ */
+export function framesOverAnimationFrames(
+  page: Page,
+  count: number,
+  view: "dashboard" | "replay" = "dashboard",
+): Promise<number> {
+  return page.evaluate(
+    async ({ n, replay }) => {
+      const drawn = () => {
+        if (!window.__ddr) throw new Error("window.__ddr is not installed (is anyone logged in?)");
+        return replay ? window.__ddr.replay.framesDrawn : window.__ddr.framesDrawn;
+      };
+      const before = drawn();
+      for (let k = 0; k < n; k++) await new Promise((r) => requestAnimationFrame(r));
+      return drawn() - before;
+    },
+    { n: count, replay: view === "replay" },
+  );
+}
+
 export function distance(a: Point, b: Point): number {
   return Math.hypot(a.x - b.x, a.y - b.y);
 }

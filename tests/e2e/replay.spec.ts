@@ -4,7 +4,7 @@ import type { HistoryReply } from "../../shared/api.js";
 import { RunFileSchema, type RunFile } from "../../shared/runFile.js";
 import { replayRun } from "../../sim/RunReplayer.js";
 import { ADMIN, bootE2eSystem, expect, FAST, test } from "./fixtures.js";
-import { SIM_WAIT_MS } from "./helpers.js";
+import { framesOverAnimationFrames, SIM_WAIT_MS } from "./helpers.js";
 
 /**
  * Replay in the browser (issue 12), on one system of its own (an 8×8 room, the sim 16× faster than real time):
@@ -27,6 +27,18 @@ async function logIn(page: Page, url: string): Promise<void> {
 async function seekTo(page: Page, ms: number): Promise<void> {
   await page.locator("#replay-seek").fill(String(ms));
   await expect(page.locator("#replay-content")).toHaveAttribute("data-t", String(ms));
+}
+
+function replayFrames(page: Page): Promise<number> {
+  return page.evaluate(() => window.__ddr?.replay.framesDrawn ?? Number.NaN);
+}
+
+/** A paused player with nothing changing draws no frames and has none scheduled. */
+async function expectIdle(page: Page, when: string): Promise<void> {
+  await expect
+    .poll(() => framesOverAnimationFrames(page, 12, "replay"), { message: `3D frames drawn ${when}` })
+    .toBe(0);
+  expect(await page.evaluate(() => window.__ddr?.replay.drawing), `a frame scheduled ${when}`).toBe(false);
 }
 
 async function paneFigures(page: Page, index = 0) {
@@ -88,8 +100,14 @@ test("a run to done, then History → Replay: seek to the middle shows that mome
   const duration = Number(await page.locator("#replay-seek").getAttribute("max"));
   expect(duration).toBe(Math.round(file.result.endT - file.result.startT));
 
+  await expectIdle(page, "paused at the start");
+  const framesBefore = await replayFrames(page);
   const mid = Math.round(duration / 2 / 100) * 100;
   await seekTo(page, mid);
+  await expect
+    .poll(() => replayFrames(page), { message: "a seek draws the room" })
+    .toBeGreaterThan(framesBefore);
+  await expectIdle(page, "paused after the seek");
   const shown = await paneFigures(page);
   // where the live run had the robot at that sim time, and what the cleaner had cleaned by then
   const truth = poseAt(file, file.result.startT + mid);
@@ -112,6 +130,7 @@ test("a run to done, then History → Replay: seek to the middle shows that mome
   await page.keyboard.press(" ");
   await expect(page.locator(".replay-pane")).toHaveAttribute("data-finished", "true", { timeout: 30_000 });
   await expect(page.locator("#replay-content")).toHaveAttribute("data-playing", "false");
+  await expectIdle(page, "at the end");
   const end = await paneFigures(page);
   expect(end.moves).toBe(record?.moves);
   expect(end.bumps).toBe(record?.bumps);

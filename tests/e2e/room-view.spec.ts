@@ -5,6 +5,7 @@ import {
   drawnAndSimulated,
   drawnRobot,
   expectRoomDrawn,
+  framesOverAnimationFrames,
   keepScreenshot,
   logIn,
   SIM_WAIT_MS,
@@ -22,6 +23,9 @@ test("the drawn robot follows the simulated one", async ({ page }) => {
     .poll(() => gapToSimulated(page), { message: "tiles between drawn and simulated at rest" })
     .toBeLessThan(0.3);
 
+  // At rest, nothing changes: no frames; the snapshots of a run make it draw again.
+  await expect.poll(() => framesOverAnimationFrames(page, 12), { message: "frames drawn at rest" }).toBe(0);
+  const framesAtRest = await page.evaluate(() => window.__ddr?.framesDrawn ?? 0);
   const before = await drawnRobot(page);
   await page.locator("#start").click();
   await expect(page.locator("#cmd-message")).toHaveText("START accepted");
@@ -31,6 +35,10 @@ test("the drawn robot follows the simulated one", async ({ page }) => {
       timeout: SIM_WAIT_MS,
     })
     .toBeGreaterThan(1);
+  expect(
+    await page.evaluate(() => window.__ddr?.framesDrawn ?? 0),
+    "frames drawn while moving",
+  ).toBeGreaterThan(framesAtRest);
 
   // While it moves the view runs a little behind (it blends the last two snapshots); once it stops, the
   // drawn robot comes to rest where the simulated one is.
@@ -90,15 +98,6 @@ test("the legend opens and closes; dragging, keys and Reset view move the camera
     .poll(async () => moved(home, await cameraPose(page)), { message: "0 resets" })
     .toBeLessThan(1e-3);
 });
-
-/** Frames the 3D view draws while the page shows `count` animation frames (events, not a timer). */
-function framesOverAnimationFrames(page: Page, count: number): Promise<number> {
-  return page.evaluate(async (n) => {
-    const before = window.__ddr?.framesDrawn ?? 0;
-    for (let k = 0; k < n; k++) await new Promise((r) => requestAnimationFrame(r));
-    return (window.__ddr?.framesDrawn ?? 0) - before;
-  }, count);
-}
 
 type Pose = { position: number[]; target: number[] };
 

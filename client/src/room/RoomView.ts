@@ -55,6 +55,8 @@ export class RoomView {
   private rig: CameraRig | null = null;
   private observer: ResizeObserver | null = null;
   private readonly loop = new RenderLoop(() => this.draw());
+  /** frames actually rendered (a frame while the view is hidden moves the robot but renders nothing) */
+  private rendered = 0;
   private stage: HTMLElement | null = null;
   private legend: RoomLegend | null = null;
   private abort: AbortController | null = null;
@@ -176,9 +178,10 @@ export class RoomView {
   /**
    * A replay's instant (the player, client/src/views/replay, blends its frames itself): drawn as given at
    * once, with no blending delay, which at 50× would put the robot seconds behind; `trail` (a seek)
-   * replaces the trail. One frame is drawn per call.
+   * replaces the trail. A frame is drawn when the instant looks different from the last one shown.
    */
   showSnapshot(snapshot: SimSnapshot, trail?: ReadonlyArray<{ x: number; y: number }>): void {
+    if (!trail && !snapshotChangesDrawing(this.interpolator.latest(), snapshot)) return;
     this.interpolator.jumpTo(snapshot, this.now());
     this.showSensed(snapshot);
     if (trail) this.paths.setTrail(trail);
@@ -203,7 +206,7 @@ export class RoomView {
     return {
       robot: this.robot.position,
       lastSnapshot: this.interpolator.latest(),
-      framesDrawn: this.loop.framesDrawn,
+      framesDrawn: this.rendered,
       drawing: this.loop.busy,
       camera: this.rig?.pose ?? null,
     };
@@ -256,9 +259,14 @@ export class RoomView {
     }
     const { x, y } = this.robot.position;
     this.paths.addTrailPoint(x, y);
+    const gliding = !this.interpolator.settled(now);
+    // Hidden (another page is shown, the dashboard keeps its live link): the robot and its trail move on,
+    // but nothing is rendered; showing the view again resizes it from 0, which draws it (resize()).
+    if (this.stage?.clientWidth === 0) return gliding;
     const cameraMoving = this.rig.update(this.robot.object.position);
     this.renderer.render(this.world, this.rig.camera);
-    return cameraMoving || !this.interpolator.settled(now);
+    this.rendered++;
+    return cameraMoving || gliding;
   }
 
   private resize(): void {

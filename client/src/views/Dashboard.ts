@@ -7,7 +7,7 @@ import type { ApiClient } from "../ApiClient.js";
 import { byId, say, show } from "../dom.js";
 import { LiveLink, liveUrl } from "../live/LiveLink.js";
 import { RoomView } from "../room/RoomView.js";
-import { installTestHook, removeTestHook } from "../testHook.js";
+import type { TestFigures } from "../testHook.js";
 import { CommandBar } from "./CommandBar.js";
 import { DevicesPanel } from "./DevicesPanel.js";
 import { EventLog } from "./EventLog.js";
@@ -81,7 +81,6 @@ export class Dashboard {
       this.room.start() ? null : "The 3D view needs WebGL, which is off.",
     );
     this.map.start();
-    installTestHook(() => ({ ...this.room.figures, droppedMessages: this.live?.dropped ?? 0 }));
     this.watch(this.api.robot);
     void this.listRobots();
   }
@@ -96,9 +95,13 @@ export class Dashboard {
     this.room.stop();
     this.map.stop();
     this.log.clear();
-    removeTestHook();
     this.cameraToggle.setAttribute("aria-pressed", "false");
     this.cameraToggle.textContent = "Follow robot";
+  }
+
+  /** What the 3D view draws and what the live link dropped, for the test hook (testHook.ts). */
+  get figures(): Omit<TestFigures, "replay"> {
+    return { ...this.room.figures, droppedMessages: this.live?.dropped ?? 0 };
   }
 
   /** Follow one robot: its live topics, its state and log; START and STOP go to it. */

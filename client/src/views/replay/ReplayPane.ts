@@ -27,6 +27,8 @@ export class ReplayPane {
   private readonly status = h("p", { class: "replay-status", role: "status" });
   private lastLog = -1;
   private drawn = "";
+  /** the belief last shown: the map and the room's floor are drawn again only when it changes */
+  private shownBelief: ReturnType<ReplayTimeline["beliefAt"]> = null;
 
   constructor(
     private readonly timeline: ReplayTimeline,
@@ -75,13 +77,24 @@ export class ReplayPane {
     this.map.stop();
   }
 
+  /** 3D frames drawn since start. */
+  get framesDrawn(): number {
+    return this.room.figures.framesDrawn;
+  }
+
+  /** A 3D frame is scheduled. */
+  get drawing(): boolean {
+    return this.room.figures.drawing;
+  }
+
   /** Show the run at `at` (its own play time, and whether it has finished); `jumped`: not from the last one. */
   show(at: RunAtInstant, jumped: boolean): void {
     const tl = this.timeline;
     const snapshot = tl.snapshotAt(at.t);
     const belief = tl.beliefAt(at.t);
     if (snapshot) this.room.showSnapshot(snapshot, jumped ? tl.trailUntil(at.t) : undefined);
-    if (belief) {
+    if (belief && belief !== this.shownBelief) {
+      this.shownBelief = belief;
       const state = this.stateOf(belief, at.t);
       this.room.setState(state);
       this.map.render(state);

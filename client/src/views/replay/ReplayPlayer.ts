@@ -1,5 +1,6 @@
 import type { ApiClient } from "../../ApiClient.js";
 import { byId, h, say } from "../../dom.js";
+import { RenderLoop } from "../../room/RenderLoop.js";
 import { formatPlayTime } from "./formatPlayTime.js";
 import { PlayClock, SPEEDS, type Speed } from "./PlayClock.js";
 import { ReplayPane } from "./ReplayPane.js";
@@ -19,11 +20,21 @@ const STEP_MS = 5000;
 /** How long to wait between looks at a run that is still being simulated (a comparison). */
 const WAIT_MS = 500;
 
+/** Read-only figures for the browser tests (see testHook.ts). */
+export interface ReplayFigures {
+  /** 3D frames the runs' rooms drew since the player opened */
+  framesDrawn: number;
+  /** a frame is scheduled, the player's or a room's (false: the page is idle and draws nothing) */
+  drawing: boolean;
+}
+
 /**
  * The player page (issue 12): one run, or two side by side on one shared playhead, re-simulated in this
  * browser from their recordings (GET /api/history/{runId}/recording) and checked against them. A timeline
  * with play/pause, speed (0.5× to 50×), seek by dragging and jump to the next event; keyboard: space
  * plays/pauses, ←/→ jump to the previous/next event, Shift+←/→ step 5 s, ↑/↓ change the speed.
+ * It shows a new instant only when the playhead moved: every animation frame while playing, once after a
+ * seek or a jump, none at all while paused (RenderLoop), so a paused replay costs no CPU.
  */
 export class ReplayPlayer {
   private readonly content = byId("replay-content", HTMLElement);
@@ -60,8 +71,7 @@ export class ReplayPlayer {
   private timelines: ReplayTimeline[] = [];
   private synced = new SyncedRuns([]);
   private abort = new AbortController();
-  private frame = 0;
-  private last = 0;
+  private readonly loop = new RenderLoop(() => this.frame());
   private opened = 0;
   /** the playhead moved other than by playing (a seek, a jump): the panes redraw their trails */
   private jumped = true;
@@ -118,21 +128,13 @@ export class ReplayPlayer {
     );
     for (const pane of this.panes) pane.start();
     this.bind(signal);
-    this.render();
-    this.last = performance.now();
-    const loop = (now: number) => {
-      this.frame = requestAnimationFrame(loop);
-      // a hidden tab or a long pause is not played through at once
-      this.clock.tick(Math.min(250, Math.max(0, now - this.last)));
-      this.last = now;
-      this.render();
-    };
-    this.frame = requestAnimationFrame(loop);
+    // the first frame shows the start (a jump: its trail is drawn from the recording)
+    this.loop.start();
   }
 
   close(): void {
     this.opened++;
-    cancelAnimationFrame(this.frame);
+    this.loop.stop();
     this.abort.abort();
     this.abort = new AbortController();
     this.clock.pause();
@@ -140,6 +142,13 @@ export class ReplayPlayer {
     this.panes = [];
     this.timelines = [];
     this.content.replaceChildren();
+  }
+
+  get figures(): ReplayFigures {
+    return {
+      framesDrawn: this.panes.reduce((sum, p) => sum + p.framesDrawn, 0),
+      drawing: this.loop.busy || this.panes.some((p) => p.drawing),
+    };
   }
 
   private bind(signal: AbortSignal): void {
@@ -181,7 +190,7 @@ export class ReplayPlayer {
         return;
     }
     e.preventDefault();
-    this.render();
+    this.loop.invalidate();
   }
 
   /** To the nearest mark after (1) or before (-1) the playhead in any of the runs shown. */
@@ -199,6 +208,7 @@ export class ReplayPlayer {
   private seekTo(t: number): void {
     this.clock.seek(t);
     this.jumped = true;
+    this.loop.invalidate();
   }
 
   /** Play or pause; playing from the end starts over (a jump back to 0). */
@@ -206,6 +216,14 @@ export class ReplayPlayer {
     const atEnd = this.clock.t >= this.clock.duration;
     this.clock.toggle();
     if (atEnd && this.clock.playing) this.jumped = true;
+    this.loop.invalidate();
+  }
+
+  /** One animation frame: the playhead moves on by the real time since the last one; true while playing. */
+  private frame(): boolean {
+    const playing = this.clock.frame(performance.now());
+    this.render();
+    return playing;
   }
 
   private render(): void {

@@ -1,27 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { RenderLoop, type FrameScheduler } from "../../../../client/src/room/RenderLoop.js";
-
-/** requestAnimationFrame by hand: `tick()` runs the frame that was asked for, if any. */
-class ManualFrames implements FrameScheduler {
-  private queue = new Map<number, () => void>();
-  private next = 1;
-  request(callback: () => void): number {
-    const handle = this.next++;
-    this.queue.set(handle, callback);
-    return handle;
-  }
-  cancel(handle: number): void {
-    this.queue.delete(handle);
-  }
-  get waiting(): number {
-    return this.queue.size;
-  }
-  tick(): void {
-    const due = [...this.queue.values()];
-    this.queue.clear();
-    for (const callback of due) callback();
-  }
-}
+import { RenderLoop } from "../../../../client/src/room/RenderLoop.js";
+import { ManualFrames } from "../ManualFrames.js";
 
 /** A loop whose draw says "more" for the next `busyFrames` frames. */
 function setup() {
