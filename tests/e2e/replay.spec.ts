@@ -133,7 +133,21 @@ test("compare strategies opens two views side by side; both finish with their fi
   await expect(page.locator("#compare-room")).toHaveValue("empty-8x8");
   await page.locator("#compare-strategies").click();
   await expect(page).toHaveURL(/\/replay\?runs=\d+,\d+$/);
-  await expect(page.locator(".replay-pane")).toHaveCount(2, { timeout: 200_000 });
+  // the panes, or the page's reason why not; either way a failure says what the page and the history show
+  const panesOrReason = page.locator(".replay-pane, #replay-message:not(:empty)").first();
+  const timedOut = await expect(panesOrReason)
+    .toBeVisible({ timeout: 200_000 })
+    .then(() => null)
+    .catch((err: unknown) => err as Error);
+  const refused = await page.locator("#replay-message").textContent();
+  if (timedOut || refused) {
+    const rows = (await (
+      await page.request.get(`${system.url}/api/history?limit=10`)
+    ).json()) as HistoryReply;
+    const says = refused || (await page.locator("#replay-content").textContent());
+    throw new Error(`the player says "${says}"; history: ${JSON.stringify(rows.runs)}`, { cause: timedOut });
+  }
+  await expect(page.locator(".replay-pane")).toHaveCount(2);
   await expect(page.locator(".replay-pane h3").nth(0)).toContainText("seed strategy in empty-8x8");
   await expect(page.locator(".replay-pane h3").nth(1)).toContainText("default strategy in empty-8x8");
   await expect(page.locator("#replay-verdict")).toContainText(/finished first|same time/);

@@ -75,7 +75,18 @@ export class ReplayPlayer {
   async open(runIds: readonly number[]): Promise<void> {
     this.close();
     const opening = ++this.opened;
-    const { signal } = this.abort;
+    try {
+      await this.load(runIds, opening, this.abort.signal);
+    } catch (err) {
+      // a page left at "Loading…" for ever says nothing: say what went wrong (and stop what had started)
+      if (opening !== this.opened) return;
+      this.close();
+      this.content.replaceChildren();
+      say(this.message, `The replay cannot be shown: ${(err as Error).message}`);
+    }
+  }
+
+  private async load(runIds: readonly number[], opening: number, signal: AbortSignal): Promise<void> {
     say(this.message, null);
     this.content.replaceChildren(h("p", { role: "status" }, "Loading the recordings…"));
     const timelines: ReplayTimeline[] = [];
