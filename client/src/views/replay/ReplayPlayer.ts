@@ -139,7 +139,8 @@ export class ReplayPlayer {
     );
     for (const pane of this.panes) pane.start();
     this.bind(signal);
-    // the first frame shows the start (a jump: its trail is drawn from the recording)
+    // the start shown at once, so that a run that cannot be shown fails here, where open() says why
+    this.render();
     this.loop.start();
   }
 
