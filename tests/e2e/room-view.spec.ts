@@ -164,5 +164,18 @@ test.describe("on a phone", () => {
     await keepScreenshot(testInfo, "phone-dashboard.png", (path) =>
       page.screenshot({ path, fullPage: true }),
     );
+
+    // Scrolled away, the view renders nothing, not even after a resize (which clears its canvas); back on
+    // screen it is drawn again.
+    await page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+    await expect(page.locator("#room canvas")).not.toBeInViewport();
+    await page.setViewportSize({ width: 360, height: 600 });
+    expect(await framesOverAnimationFrames(page, 12), "frames rendered off screen").toBe(0);
+    const framesAway = await page.evaluate(() => window.__ddr?.framesDrawn ?? 0);
+    await page.locator("#room").scrollIntoViewIfNeeded();
+    await expect
+      .poll(() => page.evaluate(() => window.__ddr?.framesDrawn ?? 0), { message: "drawn back on screen" })
+      .toBeGreaterThan(framesAway);
+    await expectRoomDrawn(page);
   });
 });

@@ -40,7 +40,8 @@ const WIDE_PX = 480;
 /**
  * The 3D room: the scene's floor, walls, furniture and sonars, the cleaner's map on the tiles, and the
  * simulated robot and moving obstacles, blended between snapshots. It only shows what it is given; it never
- * talks to the network. It draws only when something changed (RenderLoop): idle, it draws nothing.
+ * talks to the network. It draws only when something changed (RenderLoop), and only while it is on screen:
+ * idle, or scrolled away, it renders nothing.
  *
  * Two ways to feed it (the live dashboard uses the first, the replay player the second):
  *   live or playing: setScene(scene), then setState(state) and pushSnapshot(snapshot) as they come; motion
@@ -54,6 +55,9 @@ export class RoomView {
   private renderer: WebGLRenderer | null = null;
   private rig: CameraRig | null = null;
   private observer: ResizeObserver | null = null;
+  private visibility: IntersectionObserver | null = null;
+  /** the drawing is on screen: off it (scrolled away, or another page shown) a frame renders nothing */
+  private onScreen = true;
   private readonly loop = new RenderLoop(() => this.draw());
   /** frames actually rendered (a frame while the view is hidden moves the robot but renders nothing) */
   private rendered = 0;
@@ -122,6 +126,14 @@ export class RoomView {
     this.observer = new ResizeObserver(() => this.resize());
     this.observer.observe(this.container);
     this.observer.observe(this.stage);
+    this.visibility = new IntersectionObserver((entries) => {
+      const entry = entries[entries.length - 1];
+      if (!entry) return;
+      this.onScreen = entry.isIntersecting;
+      // back on screen: what changed meanwhile is drawn now
+      if (this.onScreen) this.loop.invalidate();
+    });
+    this.visibility.observe(this.stage);
     this.loop.start();
     this.resize();
     return true;
@@ -131,6 +143,9 @@ export class RoomView {
     this.loop.stop();
     this.abort?.abort();
     this.observer?.disconnect();
+    this.visibility?.disconnect();
+    this.visibility = null;
+    this.onScreen = true;
     this.rig?.dispose();
     disposeTree(this.world);
     this.renderer?.dispose();
@@ -260,9 +275,9 @@ export class RoomView {
     const { x, y } = this.robot.position;
     this.paths.addTrailPoint(x, y);
     const gliding = !this.interpolator.settled(now);
-    // Hidden (another page is shown, the dashboard keeps its live link): the robot and its trail move on,
-    // but nothing is rendered; showing the view again resizes it from 0, which draws it (resize()).
-    if (this.stage?.clientWidth === 0) return gliding;
+    // Off screen (scrolled away on a phone, or another page shown while the dashboard keeps its live link):
+    // the robot and its trail move on, but nothing is rendered until the view is on screen again.
+    if (!this.onScreen) return gliding;
     const cameraMoving = this.rig.update(this.robot.object.position);
     this.renderer.render(this.world, this.rig.camera);
     this.rendered++;

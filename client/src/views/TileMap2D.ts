@@ -1,4 +1,5 @@
 import type { RobotState } from "../../../shared/state.js";
+import { mapChangesDrawing } from "../room/drawnChange.js";
 import { tileColor } from "../room/tileColors.js";
 
 const ARROW: Record<string, number> = { n: -Math.PI / 2, e: 0, s: Math.PI / 2, w: Math.PI };
@@ -23,8 +24,11 @@ export class TileMap2D {
     this.observer = null;
   }
 
+  /** Draws the state; one that draws the same as the last (a new clock, new figures) costs nothing. */
   render(state: RobotState): void {
+    const changed = mapChangesDrawing(this.state, state);
     this.state = state;
+    if (!changed) return;
     const cells = state.map.join("");
     const count = (c: string) => cells.split(c).length - 1;
     const label =

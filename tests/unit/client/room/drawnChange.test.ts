@@ -1,5 +1,9 @@
 import { describe, expect, it } from "vitest";
-import { snapshotChangesDrawing, stateChangesDrawing } from "../../../../client/src/room/drawnChange.js";
+import {
+  mapChangesDrawing,
+  snapshotChangesDrawing,
+  stateChangesDrawing,
+} from "../../../../client/src/room/drawnChange.js";
 import type { RobotState, SimSnapshot } from "../../../../shared/state.js";
 
 const snapshot: SimSnapshot = {
@@ -19,6 +23,8 @@ const state = {
   phase: "idle",
   pose: { col: 1, row: 2, facing: "e" },
   plan: [{ col: 2, row: 2 }],
+  start: { col: 0, row: 0 },
+  end: { col: 1, row: 1 },
   map: ["10", "0x"],
   lamp: "off",
   startedAt: null,
@@ -66,5 +72,26 @@ describe("stateChangesDrawing", () => {
     const next = structuredClone(state);
     edit(next);
     expect(stateChangesDrawing(state, next)).toBe(true);
+  });
+});
+
+describe("mapChangesDrawing", () => {
+  it("a state with only its clock, figures, phase or lamp changed does not redraw the 2D map", () => {
+    expect(mapChangesDrawing(null, state)).toBe(true);
+    const again = { ...structuredClone(state), ts: 99, moves: 3, phase: "stopped", lamp: "on" } as RobotState;
+    expect(mapChangesDrawing(state, again)).toBe(false);
+  });
+
+  it.each<[string, (s: RobotState) => void]>([
+    ["a tile is cleaned", (s) => (s.map = ["11", "0x"])],
+    ["the plan changes", (s) => (s.plan = [{ col: 1, row: 1 }])],
+    ["the believed pose moves", (s) => (s.pose = { ...s.pose, col: 0 })],
+    ["the believed pose turns", (s) => (s.pose = { ...s.pose, facing: "s" })],
+    ["the end-point moves", (s) => (s.end = { col: 0, row: 1 })],
+    ["another room", (s) => (s.room = "other")],
+  ])("%s: the map is drawn again", (_, edit) => {
+    const next = structuredClone(state);
+    edit(next);
+    expect(mapChangesDrawing(state, next)).toBe(true);
   });
 });
