@@ -9,7 +9,10 @@ import { runSoak } from "./soak.js";
  */
 describe("soak", () => {
   it("runs 10 simulated minutes of START/STOP with moving obstacles and holds nothing more at the end", async () => {
-    const report = await runSoak({ simMs: 10 * 60_000, warmupMs: 2 * 60_000 });
+    // every 6th run to the end, not 8th: with every 8th, two runs to the end needed 16 STARTs in the 10
+    // minutes, and a cleaner that waits a little longer for the cat gets 15 (the first run with a moving
+    // object met backing into it waiting for its recheck: 15 STARTs, 1 done)
+    const report = await runSoak({ simMs: 10 * 60_000, warmupMs: 2 * 60_000, toEndEvery: 6 });
     expect(report.problems).toEqual([]);
     // it exercised the system: many runs, some to the end (map saved and loaded), bumps into both movers
     const { counts, warm } = report;
