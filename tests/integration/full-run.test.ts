@@ -19,7 +19,9 @@ describe("a complete cleaning run", () => {
     ["sim/scenes/empty-8x8.json", "empty-8x8"],
     ["sim/scenes/furnished-10x10.json", "furnished-10x10"],
   ])("cleans %s to done and saves its map", async (scene, room) => {
-    t = await startTestSystem({ scene });
+    // the lamp is not under test here: it blinks every 5 s, not 500 ms (R-BlinkHue tests that), which spares
+    // the run hundreds of lamp messages and Hue requests
+    t = await startTestSystem({ scene, blinkMs: 5000 });
     const sys = t;
     expect((await sys.api.login("admin", TEST_PASSWORD)).status).toBe(200);
     await sys.runUntil(() => sys.latest().conditions.sonar1 !== null, { what: "sonar1" });

@@ -14,7 +14,9 @@ describe("the run history", () => {
   });
 
   const boot = async () => {
-    const sys = await startTestSystem();
+    // the lamp is not under test here: it blinks every 5 s, not 500 ms (R-BlinkHue tests that), which spares
+    // the run hundreds of lamp messages and Hue requests
+    const sys = await startTestSystem({ blinkMs: 5000 });
     t = sys;
     expect((await sys.api.login("admin", TEST_PASSWORD)).status).toBe(200);
     await sys.runUntil(() => sys.latest().conditions.sonar1 !== null, { what: "sonar1" });

@@ -20,7 +20,9 @@ describe("a physical robot's run is recorded for playback", () => {
   let robot: PhysicalRobotEmulator | null = null;
 
   beforeAll(async () => {
-    t = await startTestSystem({ robot: "physical", scene: "sim/scenes/furnished-10x10.json" });
+    // the lamp is not under test here: it blinks every 5 s, not 500 ms (R-BlinkHue tests that), which spares
+    // the run hundreds of lamp messages and Hue requests
+    t = await startTestSystem({ robot: "physical", scene: "sim/scenes/furnished-10x10.json", blinkMs: 5000 });
     expect((await t.api.login("admin", TEST_PASSWORD)).status).toBe(200);
   });
   afterAll(async () => {
