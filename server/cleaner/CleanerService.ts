@@ -369,14 +369,20 @@ export class CleanerService {
     }
   }
 
-  /** Retained, and only when something other than the timestamp changed. */
+  /**
+   * Retained, and only when something other than the timestamp changed. Serialised once: the text of the
+   * state without its timestamp says whether anything changed, and with the timestamp (the last field) added
+   * it is what goes out.
+   */
   private publishState(): void {
     if (this.settling > 0) return; // dispatch publishes when its effects are done
-    const state = this.state;
-    const key = JSON.stringify({ ...state, ts: 0 });
+    const { ts, ...rest } = this.state;
+    const key = JSON.stringify(rest);
     if (key === this.lastPublished) return;
     this.lastPublished = key;
-    this.opts.bus.send(topics.state(this.opts.robotId), state, { retain: true });
+    const state: RobotState = { ...rest, ts };
+    const json = `${key.slice(0, -1)},"ts":${JSON.stringify(ts)}}`;
+    this.opts.bus.send(topics.state(this.opts.robotId), state, { retain: true, json });
     this.opts.onState?.(state);
   }
 }

@@ -31,6 +31,16 @@ export interface MqttBusOptions {
 
 type Handler = (topic: string, payload: Buffer) => void;
 
+export interface PublishOptions {
+  retain?: boolean;
+  qos?: 0 | 1;
+  /**
+   * `JSON.stringify(payload)`, when the caller has it already (the cleaner compares each state's text with
+   * the last one's before publishing it): sent as it is instead of serialising the payload a second time
+   */
+  json?: string;
+}
+
 /** A handler and the topics it has had a message on (dispatch skips the retained copies of those). */
 interface Subscriber {
   onMessage: Handler;
@@ -138,9 +148,9 @@ export class MqttBus {
   async publish<K extends TopicName>(
     topic: Topic<K>,
     payload: TopicInput<K>,
-    opts: { retain?: boolean; qos?: 0 | 1 } = {},
+    opts: PublishOptions = {},
   ): Promise<void> {
-    await this.publishRaw(topic, JSON.stringify(payload), opts);
+    await this.publishRaw(topic, opts.json ?? JSON.stringify(payload), opts);
   }
 
   /**
@@ -188,11 +198,7 @@ export class MqttBus {
   }
 
   /** Fire-and-forget publish; a failure is logged, never thrown (for effects from timers and handlers). */
-  send<K extends TopicName>(
-    topic: Topic<K>,
-    payload: TopicInput<K>,
-    opts: { retain?: boolean; qos?: 0 | 1 } = {},
-  ): void {
+  send<K extends TopicName>(topic: Topic<K>, payload: TopicInput<K>, opts: PublishOptions = {}): void {
     this.publish(topic, payload, opts).catch((err: unknown) =>
       this.opts.logger.warn({ err: (err as Error).message, topic }, "publish failed"),
     );

@@ -1,14 +1,33 @@
 import type { RobotState } from "../../../shared/state.js";
 import { reachable } from "../planner/reachable.js";
-import { isWalkableCode } from "../planner/TileMap.js";
+import { isWalkableCode, type TileMap } from "../planner/TileMap.js";
 import { insideWindow } from "./insideWindow.js";
 import type { Session } from "./Session.js";
 import { startRefusal } from "./startRefusal.js";
+
+/** A map's last progress, with the tiles it counted (the reachable ones) and whether it began on a walkable tile. */
+interface Counted {
+  mask: Uint8Array;
+  fromWalkable: boolean;
+  value: number;
+}
+
+/**
+ * The state goes out after every event (each sensor second too) but the map changes only when a tile does:
+ * a map's progress is kept with it, and reused while the robot stands on a walkable tile of the part it
+ * counted (a walkable tile's reachable tiles are its whole connected part, so any other walkable tile of that
+ * part counts the same tiles). Maps are immutable, so a kept value never goes stale; it goes with its map.
+ */
+const counted = new WeakMap<TileMap, Counted>();
 
 /** Cleaned share of the tiles known to be reachable from the robot (walkable and connected to it). */
 function progress(session: Session): number {
   if (session.phase === "done") return 1;
   const { map } = session;
+  const at = map.index(session.pose);
+  const walkable = isWalkableCode(map.cells.charCodeAt(at));
+  const kept = counted.get(map);
+  if (kept && kept.fromWalkable && walkable && kept.mask[at] === 1) return kept.value;
   const mask = reachable(map, session.pose);
   let known = 0;
   let cleaned = 0;
@@ -18,7 +37,9 @@ function progress(session: Session): number {
     if (isWalkableCode(code)) known++;
     if (map.cells[i] === "1") cleaned++;
   }
-  return known === 0 ? 0 : Math.min(1, cleaned / known);
+  const value = known === 0 ? 0 : Math.min(1, cleaned / known);
+  counted.set(map, { mask, fromWalkable: walkable, value });
+  return value;
 }
 
 /** The state published retained on ddr/{robot}/state (shared/state.ts). */

@@ -79,6 +79,19 @@ describe("toRobotState", () => {
     expect(toRobotState(walled, "ddr", 200).progress).toBeCloseTo(2 / 4);
   });
 
+  it("counts the part of the map the robot stands in, wherever it stands on one map (kept per map)", () => {
+    const s = cleaning();
+    const map = TileMap.fromRows(["1x0", "1x0", "0x0", "0x0"]);
+    const at = (col: number, row: number) =>
+      toRobotState({ ...s, map, pose: { col, row, facing: "s" } }, "ddr", 200).progress;
+    expect(at(0, 0)).toBeCloseTo(2 / 4);
+    expect(at(0, 3)).toBeCloseTo(2 / 4);
+    expect(at(2, 1)).toBe(0); // the other half: nothing cleaned there
+    // standing on the wall (a carry-back can put it anywhere) joins both halves through it
+    expect(at(1, 0)).toBeCloseTo(2 / 8);
+    expect(at(0, 1)).toBeCloseTo(2 / 4);
+  });
+
   it("reports 1 when done", () => {
     const r = runScripted({ room: roomOf(3, 2), world: ["...", "..."] });
     const state = toRobotState(r.session, "ddr", 1);
