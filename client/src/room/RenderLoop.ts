@@ -14,23 +14,18 @@ export const browserFrames: FrameScheduler = {
  * (`invalidate`: a snapshot, a state, a camera move, a resize) or when the previous frame said it is not
  * finished (`draw` returned true: the robot is still gliding between snapshots, the camera still easing
  * out). Many requests before the next frame draw it once. With nothing changing, no frame is drawn at all,
- * so an idle dashboard costs no CPU or GPU (issue 12, "rendering on a budget").
+ * so an idle dashboard or a paused replay costs no CPU or GPU (issue 12, "rendering on a budget"; issue 14).
+ * The 3D room and the replay player each run one; the room counts the frames it really renders.
  */
 export class RenderLoop {
   private pending: number | null = null;
   private running = false;
-  private drawn = 0;
 
   constructor(
     /** draws one frame; returns true while another frame is needed without anything new arriving */
     private readonly draw: () => boolean,
     private readonly frames: FrameScheduler = browserFrames,
   ) {}
-
-  /** Frames drawn since start. */
-  get framesDrawn(): number {
-    return this.drawn;
-  }
 
   /** True while a frame is scheduled. */
   get busy(): boolean {
@@ -57,7 +52,6 @@ export class RenderLoop {
   private readonly frame = (): void => {
     this.pending = null;
     if (!this.running) return;
-    this.drawn++;
     if (this.draw()) this.invalidate();
   };
 }

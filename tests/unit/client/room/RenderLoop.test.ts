@@ -25,7 +25,6 @@ describe("RenderLoop", () => {
     for (let k = 0; k < 10; k++) frames.tick();
     expect(state.draws, "idle: no frames").toBe(1);
     expect(loop.busy).toBe(false);
-    expect(loop.framesDrawn).toBe(1);
   });
 
   it("many changes before the next frame draw it once", () => {
