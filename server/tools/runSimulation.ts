@@ -113,6 +113,19 @@ const HOUR = 3_600_000;
 const SIMULATION_SIM_TICK_MS = 250;
 const SIMULATION_BLINK_MS = 30_000;
 
+/**
+ * One quiet event-loop turn before virtual time moves on, not the driver's default three. In this system
+ * (broker, sim, devices, cleaner, robot adapter, the recorder if asked; no console, no browser) all the work
+ * that spans turns is counted in InFlightCounter: an MQTT publish until the broker has routed it, a delivery
+ * until its client has read it (aedes counts it before the turn it writes it in), sim frames both ways, the
+ * cleaner's event queue (its map load and save and its run journal are inside it), the Hue client's
+ * requests, the thermometer's and the recorder's queues. Nothing in them waits during a run on what is not
+ * counted (acknowledgements). The two extra turns are the tests' margin for consoles and browsers; here they
+ * were 6,500 of the 20x20 run's 22,400 turns, and 61 runs (11 scenes, both strategies, with a map, recorded
+ * or not) gave the same moves, states, grids, maps and recordings with one.
+ */
+const SIMULATION_QUIET_TURNS = 1;
+
 /** A move's letter as counted in MoveCounts; a halt is not a move. */
 const MOVE_KEYS = { w: "forward", s: "backward", a: "turnLeft", d: "turnRight", h: null } as const;
 
@@ -261,13 +274,19 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
           })
         : null;
       await recorder?.start();
+      // its map read and its file write are work in flight too, as RecorderComponent counts them
+      const unprobe = recorder ? system.inFlight.addProbe(() => recorder.pending) : null;
       const bus = await system.connectBus("simulate");
       let reply: CmdReply | null = null;
       const id = `simulate-${randomBytes(4).toString("hex")}`;
       await bus.subscribe(topics.cmdReply(robot), (r) => {
         if (r.id === id) reply = r;
       });
-      const driver = new VirtualTimeDriver({ clock, inFlight: system.inFlight });
+      const driver = new VirtualTimeDriver({
+        clock,
+        inFlight: system.inFlight,
+        quietTurns: SIMULATION_QUIET_TURNS,
+      });
       const current = (): RobotState | null => state;
       // START as soon as the cleaner knows the robot and both sensors; sonar1 reports the robot on connect,
       // so a robot it has not seen after 2 s is not at the start point (and the cleaner will say so)
@@ -301,6 +320,7 @@ export async function runSimulation(options: SimulationOptions): Promise<Simulat
       await driver.settle();
       if (outcome === "unfinished") recorder?.endOpenRun("unfinished", reason ?? "unfinished");
       await recorder?.stop();
+      unprobe?.();
       const world = sim.world;
       const visitedGrid = world.visitedGrid();
       const reachable = reachableTiles(scene);
