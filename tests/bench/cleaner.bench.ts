@@ -452,7 +452,8 @@ async function runGenerated(count: number, workers: number): Promise<GeneratedRo
   const jobs = [false, true].flatMap((ball) =>
     Array.from({ length: count }, (_, i) => ({ seed: i + 1, ball })),
   );
-  if (workers <= 1) return jobs.map((j) => runGeneratedRoom(j.seed, j.ball));
+  // no rooms, no child processes: two idle tsx starts beside `--only`'s scenes were seconds of CPU on 2 cores
+  if (workers <= 1 || jobs.length === 0) return jobs.map((j) => runGeneratedRoom(j.seed, j.ball));
   const slices = Array.from({ length: workers }, (_, w) => jobs.filter((_, i) => i % workers === w));
   const done = await Promise.all(
     slices.map(
