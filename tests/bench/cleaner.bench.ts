@@ -496,8 +496,6 @@ async function main(): Promise<void> {
     );
   if (!Number.isInteger(workers) || workers < 1 || workers > 64)
     throw new RangeError(`--workers must be a whole number from 1 to 64, got ${values.workers}`);
-  // the generated rooms run in child processes while the scenes run here
-  const generatedRun = runGenerated(count, workers);
   const machine = {
     cpu: os.cpus()[0]?.model ?? "unknown",
     cores: os.cpus().length,
@@ -569,7 +567,10 @@ async function main(): Promise<void> {
     }
   }
   await rm(mapsDir, { recursive: true, force: true });
-  const generated = await generatedRun;
+  // The generated rooms after the scenes, not beside them: their workers keep both cores busy, and the scenes'
+  // wall and planner timings (the 20×20 run, the plan and repair p99s) are figures of a machine doing that work
+  // alone, as a user's `npm run simulate` is. Their move counts do not depend on it either way.
+  const generated = await runGenerated(count, workers);
   process.stdout.write(`\n${table(rows)}\n\n`);
   const fifty = [...scenes.entries()].find(([, sc]) => sc.room.cols === 50 && sc.room.rows === 50)?.[1];
   const tour = fifty ? tourTimings(fifty) : null;
