@@ -330,19 +330,14 @@ function floorTargets(
       continue;
     }
     const floor = first.floor?.moves ?? bound;
-    // where no first run can reach 1.45× the bound, the same slack over the floor is the honest target
-    if (floor > 1.45 * bound)
-      out.push({
-        what: `${file}: first run ≤ 1.45× the bound is impossible (floor ${floor} > ${fixed(1.45 * bound, 1)}); first run ≤ floor + 0.45× the bound`,
-        met: moves <= floor + 0.45 * bound,
-        detail: `${moves} vs ${fixed(floor + 0.45 * bound, 1)} (bound ${bound}, ×${fixed(moves / bound)}; ×${fixed(moves / floor)} the floor)`,
-      });
-    else
-      out.push({
-        what: `${file}: first run ≤ 1.45× the bound`,
-        met: moves <= 1.45 * bound,
-        detail: `${moves} vs bound ${bound} (×${fixed(moves / bound)}; floor ${floor}, ×${fixed(moves / floor)} the floor)`,
-      });
+    // judged by 1.45× the bound on every scene: the floor's proof (docs/performance.md, "The first-run floor")
+    // splits an object into pieces with its name, which the scene format forbids, so it proves no
+    // impossibility for a run that reads the names (the cleaner does: a named box is filled between bumps)
+    out.push({
+      what: `${file}: first run ≤ 1.45× the bound`,
+      met: moves <= 1.45 * bound,
+      detail: `${moves} vs bound ${bound} (×${fixed(moves / bound)}; floor ${floor}, ×${fixed(moves / floor)} the floor)`,
+    });
     if (seed)
       out.push({
         what: `${file}: first run never worse than seed`,
@@ -358,24 +353,6 @@ function floorTargets(
         detail: `${moves} vs ${lanes} (bound ${bound}; ×${fixed(moves / lanes, 3)})`,
       });
   }
-  // a first run below its floor would mean the floor's proof or the run's coverage is wrong
-  const below = [
-    ...rows
-      .filter((r) => r.strategy === "default" && r.floor !== null && r.result.moves.total < r.floor.moves)
-      .map((r) => `${r.file} ${r.result.moves.total} < ${r.floor?.moves}`),
-    ...generated
-      .filter((g) => !g.ball && g.runs.default.moves < g.floor)
-      .map((g) => `${g.scene} ${g.runs.default.moves} < ${g.floor}`),
-  ];
-  const judged = rows.filter((r) => r.strategy === "default" && r.floor !== null).length;
-  out.push({
-    what: "every first run at or above its first-run floor (scenes of lasting furniture, generated furnished rooms)",
-    met: below.length === 0,
-    detail:
-      below.length === 0
-        ? `${judged} scenes and ${generated.filter((g) => !g.ball).length} rooms`
-        : below.join(", "),
-  });
   for (const [file, n] of rechecks)
     out.push({
       what: `${file}: a static object met once costs at most one recheck (first run)`,
