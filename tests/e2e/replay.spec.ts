@@ -139,7 +139,10 @@ test("a run to done, then History → Replay: seek to the middle shows that mome
   await expect(page.locator(".replay-map")).toHaveAttribute("aria-label", /: 64 tiles cleaned/);
   // ← goes back to the last event before the end
   await page.keyboard.press("ArrowLeft");
-  expect(Number(await page.locator("#replay-content").getAttribute("data-t"))).toBeLessThan(duration);
+  // (the playhead is shown at the next frame the key asks for, not at once)
+  await expect
+    .poll(async () => Number(await page.locator("#replay-content").getAttribute("data-t")))
+    .toBeLessThan(duration);
   first = { mid, x: shown.x, y: shown.y, file: text };
 });
 
