@@ -280,7 +280,7 @@ export class ReplayPlayer {
 
   /** The run's file; a run still running (a comparison being simulated) is waited for. */
   private async fetchRecording(id: number, signal: AbortSignal) {
-    for (;;) {
+    for (let askedAgain = false; ;) {
       const result = await this.api.recording(id);
       if (signal.aborted) return null;
       if (result.ok) return result.value;
@@ -290,14 +290,21 @@ export class ReplayPlayer {
       }
       const history = result.status === 404 ? await this.api.history(100) : null;
       const row = history?.ok ? history.value.runs.find((r) => r.id === id) : undefined;
-      if (row?.outcome !== "running") {
-        this.content.replaceChildren();
-        say(this.message, `Run ${id} cannot be replayed: ${result.error}`);
-        return null;
+      if (row?.outcome === "running") {
+        this.content.replaceChildren(h("p", { role: "status" }, `Run ${id} is being simulated…`));
+        await new Promise((resolve) => setTimeout(resolve, WAIT_MS));
+        if (signal.aborted) return null;
+        continue;
       }
-      this.content.replaceChildren(h("p", { role: "status" }, `Run ${id} is being simulated…`));
-      await new Promise((resolve) => setTimeout(resolve, WAIT_MS));
-      if (signal.aborted) return null;
+      // The run may have ended between the two requests (its recording is saved before its row is
+      // finished): a 404 followed by a finished row is asked once more before it counts as "not recorded".
+      if (row && !askedAgain) {
+        askedAgain = true;
+        continue;
+      }
+      this.content.replaceChildren();
+      say(this.message, `Run ${id} cannot be replayed: ${result.error}`);
+      return null;
     }
   }
 }
