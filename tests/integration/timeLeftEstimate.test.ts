@@ -14,7 +14,7 @@ const running = (s: RobotState) => s.phase === "cleaning" || s.phase === "return
  */
 describe("time-left estimate against finished runs", () => {
   it.each(["empty-8x8", "fixed-8x8", "mobile-8x8"])(
-    "%s: 'estimating…' at first, then within 60 %% of the real remaining time at half-way",
+    "%s: 'estimating…' at first, then within 60 percent of the real remaining time at half-way",
     async (name) => {
       const states: RobotState[] = [];
       const result = await runSimulation({
