@@ -32,3 +32,8 @@ export function turnLeft(f: Facing): Facing {
 export function turnRight(f: Facing): Facing {
   return FACINGS[(FACINGS.indexOf(f) + 1) % 4] as Facing;
 }
+
+/** The opposite heading: the way the robot goes when it moves backward. */
+export function reverse(f: Facing): Facing {
+  return FACINGS[(FACINGS.indexOf(f) + 2) % 4] as Facing;
+}

@@ -1,5 +1,5 @@
 import type { RobotEvent } from "../../../shared/messages.js";
-import { FACING_DELTA, turnLeft, type Facing } from "../../../shared/tiles.js";
+import { FACING_DELTA, reverse } from "../../../shared/tiles.js";
 import { driveOn } from "./driveOn.js";
 import type { Effect } from "./Effect.js";
 import { sendMove } from "./sendMove.js";
@@ -17,8 +17,6 @@ const BACKING_RETRY_MS = 250;
 const BACKING_RETRY_MAX_MS = 4000;
 
 export type Collision = Extract<RobotEvent, { type: "collision" }>;
-
-const reverse = (f: Facing): Facing => turnLeft(turnLeft(f));
 
 /**
  * A translation hit something: mark the tile it was entering (ahead going forward, behind going backward)

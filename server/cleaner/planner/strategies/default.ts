@@ -1,4 +1,4 @@
-import { FACING_DELTA, turnLeft } from "../../../../shared/tiles.js";
+import { FACING_DELTA, reverse } from "../../../../shared/tiles.js";
 import { plan } from "../astar.js";
 import { nearest } from "../nearest.js";
 import { DEFAULT_COSTS, type MoveCosts } from "../Path.js";
@@ -163,7 +163,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         const move = decision.kind === "goal" ? decision.path.moves[0] : undefined;
         if (move !== "w" && move !== "s") return null;
         // going backward, the robot's back is its front: the object rolls on along the way it backs
-        const facing = move === "w" ? pose.facing : turnLeft(turnLeft(pose.facing));
+        const facing = move === "w" ? pose.facing : reverse(pose.facing);
         const clear = recedingMoverClearsAt(ledger, map.cols, { ...pose, facing }, now, tileMs, fixedAfterMs);
         return clear !== null && clear > now ? { kind: "wait", until: Math.ceil(clear) } : null;
       };

@@ -1,6 +1,7 @@
 import {
   FACING_DELTA,
   FACINGS,
+  reverse,
   turnLeft,
   turnRight,
   type Cell,
@@ -125,7 +126,7 @@ function movingBehind(s: Surroundings, behind: Cell): "t" | "p" | null {
   const index = s.map.index(behind);
   const obj = s.ledger.objectAtTile(index);
   if (!obj || !obj.moving || obj.fixed) return null;
-  if (s.ledger.lastHit(index).facing !== FACINGS.indexOf(turnLeft(turnLeft(s.pose.facing)))) return null;
+  if (s.ledger.lastHit(index).facing !== FACINGS.indexOf(reverse(s.pose.facing))) return null;
   if (state === "t" && s.rechecks.dueAt(s.ledger, index) === Infinity) return null;
   return state;
 }
