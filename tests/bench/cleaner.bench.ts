@@ -9,7 +9,9 @@
  * the room's true map given (`--map` built from the scene's own obstacles), the first run, seed, all as
  * ratios to the bound; 100 generated furnished rooms and 100 with a ball (pure session + World, as the
  * micro-benchmark runs them, the whole system would take an hour); the process exits 1 when a target is
- * missed.
+ * missed. "floor" is the first-run floor (planner/firstRunFloor.ts), proved for every run sure to clean the
+ * room, names read or not; the target lines also give the name-blind floor (nameBlindFloor), which holds
+ * only for runs that ignore object names.
  *
  *   npm run bench [-- --only SUBSTRING] [--generated N] [--workers N]
  * --only runs the scenes whose path holds SUBSTRING (and no generated rooms unless --generated says how
@@ -25,13 +27,17 @@ import * as prettier from "prettier";
 import type { Scene } from "../../shared/scene.js";
 import type { Pose } from "../../shared/tiles.js";
 import { plan } from "../../server/cleaner/planner/astar.js";
-import { firstRunFloor, type FirstRunFloor } from "../../server/cleaner/planner/firstRunFloor.js";
+import {
+  firstRunFloor,
+  nameBlindFloor,
+  type FirstRunFloor,
+} from "../../server/cleaner/planner/firstRunFloor.js";
 import type { LowerBound } from "../../server/cleaner/planner/lowerBound.js";
 import { TileMap } from "../../server/cleaner/planner/TileMap.js";
-import { reachableTiles } from "../../server/tools/groundTruth.js";
 import { fork } from "node:child_process";
 import { loadSceneFile } from "../../sim/sceneLoader.js";
 import { runSimulation, type SimulationResult } from "../../server/tools/runSimulation.js";
+import { floorRoom } from "./floorRoom.js";
 import { runPlannerMicro, type MicroResult } from "./plannerMicro.js";
 import { runGeneratedRoom, staticRechecks, truthRows, type GeneratedRow } from "./runGeneratedRoom.js";
 import { tourTimings, type TourTimings } from "./tourTimings.js";
@@ -69,11 +75,13 @@ interface Row {
   bound: LowerBound;
   /** the first-run floor; null with moving or timed objects (its proof is for furniture that stays) */
   floor: FirstRunFloor | null;
+  /** the floor of runs that ignore object names (nameBlindFloor), beside it: what names can save */
+  blindFloor: number | null;
 }
 
-/** The floor (and in it the bound) of the room the scene really is: its reachable tiles, pose, end-point. */
+/** The floor (and in it the bound) of the room the scene really is: its tiles, pose, end-point, objects. */
 function floorOf(scene: Scene): FirstRunFloor {
-  return firstRunFloor({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end });
+  return firstRunFloor(floorRoom(scene));
 }
 
 /** The scene's true map as a saved map (x on every tile a robot cannot clean), for `--map`. */
@@ -330,13 +338,13 @@ function floorTargets(
       continue;
     }
     const floor = first.floor?.moves ?? bound;
-    // judged by 1.45× the bound on every scene: the floor's proof (docs/performance.md, "The first-run floor")
-    // splits an object into pieces with its name, which the scene format forbids, so it proves no
-    // impossibility for a run that reads the names (the cleaner does: a named box is filled between bumps)
+    // judged by 1.45× the bound on every scene: the floor (docs/performance.md, "The first-run floor") is
+    // under 1.45× the bound on each, so it shows no scene's target impossible
+    const blind = first.blindFloor === null ? "" : `, name-blind floor ${first.blindFloor}`;
     out.push({
       what: `${file}: first run ≤ 1.45× the bound`,
       met: moves <= 1.45 * bound,
-      detail: `${moves} vs bound ${bound} (×${fixed(moves / bound)}; floor ${floor}, ×${fixed(moves / floor)} the floor)`,
+      detail: `${moves} vs bound ${bound} (×${fixed(moves / bound)}; floor ${floor}, ×${fixed(moves / floor)} the floor${blind})`,
     });
     if (seed)
       out.push({
@@ -353,6 +361,25 @@ function floorTargets(
         detail: `${moves} vs ${lanes} (bound ${bound}; ×${fixed(moves / lanes, 3)})`,
       });
   }
+  // the floor is proved for every run that is sure to clean the room (names read or not): a first run below
+  // it means the proof is wrong or the run would miss a tile in a room it cannot tell from this one
+  const below = [
+    ...rows
+      .filter((r) => r.strategy === "default" && r.floor !== null && r.result.moves.total < r.floor.moves)
+      .map((r) => `${r.file} ${r.result.moves.total} < ${r.floor?.moves}`),
+    ...generated
+      .filter((g) => !g.ball && g.runs.default.moves < g.floor)
+      .map((g) => `${g.scene} ${g.runs.default.moves} < ${g.floor}`),
+  ];
+  const judged = rows.filter((r) => r.strategy === "default" && r.floor !== null).length;
+  out.push({
+    what: "every first run at or above its first-run floor (scenes of lasting furniture, generated furnished rooms)",
+    met: below.length === 0,
+    detail:
+      below.length === 0
+        ? `${judged} scenes and ${generated.filter((g) => !g.ball).length} rooms`
+        : below.join(", "),
+  });
   for (const [file, n] of rechecks)
     out.push({
       what: `${file}: a static object met once costs at most one recheck (first run)`,
@@ -371,10 +398,11 @@ function floorTargets(
     });
     const overFloor = furnished.map((g) => g.runs.default.moves / g.floor);
     const floors = furnished.map((g) => g.floor / g.bound);
+    const blindFloors = furnished.map((g) => g.blindFloor / g.bound);
     out.push({
       what: `${furnished.length} generated furnished rooms: first run, median ≤ 1.3× the bound`,
       met: median(firstRun) <= 1.3,
-      detail: `median ×${fixed(median(firstRun))}, worst ×${fixed(Math.max(...firstRun))}; first run ÷ floor median ×${fixed(median(overFloor))}, worst ×${fixed(Math.max(...overFloor))}; floor median ×${fixed(median(floors))} the bound`,
+      detail: `median ×${fixed(median(firstRun))}, worst ×${fixed(Math.max(...firstRun))}; first run ÷ floor median ×${fixed(median(overFloor))}, worst ×${fixed(Math.max(...overFloor))}; floor median ×${fixed(median(floors))} the bound (name-blind floor ×${fixed(median(blindFloors))})`,
     });
     const clumsy = furnished.filter((g) => g.staticRechecksMax > 1);
     out.push({
@@ -496,6 +524,7 @@ async function main(): Promise<void> {
     const size = `${scene.room.cols}x${scene.room.rows}`;
     const microOnly = path.basename(file).startsWith("planner-");
     const floor = microOnly ? null : floorOf(scene);
+    const blindFloor = microOnly ? null : nameBlindFloor(floorRoom(scene)).moves;
     const bound = floor?.bound ?? null;
     const mapFile = path.join(mapsDir, `${scene.name}.json`);
     if (!microOnly) await writeFile(mapFile, JSON.stringify(truthMap(scene)));
@@ -537,6 +566,7 @@ async function main(): Promise<void> {
         result,
         bound,
         floor: lasting ? floor : null,
+        blindFloor: lasting ? blindFloor : null,
       });
       process.stdout.write(
         `${file} ${strategy}: ${result.outcome}, ${result.moves.total} moves, ${result.cells.cleaned}/${result.cells.reachable}, bound ${bound.moves}, ${fixed(result.wallTimeMs / 1000)} s\n`,

@@ -1,6 +1,7 @@
 import type { Scene } from "../../shared/scene.js";
-import { firstRunFloor } from "../../server/cleaner/planner/firstRunFloor.js";
+import { firstRunFloor, nameBlindFloor } from "../../server/cleaner/planner/firstRunFloor.js";
 import { reachableTiles } from "../../server/tools/groundTruth.js";
+import { floorRoom } from "./floorRoom.js";
 import { generateBenchScene } from "./generatedBenchRooms.js";
 import { runPlannerMicro } from "./plannerMicro.js";
 
@@ -15,6 +16,8 @@ export interface GeneratedRow {
   bound: number;
   /** the first-run floor (firstRunFloor): no run without a map can do better */
   floor: number;
+  /** the floor of runs that ignore object names (nameBlindFloor) */
+  blindFloor: number;
   runs: Record<GeneratedStrategy, { moves: number; cleaned: number; reachable: number }>;
   /** the longest planning step of the run with the map (the whole-route plan is one of them), ms */
   mapPlanMaxMs: number;
@@ -35,7 +38,8 @@ export function staticRechecks(scene: Scene, rechecksByObject: Record<string, nu
 /** Generated room `seed` (with a ball or not) through the pure session + World, the three ways. */
 export function runGeneratedRoom(seed: number, ball: boolean): GeneratedRow {
   const scene = generateBenchScene(seed, ball);
-  const floor = firstRunFloor({ tiles: reachableTiles(scene).rows, start: scene.robot, end: scene.end });
+  const room = floorRoom(scene);
+  const floor = firstRunFloor(room);
   const bound = floor.bound.moves;
   let mapPlanMaxMs = 0;
   let staticRechecksMax = 0;
@@ -57,6 +61,7 @@ export function runGeneratedRoom(seed: number, ball: boolean): GeneratedRow {
     ball,
     bound,
     floor: floor.moves,
+    blindFloor: nameBlindFloor(room).moves,
     runs,
     mapPlanMaxMs,
     staticRechecksMax,

@@ -1,4 +1,4 @@
-import { FACINGS } from "../../../../../shared/tiles.js";
+import { FACINGS, type Cell } from "../../../../../shared/tiles.js";
 import type { CoverageRoom } from "../../../../../server/cleaner/planner/lowerBound.js";
 
 const DC = [0, 1, 0, -1] as const;
@@ -12,8 +12,15 @@ const DR = [-1, 0, 1, 0] as const;
  * With `bumps` (the first-run floor's offline problem), a forward or backward move into a tile of the
  * grid that is not one to clean is a failed move (one move, the robot stays), and the route must also
  * have made one into every such tile next to a tile to clean; then at most 18 tiles and such tiles.
+ * With `objects` (the tiles each uniquely named object blocks: the sound floor's offline problem), the
+ * failed moves need not reach every such tile, only enough that each lies in the box spanned by the tried
+ * tiles of one of the objects blocking it (docs/performance.md, "The first-run floor", step 1).
  */
-export function exhaustiveOptimum(room: CoverageRoom, { bumps = false } = {}): number {
+export function exhaustiveOptimum(
+  room: CoverageRoom,
+  { bumps = false, objects }: { bumps?: boolean; objects?: readonly (readonly Cell[])[] } = {},
+): number {
+  if (objects) bumps = true;
   const rows = room.tiles.length;
   const cols = Math.max(...room.tiles.map((r) => r.length));
   const ids = new Map<number, number>();
@@ -42,6 +49,9 @@ export function exhaustiveOptimum(room: CoverageRoom, { bumps = false } = {}): n
     .map(([i]) => ({ col: i % cols, row: (i / cols) | 0 }));
   const endId = id(room.end.col, room.end.row);
   const full = (1 << bits) - 1;
+  const enough = objects ? spanning(objects, bumpBit, n, cols) : null;
+  const done = (mask: number): boolean =>
+    enough ? (mask & ((1 << n) - 1)) === (1 << n) - 1 && enough[mask >> n] === 1 : mask === full;
   const stateOf = (tile: number, f: number, mask: number): number => (mask * n + tile) * 4 + f;
   const seen = new Uint8Array((full + 1) * n * 4);
   const startTile = id(room.start.col, room.start.row);
@@ -53,7 +63,7 @@ export function exhaustiveOptimum(room: CoverageRoom, { bumps = false } = {}): n
       const f = s & 3;
       const tile = (s >> 2) % n;
       const mask = Math.floor((s >> 2) / n);
-      if (mask === full && (endId < 0 || tile === endId)) return depth;
+      if (done(mask) && (endId < 0 || tile === endId)) return depth;
       const { col, row } = cellOf[tile] as { col: number; row: number };
       // forward and backward: onto a tile to clean, or (with bumps) a failed move into a tile to bump,
       // after which the robot stands where it was; then the two turns
@@ -79,4 +89,39 @@ export function exhaustiveOptimum(room: CoverageRoom, { bumps = false } = {}): n
     frontier = next;
   }
   throw new Error("no route covers the room (its tiles are not connected)");
+}
+
+/**
+ * For every set of tried tiles (bit j: the tile of bump bit n + j), 1 when each tile to bump lies in the
+ * box spanned by the tried tiles of some object that blocks it. Written from the definition, tile by tile.
+ */
+function spanning(
+  objects: readonly (readonly Cell[])[],
+  bumpBit: ReadonlyMap<number, number>,
+  n: number,
+  cols: number,
+): Uint8Array {
+  const bumpTiles = [...bumpBit.entries()].map(([i, bit]) => ({
+    col: i % cols,
+    row: Math.floor(i / cols),
+    j: bit - n,
+  }));
+  const blocks = (o: readonly Cell[], t: Cell): boolean => o.some((c) => c.col === t.col && c.row === t.row);
+  const out = new Uint8Array(1 << bumpTiles.length);
+  for (let tried = 0; tried < out.length; tried++) {
+    const ok = bumpTiles.every((t) =>
+      objects.some((o) => {
+        if (!blocks(o, t)) return false;
+        const mine = bumpTiles.filter((u) => (tried & (1 << u.j)) !== 0 && blocks(o, u));
+        return (
+          mine.some((u) => u.col <= t.col) &&
+          mine.some((u) => u.col >= t.col) &&
+          mine.some((u) => u.row <= t.row) &&
+          mine.some((u) => u.row >= t.row)
+        );
+      }),
+    );
+    out[tried] = ok ? 1 : 0;
+  }
+  return out;
 }
