@@ -29,13 +29,13 @@ export interface FirstRunFloor {
   readonly edge: number;
   /** failed moves at least: the tiles of ∂R a run must try to be sure of the rest */
   readonly bumps: number;
-  /** tiles of ∂R that every sure run tries (each is the only one that can stretch its object's tries) */
+  /** tiles of ∂R that every sure run tries (each alone meets one of its object's reaches) */
   readonly forced: number;
-  /** 90° turns: the bound's, or more when lanes must point at forced tiles */
+  /** 90° turns: the bound's, or more when lanes must point at the tiles of the reaches */
   readonly turns: number;
-  /** the fewest lanes that cover every tile and point at every forced tile the matching can take in */
+  /** the fewest lanes that cover every tile and point at a tile of every reach the matching can take in */
   readonly laneCover: number;
-  /** the most distinct row or column lanes that are the only way to point at some forced tile */
+  /** the most reaches of one axis whose lanes are disjoint: each asks for a phase of its own */
   readonly forcedLanes: number;
 }
 
@@ -45,9 +45,9 @@ export interface FirstRunFloor {
  * published move at least), hearing the name of the object it hit. Names are unique, so a run may fill in
  * what lies between two bumps of one object; but every tile of ∂R must lie in the box spanned by the tiles
  * where one of the objects blocking it was tried (else a shrunk copy of each leaves it free and the run
- * sees no difference). So each object whose own tiles (blocked by it alone) span a box needs the fewest
- * tiles of its ∂R that span that box tried, and the tiles only one of them can be are tried in every sure
- * run: the lanes the run drives must point at those. Pure.
+ * sees no difference). So each object with own tiles (blocked by it alone) needs tried tiles that reach
+ * as far left, right, up and down as those: the fewest that do are failed moves, and the lanes the run
+ * drives must point at a tile of every reach. Pure; docs/performance.md, "The first-run floor", proves it.
  */
 export function firstRunFloor(room: FloorRoom): FirstRunFloor {
   const grid = tileGrid(room.tiles);
@@ -224,20 +224,17 @@ function floorWith(
   const forced = new Set(reaches.flatMap((tiles) => (tiles.length === 1 ? tiles : [])));
   const conditions: LaneCondition[] = [];
   let left = 0;
-  for (const i of forced) {
-    const c = i % cols;
-    const r = Math.floor(i / cols);
-    if (triedFirst(c, r)) continue;
+  for (const tiles of reaches) {
+    if (tiles.some((i) => triedFirst(i % cols, Math.floor(i / cols)))) continue;
     left++;
-    // one lane, or one of each axis, is an edge of the bipartite lane graph; more choices are left out
-    const { byRow, byCol } = pointing(i);
-    const [oneRow] = byRow;
-    const [oneCol] = byCol;
-    if (byRow.length <= 1 && byCol.length <= 1)
-      conditions.push({
-        ...(oneRow === undefined ? {} : { row: oneRow }),
-        ...(oneCol === undefined ? {} : { col: oneCol }),
-      });
+    // the lanes pointing at some tile of the reach: one, or one of each axis, is an edge of the bipartite
+    // lane graph; more choices are left out
+    const byRow = new Set(tiles.flatMap((i) => pointing(i).byRow));
+    const byCol = new Set(tiles.flatMap((i) => pointing(i).byCol));
+    const [row] = byRow;
+    const [col] = byCol;
+    if (byRow.size <= 1 && byCol.size <= 1 && (row !== undefined || col !== undefined))
+      conditions.push({ ...(row === undefined ? {} : { row }), ...(col === undefined ? {} : { col }) });
   }
   // the lanes of one axis that are the only ones pointing at any tile of a reach: a phase on one of them
   const rowSets: number[][] = [];
