@@ -29,6 +29,26 @@ export interface MicroResult {
    * first bump is discovery, every later one a recheck)
    */
   rechecksByObject: Record<string, number>;
+  /** every move of the run by what it did (the seven add up to `moves`), and how many came after the last new tile */
+  moveKinds: MoveKinds;
+}
+
+/**
+ * What each move did: a translation onto a tile the robot had not entered before, or over one it had (a
+ * resumed move too); a turn; a failed translation (a bump) into an object met for the first time, into a tile
+ * of an object met before, or into a tile that object was already bumped at (a recheck); a move back onto the
+ * robot's own tile after a bump (a back-up, blocked or not).
+ */
+export interface MoveKinds {
+  newTile: number;
+  overCleaned: number;
+  turn: number;
+  firstBumpOfObject: number;
+  firstBumpOfTile: number;
+  recheck: number;
+  backUp: number;
+  /** the moves after the last one onto a new tile (the way to the end-point and what it met) */
+  afterLastNewTile: number;
 }
 
 const KIND: Record<Exclude<Move["move"], "h">, WorldCommand["kind"]> = {
@@ -65,6 +85,24 @@ export function runPlannerMicro(
   const bumpsByObject: Record<string, number> = {};
   const rechecksByObject: Record<string, number> = {};
   const bumpedTiles = new Set<string>();
+  const kinds: MoveKinds = {
+    newTile: 0,
+    overCleaned: 0,
+    turn: 0,
+    firstBumpOfObject: 0,
+    firstBumpOfTile: 0,
+    recheck: 0,
+    backUp: 0,
+    afterLastNewTile: 0,
+  };
+  const metObjects = new Set<string>();
+  const entered = new Set<string>([`${scene.robot.col},${scene.robot.row}`]);
+  // per move in flight: whether it was a back-up (the session was backing when it sent it)
+  const backUps = new Map<number, boolean>();
+  const count = (kind: Exclude<keyof MoveKinds, "afterLastNewTile">): void => {
+    kinds[kind]++;
+    kinds.afterLastNewTile = kind === "newTile" ? 0 : kinds.afterLastNewTile + 1;
+  };
   let moves = 0;
   let now = 0;
   let pending: Move[] = [];
@@ -74,24 +112,50 @@ export function runPlannerMicro(
     const ms = performance.now() - t0;
     session = out.session;
     const sent = out.effects.flatMap((e) => (e.type === "move" ? [e.move] : []));
+    for (const m of sent) if (m.move !== "h") backUps.set(m.seq, session.backing !== null);
     if (sent.length > 0) samples.push(ms);
     pending.push(...sent);
   };
   // the tile a translation bumped into: next to the tile the robot stands on, ahead or behind
-  const countRecheck = (object: string, sign: number): void => {
+  const countRecheck = (object: string, sign: number, seq: number | undefined): void => {
     const { dc, dr } = FACING_DELTA[session.pose.facing];
     const key = `${object} ${session.pose.col + sign * dc},${session.pose.row + sign * dr}`;
-    if (bumpedTiles.has(key)) rechecksByObject[object] = (rechecksByObject[object] ?? 0) + 1;
+    const again = bumpedTiles.has(key);
+    if (again) rechecksByObject[object] = (rechecksByObject[object] ?? 0) + 1;
     bumpedTiles.add(key);
+    if (seq === undefined || !backUps.has(seq)) return;
+    count(
+      backUps.get(seq) === true
+        ? "backUp"
+        : again
+          ? "recheck"
+          : metObjects.has(object)
+            ? "firstBumpOfTile"
+            : "firstBumpOfObject",
+    );
+    backUps.delete(seq);
+    metObjects.add(object);
+  };
+  const countDone = (e: Extract<SimEvent, { type: "moveDone" }>): void => {
+    if (e.id === undefined || !backUps.has(e.id)) return;
+    const backUp = backUps.get(e.id) === true;
+    backUps.delete(e.id);
+    if (e.kind === "turnLeft" || e.kind === "turnRight") return count("turn");
+    if (backUp) return count("backUp");
+    const { col, row } = world.pose();
+    const tile = `${col},${row}`;
+    count(entered.has(tile) ? "overCleaned" : "newTile");
+    entered.add(tile);
   };
   const robot = (event: RobotEvent, at: number): SessionEvent => ({ type: "robot", event, now: at });
   const fromWorld = (e: SimEvent): SessionEvent | null => {
     switch (e.type) {
       case "moveDone":
+        countDone(e);
         return e.id === undefined ? null : robot({ type: "moveDone", seq: e.id }, e.at);
       case "collision":
         bumpsByObject[e.objectName] = (bumpsByObject[e.objectName] ?? 0) + 1;
-        countRecheck(e.objectName, e.kind === "forward" ? 1 : -1);
+        countRecheck(e.objectName, e.kind === "forward" ? 1 : -1, e.id);
         return robot(
           {
             type: "collision",
@@ -171,5 +235,6 @@ export function runPlannerMicro(
     capped: running(),
     bumpsByObject,
     rechecksByObject,
+    moveKinds: kinds,
   };
 }
