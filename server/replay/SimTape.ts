@@ -52,8 +52,14 @@ export class SimTape {
     return this.runner.simTime();
   }
 
-  /** Keep the base from now on (a run begins); false when the tape has none yet (the robot never rested). */
+  /**
+   * Keep the base from now on (a run begins); false when the tape has none yet (the robot never rested). A
+   * world at rest now is the base itself: without that the base stayed where the last command at rest
+   * before the previous run put it (runs give their commands while holding), so every recording held every
+   * run since boot, and a long uptime grew the tape without end.
+   */
   hold(): boolean {
+    if (!this.holding) this.rebase();
     this.holding = this.base !== null;
     this.broken = false;
     return this.holding;
@@ -91,14 +97,7 @@ export class SimTape {
     switch (input.type) {
       case "command":
       case "carryBack":
-        if (!this.holding) {
-          const rest = world.restState();
-          if (rest) {
-            this.base = rest;
-            this.scene = world.scene;
-            this.entries = [];
-          }
-        }
+        if (!this.holding) this.rebase();
         this.push(input.type === "command" ? { type: "command", t: input.t, cmd: input.cmd } : input);
         return;
       case "advance":
@@ -112,6 +111,16 @@ export class SimTape {
         this.entries = [];
         return;
     }
+  }
+
+  /** A world at rest becomes the base, and what came before it is let go. */
+  private rebase(): void {
+    const world = this.runner.world;
+    const rest = world.restState();
+    if (!rest) return;
+    this.base = rest;
+    this.scene = world.scene;
+    this.entries = [];
   }
 
   private push(entry: TimelineEntry): void {

@@ -59,13 +59,14 @@ export interface SoakReport {
 }
 
 /** The robot is exactly on a tile centre and square to the walls: at rest, or a move just began. */
-function onTileCentre(sim: SimRunner): boolean {
+export function onTileCentre(sim: SimRunner): boolean {
   const p = sim.world.pose();
   const whole = (v: number) => Math.abs(v - Math.round(v)) < 1e-9;
   return whole(p.x - 0.5) && whole(p.y - 0.5) && whole(p.heading / 90);
 }
 
-function sonar1Sees(sim: SimRunner): boolean {
+/** sonar1 sees the robot: a START is allowed there (the soak's START_DISTANCE takes in the whole row). */
+export function sonar1Sees(sim: SimRunner): boolean {
   return (sim.world.sonarState().find((s) => s.name === "sonar1")?.distance ?? null) !== null;
 }
 

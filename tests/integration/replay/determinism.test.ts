@@ -153,8 +153,11 @@ describe("STOP, carry-back and START in the middle", () => {
         await recorder.stop();
         expect(files.map((f) => f.result.outcome)).toEqual(["stopped", "stopped"]);
         const second = roundTrip(files[1] as RunFile);
-        // the second recording begins before its START: the carry-back is in it
-        expect(second.timeline.some((e) => e.type === "carryBack")).toBe(true);
+        // each recording begins at its START, from the world as it rests there: the second from the room the
+        // carry-back began anew, not from the first run's start, and without the first run in it
+        expect(second.world?.base.t).toBe(second.result.startT);
+        expect(second.timeline.some((e) => e.type === "carryBack")).toBe(false);
+        expect(second.timeline.filter((e) => e.type === "start")).toHaveLength(1);
         for (const f of files) {
           const replay = replayRun(roundTrip(f));
           expect(replay.divergence).toBeNull();

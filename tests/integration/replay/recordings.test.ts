@@ -5,6 +5,7 @@ import { parseRunFile } from "../../../server/replay/parseRunFile.js";
 import { replayRun } from "../../../sim/RunReplayer.js";
 import { eventually } from "../../helpers/eventually.js";
 import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
+import { onTileCentre, SOAK_SCENE, sonar1Sees } from "../../soak/soak.js";
 
 /**
  * Recordings over REST on the whole system: a robot's run is recorded with its history row, served, verified
@@ -99,6 +100,42 @@ describe("recordings (REST)", () => {
     expect(badScene.status).toBe(400);
     expect(badScene.body.error).toContain("scene: robot: must be inside");
     expect((await runs(other)).length).toBe(before);
+  });
+
+  it("records each of runs stopped one after another on its own, from its START", async () => {
+    // the soak's hallway: the robot stays in sonar1's beam along row 0, so a STOP there allows the next START
+    const sys = await startTestSystem({ scene: SOAK_SCENE, startDistance: 12, blinkMs: 5000 });
+    systems.push(sys);
+    expect((await sys.api.login("admin", TEST_PASSWORD)).status).toBe(200);
+    const sim = sys.system.sim;
+    if (!sim) throw new Error("no sim");
+    await sys.runUntil(() => sys.latest().conditions.sonar1 !== null, { what: "sonar1" });
+    for (let i = 0; i < 3; i++) {
+      expect((await sys.api.json("POST", "/api/robots/ddr/start")).status).toBe(202);
+      const from = sys.clock.now();
+      await sys.runUntil(() => sys.clock.now() - from >= 3000 && onTileCentre(sim) && sonar1Sees(sim), {
+        what: `run ${i + 1} on a tile in sonar1's beam`,
+      });
+      expect((await sys.api.json("POST", "/api/robots/ddr/stop")).status).toBe(202);
+      await sys.runUntil(() => sys.latest().phase === "stopped", { what: `run ${i + 1} stopped` });
+    }
+    await eventually(
+      async () => (await runs(sys)).filter((r) => r.recorded).length === 3,
+      "the three runs' recordings",
+    );
+    for (const run of await runs(sys)) {
+      const file = parseRunFile(
+        await (await sys.api.request("GET", `/api/history/${run.id}/recording`)).text(),
+      );
+      // before, a run given no carry-back kept the base of the first: its file held every run since boot
+      expect(file.timeline.filter((e) => e.type === "start")).toHaveLength(1);
+      expect(file.world?.base.t).toBe(file.result.startT);
+      // the cleaner counts the STOP's halt among the run's moves (stop.test.ts), a recording's figures do not
+      const halts = file.timeline.filter((e) => e.type === "command" && e.cmd.kind === "halt").length;
+      expect(halts).toBe(1);
+      expect(file.result.moves.total + halts).toBe(run.moves);
+      expect(replayRun(file).ok).toBe(true);
+    }
   });
 
   it("compares on a room an admin saved in the room library, not only on the built-in scenes", async () => {

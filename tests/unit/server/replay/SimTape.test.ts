@@ -107,4 +107,32 @@ describe("SimTape + replayRun", () => {
     expect(cut?.world.base.t).toBe(49 * 400);
     runner.stop();
   });
+
+  it("a run held on a world at rest begins there, not at the run before it", () => {
+    const clock = new VirtualClock(0);
+    const runner = new SimRunner({ world: new World(scene), clock, tickMs: 50 });
+    const tape = new SimTape(runner);
+    tape.start();
+    runner.start();
+    const run = (first: number) => {
+      expect(tape.hold()).toBe(true);
+      for (let i = first; i < first + 5; i++) {
+        runner.command({ kind: i % 2 ? "forward" : "backward", ms: 300, id: i });
+        clock.advance(400);
+      }
+      const cut = tape.cut();
+      tape.release();
+      return cut;
+    };
+    run(0);
+    clock.advance(1000);
+    const heldAt = runner.simTime();
+    const second = run(5);
+    // the runs give their commands while held, so before, nothing moved the base on: the second cut held both
+    expect(second?.world.base.t).toBe(heldAt);
+    expect(
+      second?.timeline.filter((e) => e.type === "command").map((e) => e.type === "command" && e.cmd.id),
+    ).toEqual([5, 6, 7, 8, 9]);
+    runner.stop();
+  });
 });
