@@ -39,8 +39,18 @@ export interface RunRecorderOptions {
   logger: Logger;
 }
 
+/**
+ * A START its cleaner has not begun (no cleaning state) this long after it, sim ms, is let go: the cleaner
+ * never got it or never answered (down, restarting: the console said 504 long ago). Until then the tape
+ * holds, keeping every reading, and a later START would be recorded from this one. The cleaner answers at
+ * once, so this is far beyond any stall.
+ */
+export const UNBEGUN_START_MS = 10 * 60_000;
+
 interface OpenRun {
   startT: number;
+  /** sim time the wait for the run's beginning is counted from (a carry-back sets sim time back) */
+  waitFrom: number;
   startedAt: number | null;
   recordedAt: number;
   settings: RuntimeSettings | null;
@@ -76,10 +86,10 @@ export class RunRecorder {
     await bus.subscribe(topics.cmdReply(robot), (r) => this.onReply(r.id, r.ok, r.reason ?? null));
     await bus.subscribe(topics.state(robot), (s) => this.onState(s));
     await bus.subscribe(topics.sensor("thermometer"), (r) =>
-      this.tape.note({ type: "sensor", t: this.tape.now(), origin: "thermometer", value: r.value }),
+      this.noteReading({ type: "sensor", t: this.tape.now(), origin: "thermometer", value: r.value }),
     );
     await bus.subscribe(topics.sensor("clock"), (r) =>
-      this.tape.note({ type: "sensor", t: this.tape.now(), origin: "clock", value: r.value }),
+      this.noteReading({ type: "sensor", t: this.tape.now(), origin: "clock", value: r.value }),
     );
   }
 
@@ -105,6 +115,7 @@ export class RunRecorder {
   private onCmd(cmd: "start" | "stop", id: string, user: string): void {
     const t = this.tape.now();
     if (cmd === "stop") return this.tape.note({ type: "stop", t, user });
+    this.dropUnbegun();
     if (this.run) return this.tape.note({ type: "start", t, user });
     if (!this.tape.hold()) {
       this.opts.logger.warn({ robot: this.opts.robot }, "START while the sim never rested: not recorded");
@@ -113,6 +124,7 @@ export class RunRecorder {
     const settings = this.settings;
     this.run = {
       startT: t,
+      waitFrom: t,
       startedAt: null,
       recordedAt: this.opts.wallNow(),
       settings,
@@ -145,6 +157,26 @@ export class RunRecorder {
     run.last = s;
     this.noteCleaner(run, s);
     if (at !== "on") this.finish(run, s, at);
+  }
+
+  /** Readings come every second or so: each is also the moment to let go of a START that never began. */
+  private noteReading(entry: TimelineEntry): void {
+    this.dropUnbegun();
+    this.tape.note(entry);
+  }
+
+  private dropUnbegun(): void {
+    const run = this.run;
+    if (!run || run.startedAt !== null) return;
+    const t = this.tape.now();
+    if (t < run.waitFrom) run.waitFrom = t;
+    if (t - run.waitFrom < UNBEGUN_START_MS) return;
+    this.opts.logger.warn(
+      { robot: this.opts.robot, start: run.startId },
+      "a START never began (its cleaner did not answer): not recorded",
+    );
+    this.run = null;
+    this.tape.release();
   }
 
   /** End the run being recorded now, as `outcome` (a simulation that hit its sim-time cap: unfinished). */

@@ -3,18 +3,11 @@ import { mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { afterAll, describe, expect, it } from "vitest";
-import { VirtualClock } from "../../../shared/clock.js";
-import { silentLogger } from "../../../shared/logger.js";
-import { CmdSchema } from "../../../shared/messages.js";
 import type { RunFile } from "../../../shared/runFile.js";
-import type { RobotState } from "../../../shared/state.js";
-import { topics } from "../../../shared/topics.js";
 import { parseRunFile } from "../../../server/replay/parseRunFile.js";
-import { RunRecorder } from "../../../server/replay/RunRecorder.js";
-import { startSystem } from "../../../server/system.js";
 import { runSimulation } from "../../../server/tools/runSimulation.js";
-import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
 import { replayRun } from "../../../sim/RunReplayer.js";
+import { startRecordedSystem } from "../../helpers/recordedSystem.js";
 
 const ROOT = path.resolve(import.meta.dirname, "../../..");
 const scenesIn = (dir: string) =>
@@ -95,49 +88,10 @@ describe("STOP, carry-back and START in the middle", () => {
     async (strategy) => {
       const root = await mkdtemp(path.join(os.tmpdir(), "ddr-replay-"));
       dirs.push(root);
-      const clock = new VirtualClock(0);
-      const system = await startSystem(
-        {
-          roles: ["broker", "sim", "devices", "cleaner", "robot"],
-          mqttPort: 0,
-          simPort: 0,
-          hueMockPort: 0,
-          dataDir: path.join(root, "data"),
-          mapsDir: path.join(root, "maps"),
-          scene: path.join(ROOT, "sim/scenes/furnished-10x10.json"),
-          clockStart: "10:00",
-          logLevel: "silent",
-          blinkMs: 5000,
-          strategy,
-        },
-        { clock, simTickMs: 250 },
-      );
+      const { system, recorder, files, driver, now, command } = await startRecordedSystem(root, strategy);
       try {
         const sim = system.sim;
         if (!sim) throw new Error("no sim");
-        const robot = system.config.robotId;
-        const files: RunFile[] = [];
-        const recorder = new RunRecorder({
-          robot,
-          runner: sim,
-          bus: await system.connectBus("recorder"),
-          mapsDir: path.join(root, "maps"),
-          defaults: { strategy, useMap: true },
-          wallNow: () => 0,
-          sink: (f) => Promise.resolve(void files.push(f)),
-          logger: silentLogger,
-        });
-        await recorder.start();
-        const bus = await system.connectBus("test");
-        let state: RobotState | null = null;
-        await bus.subscribe(topics.state(robot), (s) => (state = s));
-        const now = (): RobotState | null => state;
-        const driver = new VirtualTimeDriver({ clock, inFlight: system.inFlight });
-        const command = (cmd: "start" | "stop", n: number) =>
-          bus.publish(topics.cmd(robot), CmdSchema.parse({ cmd, id: `t-${cmd}-${n}`, user: "tester" }));
-        await driver.runUntil(() => now()?.robotConnected === true && now()?.conditions.sonar1 != null, {
-          what: "the robot at the start",
-        });
         await command("start", 1);
         await driver.runUntil(() => (now()?.moves ?? 0) >= 25, { what: "25 moves" });
         await command("stop", 1);
