@@ -122,6 +122,8 @@ function edgeTiles({ cols, rows, at }: TileGrid): number[] {
 
 /** Requirements per group at most, for the exact count (a bit each); bigger groups get a weaker count. */
 const MOST_REACHES = 24;
+/** Tiles of ∂R at most in a group of several objects for the search over every set of tried tiles. */
+const EXACT_TILES = 12;
 
 /**
  * What a group of objects (their tiles of ∂R) asks of every sure run. An object's own tiles (of ∂R, blocked
@@ -157,10 +159,46 @@ function groupNeed(
     most = Math.max(most, fewest(mine));
   }
   const forced = new Set(reaches.flatMap((meeting) => (meeting.length === 1 ? meeting : [])));
+  const all = [...new Set(objects.flat())];
+  // several objects on few tiles: step 1's condition itself, over every set of tried tiles (it sees the
+  // tiles that only shared objects block too); a tile is forced when all the others are not enough
+  if (objects.length > 1 && all.length <= EXACT_TILES) {
+    const enough = (tried: ReadonlySet<number>): boolean =>
+      all.every((t) =>
+        objects.some(
+          (o) =>
+            o.includes(t) &&
+            spans(
+              o.filter((i) => tried.has(i)),
+              t,
+              cols,
+            ),
+        ),
+      );
+    let tries = Infinity;
+    for (let pick = 0; pick < 1 << all.length; pick++) {
+      const tried = new Set(all.filter((_, j) => (pick & (1 << j)) !== 0));
+      if (tried.size < tries && enough(tried)) tries = tried.size;
+    }
+    const more = all.filter((t) => !enough(new Set(all.filter((i) => i !== t)))).map((t) => [t]);
+    return { tries, reaches: [...reaches, ...more] };
+  }
   if (reaches.length === 0) return { tries: 0, reaches };
   // a big group: what its neediest object needs alone, and its forced tiles
   if (reaches.length > MOST_REACHES) return { tries: Math.max(most, forced.size), reaches };
   return { tries: fewest(reaches), reaches };
+}
+
+/** Whether tile t lies in the box the tiles `tried` span (between their extreme columns and rows). */
+function spans(tried: readonly number[], t: number, cols: number): boolean {
+  const c = t % cols;
+  const r = Math.floor(t / cols);
+  return (
+    tried.some((i) => i % cols <= c) &&
+    tried.some((i) => i % cols >= c) &&
+    tried.some((i) => Math.floor(i / cols) <= r) &&
+    tried.some((i) => Math.floor(i / cols) >= r)
+  );
 }
 
 /** The fewest tiles that meet every one of `reaches` (each a list of the tiles that meet it; ≤ 31). */

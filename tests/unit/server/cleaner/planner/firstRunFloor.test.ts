@@ -46,11 +46,11 @@ describe("firstRunFloor (docs/performance.md, the first-run floor)", () => {
       const blockers = room.objects.flat().map((t) => `${t.col},${t.row}`);
       if (new Set(blockers).size < blockers.length) shared++;
     }
-    // how tight it is on tiny rooms (139 of 300 today; the bound alone meets the optimum on 68, the bound
-    // plus the failed moves on 101)
-    expect(equal).toBeGreaterThan(125);
-    // the lanes that must point at the forced tiles add turns in many rooms (85 today)
-    expect(aboveBound).toBeGreaterThan(60);
+    // how tight it is on tiny rooms (179 of 300 today; the bound alone meets the optimum on 68, the bound
+    // plus the failed moves on 107)
+    expect(equal).toBeGreaterThan(165);
+    // the lanes that must point at what must be tried add turns in many rooms (114 today)
+    expect(aboveBound).toBeGreaterThan(100);
     // the reference is not the name-blind one: in many rooms names save moves (34 today)
     expect(namesHelp).toBeGreaterThan(25);
     // and many rooms have tiles two objects block (105 today)
@@ -139,15 +139,28 @@ describe("firstRunFloor (docs/performance.md, the first-run floor)", () => {
     expect(nameBlindFloor(room)).toMatchObject({ bumps: 8, forcedLanes: 3, turns: 5, moves: 15 });
   });
 
-  it("counts a tile two objects block once, for both: three tries for two overlapping tables", () => {
-    // A on (0..2, 1), B on (2..3, 1): both block (2,1); A needs its ends 0 and ≥ 1, B its end 3
+  it("tries the tile two overlapping tables share: no other try of either spans it", () => {
+    // A on (0..2, 1), B on (2..3, 1): both block (2,1), the end of each beyond the other's reach
     const room: FloorRoom = {
       tiles: ["1111", "xxxx"],
       start: { col: 0, row: 0, facing: "s" },
       end: { col: 3, row: 0 },
       objects: [box(0, 1, 2, 1), box(2, 1, 3, 1)],
     };
-    expect(tightFloor(room)).toMatchObject({ edge: 4, bumps: 3, forced: 2 });
+    // A's left end, the shared tile (which spans A's middle), B's right end; each from a lane of its own
+    expect(tightFloor(room)).toMatchObject({ edge: 4, bumps: 3, forced: 3, forcedLanes: 3 });
+  });
+
+  it("searches every set of tries where objects overlap: two objects on the same two tiles need both tried", () => {
+    // neither tile is one object's own, so no reach asks for it; but a lone try spans only itself
+    const room: FloorRoom = {
+      tiles: ["11", "xx"],
+      start: { col: 0, row: 0, facing: "s" },
+      end: { col: 1, row: 0 },
+      objects: [box(0, 1, 1, 1), box(0, 1, 1, 1)],
+    };
+    // bump, turn, step, turn, bump
+    expect(tightFloor(room)).toMatchObject({ bumps: 2, forced: 2, forcedLanes: 2, turns: 2, moves: 5 });
   });
 
   it("needs two tries for a box open on all sides, and forces neither corner", () => {
