@@ -2,7 +2,7 @@ import type { Request, RequestHandler } from "express";
 import { rateLimit, type AugmentedRequest } from "express-rate-limit";
 import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import { ClockRateLimitStore } from "./ClockRateLimitStore.js";
+import { ClockRateLimitStore, type WhenFull } from "./ClockRateLimitStore.js";
 import type { DeviceCookies } from "./DeviceCookies.js";
 import { HttpError } from "./errors.js";
 
@@ -19,6 +19,8 @@ export interface LoginRateLimitOptions {
   /** who a request's device cookie says logged in from this browser before */
   devices: DeviceCookies;
   windowMs?: number;
+  /** windows each limiter keeps at most (default 10 000; see ClockRateLimitStore) */
+  maxKeys?: number;
 }
 
 /** `alice` and `Alice` are one account (user names compare without case), so one counter. */
@@ -47,9 +49,10 @@ export function loginRateLimit(opts: LoginRateLimitOptions): RequestHandler[] {
     limit: number,
     key?: (req: Request) => string,
     skip?: (req: Request) => boolean,
+    whenFull: WhenFull = "evict-oldest",
   ): RequestHandler => {
     const property = `loginLimit_${prefix}`;
-    const store = new ClockRateLimitStore(opts.clock, windowMs, prefix);
+    const store = new ClockRateLimitStore(opts.clock, windowMs, prefix, whenFull, opts.maxKeys);
     return rateLimit({
       windowMs,
       limit,
@@ -77,7 +80,16 @@ export function loginRateLimit(opts: LoginRateLimitOptions): RequestHandler[] {
   };
   return [
     make("ip", opts.perIp ?? 20),
-    make("user", opts.perUser ?? 5, userKey, (req) => trustedFor(req)?.user === userKey(req).slice(5)),
+    // Full of failing usernames (thousands of addresses at once), a new name is held back rather than an
+    // account's count wiped; the owner's known browser skips this limiter. An address or device window
+    // forgotten instead gives back 20 or 10 tries to whoever already holds thousands of addresses.
+    make(
+      "user",
+      opts.perUser ?? 5,
+      userKey,
+      (req) => trustedFor(req)?.user === userKey(req).slice(5),
+      "refuse-new",
+    ),
     make(
       "device",
       opts.perDevice ?? 10,

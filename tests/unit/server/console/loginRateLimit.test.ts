@@ -12,30 +12,21 @@ import { loginRateLimit } from "../../../../server/console/loginRateLimit.js";
  * The login limiters in front of a stand-in for the password check ("right" is the password), so the
  * counting can be tried at speed; tests/integration/console/auth.test.ts tries them on the real login.
  */
-describe("loginRateLimit", () => {
-  const clock = new VirtualClock(1_000_000);
-  const devices = new DeviceCookies("a-secret-for-the-unit-test-only-0123456789");
-  let server: http.Server;
-  let url = "";
-
-  beforeAll(async () => {
-    const app = express();
-    app.set("trust proxy", true); // lets each request say its address in X-Forwarded-For
-    app.use(express.json());
-    app.post("/login", ...loginRateLimit({ clock, logger: silentLogger, devices }), (req, res) => {
-      const { username, password } = req.body as { username: string; password?: string };
-      if (password === "right") devices.issue(req, res, username);
-      res.status(password === "right" ? 200 : 401).json({});
-    });
-    app.use(errorHandler(silentLogger));
-    server = http.createServer(app);
-    await new Promise<void>((resolve) => server.listen(0, "127.0.0.1", resolve));
-    url = `http://127.0.0.1:${(server.address() as AddressInfo).port}/login`;
+/** An app with the limiters in front of the stand-in, on a random port; also its URL's attempt helpers. */
+async function startLoginApp(clock: VirtualClock, devices: DeviceCookies, maxKeys?: number) {
+  const app = express();
+  app.set("trust proxy", true); // lets each request say its address in X-Forwarded-For
+  app.use(express.json());
+  const limiters = loginRateLimit({ clock, logger: silentLogger, devices, ...(maxKeys ? { maxKeys } : {}) });
+  app.post("/login", ...limiters, (req, res) => {
+    const { username, password } = req.body as { username: string; password?: string };
+    if (password === "right") devices.issue(req, res, username);
+    res.status(password === "right" ? 200 : 401).json({});
   });
-  afterAll(async () => {
-    await new Promise((resolve) => server.close(resolve));
-  });
-
+  app.use(errorHandler(silentLogger));
+  const server = http.createServer(app);
+  await new Promise<void>((resolve) => server.listen(0, "127.0.0.1", resolve));
+  const url = `http://127.0.0.1:${(server.address() as AddressInfo).port}/login`;
   const attempt = async (ip: string, username: string, password = "wrong", cookie?: string) => {
     const res = await fetch(url, {
       method: "POST",
@@ -46,6 +37,24 @@ describe("loginRateLimit", () => {
     return { status: res.status, retryAfter: res.headers.get("retry-after"), device };
   };
   const status = async (...args: Parameters<typeof attempt>) => (await attempt(...args)).status;
+  const close = () => new Promise((resolve) => server.close(resolve));
+  return { attempt, status, close };
+}
+
+describe("loginRateLimit", () => {
+  const clock = new VirtualClock(1_000_000);
+  const devices = new DeviceCookies("a-secret-for-the-unit-test-only-0123456789");
+  let app: Awaited<ReturnType<typeof startLoginApp>>;
+
+  beforeAll(async () => {
+    app = await startLoginApp(clock, devices);
+  });
+  afterAll(async () => {
+    await app.close();
+  });
+
+  const attempt = (...args: Parameters<typeof app.attempt>) => app.attempt(...args);
+  const status = (...args: Parameters<typeof app.status>) => app.status(...args);
 
   it("allows five failures per username from any addresses, then 429 until the window passes", async () => {
     for (let i = 0; i < 5; i++) expect((await attempt(`10.0.0.${i}`, "alice")).status).toBe(401);
@@ -86,5 +95,31 @@ describe("loginRateLimit", () => {
     // the cookie's own failures: 10, then it is limited too (the address has room: 20)
     for (let i = 0; i < 10; i++) expect(await status("203.0.113.1", "dave", "wrong", cookie)).toBe(401);
     expect(await status("203.0.113.1", "dave", "right", cookie)).toBe(429);
+  });
+});
+
+describe("loginRateLimit, full of failing usernames (maxKeys)", () => {
+  it("holds a new username back, lets the owner's browser in, and keeps the counts that are there", async () => {
+    const clock = new VirtualClock(0);
+    const devices = new DeviceCookies("another-secret-for-the-unit-test-only-0123456");
+    const app = await startLoginApp(clock, devices, 4);
+    try {
+      const device = (await app.attempt("10.1.0.1", "admin", "right")).device;
+      // successful logins hold no window: four new names log in, the store stays empty
+      for (let i = 0; i < 4; i++) expect(await app.status(`10.1.1.${i}`, `user${i}`, "right")).toBe(200);
+      // four addresses fail with four names: the username store is full
+      for (let i = 0; i < 4; i++) expect(await app.status(`10.2.0.${i}`, `guess${i}`)).toBe(401);
+      const held = await app.attempt("10.3.0.1", "operator", "right");
+      expect(held.status).toBe(429);
+      expect(held.retryAfter).toBe("900");
+      expect(await app.status("10.3.0.2", "admin", "right", `ddr.dev=${device}`)).toBe(200);
+      // a name already counted goes on counting (not wiped by the flood): guess0 has 4 more before 429
+      for (let i = 0; i < 4; i++) expect(await app.status(`10.4.0.${i}`, "guess0")).toBe(401);
+      expect(await app.status("10.4.0.9", "guess0")).toBe(429);
+      clock.advance(15 * 60_000);
+      expect(await app.status("10.3.0.1", "operator", "right")).toBe(200);
+    } finally {
+      await app.close();
+    }
   });
 });
