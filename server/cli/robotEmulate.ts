@@ -123,7 +123,7 @@ async function main(): Promise<number> {
   });
   await emulator.stop();
   await bus.stop();
-  const changes = emulator.ledHistory.length;
+  const changes = emulator.ledChanges;
   process.stdout.write(
     `LED: ${changes} change${changes === 1 ? "" : "s"}, last ${emulator.led === null ? "never set" : emulator.led ? "on" : "off"}\n`,
   );

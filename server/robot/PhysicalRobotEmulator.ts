@@ -36,6 +36,12 @@ export interface LedChange {
 }
 
 /**
+ * How many LED changes `ledHistory` keeps, newest last. The emulator runs for days as its own process, and a
+ * blinking LED changes twice a second while cleaning: kept whole, the history grew for ever.
+ */
+export const LED_HISTORY_SIZE = 1000;
+
+/**
  * A physical robot as docs/physical-robot.md specifies it, emulated on top of the sim: what an mBot's firmware
  * or a ROS bridge would do. Its body (wheels, bumper, the room's sonars) is the sim over the 2018 TCP protocol,
  * through the same translation the virtual adapter makes; what makes it a *physical* robot is that it speaks
@@ -47,7 +53,10 @@ export class PhysicalRobotEmulator {
   private readonly body: VirtualRobotAdapter;
   private announcer: Timer | null = null;
   private ledOn: boolean | null = null;
+  /** the latest LED changes, oldest first (at most LED_HISTORY_SIZE) */
   readonly ledHistory: LedChange[] = [];
+  /** LED changes since start, all of them */
+  ledChanges = 0;
 
   constructor(private readonly opts: PhysicalRobotEmulatorOptions) {
     this.body = new VirtualRobotAdapter({
@@ -95,7 +104,10 @@ export class PhysicalRobotEmulator {
     if (on === this.ledOn) return;
     this.ledOn = on;
     const at = this.opts.clock.now();
+    this.ledChanges++;
     this.ledHistory.push({ at, on });
+    if (this.ledHistory.length > LED_HISTORY_SIZE)
+      this.ledHistory.splice(0, this.ledHistory.length - LED_HISTORY_SIZE);
     this.opts.logger.debug({ on }, "LED");
     this.opts.onLed?.(on, at);
   }

@@ -1,5 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { PhysicalRobotEmulator } from "../../server/robot/PhysicalRobotEmulator.js";
+import { LED_HISTORY_SIZE, PhysicalRobotEmulator } from "../../server/robot/PhysicalRobotEmulator.js";
+import { topics } from "../../shared/topics.js";
 import { silentLogger } from "../../shared/logger.js";
 import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../helpers/testSystem.js";
 
@@ -70,9 +71,27 @@ describe("R-BlinkLed", () => {
     await t.runUntil(async () => (await t.state()).phase === "stopped", { what: "phase stopped" });
     await t.settle();
     expect(robot.led).toBe(false);
-    const changes = robot.ledHistory.length;
+    const changes = robot.ledChanges;
     await t.runFor(3000);
-    expect(robot.ledHistory.length).toBe(changes);
+    expect(robot.ledChanges).toBe(changes);
     expect(robot.led).toBe(false);
+  });
+
+  // The emulator runs for days as its own process (`npm run robot:emulate`); its LED history grew by every
+  // change, two a second while cleaning.
+  it("keeps the last LED_HISTORY_SIZE changes and counts them all", async () => {
+    const bus = await t.system.connectBus("led-test"); // any topic: stands in for the blinker
+    const before = robot.ledChanges;
+    const n = LED_HISTORY_SIZE + 50;
+    for (let i = 0; i < n; i++)
+      await bus.publish(topics.robotCtrl("ddr", "ddr", "robotLed"), {
+        target: "robotLed",
+        payload: i % 2 === 0 ? "on" : "off",
+      });
+    await t.settle();
+    expect(robot.ledChanges).toBe(before + n);
+    expect(robot.ledHistory).toHaveLength(LED_HISTORY_SIZE);
+    expect(robot.ledHistory.at(-1)?.on).toBe((n - 1) % 2 === 0);
+    expect(robot.led).toBe((n - 1) % 2 === 0);
   });
 });
