@@ -135,13 +135,22 @@ export class VirtualClock implements Clock {
     return a.at < b.at || (a.at === b.at && a.order < b.order);
   }
 
+  /**
+   * Take the earliest live timer due by `limit` off the queue, dropping the cancelled ones on the way: a
+   * cancelled timer stayed queued until someone asked nextAt(), so a caller that only advanced (a move
+   * timeout set and cancelled each move) grew the queue, and every advance's scan, for ever.
+   */
   private popDue(limit: number): Scheduled | undefined {
     let bestIndex = -1;
-    for (let i = 0; i < this.queue.length; i++) {
-      const s = this.queue[i] as Scheduled;
-      if (s.cancelled || s.at > limit) continue;
-      if (bestIndex < 0 || this.before(s, this.queue[bestIndex] as Scheduled)) bestIndex = i;
+    let kept = 0;
+    for (const s of this.queue) {
+      if (s.cancelled) continue;
+      this.queue[kept] = s;
+      if (s.at <= limit && (bestIndex < 0 || this.before(s, this.queue[bestIndex] as Scheduled)))
+        bestIndex = kept;
+      kept++;
     }
+    this.queue.length = kept;
     if (bestIndex < 0) return undefined;
     const [s] = this.queue.splice(bestIndex, 1);
     return s;

@@ -26,6 +26,21 @@ describe("VirtualClock", () => {
     expect(clock.nextAt()).toBeNull();
   });
 
+  it("lets go of cancelled timers as time advances, without anyone asking nextAt()", () => {
+    const clock = new VirtualClock();
+    let fired = 0;
+    const tick = clock.interval(1000, () => fired++);
+    // a move timeout set and cancelled at every move, time moved on by advance() alone
+    for (let i = 0; i < 10_000; i++) {
+      clock.timeout(5000, () => fired++).cancel();
+      clock.advance(1);
+    }
+    expect(fired).toBe(10);
+    // the queue itself (private): cancelled timers are dropped, the live interval stays
+    expect((clock as unknown as { queue: unknown[] }).queue).toHaveLength(1);
+    tick.cancel();
+  });
+
   it("step() jumps to the next timer only", () => {
     const clock = new VirtualClock();
     const seen: number[] = [];
