@@ -23,6 +23,7 @@ export const BROKER_REFUSALS = [
   "unauthenticated-per-address",
   "unauthenticated-total",
   "bad-credentials",
+  "persistent-session",
   "publish-denied",
   "subscribe-denied",
 ] as const;

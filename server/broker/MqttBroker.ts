@@ -321,6 +321,18 @@ export class MqttBroker {
     done: (error: (Error & { returnCode: number }) | null, success: boolean | null) => void,
   ): void {
     if (this.browserOf(client)) {
+      // MQTT 3.1.1 §3.1.2.4: a session with CleanSession 0 outlives its connection, and the broker queues
+      // every QoS 1 message its subscriptions match until it comes back, without limit (aedes has no
+      // expiry). A browser's connection is tied to its console session and reads live state only, so it
+      // gets no such session: one reconnecting under new client ids left a growing queue behind each.
+      if (!client.clean) {
+        this.gate.count("persistent-session");
+        this.opts.logger.warn({ client: client.id }, "refused a browser's persistent MQTT session");
+        return done(
+          Object.assign(new Error("browsers connect with a clean session"), { returnCode: NOT_AUTHORIZED }),
+          null,
+        );
+      }
       this.gate.authenticated(client.conn);
       return done(null, true);
     }

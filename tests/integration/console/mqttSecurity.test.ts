@@ -97,6 +97,20 @@ describe("the broker in the system", () => {
     expect(t.system.sim?.world.isMoving()).toBe(false);
   });
 
+  // A persistent session (clean: false) outlives its connection: the broker kept its QoS 1 subscriptions and
+  // queued every matching message for it, without limit, for ever. So a logged-in browser reconnecting under
+  // new client ids left one growing queue behind per id, each taking the whole state stream.
+  it("refuses a browser's persistent session (clean: false); a clean one connects", async () => {
+    const api = await t.login();
+    const ws = { headers: { cookie: api.cookieHeader(), origin: t.url } };
+    await expect(
+      connectMqtt(t.wsUrl, { wsOptions: ws, clean: false, clientId: "browser-persistent" }),
+    ).rejects.toThrow(/Not authorized/i);
+    const clean = await connectMqtt(t.wsUrl, { wsOptions: ws, clientId: "browser-clean" });
+    expect(clean.connected).toBe(true);
+    clean.end(true);
+  });
+
   it("lets each service publish only its own topics", async () => {
     const seen: number[] = []; // the case numbers delivered
     const all = await t.system.connectBus("acl-watcher");
