@@ -20,7 +20,8 @@ type Listener<T> = (value: T) => void;
  * fast simulation; SIM_SPEED is the clock's business). Ticks every `tickMs`, plus one timeout at the exact
  * end of each commanded motion, so a move-done is never a tick late. Snapshots go out every tick while
  * anything moves (the robot, a moving obstacle, a static obstacle appearing or vanishing) and once more
- * when it all comes to rest.
+ * when it all comes to rest; a snapshot is built only while someone listens to them (`onActiveTick` says
+ * that such a tick happened, without one).
  */
 export class SimRunner {
   private readonly worldRef: World;
@@ -29,6 +30,7 @@ export class SimRunner {
   private readonly log: Logger;
   private readonly eventListeners = new Set<Listener<SimEvent>>();
   private readonly snapshotListeners = new Set<Listener<SimSnapshot>>();
+  private readonly activeListeners = new Set<Listener<void>>();
   private readonly inputListeners = new Set<Listener<SimInput>>();
   private ticker: Timer | null = null;
   /** the timeouts at the exact ends of commanded motions */
@@ -37,7 +39,7 @@ export class SimRunner {
   private origin: number | null = null;
   private wasActive = false;
   private lastStatics = "";
-  private readonly outbox: Array<{ event: SimEvent } | { snapshot: SimSnapshot }> = [];
+  private readonly outbox: Array<{ event: SimEvent } | { snapshot: SimSnapshot } | { active: true }> = [];
   private draining = false;
 
   constructor(options: SimRunnerOptions) {
@@ -155,6 +157,17 @@ export class SimRunner {
     return () => this.snapshotListeners.delete(fn);
   }
 
+  /**
+   * Be told of every tick a snapshot goes out in (something moved, or it all came to rest), in the same
+   * place among the events, without the snapshot: for who only needs to know that the room may look
+   * different now (the 2018 sonar sampler). A run with no viewer builds no snapshot at all (npm run
+   * simulate: about 3,500 in the furnished 20×20 room). Returns the function that unsubscribes.
+   */
+  onActiveTick(fn: () => void): () => void {
+    this.activeListeners.add(fn);
+    return () => this.activeListeners.delete(fn);
+  }
+
   private tick(): void {
     if (this.origin === null) return;
     const t = this.simTime();
@@ -164,7 +177,10 @@ export class SimRunner {
     const active =
       this.worldRef.isMoving() || this.worldRef.hasMovingObstacles() || statics !== this.lastStatics;
     this.lastStatics = statics;
-    if (active || this.wasActive) this.outbox.push({ snapshot: this.worldRef.snapshot() });
+    if (active || this.wasActive) {
+      if (this.snapshotListeners.size > 0) this.outbox.push({ snapshot: this.worldRef.snapshot() });
+      if (this.activeListeners.size > 0) this.outbox.push({ active: true });
+    }
     this.wasActive = active;
     this.drain();
   }
@@ -179,7 +195,8 @@ export class SimRunner {
     try {
       for (let item = this.outbox.shift(); item; item = this.outbox.shift()) {
         if ("event" in item) this.emit(this.eventListeners, item.event);
-        else this.emit(this.snapshotListeners, item.snapshot);
+        else if ("snapshot" in item) this.emit(this.snapshotListeners, item.snapshot);
+        else this.emit(this.activeListeners, undefined);
       }
     } finally {
       this.draining = false;

@@ -77,7 +77,7 @@ export class SimTcpServer {
     this.unsubscribe = [
       runner.onEvent((e) => this.worldEvent(e)),
       // a moved robot may have entered a beam; a restarted or reloaded room may show it in one
-      runner.onSnapshot(() => {
+      runner.onActiveTick(() => {
         if (this.has2018Clients()) this.sampler.pokeAll();
       }),
     ];

@@ -1,4 +1,4 @@
-import { describe, expect, it } from "vitest";
+import { describe, expect, it, vi } from "vitest";
 import { VirtualClock } from "../../../shared/clock.js";
 import type { SimSnapshot } from "../../../shared/state.js";
 import { SimRunner } from "../../../sim/SimRunner.js";
@@ -85,6 +85,35 @@ describe("SimRunner", () => {
       [800, []],
       [850, []],
     ]);
+    runner.stop();
+  });
+
+  it("tells active-tick listeners of the ticks a snapshot goes out in, and builds none nobody listens to", () => {
+    const clock = new VirtualClock(0);
+    const world = new World(testScene());
+    const runner = new SimRunner({ world, clock });
+    const built = vi.spyOn(world, "snapshot");
+    const ticks: number[] = [];
+    runner.onActiveTick(() => ticks.push(runner.simTime()));
+    runner.start();
+    clock.advance(100);
+    runner.command({ kind: "forward", ms: 500 }); // at 100
+    clock.advance(1000);
+    // the same ticks as the snapshots of "snapshots every tick while the robot moves and once at rest"
+    expect(ticks).toEqual([50, 100, 150, 200, 250, 300, 350, 400, 450, 500, 550, 600]);
+    expect(built).not.toHaveBeenCalled();
+    const snapshots: SimSnapshot[] = [];
+    const off = runner.onSnapshot((s) => snapshots.push(s));
+    runner.command({ kind: "turnLeft", ms: 300 }); // at 1100
+    clock.advance(400);
+    expect(snapshots.map((s) => s.t)).toEqual([1100, 1150, 1200, 1250, 1300, 1350, 1400]);
+    expect(ticks.slice(12)).toEqual([1100, 1150, 1200, 1250, 1300, 1350, 1400]);
+    off();
+    built.mockClear();
+    runner.command({ kind: "turnRight", ms: 300 }); // at 1500
+    clock.advance(400);
+    expect(built).not.toHaveBeenCalled();
+    expect(ticks).toHaveLength(26);
     runner.stop();
   });
 
