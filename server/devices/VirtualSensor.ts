@@ -16,6 +16,14 @@ export interface VirtualSensorOptions {
 }
 
 /**
+ * A reading that goes out every second is published at QoS 0: the next one replaces it within the period, and
+ * retained the broker keeps the latest for who subscribes later, so an acknowledgement and a delivery that
+ * would be retried make nothing surer; they were 2 of each reading's 4 MQTT packets (in the furnished 20×20
+ * `npm run simulate` run, 1,156 readings). Commands, events and states stay QoS 1.
+ */
+export const SENSOR_QOS = 0;
+
+/**
  * What the simulated thermometer and clock share: between `start()` and `stop()` the reading goes out
  * retained on `ddr/sensors/{sensor}` every period of the injected clock (and at once when set), and a set
  * from the console's devices panel arrives on `ddr/devices/{sensor}/set`. A subclass says what the value is
@@ -51,6 +59,6 @@ export abstract class VirtualSensor<S extends SettableSensor> {
     // a settable sensor's topic is its own table entry (topics.sensor: only sonars share one), which
     // TypeScript cannot see through the conditional type while S is generic
     const topic = topics.sensor(this.sensor) as Topic<S>;
-    this.opts.bus.send(topic, reading as TopicInput<S>, { retain: true });
+    this.opts.bus.send(topic, reading as TopicInput<S>, { retain: true, qos: SENSOR_QOS });
   }
 }

@@ -5,6 +5,7 @@ import type { ThermometerReading } from "../../shared/messages.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import { openMeteoUrl, parseOpenMeteo } from "./openMeteo.js";
+import { SENSOR_QOS } from "./VirtualSensor.js";
 
 export interface WeatherThermometerOptions {
   bus: Pick<MqttBus, "subscribe" | "send">;
@@ -116,6 +117,6 @@ export class WeatherThermometer {
     const now = this.opts.clock.now();
     if (!v || now - v.at > (this.opts.maxAgeMs ?? 3 * this.opts.pollMs)) return;
     const reading: ThermometerReading = { origin: "thermometer", value: v.celsius, ts: Math.round(now) };
-    this.opts.bus.send(topics.sensor("thermometer"), reading, { retain: true });
+    this.opts.bus.send(topics.sensor("thermometer"), reading, { retain: true, qos: SENSOR_QOS });
   }
 }
