@@ -106,12 +106,14 @@ const HOUR = 3_600_000;
  * collision is noticed up to a tick later, the robot standing still meanwhile; motion ends stay exact).
  * No snapshot goes out per tick: no console runs, so no browser can watch them, and they were 2,184 retained
  * publishes of 840 bytes in the 20x20 run (15 % of its CPU time) that the broker stored for nobody.
- * The lamp blinks every 30 s instead of 0.5 s: a blink costs four messages and a Hue HTTP request through
- * axios and the mock bridge, measured at about seven moves' worth of real time (at 5 s the 20x20 run spent a
- * sixth of its wall time on the lamp), and the lamp is no part of a run's result.
+ * The lamp blinks every 2 minutes instead of 0.5 s: a blink costs four messages and a Hue HTTP request
+ * through axios and the mock bridge, and the lamp is no part of a run's result. At 5 s the 20x20 run spent
+ * a sixth of its wall time on the lamp; at 30 s (about 20 requests) still about a tenth of its CPU time,
+ * against runs with no blink at all side by side. At 2 minutes the lamp goes on at START, blinks four times
+ * in that room and goes off at the end.
  */
 const SIMULATION_SIM_TICK_MS = 250;
-const SIMULATION_BLINK_MS = 30_000;
+const SIMULATION_BLINK_MS = 120_000;
 
 /**
  * One quiet event-loop turn before virtual time moves on, not the driver's default three. In this system
