@@ -12,6 +12,7 @@ import { topicMatches } from "../mqtt/MqttBus.js";
 import type { InFlightCounter } from "../InFlightCounter.js";
 import { ConnectionGate } from "./ConnectionGate.js";
 import { filterCovers } from "./filterCovers.js";
+import { forgetCleanClients } from "./forgetCleanClients.js";
 
 export interface Credential {
   username: string;
@@ -81,6 +82,8 @@ export class MqttBroker {
   private readonly wills = new WeakSet<object>();
   private boundPort = 0;
   private readonly gate: ConnectionGate;
+  /** client ids that connected with a persistent session (services only: browsers are refused one) */
+  private readonly persistentIds = new Set<string>();
 
   constructor(private readonly opts: MqttBrokerOptions) {
     this.maxPayload = opts.maxPayloadBytes ?? 64 * 1024;
@@ -153,6 +156,7 @@ export class MqttBroker {
         return packet;
       },
     });
+    forgetCleanClients(aedes, (id) => this.persistentIds.has(id));
     const t = this.opts.inFlight;
     if (t)
       aedes.on("publish", (packet, client) => {
@@ -341,6 +345,7 @@ export class MqttBroker {
         ? this.opts.credentials.find((c) => c.username === username && safeEqual(c.password, password))
         : undefined;
     if (account) {
+      if (!client.clean) this.persistentIds.add(client.id);
       this.accounts.set(client, account);
       this.gate.authenticated(client.conn);
       return done(null, true);

@@ -4,6 +4,7 @@ import mqtt, { type MqttClient } from "mqtt";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { MqttBroker } from "../../server/broker/MqttBroker.js";
 import { silentLogger } from "../../shared/logger.js";
+import { eventually } from "../helpers/eventually.js";
 
 const account = { username: "svc", password: "a-long-service-password" };
 
@@ -125,5 +126,49 @@ describe("MqttBroker", () => {
     });
     expect(got).toEqual([2]);
     svc.end(true);
+  });
+
+  // aedes' memory store kept an (empty) outgoing queue for every client id that ever sent a PUBACK, for good:
+  // the console's browsers take a new random id at each connection, so each page load left one behind.
+  it("keeps no outgoing queue for clean-session clients; a persistent session still gets what it missed", async () => {
+    const store = (
+      broker as unknown as { aedes: { persistence: { asyncPersistence: Record<string, unknown> } } }
+    ).aedes.persistence.asyncPersistence;
+    const real = store.outgoingClearMessageId as (...args: unknown[]) => Promise<unknown>;
+    const touched: string[] = [];
+    store.outgoingClearMessageId = (client: { id: string }, ...rest: unknown[]) => {
+      touched.push(client.id);
+      return real.call(store, client, ...rest);
+    };
+    try {
+      const svc = await connect(tcpUrl, { ...account, clientId: "retainer" });
+      await svc.publishAsync("ddr/ddr/state", "{}", { qos: 1, retain: true });
+      for (let i = 0; i < 20; i++) {
+        const c = await connect(tcpUrl, { ...account, clientId: `clean-${i}` });
+        const retained = new Promise((resolve) => c.once("message", resolve));
+        await c.subscribeAsync("ddr/+/state", { qos: 1 }); // the retained copy comes at QoS 1: a PUBACK
+        await retained;
+        await c.endAsync();
+      }
+      expect(touched.filter((id) => id.startsWith("clean-"))).toEqual([]);
+
+      const away = await connect(tcpUrl, { ...account, clientId: "persistent", clean: false });
+      await away.subscribeAsync("ddr/+/log", { qos: 1 });
+      await away.endAsync();
+      await svc.publishAsync("ddr/ddr/log", "missed", { qos: 1 });
+      const back = await connect(tcpUrl, { ...account, clientId: "persistent", clean: false });
+      const missed = await new Promise<string>((resolve) =>
+        back.on("message", (topic, payload) => topic === "ddr/ddr/log" && resolve(payload.toString())),
+      );
+      expect(missed).toBe("missed");
+      await eventually(
+        () => touched.includes("persistent"),
+        "the persistent session's PUBACK cleared in the store",
+      );
+      await back.endAsync();
+      await svc.endAsync();
+    } finally {
+      store.outgoingClearMessageId = real;
+    }
   });
 });
