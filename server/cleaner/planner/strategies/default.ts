@@ -40,6 +40,13 @@ export interface DefaultStrategyOptions {
   edgePenalty?: number;
   /** extra cost per lane a goal lies beyond the first lane with an uncleaned tile (default 1) */
   lanePenalty?: number;
+  /**
+   * lanePenalty counts lanes from the first lane in the sweep's order with an uncleaned tile within this
+   * many tiles of the robot (Manhattan; default 10), or anywhere when none is that near: a piece of an early
+   * lane left behind furniture across the room no longer sets the rank every nearer goal pays for
+   * (docs/performance.md, "First runs: the lane rank's reach")
+   */
+  laneReach?: number;
   /** extra cost of arriving at a goal across the lanes, not along them (default 1) */
   crossPenalty?: number;
   /** extra cost of a recheck goal over a 0 goal: cleaning first, unless the recheck is close (default 1) */
@@ -104,7 +111,7 @@ function hasKnownZero(map: TileMap, known: Uint8Array): boolean {
  *    lane, wait where it stands for the recheck of an object just met or a moving one.
  * 3. Else the goal with the lowest score (goalScore, one Dijkstra): path cost, turns included, with
  *    backward moves over cleaned tiles (and, dearer, onto uncleaned ones: what is behind is not known),
- *    plus penalties for lanes beyond the first one with a 0, for arriving across the lanes, per uncleaned
+ *    plus penalties for lanes beyond the first one with a 0 (near the robot, if one is), for arriving across the lanes, per uncleaned
  *    neighbour (no stray tile left behind), for a goal that is not an end-point neighbour next to the robot,
  *    and for the end-point itself (the run ends there anyway).
  * 4. Obstacles are learnt per object (RecheckPolicy): furniture met on the tile grid at two places is fixed
@@ -135,6 +142,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   const penalties: GoalPenalties = {
     edge: options.edgePenalty ?? 0.5,
     lane: options.lanePenalty ?? 1,
+    laneReach: options.laneReach ?? 10,
     cross: options.crossPenalty ?? 1,
     recheck: options.recheckPenalty ?? 1,
     endBonus: options.endBonus ?? 2,
@@ -225,7 +233,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         const due = rechecks.dueAt(ledger, map.index(ahead));
         if (due < Infinity) return out({ kind: "wait", until: due });
       }
-      const score = goalScore(map, known, lanes, end, penalties);
+      const score = goalScore(map, known, lanes, end, penalties, pose);
       const found = nearest(map, pose, score, costs, scratch);
       // part-way into the tile ahead, backing up before a turn is a move a plan that starts backward spares
       const path =

@@ -9,6 +9,8 @@ const { free: ZERO, recheck: SUSPECT } = TILE_CODE;
 export interface GoalPenalties {
   edge: number;
   lane: number;
+  /** the first lane is the first with a 0 within this many tiles (Manhattan) of the robot, if any */
+  laneReach: number;
   cross: number;
   recheck: number;
   endBonus: number;
@@ -28,14 +30,23 @@ export function goalScore(
   lanes: LanePlan,
   end: Cell,
   p: GoalPenalties,
+  robot: Cell,
 ): GoalScore {
   const { cols, rows, cells } = map;
   const { rank } = lanes;
   const vertical = lanes.axis === "col";
-  // the first lane in the sweep's order that still has a reachable 0
+  // the first lane in the sweep's order that still has a reachable 0 near the robot (else anywhere): a piece
+  // of an early lane left behind furniture far away does not draw the robot back from every later lane
   let firstLane = Infinity;
-  for (let i = cells.indexOf("0"); i >= 0; i = cells.indexOf("0", i + 1))
-    if (known[i] === 1) firstLane = Math.min(firstLane, rank[i] as number);
+  let firstNear = Infinity;
+  for (let i = cells.indexOf("0"); i >= 0; i = cells.indexOf("0", i + 1)) {
+    if (known[i] !== 1) continue;
+    const r = rank[i] as number;
+    firstLane = Math.min(firstLane, r);
+    const away = Math.abs((i % cols) - robot.col) + Math.abs(((i / cols) | 0) - robot.row);
+    if (away <= p.laneReach) firstNear = Math.min(firstNear, r);
+  }
+  if (firstNear < Infinity) firstLane = firstNear;
   const endIndex = end.row * cols + end.col;
   return (i, g, f) => {
     const code = cells.charCodeAt(i);
@@ -53,7 +64,7 @@ export function goalScore(
     return (
       g +
       p.edge * open +
-      p.lane * ((rank[i] as number) - firstLane) +
+      p.lane * Math.max(0, (rank[i] as number) - firstLane) +
       (across ? p.cross : 0) +
       (byTheEnd ? 0 : p.endBonus) +
       (i === endIndex ? p.endTile : 0)
