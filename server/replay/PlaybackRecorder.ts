@@ -13,7 +13,7 @@ import type { RobotState } from "../../shared/state.js";
 import { FACINGS } from "../../shared/tiles.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
-import type { RecordedRun } from "./RunRecorder.js";
+import { UNBEGUN_START_MS, type RecordedRun } from "./RunRecorder.js";
 import { runStateOf } from "./runStateOf.js";
 
 export interface PlaybackRecorderOptions {
@@ -33,6 +33,8 @@ export interface PlaybackRecorderOptions {
 
 interface OpenRun {
   startId: string;
+  /** clock ms of its START */
+  startT: number;
   recordedAt: number;
   settings: RuntimeSettings | null;
   startedAt: number | null;
@@ -94,11 +96,22 @@ export class PlaybackRecorder {
 
   private onCmd(cmd: "start" | "stop", id: string, user: string): void {
     const t = this.now();
+    const stale = this.run;
+    // a START its cleaner never began (no answer: down, restarting) is let go, as RunRecorder does: the next
+    // run's file would begin at it, hours of nothing to play before this run
+    if (cmd === "start" && stale?.startedAt === null && t - stale.startT >= UNBEGUN_START_MS) {
+      this.opts.logger.warn(
+        { robot: this.opts.robot, start: stale.startId },
+        "a START never began: not recorded",
+      );
+      this.run = null;
+    }
     if (!this.run && cmd === "start") {
       const moves = { forward: 0, backward: 0, turnLeft: 0, turnRight: 0, total: 0 };
       const recordedAt = this.opts.wallNow();
       this.run = {
         startId: id,
+        startT: t,
         recordedAt,
         settings: this.settings,
         startedAt: null,

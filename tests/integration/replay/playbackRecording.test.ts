@@ -4,7 +4,9 @@ import type { RobotEvent } from "../../../shared/messages.js";
 import type { RobotState } from "../../../shared/state.js";
 import { FACINGS } from "../../../shared/tiles.js";
 import { topics } from "../../../shared/topics.js";
+import { CleanerComponent } from "../../../server/composition/CleanerComponent.js";
 import { parseRunFile } from "../../../server/replay/parseRunFile.js";
+import { UNBEGUN_START_MS } from "../../../server/replay/RunRecorder.js";
 import { PhysicalRobotEmulator } from "../../../server/robot/PhysicalRobotEmulator.js";
 import { silentLogger } from "../../../shared/logger.js";
 import { eventually } from "../../helpers/eventually.js";
@@ -93,5 +95,35 @@ describe("a physical robot's run is recorded for playback", () => {
       status: 409,
       body: { error: "a physical robot's run is played back as it was reported, never re-simulated" },
     });
+  });
+
+  // A START nobody answered (the cleaner down) stayed the open run: the next run's file began at it, with
+  // hours of nothing to play before this run's START.
+  it("lets go of a START its cleaner never answered: the next run's file begins at its own START", async () => {
+    const cleaner = t.system.components.names().find((n) => n.startsWith("cleaner"));
+    const fleetRobot = t.system.context.fleet[0];
+    if (!cleaner || !fleetRobot) throw new Error("no cleaner");
+    await t.system.components.remove(cleaner);
+    const bus = await t.system.connectBus("test-unanswered");
+    await bus.publish(topics.cmd("ddr"), { cmd: "start", id: "nobody-answers", user: "tester" });
+    await t.runFor(UNBEGUN_START_MS + 60_000);
+    await t.system.components.add(new CleanerComponent(t.system.context, fleetRobot));
+    t.system.sim?.carryBack();
+    await t.runUntil(() => t.latest().robotConnected && t.latest().conditions.sonar1 !== null, {
+      what: "the cleaner back, the robot at the start",
+    });
+    const startedAt = t.clock.now();
+    expect((await t.api.json("POST", "/api/robots/ddr/start")).status).toBe(202);
+    await t.runUntil(() => t.latest().moves >= 5, { what: "5 moves" });
+    expect((await t.api.json("POST", "/api/robots/ddr/stop")).status).toBe(202);
+    await t.runUntil(() => t.latest().phase === "stopped", { what: "stopped" });
+    const runs = async () => (await t.api.json<HistoryReply>("GET", "/api/history")).body.runs;
+    await eventually(async () => (await runs())[0]?.recorded === true, "the second run's recording");
+    const [run] = await runs();
+    const file = parseRunFile(
+      await (await t.api.request("GET", `/api/history/${run?.id ?? 0}/recording`)).text(),
+    );
+    expect(file.timeline.filter((e) => e.type === "start")).toHaveLength(1);
+    expect(file.result.startT).toBeGreaterThanOrEqual(startedAt);
   });
 });
