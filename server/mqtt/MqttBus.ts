@@ -50,6 +50,9 @@ interface Subscriber {
 /** Longest reason logged for a dropped payload. */
 const MAX_LOGGED_ERROR = 500;
 
+/** QoS 1 messages (commands, events, logs) kept for the broker while the link is down; later ones are dropped. */
+export const OFFLINE_QUEUE_MAX = 1000;
+
 /**
  * One component's MQTT connection, typed by the topic table (shared/topicTable.ts): a publish must fit its
  * topic's schema to compile, and a subscription validates what it receives against it: a payload that fails
@@ -66,6 +69,10 @@ export class MqttBus {
   /** the latest payload published retained, per topic: published again after every reconnect */
   private readonly retainedSent = new Map<string, { payload: string | Buffer; qos: 0 | 1 }>();
   private connects = 0;
+  /** publishes handed to mqtt.js since the link went down (it sends them once it is back) */
+  private queuedOffline = 0;
+  /** publishes left out since the link went down (see publishRaw) */
+  private droppedOffline = 0;
   /** publishes not yet acknowledged by the broker: `stop` waits for them while the link is up */
   private readonly unacked = new Set<Promise<unknown>>();
 
@@ -104,6 +111,12 @@ export class MqttBus {
     // After the subscriptions (same connection, so in order): while we were away the broker may have sent
     // our will, or lost its retained messages in a restart; say again that we are here.
     client.on("connect", () => {
+      if (this.droppedOffline > 0)
+        this.opts.logger.warn(
+          { dropped: this.droppedOffline },
+          "publishes left out while the broker was unreachable (retained ones are sent again now)",
+        );
+      this.queuedOffline = this.droppedOffline = 0;
       if (this.connects++ > 0) this.republishRetained();
       if (this.announcement)
         this.send(this.announcement.topic, this.announcement.payload(), { retain: true });
@@ -164,6 +177,18 @@ export class MqttBus {
   ): Promise<void> {
     const client = this.requireClient();
     if (opts.retain) this.retainedSent.set(topic, { payload, qos: opts.qos ?? 1 });
+    if (!client.connected) {
+      // mqtt.js keeps every publish made while the link is down, without limit, and sends the backlog once
+      // it is back: an outage of an external broker grew every process (20,000 readings held 40 MB) and
+      // ended in a burst of stale messages. A retained message's latest value goes out again on reconnect
+      // (republishRetained) and a QoS 0 one is replaced by the next, so neither is queued; QoS 1 messages
+      // (commands, events, logs) are, up to OFFLINE_QUEUE_MAX.
+      if (opts.retain || opts.qos === 0 || this.queuedOffline >= OFFLINE_QUEUE_MAX) {
+        this.droppedOffline++;
+        return;
+      }
+      this.queuedOffline++;
+    }
     if (this.opts.inFlight) this.opts.inFlight.published++;
     const sent = client.publishAsync(topic, payload, { qos: opts.qos ?? 1, retain: opts.retain ?? false });
     this.unacked.add(sent);
