@@ -31,9 +31,10 @@ function userKey(req: Request): string {
 
 /**
  * Login rate limiting (express-rate-limit), ahead of any password hashing (the cheapest checks first); only
- * failed attempts count (a 503 from a full hashing queue checked no password and does not count). Past a
- * limit an attempt gets 429 with Retry-After whether the username exists or not and whether the password is
- * right or not, so the answer tells an attacker nothing. Three counters (OWASP's authentication cheat
+ * failed attempts count (a 400 for a malformed body and a 503 from a full hashing queue checked no password
+ * and do not count: a flood of junk bodies costs no hashing, so counted it would fill the username store,
+ * which then holds every new name back). Past a limit an attempt gets 429 with Retry-After whether the
+ * username exists or not and whether the password is right or not, so the answer tells an attacker nothing. Three counters (OWASP's authentication cheat
  * sheet, "Blocking Brute Force Attacks"):
  * - per client address, across usernames (one host trying many accounts);
  * - per username, across addresses (guessing one account from many hosts), but not for a browser with a
@@ -59,7 +60,7 @@ export function loginRateLimit(opts: LoginRateLimitOptions): RequestHandler[] {
       store,
       requestPropertyName: property,
       skipSuccessfulRequests: true,
-      requestWasSuccessful: (_req, res) => res.statusCode < 400 || res.statusCode === 503,
+      requestWasSuccessful: (_req, res) => res.statusCode <= 400 || res.statusCode === 503,
       ...(skip ? { skip } : {}),
       standardHeaders: false, // the counts would tell a guesser how many tries are left
       legacyHeaders: false,

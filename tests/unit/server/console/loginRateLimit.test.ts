@@ -2,10 +2,11 @@ import http from "node:http";
 import type { AddressInfo } from "node:net";
 import express from "express";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { LoginBodySchema } from "../../../../shared/api.js";
 import { VirtualClock } from "../../../../shared/clock.js";
 import { silentLogger } from "../../../../shared/logger.js";
 import { DeviceCookies } from "../../../../server/console/DeviceCookies.js";
-import { errorHandler } from "../../../../server/console/errors.js";
+import { errorHandler, parseBody } from "../../../../server/console/errors.js";
 import { loginRateLimit } from "../../../../server/console/loginRateLimit.js";
 
 /**
@@ -19,7 +20,8 @@ async function startLoginApp(clock: VirtualClock, devices: DeviceCookies, maxKey
   app.use(express.json());
   const limiters = loginRateLimit({ clock, logger: silentLogger, devices, ...(maxKeys ? { maxKeys } : {}) });
   app.post("/login", ...limiters, (req, res) => {
-    const { username, password } = req.body as { username: string; password?: string };
+    // the real route's first step: a malformed body is a 400 before any password is checked
+    const { username, password } = parseBody(LoginBodySchema, req.body);
     if (password === "right") devices.issue(req, res, username);
     res.status(password === "right" ? 200 : 401).json({});
   });
@@ -118,6 +120,23 @@ describe("loginRateLimit, full of failing usernames (maxKeys)", () => {
       expect(await app.status("10.4.0.9", "guess0")).toBe(429);
       clock.advance(15 * 60_000);
       expect(await app.status("10.3.0.1", "operator", "right")).toBe(200);
+    } finally {
+      await app.close();
+    }
+  });
+
+  // A malformed body (here an empty password) is refused before any password is checked, at no hashing
+  // cost: had it counted, a few hundred addresses could fill the username store in seconds and hold every
+  // new name back (429) for as long as they kept it full.
+  it("counts no malformed attempt (400): junk bodies cannot fill the store", async () => {
+    const clock = new VirtualClock(0);
+    const devices = new DeviceCookies("a-third-secret-for-the-unit-test-only-012345");
+    const app = await startLoginApp(clock, devices, 4);
+    try {
+      for (let i = 0; i < 30; i++) expect(await app.status("10.5.0.1", `junk${i}`, "")).toBe(400);
+      expect(await app.status("10.5.0.2", "operator", "right")).toBe(200);
+      // nor did they use up the tries of the address that sent them
+      for (let i = 0; i < 4; i++) expect(await app.status("10.5.0.1", "alice")).toBe(401);
     } finally {
       await app.close();
     }
