@@ -33,7 +33,8 @@ export function stopRun(
       waitUntil: null,
       arrivedAt: null,
       nextSeq: seq + 1,
-      moves: session.moves + 1,
+      // the halt is no move (a move is a translation or a turn: the lower bound's count, the bench's and a
+      // recording's figures), so a stopped run's history row and its replay show the same moves
     },
     effects: [
       { type: "move", move: { move: "h", ms: 0, seq } },

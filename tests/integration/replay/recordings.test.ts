@@ -130,10 +130,10 @@ describe("recordings (REST)", () => {
       // before, a run given no carry-back kept the base of the first: its file held every run since boot
       expect(file.timeline.filter((e) => e.type === "start")).toHaveLength(1);
       expect(file.world?.base.t).toBe(file.result.startT);
-      // the cleaner counts the STOP's halt among the run's moves (stop.test.ts), a recording's figures do not
-      const halts = file.timeline.filter((e) => e.type === "command" && e.cmd.kind === "halt").length;
-      expect(halts).toBe(1);
-      expect(file.result.moves.total + halts).toBe(run.moves);
+      // the STOP's halt is in the recording, and counted as no move there nor in the history (it was in the
+      // history until 18 Dec 2026, one more than the replay showed)
+      expect(file.timeline.filter((e) => e.type === "command" && e.cmd.kind === "halt")).toHaveLength(1);
+      expect(file.result.moves.total).toBe(run.moves);
       expect(replayRun(file).ok).toBe(true);
     }
   });

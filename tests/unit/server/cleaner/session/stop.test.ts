@@ -89,7 +89,10 @@ describe("a running session stops", () => {
     expect(idleAgain.session.reason).toBe("user");
   });
 
-  it("counts the halt among the run's moves", () => {
-    expect(feed(cleaning(), [ev.stop(300)]).session.moves).toBe(2);
+  it("does not count the halt among the run's moves (a recording's figures do not either)", () => {
+    const before = cleaning();
+    const out = feed(before, [ev.stop(300)]);
+    expect(movesOf(out.effects).map((m) => m.move)).toEqual(["h"]);
+    expect(out.session.moves).toBe(before.moves);
   });
 });
