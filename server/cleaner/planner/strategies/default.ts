@@ -111,9 +111,9 @@ function hasKnownZero(map: TileMap, known: Uint8Array): boolean {
  *    lane, wait where it stands for the recheck of an object just met or a moving one.
  * 3. Else the goal with the lowest score (goalScore, one Dijkstra): path cost, turns included, with
  *    backward moves over cleaned tiles (and, dearer, onto uncleaned ones: what is behind is not known),
- *    plus penalties for lanes beyond the first one with a 0 (near the robot, if one is), for arriving across the lanes, per uncleaned
- *    neighbour (no stray tile left behind), for a goal that is not an end-point neighbour next to the robot,
- *    and for the end-point itself (the run ends there anyway).
+ *    plus penalties for lanes beyond the first one with a 0 (near the robot, if one is), for arriving
+ *    across the lanes, per uncleaned neighbour (no stray tile left behind), for a goal that is not an
+ *    end-point neighbour next to the robot, and for the end-point itself (the run ends there anyway).
  * 4. Obstacles are learnt per object (RecheckPolicy): furniture met on the tile grid at two places is fixed
  *    at once, on the grid at one place after one recheck, off the grid after maxRechecks spread over
  *    fixedAfterMs; an object found fixed makes all its tiles x (and the tiles between, never bumped); one
