@@ -11,7 +11,7 @@ import {
 import type { Cmd } from "../../shared/messages.js";
 import { RobotStateSchema } from "../../shared/state.js";
 import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
-import type { MqttBus } from "../mqtt/MqttBus.js";
+import { BrokerUnreachableError, type MqttBus } from "../mqtt/MqttBus.js";
 import type { ApiRegistry } from "./ApiRegistry.js";
 import { HttpError } from "./errors.js";
 import type { RobotDirectory } from "./RobotDirectory.js";
@@ -106,6 +106,10 @@ export function robotRoutes(api: ApiRegistry, deps: RobotRoutesDeps): void {
         responses: {
           202: { description: "accepted", schema: StartReplySchema },
           409: { description: "refused, with a sentence saying why", schema: StartReplySchema },
+          503: {
+            description: "the MQTT broker is unreachable: nothing was sent",
+            schema: z.object({ error: z.string() }),
+          },
           504: { description: "the cleaner did not answer", schema: z.object({ error: z.string() }) },
         },
       },
@@ -114,7 +118,14 @@ export function robotRoutes(api: ApiRegistry, deps: RobotRoutesDeps): void {
         const user = req.user as PublicUser;
         const message: Cmd = { cmd, id: randomUUID(), user: user.name };
         const reply = deps.directory.awaitReply(message.id, deps.replyTimeoutMs);
-        await deps.bus.publish(topics.cmd(id), message);
+        try {
+          await deps.bus.publish(topics.cmd(id), message, { live: true });
+        } catch (err) {
+          if (!(err instanceof BrokerUnreachableError)) throw err;
+          throw new HttpError(503, `the MQTT broker is unreachable: ${cmd.toUpperCase()} was not sent`, {
+            accepted: false,
+          });
+        }
         const answer = await reply;
         if (!answer) throw new HttpError(504, `the cleaner of ${id} did not answer`, { accepted: false });
         const body: StartReply = answer.ok

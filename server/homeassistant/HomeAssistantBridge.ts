@@ -108,7 +108,7 @@ export class HomeAssistantBridge {
     const message: Cmd = { cmd, id: randomUUID(), user: HA_USER };
     const reply = this.opts.directory.awaitReply(message.id, this.opts.replyTimeoutMs);
     this.opts.bus
-      .publish(topics.cmd(robot), message)
+      .publish(topics.cmd(robot), message, { live: true })
       .then(() => reply)
       .then((answer) => {
         if (answer && !answer.ok)

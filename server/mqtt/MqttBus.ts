@@ -39,7 +39,16 @@ export interface PublishOptions {
    * the last one's before publishing it): sent as it is instead of serialising the payload a second time
    */
   json?: string;
+  /**
+   * A message worth sending only now (a command whose sender waits for its reply a few seconds): while the
+   * link is down it is refused with an error instead of queued, so it cannot arrive minutes later, after
+   * its sender gave up, and start the robot unasked.
+   */
+  live?: boolean;
 }
+
+/** What `publish` throws for a `live` message while the link to the broker is down. */
+export class BrokerUnreachableError extends Error {}
 
 /** A handler and the topics it has had a message on (dispatch skips the retained copies of those). */
 interface Subscriber {
@@ -173,9 +182,11 @@ export class MqttBus {
   async publishRaw(
     topic: string,
     payload: string | Buffer,
-    opts: { retain?: boolean; qos?: 0 | 1 } = {},
+    opts: { retain?: boolean; qos?: 0 | 1; live?: boolean } = {},
   ): Promise<void> {
     const client = this.requireClient();
+    if (opts.live && !client.connected)
+      throw new BrokerUnreachableError(`the MQTT broker is unreachable: nothing was sent on ${topic}`);
     if (opts.retain) this.retainedSent.set(topic, { payload, qos: opts.qos ?? 1 });
     if (!client.connected) {
       // mqtt.js keeps every publish made while the link is down, without limit, and sends the backlog once

@@ -1,7 +1,12 @@
 import { randomBytes } from "node:crypto";
 import { afterEach, describe, expect, it } from "vitest";
 import { MqttBroker } from "../../../server/broker/MqttBroker.js";
-import { MqttBus, OFFLINE_QUEUE_MAX } from "../../../server/mqtt/MqttBus.js";
+import { mkdtemp, rm } from "node:fs/promises";
+import os from "node:os";
+import path from "node:path";
+import { BrokerUnreachableError, MqttBus, OFFLINE_QUEUE_MAX } from "../../../server/mqtt/MqttBus.js";
+import type { System } from "../../../server/system.js";
+import { startOnExternalBroker } from "./faultSupport.js";
 import { silentLogger } from "../../../shared/logger.js";
 import { topics } from "../../../shared/topics.js";
 import { eventually } from "../../helpers/eventually.js";
@@ -15,10 +20,14 @@ import { eventually } from "../../helpers/eventually.js";
 describe("fault: the broker is unreachable for a long while", () => {
   const buses: MqttBus[] = [];
   let broker: MqttBroker | undefined;
+  let system: System | undefined;
+  let root: string | undefined;
   afterEach(async () => {
     for (const b of buses.splice(0)) await b.stop();
+    await system?.stop();
     await broker?.stop();
-    broker = undefined;
+    if (root) await rm(root, { recursive: true, force: true });
+    broker = system = root = undefined;
   });
 
   it("keeps no backlog of readings or retained states, and the latest retained value comes back", async () => {
@@ -59,6 +68,10 @@ describe("fault: the broker is unreachable for a long while", () => {
       if (i < OFFLINE_QUEUE_MAX + 10)
         logs.push(publisher.publish(topics.log("ddr"), { ts: i, level: "info", message: `line ${i}` }));
     }
+    // a command is worth sending only now: refused, never queued
+    await expect(
+      publisher.publish(topics.cmd("ddr"), { cmd: "start", id: "late", user: "x" }, { live: true }),
+    ).rejects.toThrow(BrokerUnreachableError);
     // QoS 1 messages past the cap are left out at once; those kept wait for the broker
     const settled = await Promise.race([
       Promise.all(logs.slice(OFFLINE_QUEUE_MAX)).then(() => "left out"),
@@ -75,5 +88,28 @@ describe("fault: the broker is unreachable for a long while", () => {
     // the last reading published during the outage, retained again once the link was back
     const last = 3 * OFFLINE_QUEUE_MAX - 1;
     await eventually(() => reading === 20 + (last % 10) / 10, "the latest reading retained");
+  });
+
+  it("a START pressed while the broker is down is answered 503 and never reaches the cleaner later", async () => {
+    root = await mkdtemp(path.join(os.tmpdir(), "ddr-broker-outage-"));
+    const started = await startOnExternalBroker(root);
+    ({ broker, system } = started);
+    const { port, driver, rec, api } = started;
+
+    await driver.settle();
+    const clients = broker.clientCount();
+    await broker.stop();
+    const refused = await api.json<{ error: string; accepted: boolean }>("POST", "/api/robots/ddr/start");
+    // before, the START waited in the console's MQTT client and reached the cleaner once the broker was back,
+    // long after the console had answered 504: the robot started unasked
+    expect(refused.status).toBe(503);
+    expect(refused.body.accepted).toBe(false);
+    expect(refused.body.error).toContain("START was not sent");
+
+    await broker.start(port);
+    await eventually(() => (broker?.clientCount() ?? 0) >= clients, `${clients} clients back`);
+    await driver.runFor(5000);
+    expect(rec.state?.phase).toBe("idle");
+    expect(rec.moves).toHaveLength(0);
   });
 });

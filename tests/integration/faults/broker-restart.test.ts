@@ -1,22 +1,14 @@
-import { randomBytes } from "node:crypto";
 import { existsSync } from "node:fs";
 import { mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { afterEach, describe, expect, it } from "vitest";
 import { MqttBroker } from "../../../server/broker/MqttBroker.js";
-import { InFlightCounter } from "../../../server/InFlightCounter.js";
-import { startSystem, type System } from "../../../server/system.js";
-import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
-import { VirtualClock } from "../../../shared/clock.js";
-import { silentLogger } from "../../../shared/logger.js";
+import type { System } from "../../../server/system.js";
 import type { RuntimeSettings } from "../../../shared/settings.js";
 import type { RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
-import { ApiClient } from "../../helpers/ApiClient.js";
-import { TEST_PASSWORD } from "../../helpers/testSystem.js";
-import { FaultRecorder, faultSystemConfig } from "./faultSupport.js";
-import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
+import { startOnExternalBroker } from "./faultSupport.js";
 import { eventually } from "../../helpers/eventually.js";
 
 /**
@@ -41,42 +33,10 @@ describe("fault: the MQTT broker restarts", () => {
 
   it("every component reconnects and resubscribes, retained state comes back, a START cleans to done", async () => {
     root = await mkdtemp(path.join(os.tmpdir(), "ddr-broker-restart-"));
-    const account = { username: "ddr-fault-test", password: randomBytes(18).toString("base64url") };
-    // the broker counts routing for every client (they are all this process's), into its own InFlightCounter
-    const routing = new InFlightCounter();
-    broker = new MqttBroker({
-      host: "127.0.0.1",
-      port: 0,
-      logger: silentLogger,
-      credentials: [account],
-      inFlight: { counter: routing, tracked: () => true },
-    });
-    const port = await broker.start();
-    const clock = new VirtualClock(0);
-    system = await startSystem(
-      faultSystemConfig(root, {
-        roles: ["console", "cleaner", "robot", "sim", "devices"],
-        mqttUrl: `mqtt://127.0.0.1:${port}`,
-        mqttUsername: account.username,
-        mqttPassword: account.password,
-        scene: "tests/requirements/scenes/room-4x4.json",
-        blinkMs: 2000,
-      }),
-      { clock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
-    );
+    const started = await startOnExternalBroker(root);
+    ({ broker, system } = started);
+    const { port, driver, rec, api } = started;
     const sys = system;
-    const counts = sys.inFlight;
-    const driver = new VirtualTimeDriver({
-      clock,
-      inFlight: {
-        count: () => counts.count() - routing.routed + routing.delivered,
-        activity: () => counts.activity() + routing.routed + routing.delivered,
-      },
-    });
-    const rec = await FaultRecorder.on(await sys.connectBus("recorder"));
-    const api = new ApiClient(sys.url);
-    expect((await api.login("admin", TEST_PASSWORD)).status).toBe(200);
-    await driver.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
     const settings = (await api.json<RuntimeSettings>("GET", "/api/settings")).body;
     const changed = { ...settings, maxTemperature: 26.5 };
     expect((await api.json("PUT", "/api/settings", changed)).status).toBe(200);

@@ -5,7 +5,15 @@ import { expect } from "vitest";
 import { topicFilter } from "../../../shared/topicTable.js";
 import { TEST_PASSWORD, type TestSystem } from "../../helpers/testSystem.js";
 import type { MqttBus } from "../../../server/mqtt/MqttBus.js";
-import type { InFlightCounter } from "../../../server/InFlightCounter.js";
+import { randomBytes } from "node:crypto";
+import { MqttBroker } from "../../../server/broker/MqttBroker.js";
+import { InFlightCounter } from "../../../server/InFlightCounter.js";
+import { startSystem, type System } from "../../../server/system.js";
+import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
+import { VirtualClock } from "../../../shared/clock.js";
+import { silentLogger } from "../../../shared/logger.js";
+import { ApiClient } from "../../helpers/ApiClient.js";
+import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
 import {
   type Ctrl,
   type HueMockLights,
@@ -165,4 +173,60 @@ export class BrokerWitness {
   async stop(): Promise<void> {
     await this.client.endAsync(true);
   }
+}
+
+/** A whole system on an "external" broker the test owns (MqttBroker), on the virtual clock. */
+export interface ExternalBrokerSystem {
+  broker: MqttBroker;
+  port: number;
+  system: System;
+  driver: VirtualTimeDriver;
+  /** watching MQTT since before the robot was ready */
+  rec: FaultRecorder;
+  /** logged in as the test admin */
+  api: ApiClient;
+}
+
+/**
+ * The product's MqttBroker started as an external broker, and console, cleaner, robot, sim and devices on it
+ * (room-4x4), with a VirtualTimeDriver that also waits for what the broker carries: the broker counts its
+ * routing for every client (they are all this process's) into its own InFlightCounter. Resolves once the
+ * robot and the sensors are ready, with the admin logged in.
+ */
+export async function startOnExternalBroker(root: string): Promise<ExternalBrokerSystem> {
+  const account = { username: "ddr-fault-test", password: randomBytes(18).toString("base64url") };
+  const routing = new InFlightCounter();
+  const broker = new MqttBroker({
+    host: "127.0.0.1",
+    port: 0,
+    logger: silentLogger,
+    credentials: [account],
+    inFlight: { counter: routing, tracked: () => true },
+  });
+  const port = await broker.start();
+  const clock = new VirtualClock(0);
+  const system = await startSystem(
+    faultSystemConfig(root, {
+      roles: ["console", "cleaner", "robot", "sim", "devices"],
+      mqttUrl: `mqtt://127.0.0.1:${port}`,
+      mqttUsername: account.username,
+      mqttPassword: account.password,
+      scene: "tests/requirements/scenes/room-4x4.json",
+      blinkMs: 2000,
+    }),
+    { clock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
+  );
+  const counts = system.inFlight;
+  const driver = new VirtualTimeDriver({
+    clock,
+    inFlight: {
+      count: () => counts.count() - routing.routed + routing.delivered,
+      activity: () => counts.activity() + routing.routed + routing.delivered,
+    },
+  });
+  const rec = await FaultRecorder.on(await system.connectBus("recorder"));
+  const api = new ApiClient(system.url);
+  expect((await api.login("admin", TEST_PASSWORD)).status).toBe(200);
+  await driver.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
+  return { broker, port, system, driver, rec, api };
 }
