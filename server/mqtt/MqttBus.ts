@@ -77,7 +77,6 @@ export class MqttBus {
   private announcement: { topic: Topic<TopicName>; payload: () => TopicInput<TopicName> } | null = null;
   /** the latest payload published retained, per topic: published again after every reconnect */
   private readonly retainedSent = new Map<string, { payload: string | Buffer; qos: 0 | 1 }>();
-  private connects = 0;
   /** publishes handed to mqtt.js since the link went down (it sends them once it is back) */
   private queuedOffline = 0;
   /** publishes left out since the link went down (see publishRaw) */
@@ -126,7 +125,8 @@ export class MqttBus {
           "publishes left out while the broker was unreachable (retained ones are sent again now)",
         );
       this.queuedOffline = this.droppedOffline = 0;
-      if (this.connects++ > 0) this.republishRetained();
+      // on the first connect only what was published before it (and noted, not sent) is there
+      this.republishRetained();
       if (this.announcement)
         this.send(this.announcement.topic, this.announcement.payload(), { retain: true });
     });

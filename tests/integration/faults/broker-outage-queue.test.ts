@@ -90,6 +90,28 @@ describe("fault: the broker is unreachable for a long while", () => {
     await eventually(() => reading === 20 + (last % 10) / 10, "the latest reading retained");
   });
 
+  it("a retained message published before the first connect goes out once connected", async () => {
+    const account = { username: "outage-early", password: randomBytes(18).toString("base64url") };
+    broker = new MqttBroker({ host: "127.0.0.1", port: 0, logger: silentLogger, credentials: [account] });
+    const port = await broker.start();
+    const url = `mqtt://127.0.0.1:${port}`;
+    const early = new MqttBus({ url, clientId: "outage-early", logger: silentLogger, ...account });
+    buses.push(early);
+    const starting = early.start();
+    await early.publish(
+      topics.sensor("clock"),
+      { origin: "clock", value: "11:11:11", ts: 1 },
+      { retain: true },
+    );
+    await starting;
+    const late = new MqttBus({ url, clientId: "outage-early-reader", logger: silentLogger, ...account });
+    buses.push(late);
+    await late.start();
+    let clock: string | null = null;
+    await late.subscribe(topics.sensor("clock"), (r) => (clock = r.value));
+    await eventually(() => clock === "11:11:11", "the early retained reading");
+  });
+
   it("a START pressed while the broker is down is answered 503 and never reaches the cleaner later", async () => {
     root = await mkdtemp(path.join(os.tmpdir(), "ddr-broker-outage-"));
     const started = await startOnExternalBroker(root);
