@@ -55,8 +55,12 @@ export class PhysicalRobotEmulator {
   private ledOn: boolean | null = null;
   /** the latest LED changes, oldest first (at most LED_HISTORY_SIZE) */
   readonly ledHistory: LedChange[] = [];
-  /** LED changes since start, all of them */
-  ledChanges = 0;
+  private changes = 0;
+
+  /** every LED change since the emulator started (the history keeps only the last LED_HISTORY_SIZE) */
+  get ledChanges(): number {
+    return this.changes;
+  }
 
   constructor(private readonly opts: PhysicalRobotEmulatorOptions) {
     this.body = new VirtualRobotAdapter({
@@ -104,7 +108,7 @@ export class PhysicalRobotEmulator {
     if (on === this.ledOn) return;
     this.ledOn = on;
     const at = this.opts.clock.now();
-    this.ledChanges++;
+    this.changes++;
     this.ledHistory.push({ at, on });
     if (this.ledHistory.length > LED_HISTORY_SIZE)
       this.ledHistory.splice(0, this.ledHistory.length - LED_HISTORY_SIZE);
