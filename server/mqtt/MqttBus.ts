@@ -182,7 +182,7 @@ export class MqttBus {
   async publishRaw(
     topic: string,
     payload: string | Buffer,
-    opts: { retain?: boolean; qos?: 0 | 1; live?: boolean } = {},
+    opts: Omit<PublishOptions, "json"> = {},
   ): Promise<void> {
     const client = this.requireClient();
     if (opts.live && !client.connected)
