@@ -33,6 +33,11 @@ export const CmdSchema = z
     id: z.string().regex(/^[A-Za-z0-9-]{1,64}$/),
     /** the authenticated console user who pressed the button */
     user: z.string().min(1).max(64),
+    /**
+     * When the console sent it: its wall clock, ms since the epoch. The cleaner refuses a command too old to
+     * be answered before the console gives up (shared/staleCommand.ts); absent (an older client): carried out.
+     */
+    ts: z.number().int().min(0).optional(),
   })
   .strict();
 export type Cmd = z.infer<typeof CmdSchema>;

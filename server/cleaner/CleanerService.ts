@@ -1,9 +1,10 @@
 import type { Clock, Timer } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import type { CmdReply, Ctrl, HueLampStatus, RoomCmd, LogEntry } from "../../shared/messages.js";
+import type { Cmd, CmdReply, Ctrl, HueLampStatus, RoomCmd, LogEntry } from "../../shared/messages.js";
 import type { RuntimeSettings } from "../../shared/settings.js";
 import type { RobotState } from "../../shared/state.js";
 import { parseScene, roomInfo, SceneError, type RoomInfo } from "../../shared/scene.js";
+import { staleCommand } from "../../shared/staleCommand.js";
 import { topics } from "../../shared/topics.js";
 import { addressedTo } from "../fleet/addressedTo.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -28,6 +29,11 @@ export interface CleanerServiceOptions {
   settings: CleanerSettings;
   bus: MqttBus;
   clock: Clock;
+  /**
+   * The wall clock commands are stamped with by the console (`Cmd.ts`, ms since the epoch), against which a
+   * command's age is judged; default `clock` (tests whose commands carry no stamp)
+   */
+  wallClock?: Clock;
   logger: Logger;
   maps: MapStore;
   /** where a run in progress is noted, so a restart after a crash mid-run halts the robot (none: no note) */
@@ -93,9 +99,12 @@ export class CleanerService {
     const now = () => this.opts.clock.now();
     await this.recoverInterruptedRun();
     await bus.subscribe(topics.cmd(robotId), (cmd) =>
-      this.enqueue(async () => {
+      this.enqueueTask(async () => {
+        // judged when its turn comes: a room switch ahead of it may have held the queue for seconds
+        const stale = staleCommand(cmd.ts, (this.opts.wallClock ?? this.opts.clock).now());
+        if (stale) return this.refuseStale(cmd, stale);
         const savedMap = cmd.cmd === "start" && this.settings.useMap ? await this.loadMap() : null;
-        return { type: "cmd", cmd, now: now(), savedMap };
+        await this.dispatch({ type: "cmd", cmd, now: now(), savedMap });
       }),
     );
     await bus.subscribe(topics.roomCmd(robotId), (cmd) => this.enqueueTask(() => this.placeRobot(cmd)));
@@ -160,6 +169,21 @@ export class CleanerService {
       .then(task)
       .catch((err: unknown) => this.opts.logger.error({ err: (err as Error).stack }, "cleaner event failed"))
       .finally(() => this.queued--);
+  }
+
+  /**
+   * A command that came too late (shared/staleCommand.ts): the console has told its sender that nothing
+   * happened, so nothing does. Answered, in case the console still listens, and logged; the session never
+   * sees it.
+   */
+  private async refuseStale(cmd: Cmd, reason: string): Promise<void> {
+    await this.run({
+      type: "log",
+      level: "warn",
+      message: `${cmd.cmd.toUpperCase()} from ${cmd.user} refused: ${reason}`,
+      data: { id: cmd.id, cmd: cmd.cmd, user: cmd.user, ts: cmd.ts },
+    });
+    await this.run({ type: "reply", reply: { id: cmd.id, ok: false, reason } });
   }
 
   /**

@@ -32,6 +32,7 @@ export class CleanerComponent extends PerRobotComponent {
       settings: cleanerSettingsFrom(config),
       bus,
       clock,
+      wallClock: this.ctx.wallClock,
       logger: log.child({ component: "cleaner", robot }),
       maps: new MapStore(path.resolve(config.mapsDir), log.child({ component: "maps", robot })),
       // a run in progress is noted in DATA_DIR, so a cleaner restarted after a crash halts the robot

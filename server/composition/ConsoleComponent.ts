@@ -1,4 +1,5 @@
 import path from "node:path";
+import { COMMAND_REPLY_MS } from "../../shared/staleCommand.js";
 import { topics } from "../../shared/topics.js";
 import { runtimeSettingsFrom } from "../cleaner/cleanerSettingsFrom.js";
 import { startConsoleRole, type ConsoleRole } from "../console/ConsoleRole.js";
@@ -65,7 +66,8 @@ export class ConsoleComponent extends ConnectedComponent {
         robots: config.robots,
         prefix: config.haDiscoveryPrefix,
         version: this.role.version,
-        replyTimeoutMs: 5000,
+        wallClock: this.ctx.wallClock,
+        replyTimeoutMs: COMMAND_REPLY_MS,
         logger: consoleLog.child({ part: "home-assistant" }),
       });
       await this.homeAssistant.start();

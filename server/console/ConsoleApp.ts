@@ -10,6 +10,7 @@ import type { PublicUser } from "../../shared/api.js";
 import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import { rejectedInput, type RejectedInput } from "../../shared/rejectedInput.js";
+import { COMMAND_REPLY_MS } from "../../shared/staleCommand.js";
 import type { BrowserIdentity } from "../broker/MqttBroker.js";
 import { RejectedCountsSchema } from "../health/RejectedCountsSchema.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -65,6 +66,10 @@ export interface ConsoleAppDeps {
   rejectedInput?: RejectedInput;
   /** a session ended at logout: close its MQTT connections */
   onLogout: (sessionId: string) => void;
+  /**
+   * how long a command waits for the cleaner's answer, ms; default COMMAND_REPLY_MS, which the cleaner's
+   * refusal of late commands assumes (shared/staleCommand.ts)
+   */
   replyTimeoutMs?: number;
   /** the kind of robot the cleaners drive (config ROBOT): a physical one cannot be carried back; default virtual */
   robotKind?: "virtual" | "physical";
@@ -193,8 +198,8 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
     ...deps.loginLimits,
   });
   authRoutes(api, { passport, limiters, devices, logger: deps.logger, onLogout: deps.onLogout });
-  const replyTimeoutMs = deps.replyTimeoutMs ?? 5000;
-  robotRoutes(api, { bus: deps.bus, directory: deps.directory, replyTimeoutMs });
+  const replyTimeoutMs = deps.replyTimeoutMs ?? COMMAND_REPLY_MS;
+  robotRoutes(api, { bus: deps.bus, directory: deps.directory, wallClock: deps.wallClock, replyTimeoutMs });
   roomRoutes(api, {
     bus: deps.bus,
     directory: deps.directory,

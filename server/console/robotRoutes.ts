@@ -1,4 +1,3 @@
-import { randomUUID } from "node:crypto";
 import { z } from "zod";
 import {
   LogReplySchema,
@@ -8,17 +7,21 @@ import {
   type RobotListEntry,
   type StartReply,
 } from "../../shared/api.js";
-import type { Cmd } from "../../shared/messages.js";
+import type { CmdReply } from "../../shared/messages.js";
+import type { Clock } from "../../shared/clock.js";
 import { RobotStateSchema } from "../../shared/state.js";
-import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
+import { ROBOT_ID_RE } from "../../shared/topics.js";
 import { BrokerUnreachableError, type MqttBus } from "../mqtt/MqttBus.js";
 import type { ApiRegistry } from "./ApiRegistry.js";
 import { HttpError } from "./errors.js";
 import type { RobotDirectory } from "./RobotDirectory.js";
+import { sendCommand } from "./sendCommand.js";
 
 export interface RobotRoutesDeps {
   bus: Pick<MqttBus, "publish">;
   directory: RobotDirectory;
+  /** stamps the commands and times the wait for their answers */
+  wallClock: Clock;
   replyTimeoutMs: number;
 }
 
@@ -116,17 +119,15 @@ export function robotRoutes(api: ApiRegistry, deps: RobotRoutesDeps): void {
       async (req, res) => {
         const id = robotId(req.params.id);
         const user = req.user as PublicUser;
-        const message: Cmd = { cmd, id: randomUUID(), user: user.name };
-        const reply = deps.directory.awaitReply(message.id, deps.replyTimeoutMs);
+        let answer: CmdReply | null;
         try {
-          await deps.bus.publish(topics.cmd(id), message, { live: true });
+          answer = await sendCommand(deps, id, cmd, user.name, deps.replyTimeoutMs);
         } catch (err) {
           if (!(err instanceof BrokerUnreachableError)) throw err;
           throw new HttpError(503, `the MQTT broker is unreachable: ${cmd.toUpperCase()} was not sent`, {
             accepted: false,
           });
         }
-        const answer = await reply;
         if (!answer) throw new HttpError(504, `the cleaner of ${id} did not answer`, { accepted: false });
         const body: StartReply = answer.ok
           ? { accepted: true }

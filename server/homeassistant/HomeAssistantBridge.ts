@@ -1,10 +1,11 @@
-import { randomUUID } from "node:crypto";
+import type { Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
-import type { Cmd, HaState } from "../../shared/messages.js";
+import type { HaState } from "../../shared/messages.js";
 import type { RobotState } from "../../shared/state.js";
 import { topicFilter } from "../../shared/topicTable.js";
 import { topics } from "../../shared/topics.js";
 import type { RobotDirectory } from "../console/RobotDirectory.js";
+import { sendCommand } from "../console/sendCommand.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import {
   discoveryConfig,
@@ -26,6 +27,8 @@ export interface HomeAssistantBridgeOptions {
   robots: readonly string[];
   prefix: string;
   version: string;
+  /** the console's wall clock: the commands' stamp and the wait for their answers */
+  wallClock: Clock;
   replyTimeoutMs: number;
   logger: Logger;
 }
@@ -103,15 +106,13 @@ export class HomeAssistantBridge {
       );
   }
 
+  /** The same path as the console's buttons (sendCommand): stamped, sent only now, withdrawn after the wait. */
   private command(robot: string | undefined, cmd: "start" | "stop"): void {
     if (robot === undefined || !this.opts.robots.includes(robot)) return;
-    const message: Cmd = { cmd, id: randomUUID(), user: HA_USER };
-    const reply = this.opts.directory.awaitReply(message.id, this.opts.replyTimeoutMs);
-    this.opts.bus
-      .publish(topics.cmd(robot), message, { live: true })
-      .then(() => reply)
+    sendCommand(this.opts, robot, cmd, HA_USER, this.opts.replyTimeoutMs)
       .then((answer) => {
-        if (answer && !answer.ok)
+        if (!answer) this.opts.logger.warn({ robot, cmd }, "Home Assistant's command got no answer");
+        else if (!answer.ok)
           this.opts.logger.info({ robot, cmd, reason: answer.reason }, "Home Assistant's command refused");
       })
       .catch((err: unknown) => this.opts.logger.warn({ err: (err as Error).message }, "HA command failed"));

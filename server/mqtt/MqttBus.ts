@@ -42,9 +42,18 @@ export interface PublishOptions {
   /**
    * A message worth sending only now (a command whose sender waits for its reply a few seconds): while the
    * link is down it is refused with an error instead of queued, so it cannot arrive minutes later, after
-   * its sender gave up, and start the robot unasked.
+   * its sender gave up, and start the robot unasked. Also refused while mqtt.js, just reconnected, is still
+   * sending again what it had not got acknowledged: it would hold the message back, unnumbered, where
+   * `signal` cannot withdraw it.
    */
   live?: boolean;
+  /**
+   * Given up on: when it aborts before the broker has acknowledged the message, the message is withdrawn
+   * from mqtt.js (`removeOutgoingMessage`) and the publish rejects. mqtt.js keeps a QoS 1 message until its
+   * PUBACK and sends it again after a reconnect: a command the console stopped waiting for (and answered
+   * 504) would otherwise reach the cleaner once the link was back, and start the robot unasked.
+   */
+  signal?: AbortSignal;
 }
 
 /** What `publish` throws for a `live` message while the link to the broker is down. */
@@ -83,6 +92,11 @@ export class MqttBus {
   private droppedOffline = 0;
   /** publishes not yet acknowledged by the broker: `stop` waits for them while the link is up */
   private readonly unacked = new Set<Promise<unknown>>();
+  /**
+   * mqtt.js's "connect" came and no "close" since: it emits "connect" only once it has sent again what was
+   * not acknowledged before the link dropped, while `client.connected` is true from the CONNACK on
+   */
+  private linkUp = false;
 
   constructor(private readonly opts: MqttBusOptions) {}
 
@@ -101,6 +115,8 @@ export class MqttBus {
         : {}),
     });
     this.client = client;
+    client.on("connect", () => (this.linkUp = true));
+    client.on("close", () => (this.linkUp = false));
     client.on("message", (topic, payload, packet) => {
       if (this.opts.inFlight) this.opts.inFlight.received++;
       this.dispatch(topic, payload, packet.retain);
@@ -185,7 +201,7 @@ export class MqttBus {
     opts: Omit<PublishOptions, "json"> = {},
   ): Promise<void> {
     const client = this.requireClient();
-    if (opts.live && !client.connected)
+    if (opts.live && !(client.connected && this.linkUp))
       throw new BrokerUnreachableError(`the MQTT broker is unreachable: nothing was sent on ${topic}`);
     if (opts.retain) this.retainedSent.set(topic, { payload, qos: opts.qos ?? 1 });
     if (!client.connected) {
@@ -201,7 +217,10 @@ export class MqttBus {
       this.queuedOffline++;
     }
     if (this.opts.inFlight) this.opts.inFlight.published++;
-    const sent = client.publishAsync(topic, payload, { qos: opts.qos ?? 1, retain: opts.retain ?? false });
+    const options = { qos: opts.qos ?? 1, retain: opts.retain ?? false } as const;
+    const sent = opts.signal
+      ? publishWithdrawable(client, topic, payload, options, opts.signal)
+      : client.publishAsync(topic, payload, options);
     this.unacked.add(sent);
     try {
       await sent;
@@ -375,6 +394,38 @@ function sameLevel(a: string, aFrom: number, aEnd: number, b: string, bFrom: num
   for (let i = 0; i < aEnd - aFrom; i++)
     if (a.charCodeAt(aFrom + i) !== b.charCodeAt(bFrom + i)) return false;
   return true;
+}
+
+/**
+ * `client.publish`, withdrawn when `signal` aborts before the broker acknowledged it (see PublishOptions
+ * `signal`). mqtt.js numbers a QoS 1 message and keeps it under that number as it takes it, at once unless it
+ * is still sending its backlog after a reconnect (which `live` refuses); a message it held back unnumbered
+ * cannot be withdrawn, and goes out.
+ */
+function publishWithdrawable(
+  client: MqttClient,
+  topic: string,
+  payload: string | Buffer,
+  options: { qos: 0 | 1; retain: boolean },
+  signal: AbortSignal,
+): Promise<void> {
+  return new Promise((resolve, reject) => {
+    if (signal.aborted) return reject(new Error(`given up before it was sent on ${topic}`));
+    let held: number | null = null;
+    const withdraw = () => {
+      // its callback then fails ("Message removed"), which rejects this promise
+      if (held !== null && client.outgoing[held]) client.removeOutgoingMessage(held);
+    };
+    const done = (err?: Error) => {
+      signal.removeEventListener("abort", withdraw);
+      if (err) reject(err);
+      else resolve();
+    };
+    signal.addEventListener("abort", withdraw, { once: true });
+    client.publish(topic, payload, options, done);
+    const id = client.getLastMessageId();
+    if (client.outgoing[id]?.cb === done) held = id;
+  });
 }
 
 /** Resolves once every publish in `pending` is acknowledged (or failed), or `client`'s link is down. */

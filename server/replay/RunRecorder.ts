@@ -11,6 +11,7 @@ import {
 import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
 import type { RuntimeSettings } from "../../shared/settings.js";
 import type { RobotState } from "../../shared/state.js";
+import { staleCommand } from "../../shared/staleCommand.js";
 import { topics } from "../../shared/topics.js";
 import type { SimRunner } from "../../sim/SimRunner.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
@@ -32,7 +33,7 @@ export interface RunRecorderOptions {
   mapsDir: string;
   /** the strategy and map use when no settings were ever published */
   defaults: { strategy: "default" | "seed"; useMap: boolean };
-  /** wall-clock ms (epoch), for the file's recordedAt */
+  /** wall-clock ms (epoch), for the file's recordedAt and a command's age (shared/staleCommand.ts) */
   wallNow: () => number;
   /** where a finished run's file goes (RecordingStore.save, or a CLI's file) */
   sink: (file: RunFile, run: RecordedRun) => Promise<void>;
@@ -82,7 +83,10 @@ export class RunRecorder {
     const { bus, robot } = this.opts;
     this.tape.start();
     await bus.subscribe(topics.settings(robot), (s) => (this.settings = s));
-    await bus.subscribe(topics.cmd(robot), (cmd) => this.onCmd(cmd.cmd, cmd.id, cmd.user));
+    await bus.subscribe(topics.cmd(robot), (cmd) => {
+      // the cleaner refuses a command that came too late and never tells its session: nor does the tape
+      if (!staleCommand(cmd.ts, this.opts.wallNow())) this.onCmd(cmd.cmd, cmd.id, cmd.user);
+    });
     await bus.subscribe(topics.cmdReply(robot), (r) => this.onReply(r.id, r.ok, r.reason ?? null));
     await bus.subscribe(topics.state(robot), (s) => this.onState(s));
     await bus.subscribe(topics.sensor("thermometer"), (r) =>

@@ -1,0 +1,160 @@
+import { randomBytes } from "node:crypto";
+import { mkdtemp, rm } from "node:fs/promises";
+import os from "node:os";
+import path from "node:path";
+import { afterEach, describe, expect, it } from "vitest";
+import { MqttBroker } from "../../../server/broker/MqttBroker.js";
+import { InFlightCounter } from "../../../server/InFlightCounter.js";
+import { startSystem, type System } from "../../../server/system.js";
+import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
+import { VirtualClock, type Clock } from "../../../shared/clock.js";
+import { silentLogger } from "../../../shared/logger.js";
+import type { Cmd, CmdReply } from "../../../shared/messages.js";
+import { topics } from "../../../shared/topics.js";
+import { ApiClient } from "../../helpers/ApiClient.js";
+import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
+import { eventually } from "../../helpers/eventually.js";
+import { MqttLinkProxy } from "../../helpers/MqttLinkProxy.js";
+import { TEST_PASSWORD } from "../../helpers/testSystem.js";
+import { faultSystemConfig, FaultRecorder } from "./faultSupport.js";
+
+/** The console's and the cleaner's wall clock: the components' virtual clock, from a real-looking date. */
+const WALL_START = Date.UTC(2026, 0, 15, 9, 0, 0);
+
+/**
+ * A START that reaches the cleaner after the console has answered 504 must not start the robot: the person
+ * was told nothing happened. Two ways it came late: the console's MQTT client sent it again after a
+ * reconnect (it had not been acknowledged when the link dropped), and the cleaner's own link stalled with it
+ * on the way. The whole system runs on a real broker behind a proxy that stalls or cuts one client's link.
+ */
+describe("fault: a command that comes late", () => {
+  let broker: MqttBroker | undefined;
+  let proxy: MqttLinkProxy | undefined;
+  let system: System | undefined;
+  let root: string | undefined;
+  afterEach(async () => {
+    await system?.stop();
+    await proxy?.stop();
+    await broker?.stop();
+    if (root) await rm(root, { recursive: true, force: true });
+    broker = proxy = system = root = undefined;
+  });
+
+  async function startBehindProxy() {
+    root = await mkdtemp(path.join(os.tmpdir(), "ddr-command-late-"));
+    const account = { username: "ddr-late-test", password: randomBytes(18).toString("base64url") };
+    const routing = new InFlightCounter();
+    broker = new MqttBroker({
+      host: "127.0.0.1",
+      port: 0,
+      logger: silentLogger,
+      credentials: [account],
+      inFlight: { counter: routing, tracked: () => true },
+    });
+    const link = await MqttLinkProxy.start(await broker.start());
+    proxy = link;
+    const clock = new VirtualClock(0);
+    const wallClock: Clock = {
+      now: () => WALL_START + clock.now(),
+      timeout: (ms, fn) => clock.timeout(ms, fn),
+      interval: (ms, fn) => clock.interval(ms, fn),
+    };
+    system = await startSystem(
+      faultSystemConfig(root, {
+        roles: ["console", "cleaner", "robot", "sim", "devices"],
+        mqttUrl: `mqtt://127.0.0.1:${link.port}`,
+        mqttUsername: account.username,
+        mqttPassword: account.password,
+        scene: "tests/requirements/scenes/room-4x4.json",
+        blinkMs: 2000,
+      }),
+      { clock, wallClock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
+    );
+    const counts = system.inFlight;
+    const driver = new VirtualTimeDriver({
+      clock,
+      inFlight: {
+        // what the proxy holds back or dropped is on no way anywhere; a dropped publish that its client
+        // sends again (the bug below) is routed once more, hence the floor
+        count: () =>
+          Math.max(
+            0,
+            counts.count() -
+              routing.routed +
+              routing.delivered -
+              link.heldPublishes -
+              link.droppedPublishes.toBroker -
+              link.droppedPublishes.toClient,
+          ),
+        activity: () => counts.activity() + routing.routed + routing.delivered,
+      },
+    });
+    const bus = await system.connectBus("recorder");
+    const rec = await FaultRecorder.on(bus);
+    const cmds: Cmd[] = [];
+    const replies: CmdReply[] = [];
+    await bus.subscribe(topics.cmd("ddr"), (c) => cmds.push(c));
+    await bus.subscribe(topics.cmdReply("ddr"), (r) => replies.push(r));
+    const api = new ApiClient(system.url);
+    expect((await api.login("admin", TEST_PASSWORD)).status).toBe(200);
+    await driver.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
+    return { broker, link, driver, rec, cmds, replies, api, wallClock };
+  }
+
+  it("a START not yet acknowledged when the console's link drops is never sent again after the 504", async () => {
+    const { broker, link, driver, rec, cmds, api } = await startBehindProxy();
+    await driver.settle();
+    const stalled = link.hold("ddr-console-", "toBroker");
+    const pressed = api.json<{ error: string }>("POST", "/api/robots/ddr/start");
+    await eventually(() => stalled.topics.includes(topics.cmd("ddr")), "the START on its way");
+    const clients = broker.clientCount();
+    stalled.cut();
+    await eventually(() => broker.clientCount() < clients, "the broker to see the console gone");
+    await driver.runFor(6000);
+
+    const presence = rec.presence.length;
+    link.unblock("ddr-console-");
+    const answered = await pressed;
+    expect(answered.status).toBe(504);
+    // mqtt.js says "connect" only once it has sent again what was not acknowledged: the console's presence
+    // comes after any START it sent again, on the recorder's one connection
+    await eventually(
+      () => rec.onlineSince(presence).has(topics.housePresence("console")),
+      "the console back online",
+    );
+    // before, mqtt.js sent the START again on reconnect, and the robot started long after the 504
+    expect(cmds).toEqual([]);
+    await driver.runFor(3000);
+    expect(rec.state?.phase).toBe("idle");
+    expect(rec.moves).toHaveLength(0);
+  });
+
+  it("a START held up on the cleaner's link until after the 504 is refused, answered and logged", async () => {
+    const { link, driver, rec, cmds, replies, api, wallClock } = await startBehindProxy();
+    await driver.settle();
+    const stalled = link.hold("ddr-cleaner-ddr-", "toClient");
+    const pressedAt = wallClock.now();
+    const pressed = api.json<{ error: string }>("POST", "/api/robots/ddr/start");
+    await eventually(() => stalled.topics.includes(topics.cmd("ddr")), "the START held up");
+    await driver.runFor(6000);
+    expect((await pressed).status).toBe(504);
+
+    stalled.release();
+    await driver.runUntil(() => replies.length > 0, { what: "the cleaner's answer", maxSimMs: 10_000 });
+    const [cmd] = cmds;
+    // before, the cleaner started the robot 6 s after its user was told it had not answered
+    expect(replies).toEqual([
+      {
+        id: cmd?.id,
+        ok: false,
+        reason:
+          "command is 6 s old; commands older than 4 s are refused (the console stops waiting for an answer after 5 s)",
+      },
+    ]);
+    expect(rec.logs.map((l) => l.message)).toContain(`START from admin refused: ${replies[0]?.reason ?? ""}`);
+    await driver.runFor(3000);
+    expect(rec.state?.phase).toBe("idle");
+    expect(rec.moves).toHaveLength(0);
+    expect(cmd?.ts).toBe(pressedAt); // the console's wall clock as it sent it
+  });
+});
