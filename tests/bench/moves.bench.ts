@@ -7,15 +7,19 @@
  * the tiles left uncleaned. It judges nothing and always exits 0 unless a run fails: it is the accounting
  * that docs/performance.md's "First runs: where the moves go" quotes.
  *
- *   npm run bench:moves [-- --from N] [--to N] [--ball] [--each]
+ *   npm run bench:moves [-- --from N] [--to N] [--ball | --walls] [--each]
  *
- * --from/--to pick the rooms (default 1 to 100, the bench's); --ball the rooms with a ball; --each adds a
- * line per room (its first-run moves by kind, and the bound).
+ * --from/--to pick the rooms (default 1 to 100, the bench's); --ball the rooms with a ball; --walls the rooms
+ * with long thin walls (generatedWallRooms.ts: not the bench's, rooms like br-2018); --each adds a line per
+ * room (its first-run moves by kind, and the bound).
  */
 import { parseArgs } from "node:util";
+import { firstRunFloor } from "../../server/cleaner/planner/firstRunFloor.js";
 import { lowerBound } from "../../server/cleaner/planner/lowerBound.js";
 import { reachableTiles } from "../../server/tools/groundTruth.js";
+import { floorRoom } from "./floorRoom.js";
 import { generateBenchScene } from "./generatedBenchRooms.js";
+import { generateWallScene } from "./generatedWallRooms.js";
 import { runPlannerMicro, type MoveKinds } from "./plannerMicro.js";
 import { truthRows } from "./runGeneratedRoom.js";
 
@@ -30,6 +34,15 @@ const KINDS: ReadonlyArray<[keyof MoveKinds, string]> = [
   ["afterLastNewTile", "(of all these: moves after the last new tile)"],
 ];
 
+/** The median of `values` (not empty). */
+function median(values: readonly number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length / 2;
+  return sorted.length % 2 === 1
+    ? (sorted[Math.floor(mid)] ?? 0)
+    : ((sorted[mid - 1] ?? 0) + (sorted[mid] ?? 0)) / 2;
+}
+
 /** Each kind summed over the runs. */
 function total(runs: readonly MoveKinds[]): MoveKinds {
   const out = { ...runs[0] } as MoveKinds;
@@ -43,10 +56,12 @@ function main(): void {
       from: { type: "string", default: "1" },
       to: { type: "string", default: "100" },
       ball: { type: "boolean", default: false },
+      walls: { type: "boolean", default: false },
       each: { type: "boolean", default: false },
     },
     strict: true,
   });
+  if (values.ball && values.walls) throw new RangeError("--ball and --walls pick different rooms: give one");
   const from = Number(values.from);
   const to = Number(values.to);
   if (!Number.isInteger(from) || from < 1)
@@ -58,11 +73,14 @@ function main(): void {
   const firstRuns: MoveKinds[] = [];
   const mapRuns: MoveKinds[] = [];
   const ratios: number[] = [];
+  // first run ÷ the first-run floor (rooms without a ball: the floor is claimed for lasting furniture only)
+  const overFloor: number[] = [];
+  let floors = 0;
   let moves = 0;
   let mapMoves = 0;
   let lost = 0;
   for (let seed = from; seed <= to; seed++) {
-    const scene = generateBenchScene(seed, values.ball);
+    const scene = values.walls ? generateWallScene(seed) : generateBenchScene(seed, values.ball);
     const reach = reachableTiles(scene);
     const bound = lowerBound({ tiles: reach.rows, start: scene.robot, end: scene.end }).moves;
     const run = runPlannerMicro(scene, "default");
@@ -74,6 +92,11 @@ function main(): void {
     mapMoves += mapped.moves;
     lost += run.cells.reachable - run.cells.cleaned;
     ratios.push(run.moves / bound);
+    if (!values.ball) {
+      const floor = firstRunFloor(floorRoom(scene)).moves;
+      floors += floor;
+      overFloor.push(run.moves / floor);
+    }
     if (values.each) {
       const kinds = KINDS.map(([k]) => `${k} ${run.moveKinds[k]}`).join(", ");
       process.stdout.write(`${scene.name}: ${run.moves} moves, bound ${bound}: ${kinds}\n`);
@@ -87,16 +110,17 @@ function main(): void {
   process.stdout.write(`\n${"moves".padEnd(width)}  first run   with map     more\n`);
   for (const [k, label] of KINDS) process.stdout.write(row(label, first[k], withMap[k]));
   process.stdout.write(row("all", moves, mapMoves));
-  const sorted = [...ratios].sort((a, b) => a - b);
-  const mid = sorted.length / 2;
-  const median =
-    sorted.length % 2 === 1 ? sorted[Math.floor(mid)] : ((sorted[mid - 1] ?? 0) + (sorted[mid] ?? 0)) / 2;
   const mean = ratios.reduce((a, b) => a + b, 0) / ratios.length;
-  const kind = values.ball ? "ball" : "furnished";
+  const kind = values.walls ? "wall" : values.ball ? "ball" : "furnished";
   process.stdout.write(
-    `\n${kind} rooms ${from}-${to}: first run ÷ bound median ×${(median ?? 0).toFixed(4)}, mean ×${mean.toFixed(4)}, ` +
-      `worst ×${(sorted[sorted.length - 1] ?? 0).toFixed(3)}; ${lost} reachable tiles not cleaned\n`,
+    `\n${kind} rooms ${from}-${to}: ${moves} moves; first run ÷ bound median ×${median(ratios).toFixed(4)}, mean ×${mean.toFixed(4)}, ` +
+      `worst ×${Math.max(...ratios).toFixed(3)}; ${lost} reachable tiles not cleaned\n`,
   );
+  if (overFloor.length > 0)
+    process.stdout.write(
+      `first-run floor ${floors} moves in all; first run ÷ floor median ×${median(overFloor).toFixed(4)}, ` +
+        `worst ×${Math.max(...overFloor).toFixed(3)}\n`,
+    );
 }
 
 main();
