@@ -12,7 +12,7 @@ export type RejectedKind = (typeof REJECTED_KINDS)[number];
  * the first packet was not a CONNECT, a CONNECT or later packet claimed more than the size limits, a
  * connection sent too much or took too long before it was authenticated, too many unauthenticated
  * connections from one address (refused) or in total (the oldest closed), a wrong password, a publish or
- * subscription the account may not make.
+ * subscription the account may not make, or one naming a robot that is not one of ROBOTS.
  */
 export const BROKER_REFUSALS = [
   "not-connect-first",
@@ -26,6 +26,7 @@ export const BROKER_REFUSALS = [
   "persistent-session",
   "publish-denied",
   "subscribe-denied",
+  "unknown-robot",
 ] as const;
 export type BrokerRefusal = (typeof BROKER_REFUSALS)[number];
 

@@ -13,6 +13,7 @@ import type { InFlightCounter } from "../InFlightCounter.js";
 import { ConnectionGate } from "./ConnectionGate.js";
 import { filterCovers } from "./filterCovers.js";
 import { forgetCleanClients } from "./forgetCleanClients.js";
+import { unknownRobot } from "./unknownRobot.js";
 
 export interface Credential {
   username: string;
@@ -44,6 +45,11 @@ export interface MqttBrokerOptions {
   credentials: Credential[];
   /** largest PUBLISH payload accepted, bytes (default 64 KiB) */
   maxPayloadBytes?: number;
+  /**
+   * The robot ids (ROBOTS) a client may name in `ddr/{robot}/…`: a publish or subscription naming another is
+   * refused (`unknownRobot`); absent: any (a broker of tests that make robots up)
+   */
+  robots?: readonly string[];
   /** most levels a topic or filter may have (default 8; ours have at most 4) */
   maxTopicLevels?: number;
   /** counts routing to and from the clients for which `tracked(clientId)` holds (see InFlightCounter) */
@@ -84,9 +90,12 @@ export class MqttBroker {
   private readonly gate: ConnectionGate;
   /** client ids that connected with a persistent session (services only: browsers are refused one) */
   private readonly persistentIds = new Set<string>();
+  /** the robots of `ddr/{robot}/…` (null: any) */
+  private readonly robots: ReadonlySet<string> | null;
 
   constructor(private readonly opts: MqttBrokerOptions) {
     this.maxPayload = opts.maxPayloadBytes ?? 64 * 1024;
+    this.robots = opts.robots ? new Set(opts.robots) : null;
     // A packet is its payload plus a topic (ours have at most 8 short levels) and a few header bytes; a
     // CONNECT carries ids, credentials and a last will of at most one payload.
     const envelope = 4096;
@@ -129,6 +138,8 @@ export class MqttBroker {
             "packet-too-large",
           );
         if (packet.topic.startsWith("$")) return refuse("$-topics are the broker's");
+        const stranger = this.strangerIn(packet.topic);
+        if (stranger) return refuse(stranger, "unknown-robot");
         const allowed = client ? this.accounts.get(client)?.publish : undefined;
         if (client && allowed && !allowed.some((f) => topicMatches(f, packet.topic)))
           return refuse("this account may not publish on this topic");
@@ -137,6 +148,12 @@ export class MqttBroker {
         done(null);
       },
       authorizeSubscribe: (client, sub, done) => {
+        const stranger = this.strangerIn(sub.topic);
+        if (stranger) {
+          log.warn({ client: client.id, topic: sub.topic.slice(0, 100) }, stranger);
+          this.gate.count("unknown-robot");
+          return done(null, null);
+        }
         const readable = this.browserOf(client)
           ? BROWSER_SUBSCRIBE_FILTERS
           : this.accounts.get(client)?.subscribe;
@@ -241,6 +258,11 @@ export class MqttBroker {
     if (payload.length > this.maxPayload)
       return Promise.reject(new Error(`payload of ${payload.length} bytes exceeds ${this.maxPayload}`));
     if (topic.startsWith("$")) return Promise.reject(new Error("$-topics are the broker's"));
+    const stranger = this.strangerIn(topic);
+    if (stranger) {
+      this.gate.count("unknown-robot");
+      return Promise.reject(new Error(stranger));
+    }
     return new Promise((resolve, reject) => {
       const packet = { cmd: "publish", topic, payload, qos: 0, retain, dup: false } as const;
       aedes.publish(packet, (err?: Error | null) => (err ? reject(err) : resolve()));
@@ -356,6 +378,12 @@ export class MqttBroker {
       returnCode: username === undefined ? NOT_AUTHORIZED : BAD_USERNAME_OR_PASSWORD,
     });
     done(err, null);
+  }
+
+  /** Why a topic or filter is refused for the robot it names (not one of `robots`), or null. */
+  private strangerIn(topic: string): string | null {
+    const robot = this.robots ? unknownRobot(topic, this.robots) : null;
+    return robot === null ? null : `robot ${robot.slice(0, 40)} is not one of this system's robots (ROBOTS)`;
   }
 
   private browserOf(client: Client): BrowserIdentity | undefined {

@@ -16,6 +16,7 @@ export class BrokerComponent implements Component {
       port: config.mqttPort,
       logger: log.child({ component: "broker" }),
       credentials: mqtt.accounts,
+      robots: config.robots,
       inFlight: { counter: inFlight, tracked: (id) => mqtt.ownClient(id) },
     });
     this.broker = broker;

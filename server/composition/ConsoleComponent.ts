@@ -32,6 +32,7 @@ export class ConsoleComponent extends ConnectedComponent {
       host: config.host,
       port: config.port,
       robotId: config.robotId,
+      robots: config.robots,
       robotKind: config.robot,
       rooms: this.ctx.rooms,
       mapsDir: path.resolve(config.mapsDir),

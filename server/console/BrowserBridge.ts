@@ -18,6 +18,8 @@ export interface BrowserBridgeOptions {
   logger: Logger;
   /** largest payload passed on to browsers, bytes (the embedded broker's limit by default) */
   maxPayloadBytes?: number;
+  /** the robots (ROBOTS): another robot's messages are not passed on, as the embedded broker refuses them */
+  robots?: readonly string[];
 }
 
 /**
@@ -44,6 +46,7 @@ export class BrowserBridge {
       listen: false,
       logger: opts.logger.child({ part: "browser-broker" }),
       credentials: [], // no TCP listener: only browsers, who are identified by their session
+      ...(opts.robots ? { robots: opts.robots } : {}),
       ...(opts.maxPayloadBytes !== undefined ? { maxPayloadBytes: opts.maxPayloadBytes } : {}),
     });
   }

@@ -31,6 +31,8 @@ export interface ConsoleRoleOptions {
   host: string;
   port: number;
   robotId: string;
+  /** the fleet (ROBOTS): the console lists and bridges these robots only */
+  robots: readonly string[];
   /** the first admin's password when there are no users yet; unset: random, told to `announce` */
   adminPassword: string | undefined;
   announce: (line: string) => void;
@@ -105,7 +107,7 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
     const closeSockets = (sid: string) => broker.closeSession(sid);
     const idleMs = opts.idleMinutes * 60_000;
     const sessions = new SqliteSessionStore(db, opts.wallClock, idleMs, closeSockets);
-    const directory = new RobotDirectory(opts.bus, opts.wallClock, log);
+    const directory = new RobotDirectory(opts.bus, opts.wallClock, log, opts.robots);
     const store = opts.recordings ?? null;
     const history = new RunHistory(
       db,
@@ -217,7 +219,11 @@ export async function startConsoleRole(opts: ConsoleRoleOptions): Promise<Consol
 /** Who serves the browsers' live view at /mqtt: the embedded broker, or a bridge from the external one. */
 function browserBroker(opts: ConsoleRoleOptions): { broker: MqttBroker; bridge: BrowserBridge | null } {
   if (opts.broker) return { broker: opts.broker, bridge: null };
-  const bridge = new BrowserBridge({ bus: opts.bus, logger: opts.logger.child({ part: "browser-bridge" }) });
+  const bridge = new BrowserBridge({
+    bus: opts.bus,
+    robots: opts.robots,
+    logger: opts.logger.child({ part: "browser-bridge" }),
+  });
   return { broker: bridge.broker, bridge };
 }
 

@@ -26,22 +26,32 @@ export class RobotDirectory {
   temperature: number | null = null;
   clock: string | null = null;
 
-  /** `wallClock` times the waits for replies: request timeouts are about people waiting, so real time */
+  private readonly robots: ReadonlySet<string>;
+
+  /**
+   * `wallClock` times the waits for replies: request timeouts are about people waiting, so real time.
+   * `robots` (ROBOTS) are the robots it keeps: on an external broker, whose ACL is not ours, anyone with an
+   * account could make robots up, and each would stay in these maps (and the history) for good.
+   */
   constructor(
     private readonly bus: MqttBus,
     private readonly wallClock: Clock,
     private readonly logger: Logger,
-  ) {}
+    robots: readonly string[],
+  ) {
+    this.robots = new Set(robots);
+  }
 
   async start(): Promise<void> {
     await this.bus.subscribe(topicFilter("state"), (state, topic) => {
       if (robotOf(topic) !== state.robot) return this.logger.warn({ topic }, "a state for another robot");
+      if (!this.known(state.robot, topic)) return;
       this.states.set(state.robot, state);
       for (const listener of this.stateListeners) listener(state);
     });
     await this.bus.subscribe(topicFilter("log"), (entry, topic) => {
       const robot = robotOf(topic);
-      if (!robot) return;
+      if (!robot || !this.known(robot, topic)) return;
       const lines = this.logs.get(robot) ?? [];
       lines.push(entry);
       if (lines.length > LOG_LINES) lines.splice(0, lines.length - LOG_LINES);
@@ -59,6 +69,7 @@ export class RobotDirectory {
       const component = topic.split("/")[3] as RobotComponent;
       if (!robot || component !== p.component || !ROBOT_COMPONENTS.includes(component))
         return this.logger.warn({ topic, component: p.component }, "a presence on the wrong topic");
+      if (!this.known(robot, topic)) return;
       this.presence.set(robot, { ...this.presence.get(robot), [component]: { online: p.online, at: p.at } });
     });
     await this.bus.subscribe(topicFilter("housePresence"), (p, topic) => {
@@ -74,6 +85,13 @@ export class RobotDirectory {
       this.clock = r.value;
       for (const w of this.sensorWaiters) w("clock", r.value);
     });
+  }
+
+  /** Whether `robot` is one of ROBOTS; a message about another is dropped (debug: there may be many). */
+  private known(robot: string, topic: string): boolean {
+    if (this.robots.has(robot)) return true;
+    this.logger.debug({ topic }, "a message about a robot that is not one of ROBOTS");
+    return false;
   }
 
   /** Hear every state as it arrives (the run history listens here). Returns the unsubscribe function. */

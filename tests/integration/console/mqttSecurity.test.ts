@@ -29,7 +29,8 @@ describe("the broker in the system", () => {
   };
 
   beforeAll(async () => {
-    t = await startConsoleSystem();
+    // two robots: the broker takes a fleet robot's topics (ddr/ddr2/…) only for a robot of ROBOTS
+    t = await startConsoleSystem({ robots: ["ddr", "ddr2"] });
     tcpUrl = `mqtt://127.0.0.1:${t.system.ports.mqtt}`;
     // The robot's side of ddr/ddr/move: whatever reaches the robot adapter reaches this too.
     watcher = await t.system.connectBus("move-watcher", "robot");
