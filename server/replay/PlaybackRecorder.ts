@@ -11,6 +11,7 @@ import type { Scene } from "../../shared/scene.js";
 import type { RuntimeSettings } from "../../shared/settings.js";
 import type { RobotState } from "../../shared/state.js";
 import { FACINGS } from "../../shared/tiles.js";
+import { staleCommand } from "../../shared/staleCommand.js";
 import { topics } from "../../shared/topics.js";
 import type { MqttBus } from "../mqtt/MqttBus.js";
 import { UNBEGUN_START_MS, type RecordedRun } from "./RunRecorder.js";
@@ -25,7 +26,7 @@ export interface PlaybackRecorderOptions {
   clock: Clock;
   /** the strategy when no settings were ever published */
   defaultStrategy: "default" | "seed";
-  /** wall-clock ms (epoch), for the file's recordedAt */
+  /** wall-clock ms (epoch), for the file's recordedAt and a command's age (shared/staleCommand.ts) */
   wallNow: () => number;
   sink: (file: RunFile, run: RecordedRun) => Promise<void>;
   logger: Logger;
@@ -62,7 +63,10 @@ export class PlaybackRecorder {
   async start(): Promise<void> {
     const { bus, robot } = this.opts;
     await bus.subscribe(topics.settings(robot), (s) => (this.settings = s));
-    await bus.subscribe(topics.cmd(robot), (cmd) => this.onCmd(cmd.cmd, cmd.id, cmd.user));
+    await bus.subscribe(topics.cmd(robot), (cmd) => {
+      // the cleaner refuses a command that came too late (shared/staleCommand.ts): not on the timeline either
+      if (!staleCommand(cmd.ts, this.opts.wallNow())) this.onCmd(cmd.cmd, cmd.id, cmd.user);
+    });
     await bus.subscribe(topics.cmdReply(robot), (r) => this.onReply(r.id, r.ok, r.reason ?? null));
     await bus.subscribe(topics.state(robot), (s) => this.onState(s));
     await bus.subscribe(topics.move(robot), (m) => {

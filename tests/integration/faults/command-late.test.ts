@@ -10,6 +10,7 @@ import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
 import { VirtualClock, type Clock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
 import type { Cmd, CmdReply } from "../../../shared/messages.js";
+import type { RunFile } from "../../../shared/runFile.js";
 import { topics } from "../../../shared/topics.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
@@ -98,7 +99,7 @@ describe("fault: a command that comes late", () => {
     const api = new ApiClient(system.url);
     expect((await api.login("admin", TEST_PASSWORD)).status).toBe(200);
     await driver.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
-    return { broker, link, driver, rec, cmds, replies, api, wallClock };
+    return { broker, link, driver, rec, bus, cmds, replies, api, wallClock };
   }
 
   it("a START not yet acknowledged when the console's link drops is never sent again after the 504", async () => {
@@ -156,5 +157,31 @@ describe("fault: a command that comes late", () => {
     expect(rec.state?.phase).toBe("idle");
     expect(rec.moves).toHaveLength(0);
     expect(cmd?.ts).toBe(pressedAt); // the console's wall clock as it sent it
+  });
+
+  it("a STOP that comes late mid-run is refused: the run goes on, and its recording shows no stop", async () => {
+    const { driver, rec, bus, replies, api, wallClock } = await startBehindProxy();
+    const pressed = api.json("POST", "/api/robots/ddr/start");
+    await driver.runUntil(() => rec.state?.phase === "cleaning", { what: "cleaning" });
+    expect((await pressed).status).toBe(202);
+    await driver.runFor(2000);
+    // as the broker would deliver a STOP it kept for a cleaner that was away 6 s
+    const late: Cmd = { cmd: "stop", id: "late-stop", user: "admin", ts: wallClock.now() - 6000 };
+    await bus.publish(topics.cmd("ddr"), late);
+    await driver.runUntil(() => replies.some((r) => r.id === late.id), { what: "the late STOP's answer" });
+    expect(replies.find((r) => r.id === late.id)?.ok).toBe(false);
+    expect(rec.state?.phase).toBe("cleaning");
+    await driver.runUntil(() => rec.state?.phase === "done", { what: "done", maxSimMs: 600_000 });
+
+    type Runs = { runs: Array<{ id: string; outcome: string; recorded: boolean }> };
+    const history = async () => (await api.json<Runs>("GET", "/api/history?robot=ddr")).body.runs;
+    await eventually(async () => (await history())[0]?.recorded === true, "the run's recording kept");
+    const [run] = await history();
+    expect(run?.outcome).toBe("done");
+    const file = await api.json<RunFile>("GET", `/api/history/${run?.id ?? ""}/recording`);
+    // before, the run recorder put the STOP the cleaner refused on the timeline, as if the run had stopped there
+    expect(file.body.timeline.filter((e) => e.type === "stop")).toEqual([]);
+    const verify = await api.json("POST", `/api/recordings/${run?.id ?? ""}/verify`);
+    expect(verify.body).toEqual({ ok: true });
   });
 });
