@@ -18,6 +18,7 @@ import { goalScore, type GoalPenalties } from "./goalScore.js";
 import { planLanes } from "./lanePlan.js";
 import { nextToRobot } from "./nextToRobot.js";
 import { backwardFirst } from "./backwardFirst.js";
+import { farEnd } from "./farEnd.js";
 import { recedingMoverClearsAt } from "./recedingMover.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
@@ -233,7 +234,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         const due = rechecks.dueAt(ledger, map.index(ahead));
         if (due < Infinity) return out({ kind: "wait", until: due });
       }
-      const score = goalScore(map, known, lanes, end, penalties, pose);
+      const score = farEnd(map, ledger, lanes.axis, goalScore(map, known, lanes, end, penalties, pose));
       const found = nearest(map, pose, score, costs, scratch);
       // part-way into the tile ahead, backing up before a turn is a move a plan that starts backward spares
       const path =

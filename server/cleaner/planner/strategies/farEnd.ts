@@ -1,0 +1,86 @@
+import { FACING_DELTA } from "../../../../shared/tiles.js";
+import type { GoalScore } from "../nearest.js";
+import type { ObstacleLedger } from "../ObstacleLedger.js";
+import { TILE_CODE, type TileMap } from "../TileMap.js";
+import type { LanePlan } from "./lanePlan.js";
+
+const { free: ZERO } = TILE_CODE;
+
+/**
+ * What a deferred goal pays on top of its score: about what trying it from the lane beside it costs (a turn,
+ * the bump, the back-up, the turn back), the moves the far end's bump spares it when it fills it in.
+ */
+const DEFER = 4;
+
+/**
+ * The tiles the far-end rule defers. For every object not seen to move whose bumped tiles lie in a line one
+ * tile thick along the lanes, two tiles long or more: the unknown tiles beyond each end of the line, up to
+ * as far again as the line is long, all but the last (a line of 2 defers the next tile, one of 4 the next
+ * three: a galloping search, 2, 4, 8...); the run of unknown tiles stops at the first that is not unknown,
+ * and with nothing unknown beyond a tile, no bump could fill it in. Null when none.
+ */
+export function deferredTiles(
+  map: TileMap,
+  ledger: ObstacleLedger,
+  axis: LanePlan["axis"],
+): Uint8Array | null {
+  let out: Uint8Array | null = null;
+  const { cols, cells } = map;
+  for (const obj of ledger.objects) {
+    const box = obj.box;
+    if (obj.moving || !box) continue;
+    // a line across the lanes is met at the lanes' ends, a bump where the robot turns anyway: cheap to try
+    const line = axis === "row" ? box.minRow === box.maxRow : box.minCol === box.maxCol;
+    const length = axis === "row" ? box.maxCol - box.minCol + 1 : box.maxRow - box.minRow + 1;
+    if (!line || length < 2) continue;
+    const ends =
+      axis === "row"
+        ? ([
+            [box.minCol, box.minRow, FACING_DELTA.w],
+            [box.maxCol, box.minRow, FACING_DELTA.e],
+          ] as const)
+        : ([
+            [box.minCol, box.minRow, FACING_DELTA.n],
+            [box.minCol, box.maxRow, FACING_DELTA.s],
+          ] as const);
+    for (const [col, row, { dc, dr }] of ends) {
+      const run: number[] = [];
+      for (let k = 1; k <= length; k++) {
+        const c = { col: col + k * dc, row: row + k * dr };
+        if (!map.contains(c) || cells.charCodeAt(c.row * cols + c.col) !== ZERO) break;
+        run.push(c.row * cols + c.col);
+      }
+      run.pop();
+      for (const i of run) {
+        out ??= new Uint8Array(cells.length);
+        out[i] = 1;
+      }
+    }
+  }
+  return out;
+}
+
+/**
+ * A long thin object is cheapest to learn by its ends: the tiles between two bumps of one named object are
+ * filled in without a bump (RecheckPolicy.fillBox), so a wall along the lanes, tried tile by tile from the
+ * lane beside it, costs a turn, a bump, a back-up and a turn back for each tile its far end would have given
+ * for nothing. `score` with the deferred tiles (deferredTiles) DEFER dearer: the robot tries the line further
+ * on first, where a bump naming the object fills in the tiles between, and a free tile is one to clean
+ * anyway. Nothing is marked that no bump proved (a bump tells nothing sound beyond fillBox's box): a
+ * deferred tile stays a goal, only a later one. Lines across the lanes are left alone: the lanes' ends meet
+ * them where the robot turns anyway, and deferring them there cost more trips back than it saved
+ * (docs/performance.md, "First runs: long thin objects").
+ */
+export function farEnd(
+  map: TileMap,
+  ledger: ObstacleLedger,
+  axis: LanePlan["axis"],
+  score: GoalScore,
+): GoalScore {
+  const deferred = deferredTiles(map, ledger, axis);
+  if (deferred === null) return score;
+  return (i, g, f) => {
+    const s = score(i, g, f);
+    return deferred[i] === 1 ? s + DEFER : s;
+  };
+}

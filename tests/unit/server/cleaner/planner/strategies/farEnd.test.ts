@@ -1,0 +1,112 @@
+import { describe, expect, it } from "vitest";
+import type { Cell } from "../../../../../../shared/tiles.js";
+import { ObstacleLedger } from "../../../../../../server/cleaner/planner/ObstacleLedger.js";
+import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
+import { deferredTiles } from "../../../../../../server/cleaner/planner/strategies/farEnd.js";
+import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
+import type { Learnt } from "../../../../../../server/cleaner/planner/strategies/RecheckPolicy.js";
+import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+import { inputFor } from "./drive.js";
+
+const strategy = defaultStrategy();
+const EAST = "e" as const;
+
+/**
+ * A 4×8 room swept along its columns whose lanes 0 to 2 are clean, and an object met from lane 2 (facing
+ * east, on the tile border: furniture on the grid, fixed at once when met at two places) at `bumps` of
+ * column 3, at 1 s intervals.
+ */
+function metFromLane2(
+  name: string,
+  bumps: readonly Cell[],
+  rows = ["1110", "1110", "1110", "1110", "1110", "1110", "1110", "1110"],
+): Learnt {
+  let out: Learnt = { map: TileMap.fromRows(rows), ledger: ObstacleLedger.empty(32, 4) };
+  bumps.forEach((c, k) => {
+    out = strategy.rechecks.bump(out.map, out.ledger, c, 1000 * k, {
+      object: name,
+      elapsedMs: 0,
+      facing: EAST,
+    });
+  });
+  return out;
+}
+
+/** The default strategy's next goal for a robot at (2,1) facing s on a first run over `learnt`. */
+function nextGoal(learnt: Learnt): Cell | null {
+  const input = inputFor(learnt.map, { col: 2, row: 1, facing: "s" }, 5000);
+  const room = input.room;
+  const out = strategy.next({
+    ...input,
+    memory: {
+      ...input.memory,
+      ledger: learnt.ledger,
+      lanes: planLanes(room, { col: 0, row: 0, facing: "s" }),
+      mapKnown: false,
+    },
+  });
+  return out.decision.kind === "goal" ? out.decision.goal : null;
+}
+
+const index = (c: Cell): number => c.row * 4 + c.col;
+
+describe("the far-end rule (long thin objects)", () => {
+  it("defers the tile beyond a line of two bumps along the lanes, not the one as far again", () => {
+    const { map, ledger } = metFromLane2("wall", [
+      { col: 3, row: 0 },
+      { col: 3, row: 1 },
+    ]);
+    const deferred = deferredTiles(map, ledger, "col");
+    expect(deferred?.[index({ col: 3, row: 2 })]).toBe(1);
+    expect(deferred?.[index({ col: 3, row: 3 })]).toBe(0);
+    // a line across the lanes is met at their ends, where the robot turns anyway: nothing deferred
+    expect(deferredTiles(map, ledger, "row")).toBeNull();
+  });
+
+  it("probes a wall met twice at its far end first, and that bump fills in the tile between", () => {
+    const learnt = metFromLane2("wall", [
+      { col: 3, row: 0 },
+      { col: 3, row: 1 },
+    ]);
+    expect(learnt.ledger.objects[0]?.fixed).toBe(true);
+    // (3,2) is the nearer tile (w, turn, w); the rule sends the robot one tile on, to (3,3)
+    expect(nextGoal(learnt)).toEqual({ col: 3, row: 3 });
+    const after = strategy.rechecks.bump(learnt.map, learnt.ledger, { col: 3, row: 3 }, 6000, {
+      object: "wall",
+      elapsedMs: 0,
+      facing: EAST,
+    });
+    expect(after.map.get({ col: 3, row: 2 })).toBe("x");
+    expect(after.ledger.inferred(index({ col: 3, row: 2 }))).toBe(true);
+    // the line is 4 long now: the next probe goes as far again, to the room's last row (3,7)
+    const deferred = deferredTiles(after.map, after.ledger, "col");
+    expect([4, 5, 6, 7].map((row) => deferred?.[index({ col: 3, row })])).toEqual([1, 1, 1, 0]);
+  });
+
+  it("leaves a small box alone: one bump tells nothing of its shape, no extra probe", () => {
+    const learnt = metFromLane2("box", [{ col: 3, row: 0 }]);
+    expect(deferredTiles(learnt.map, learnt.ledger, "col")).toBeNull();
+    expect(nextGoal(learnt)).toEqual({ col: 3, row: 1 });
+  });
+
+  it("defers nothing where no bump beyond could fill the tile in, nor for an object seen to move", () => {
+    // (3,3) is clean: the line of two ends at most at (3,2), which is tried as the next goal
+    const rows = ["1110", "1110", "1110", "1111", "1110", "1110", "1110", "1110"];
+    const short = metFromLane2(
+      "wall",
+      [
+        { col: 3, row: 0 },
+        { col: 3, row: 1 },
+      ],
+      rows,
+    );
+    expect(deferredTiles(short.map, short.ledger, "col")).toBeNull();
+    expect(nextGoal(short)).toEqual({ col: 3, row: 2 });
+    const moving = metFromLane2("ball", [
+      { col: 3, row: 0 },
+      { col: 3, row: 1 },
+    ]);
+    const seen = strategy.rechecks.sawMove(moving.map, moving.ledger, "ball");
+    expect(deferredTiles(seen.map, seen.ledger, "col")).toBeNull();
+  });
+});
