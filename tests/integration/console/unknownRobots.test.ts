@@ -2,6 +2,8 @@ import type { MqttClient } from "mqtt";
 import { afterAll, afterEach, beforeAll, describe, expect, it } from "vitest";
 import { MqttBroker } from "../../../server/broker/MqttBroker.js";
 import { RobotDirectory } from "../../../server/console/RobotDirectory.js";
+import { createSession } from "../../../server/cleaner/session/Session.js";
+import { toRobotState } from "../../../server/cleaner/session/toRobotState.js";
 import { MqttBus } from "../../../server/mqtt/MqttBus.js";
 import { VirtualClock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
@@ -9,6 +11,9 @@ import type { Presence } from "../../../shared/messages.js";
 import { rejectedInput } from "../../../shared/rejectedInput.js";
 import type { RobotState } from "../../../shared/state.js";
 import { eventually } from "../../helpers/eventually.js";
+// a cleaner session's state, as a cleaner would publish it
+import { ROOM } from "../../unit/server/cleaner/session/fixtures.js";
+import { SETTINGS } from "../../unit/server/cleaner/session/scriptedRobot.js";
 import { closed, connectMqtt, startConsoleSystem, type ConsoleSystem } from "./harness.js";
 
 const unknownRobotRefusals = () => rejectedInput.snapshot().broker["unknown-robot"];
@@ -114,6 +119,8 @@ describe("the console's robot directory on an external broker", () => {
     const online = (component: "robot" | "cleaner"): Presence => ({ component, online: true, at: 1 });
     const log = { ts: 1, level: "info", message: "hello" } as const;
     for (const robot of ["made-up", "ddr2"]) {
+      const state = toRobotState(createSession(ROOM, SETTINGS), robot, 1);
+      await anyone.publishRaw(`ddr/${robot}/state`, JSON.stringify(state), { retain: true });
       await anyone.publishRaw(`ddr/${robot}/presence/robot`, JSON.stringify(online("robot")), {
         retain: true,
       });
@@ -122,7 +129,9 @@ describe("the console's robot directory on an external broker", () => {
     // the last one, on the same connections: once it is in, the ones before it are too
     await eventually(() => directory.log("ddr2").length === 1, "ddr2's log line");
     expect(directory.presenceOf("ddr2")).toEqual({ robot: { online: true, at: 1 } });
-    // before, the made-up robot had its presence and its log kept like ddr2's
+    expect(directory.list().map((r) => r.robot)).toEqual(["ddr2"]);
+    // before, the made-up robot had its state, presence and log kept like ddr2's
+    expect(directory.get("made-up")).toBeUndefined();
     expect(directory.presenceOf("made-up")).toEqual({});
     expect(directory.log("made-up")).toEqual([]);
   });
