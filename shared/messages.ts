@@ -46,6 +46,8 @@ const roomCmdBase = {
   id: z.string().regex(/^[A-Za-z0-9-]{1,64}$/),
   /** the authenticated console user who asked */
   user: z.string().min(1).max(64),
+  /** when the console sent it, as `Cmd.ts`: a carry-back or a room switch that comes late is refused too */
+  ts: z.number().int().min(0).optional(),
 };
 
 /**

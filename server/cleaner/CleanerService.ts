@@ -101,8 +101,8 @@ export class CleanerService {
     await bus.subscribe(topics.cmd(robotId), (cmd) =>
       this.enqueueTask(async () => {
         // judged when its turn comes: a room switch ahead of it may have held the queue for seconds
-        const stale = staleCommand(cmd.ts, (this.opts.wallClock ?? this.opts.clock).now());
-        if (stale) return this.refuseStale(cmd, stale);
+        const stale = this.staleness(cmd);
+        if (stale) return this.refuseStale(cmd.cmd.toUpperCase(), cmd, stale);
         const savedMap = cmd.cmd === "start" && this.settings.useMap ? await this.loadMap() : null;
         await this.dispatch({ type: "cmd", cmd, now: now(), savedMap });
       }),
@@ -176,14 +176,19 @@ export class CleanerService {
    * happened, so nothing does. Answered, in case the console still listens, and logged; the session never
    * sees it.
    */
-  private async refuseStale(cmd: Cmd, reason: string): Promise<void> {
+  private async refuseStale(what: string, cmd: Cmd | RoomCmd, reason: string): Promise<void> {
     await this.run({
       type: "log",
       level: "warn",
-      message: `${cmd.cmd.toUpperCase()} from ${cmd.user} refused: ${reason}`,
-      data: { id: cmd.id, cmd: cmd.cmd, user: cmd.user, ts: cmd.ts },
+      message: `${what} from ${cmd.user} refused: ${reason}`,
+      data: { id: cmd.id, user: cmd.user, ts: cmd.ts },
     });
     await this.run({ type: "reply", reply: { id: cmd.id, ok: false, reason } });
+  }
+
+  /** Why a command must not be carried out now, it came so late (shared/staleCommand.ts), or null. */
+  private staleness(cmd: Cmd | RoomCmd): string | null {
+    return staleCommand(cmd.ts, (this.opts.wallClock ?? this.opts.clock).now());
   }
 
   /**
@@ -195,6 +200,8 @@ export class CleanerService {
   private async placeRobot(cmd: RoomCmd): Promise<void> {
     const reply = (ok: boolean, reason?: string) =>
       this.run({ type: "reply", reply: { id: cmd.id, ok, ...(reason ? { reason } : {}) } });
+    const stale = this.staleness(cmd);
+    if (stale) return this.refuseStale(cmd.action === "load" ? "room switch" : "carry-back", cmd, stale);
     if (isRunning(this.session)) return reply(false, "the robot is cleaning: press STOP first");
     let room = this.room;
     if (cmd.action === "load") {

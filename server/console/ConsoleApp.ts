@@ -203,6 +203,7 @@ export function createConsoleApp(deps: ConsoleAppDeps): ConsoleApp {
   roomRoutes(api, {
     bus: deps.bus,
     directory: deps.directory,
+    wallClock: deps.wallClock,
     replyTimeoutMs,
     robotKind: deps.robotKind ?? "virtual",
     library: deps.rooms,

@@ -10,7 +10,7 @@ import {
 import type { CmdReply } from "../../shared/messages.js";
 import type { Clock } from "../../shared/clock.js";
 import { RobotStateSchema } from "../../shared/state.js";
-import { ROBOT_ID_RE } from "../../shared/topics.js";
+import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
 import { BrokerUnreachableError, type MqttBus } from "../mqtt/MqttBus.js";
 import type { ApiRegistry } from "./ApiRegistry.js";
 import { HttpError } from "./errors.js";
@@ -121,7 +121,7 @@ export function robotRoutes(api: ApiRegistry, deps: RobotRoutesDeps): void {
         const user = req.user as PublicUser;
         let answer: CmdReply | null;
         try {
-          answer = await sendCommand(deps, id, cmd, user.name, deps.replyTimeoutMs);
+          answer = await sendCommand(deps, topics.cmd(id), { cmd, user: user.name }, deps.replyTimeoutMs);
         } catch (err) {
           if (!(err instanceof BrokerUnreachableError)) throw err;
           throw new HttpError(503, `the MQTT broker is unreachable: ${cmd.toUpperCase()} was not sent`, {

@@ -1,24 +1,27 @@
-import { randomUUID } from "node:crypto";
 import { readFile, rm } from "node:fs/promises";
 import path from "node:path";
 import { z } from "zod";
 import type { PublicUser } from "../../shared/api.js";
-import type { RoomCmd } from "../../shared/messages.js";
+import type { Clock } from "../../shared/clock.js";
+import type { CmdReply } from "../../shared/messages.js";
 import { SavedMapSchema, type SavedMap } from "../../shared/savedMap.js";
 import { ROOM_ID_RE } from "../../shared/scene.js";
 import { RobotStateSchema, type RobotState } from "../../shared/state.js";
 import { ROBOT_ID_RE, topics } from "../../shared/topics.js";
 import { describeZodError } from "../../shared/validation.js";
-import type { MqttBus } from "../mqtt/MqttBus.js";
+import { BrokerUnreachableError, type MqttBus } from "../mqtt/MqttBus.js";
 import { RoomError, type RoomLibrary } from "../rooms/RoomLibrary.js";
 import type { ApiRegistry } from "./ApiRegistry.js";
 import { HttpError, parseBody } from "./errors.js";
 import type { RobotDirectory } from "./RobotDirectory.js";
 import { robotId } from "./robotRoutes.js";
+import { sendCommand } from "./sendCommand.js";
 
 export interface RoomRoutesDeps {
   bus: Pick<MqttBus, "publish">;
   directory: RobotDirectory;
+  /** stamps the room commands and times the wait for their answers */
+  wallClock: Clock;
   replyTimeoutMs: number;
   /** a physical robot has no simulated room: nobody can carry it back from the console */
   robotKind: "virtual" | "physical";
@@ -104,10 +107,13 @@ export async function placeRobot(
   if (deps.robotKind === "physical")
     throw new HttpError(409, "a physical robot has no simulated room: carry it to the start point yourself");
   if (!deps.directory.get(id)) throw new HttpError(404, `no robot ${id} has reported yet`);
-  const message: RoomCmd = { ...cmd, id: randomUUID() };
-  const reply = deps.directory.awaitReply(message.id, deps.replyTimeoutMs);
-  await deps.bus.publish(topics.roomCmd(id), message);
-  const answer = await reply;
+  let answer: CmdReply | null;
+  try {
+    answer = await sendCommand(deps, topics.roomCmd(id), cmd, deps.replyTimeoutMs);
+  } catch (err) {
+    if (!(err instanceof BrokerUnreachableError)) throw err;
+    throw new HttpError(503, "the MQTT broker is unreachable: nothing was sent");
+  }
   if (!answer) throw new HttpError(504, `the cleaner of ${id} did not answer`);
   if (!answer.ok) throw new HttpError(409, answer.reason ?? "refused");
   const state = deps.directory.get(id);
@@ -138,6 +144,7 @@ export function roomRoutes(api: ApiRegistry, deps: RoomRoutesDeps): void {
         },
         404: { description: "no such robot has reported yet", schema: ErrorSchema },
         409: { description: "the robot is cleaning, or it is a physical robot", schema: ErrorSchema },
+        503: { description: "the MQTT broker is unreachable: nothing was sent", schema: ErrorSchema },
         504: { description: "the cleaner or the sim did not answer", schema: ErrorSchema },
       },
     },
@@ -270,6 +277,8 @@ function libraryRoutes(api: ApiRegistry, deps: RoomRoutesDeps, library: RoomLibr
         200: { description: "the robot's new state, in the new room", schema: RobotStateSchema },
         404: { description: "no such room or robot", schema: ErrorSchema },
         409: { description: "the robot is cleaning, or it is a physical robot", schema: ErrorSchema },
+        503: { description: "the MQTT broker is unreachable: nothing was sent", schema: ErrorSchema },
+        504: { description: "the cleaner or the sim did not answer", schema: ErrorSchema },
       },
     },
     async (req, res) => {

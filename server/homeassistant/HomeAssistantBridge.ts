@@ -109,7 +109,7 @@ export class HomeAssistantBridge {
   /** The same path as the console's buttons (sendCommand): stamped, sent only now, withdrawn after the wait. */
   private command(robot: string | undefined, cmd: "start" | "stop"): void {
     if (robot === undefined || !this.opts.robots.includes(robot)) return;
-    sendCommand(this.opts, robot, cmd, HA_USER, this.opts.replyTimeoutMs)
+    sendCommand(this.opts, topics.cmd(robot), { cmd, user: HA_USER }, this.opts.replyTimeoutMs)
       .then((answer) => {
         if (!answer) this.opts.logger.warn({ robot, cmd }, "Home Assistant's command got no answer");
         else if (!answer.ok)

@@ -159,6 +159,25 @@ describe("fault: a command that comes late", () => {
     expect(cmd?.ts).toBe(pressedAt); // the console's wall clock as it sent it
   });
 
+  it("a room switch held up on the cleaner's link until after the 504 is refused: the room stays", async () => {
+    const { link, driver, rec, replies, api } = await startBehindProxy();
+    await driver.settle();
+    const stalled = link.hold("ddr-cleaner-ddr-", "toClient");
+    const asked = api.json("PUT", "/api/robots/ddr/room", { room: "empty-8x8" });
+    await eventually(() => stalled.topics.includes(topics.roomCmd("ddr")), "the room switch held up");
+    await driver.runFor(6000);
+    expect((await asked).status).toBe(504);
+
+    stalled.release();
+    await driver.runUntil(() => replies.length > 0, { what: "the cleaner's answer", maxSimMs: 10_000 });
+    // before, the room switched 6 s after the admin was told the cleaner had not answered
+    expect(replies[0]?.reason).toBe(
+      "command is 6 s old; commands older than 4 s are refused (the console stops waiting for an answer after 5 s)",
+    );
+    await driver.runFor(1000);
+    expect(rec.state?.room).toBe("room-4x4");
+  });
+
   it("a STOP that comes late mid-run is refused: the run goes on, and its recording shows no stop", async () => {
     const { driver, rec, bus, replies, api, wallClock } = await startBehindProxy();
     const pressed = api.json("POST", "/api/robots/ddr/start");
