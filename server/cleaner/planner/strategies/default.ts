@@ -47,6 +47,12 @@ export interface DefaultStrategyOptions {
    * (docs/performance.md, "First runs: the lane rank's reach")
    */
   laneReach?: number;
+  /**
+   * the lanes lanePenalty is counted for at most (default 2): a goal three or more lanes on from the first
+   * lane costs no more than one two lanes on, so the nearest of them is taken (docs/performance.md: not on
+   * main, timeLeftEstimate's fixed-8x8 half-way check fails with it)
+   */
+  laneCap?: number;
   /** extra cost of arriving at a goal across the lanes, not along them (default 1) */
   crossPenalty?: number;
   /** extra cost of a recheck goal over a 0 goal: cleaning first, unless the recheck is close (default 1) */
@@ -142,7 +148,8 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   const penalties: GoalPenalties = {
     edge: options.edgePenalty ?? 0.5,
     lane: options.lanePenalty ?? 1,
-    laneReach: options.laneReach ?? 10,
+    laneReach: options.laneReach ?? 16,
+    laneCap: options.laneCap ?? 2,
     cross: options.crossPenalty ?? 1,
     recheck: options.recheckPenalty ?? 1,
     endBonus: options.endBonus ?? 2,

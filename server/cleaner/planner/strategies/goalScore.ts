@@ -11,6 +11,8 @@ export interface GoalPenalties {
   lane: number;
   /** the first lane is the first with a 0 within this many tiles (Manhattan) of the robot, if any */
   laneReach: number;
+  /** the lanes `lane` is counted for at most */
+  laneCap: number;
   cross: number;
   recheck: number;
   endBonus: number;
@@ -64,7 +66,7 @@ export function goalScore(
     return (
       g +
       p.edge * open +
-      p.lane * Math.max(0, (rank[i] as number) - firstLane) +
+      p.lane * Math.min(p.laneCap, Math.max(0, (rank[i] as number) - firstLane)) +
       (across ? p.cross : 0) +
       (byTheEnd ? 0 : p.endBonus) +
       (i === endIndex ? p.endTile : 0)

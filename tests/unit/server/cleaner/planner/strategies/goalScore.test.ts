@@ -16,6 +16,7 @@ const only = (lane: number, laneReach: number): GoalPenalties => ({
   edge: 0,
   lane,
   laneReach,
+  laneCap: Infinity,
   cross: 0,
   recheck: 0,
   endBonus: 0,
