@@ -42,15 +42,15 @@ export interface DefaultStrategyOptions {
   lanePenalty?: number;
   /**
    * lanePenalty counts lanes from the first lane in the sweep's order with an uncleaned tile within this
-   * many tiles of the robot (Manhattan; default 10), or anywhere when none is that near: a piece of an early
+   * many tiles of the robot (Manhattan; default 16), or anywhere when none is that near: a piece of an early
    * lane left behind furniture across the room no longer sets the rank every nearer goal pays for
    * (docs/performance.md, "First runs: the lane rank's reach")
    */
   laneReach?: number;
   /**
    * the lanes lanePenalty is counted for at most (default 2): a goal three or more lanes on from the first
-   * lane costs no more than one two lanes on, so the nearest of them is taken (docs/performance.md: not on
-   * main, timeLeftEstimate's fixed-8x8 half-way check fails with it)
+   * lane costs no more than one two lanes on, so the nearest of them is taken rather than a trip back
+   * across the room for the next lane in the sweep's order (docs/performance.md, "A cap on the lane penalty")
    */
   laneCap?: number;
   /** extra cost of arriving at a goal across the lanes, not along them (default 1) */

@@ -12,11 +12,11 @@ const columns = (cols: number, rows: number): LanePlan => ({
   rank: Int32Array.from({ length: cols * rows }, (_, i) => i % cols),
   cost: 0,
 });
-const only = (lane: number, laneReach: number): GoalPenalties => ({
+const only = (lane: number, laneReach: number, laneCap = Infinity): GoalPenalties => ({
   edge: 0,
   lane,
   laneReach,
-  laneCap: Infinity,
+  laneCap,
   cross: 0,
   recheck: 0,
   endBonus: 0,
@@ -45,5 +45,14 @@ describe("goalScore's lane rank", () => {
     expect(goalScore(map, known, lanes, end, only(1, 10_000), robot)(lane13, 3, 1)).toBe(16);
     // from (5,0) no 0 lies within 3 tiles: lane 0 is the first lane
     expect(goalScore(map, known, lanes, end, only(1, 3), { col: 5, row: 0 })(lane13, 3, 1)).toBe(16);
+  });
+
+  it("counts at most laneCap lanes: a goal far on costs no more than one laneCap lanes on", () => {
+    // from lane 0 (no 0 near): lane 12 is 12 lanes on, lane 13 13, both priced as 2 lanes on
+    const capped = goalScore(map, known, lanes, end, only(1, 3, 2), { col: 5, row: 0 });
+    expect(capped(map.index({ col: 12, row: 0 }), 3, 1)).toBe(5);
+    expect(capped(lane13, 3, 1)).toBe(5);
+    // within the cap a lane still costs its rank: lane 13 is one lane on from lane 12, the first near the robot
+    expect(goalScore(map, known, lanes, end, only(1, 10, 2), robot)(lane13, 3, 1)).toBe(4);
   });
 });
