@@ -11,13 +11,21 @@ const { free: ZERO } = TILE_CODE;
  * the bump, the back-up, the turn back), the moves the far end's bump spares it when it fills it in.
  */
 const DEFER = 4;
+/**
+ * How many tiles long a line of bumps must be before the tiles beyond it are deferred: along the lanes 2 (a
+ * tile beside the lane is dear to try), across them 4 (the lanes' ends meet such a line where the robot turns
+ * anyway, a bump each, so a deferral there must be surer to pay: a trip back when the object ends)
+ */
+const ALONG_LINE = 2;
+const ACROSS_LINE = 4;
 
 /**
  * The tiles the far-end rule defers. For every object not seen to move whose bumped tiles lie in a line one
- * tile thick along the lanes, two tiles long or more: the unknown tiles beyond each end of the line, up to
- * as far again as the line is long, all but the last (a line of 2 defers the next tile, one of 4 the next
- * three: a galloping search, 2, 4, 8...); the run of unknown tiles stops at the first that is not unknown,
- * and with nothing unknown beyond a tile, no bump could fill it in. Null when none.
+ * tile thick, ALONG_LINE tiles long or more along the lanes, ACROSS_LINE across them: the unknown tiles
+ * beyond each end of the line, up to as far again as the line is long, all but the last (a line of 2 defers
+ * the next tile, one of 4 the next three: a galloping search, 2, 4, 8...); the run of unknown tiles stops at
+ * the first that is not unknown, and with nothing unknown beyond a tile, no bump could fill it in. Null when
+ * none.
  */
 export function deferredTiles(
   map: TileMap,
@@ -29,20 +37,19 @@ export function deferredTiles(
   for (const obj of ledger.objects) {
     const box = obj.box;
     if (obj.moving || !box) continue;
-    // a line across the lanes is met at the lanes' ends, a bump where the robot turns anyway: cheap to try
-    const line = axis === "row" ? box.minRow === box.maxRow : box.minCol === box.maxCol;
-    const length = axis === "row" ? box.maxCol - box.minCol + 1 : box.maxRow - box.minRow + 1;
-    if (!line || length < 2) continue;
-    const ends =
-      axis === "row"
-        ? ([
-            [box.minCol, box.minRow, FACING_DELTA.w],
-            [box.maxCol, box.minRow, FACING_DELTA.e],
-          ] as const)
-        : ([
-            [box.minCol, box.minRow, FACING_DELTA.n],
-            [box.minCol, box.maxRow, FACING_DELTA.s],
-          ] as const);
+    const horizontal = box.minRow === box.maxRow;
+    if (horizontal === (box.minCol === box.maxCol)) continue;
+    const length = horizontal ? box.maxCol - box.minCol + 1 : box.maxRow - box.minRow + 1;
+    if (length < (horizontal === (axis === "row") ? ALONG_LINE : ACROSS_LINE)) continue;
+    const ends = horizontal
+      ? ([
+          [box.minCol, box.minRow, FACING_DELTA.w],
+          [box.maxCol, box.minRow, FACING_DELTA.e],
+        ] as const)
+      : ([
+          [box.minCol, box.minRow, FACING_DELTA.n],
+          [box.minCol, box.maxRow, FACING_DELTA.s],
+        ] as const);
     for (const [col, row, { dc, dr }] of ends) {
       const run: number[] = [];
       for (let k = 1; k <= length; k++) {
@@ -62,14 +69,13 @@ export function deferredTiles(
 
 /**
  * A long thin object is cheapest to learn by its ends: the tiles between two bumps of one named object are
- * filled in without a bump (RecheckPolicy.fillBox), so a wall along the lanes, tried tile by tile from the
- * lane beside it, costs a turn, a bump, a back-up and a turn back for each tile its far end would have given
- * for nothing. `score` with the deferred tiles (deferredTiles) DEFER dearer: the robot tries the line further
- * on first, where a bump naming the object fills in the tiles between, and a free tile is one to clean
- * anyway. Nothing is marked that no bump proved (a bump tells nothing sound beyond fillBox's box): a
- * deferred tile stays a goal, only a later one. Lines across the lanes are left alone: the lanes' ends meet
- * them where the robot turns anyway, and deferring them there cost more trips back than it saved
- * (docs/performance.md, "First runs: long thin objects").
+ * filled in without a bump (RecheckPolicy.fillBox), so a wall tried tile by tile (along the lanes from the
+ * lane beside it: a turn, a bump, a back-up and a turn back each; across them at every lane's end) pays for
+ * each tile its far end would have given for nothing. `score` with the deferred tiles (deferredTiles) DEFER
+ * dearer: the robot tries the line further on first, where a bump naming the object fills in the tiles
+ * between, and a free tile is one to clean anyway. Nothing is marked that no bump proved (a bump tells
+ * nothing sound beyond fillBox's box): a deferred tile stays a goal, only a later one (docs/performance.md,
+ * "First runs: long thin objects").
  */
 export function farEnd(
   map: TileMap,

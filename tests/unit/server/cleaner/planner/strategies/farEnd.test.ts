@@ -59,8 +59,28 @@ describe("the far-end rule (long thin objects)", () => {
     const deferred = deferredTiles(map, ledger, "col");
     expect(deferred?.[index({ col: 3, row: 2 })]).toBe(1);
     expect(deferred?.[index({ col: 3, row: 3 })]).toBe(0);
-    // a line across the lanes is met at their ends, where the robot turns anyway: nothing deferred
+    // a line across the lanes is met at their ends, where the robot turns anyway: 2 tell too little
     expect(deferredTiles(map, ledger, "row")).toBeNull();
+  });
+
+  it("defers beyond a line across the lanes once it is 4 tiles long", () => {
+    // a 10×2 room swept along its columns, row 1 clean, row 0's tiles 0 to 3 bumped from below: each of them
+    // is a lane's end
+    let learnt: Learnt = {
+      map: TileMap.fromRows(["0000000000", "1111111111"]),
+      ledger: ObstacleLedger.empty(20, 10),
+    };
+    for (let col = 0; col < 4; col++) {
+      learnt = strategy.rechecks.bump(learnt.map, learnt.ledger, { col, row: 0 }, 1000 * col, {
+        object: "wall",
+        elapsedMs: 0,
+        facing: "n",
+      });
+      const deferred = deferredTiles(learnt.map, learnt.ledger, "col");
+      // 1 to 3 tiles: nothing; 4: the next three (4, 5, 6), not the one as far again (7)
+      if (col < 3) expect(deferred).toBeNull();
+      else expect([4, 5, 6, 7].map((c) => deferred?.[c])).toEqual([1, 1, 1, 0]);
+    }
   });
 
   it("probes a wall met twice at its far end first, and that bump fills in the tile between", () => {
