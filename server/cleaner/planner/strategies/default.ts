@@ -43,11 +43,17 @@ export interface DefaultStrategyOptions {
   lanePenalty?: number;
   /**
    * lanePenalty counts lanes from the first lane in the sweep's order with an uncleaned tile within this
-   * many tiles of the robot (Manhattan; default 10), or anywhere when none is that near: a piece of an early
+   * many tiles of the robot (Manhattan; default 16), or anywhere when none is that near: a piece of an early
    * lane left behind furniture across the room no longer sets the rank every nearer goal pays for
    * (docs/performance.md, "First runs: the lane rank's reach")
    */
   laneReach?: number;
+  /**
+   * the lanes lanePenalty is counted for at most (default 2): a goal three or more lanes on from the first
+   * lane costs no more than one two lanes on, so the nearest of them is taken rather than a trip back
+   * across the room for the next lane in the sweep's order (docs/performance.md, "A cap on the lane penalty")
+   */
+  laneCap?: number;
   /** extra cost of arriving at a goal across the lanes, not along them (default 1) */
   crossPenalty?: number;
   /** extra cost of a recheck goal over a 0 goal: cleaning first, unless the recheck is close (default 1) */
@@ -143,7 +149,8 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   const penalties: GoalPenalties = {
     edge: options.edgePenalty ?? 0.5,
     lane: options.lanePenalty ?? 1,
-    laneReach: options.laneReach ?? 10,
+    laneReach: options.laneReach ?? 16,
+    laneCap: options.laneCap ?? 2,
     cross: options.crossPenalty ?? 1,
     recheck: options.recheckPenalty ?? 1,
     endBonus: options.endBonus ?? 2,
