@@ -250,7 +250,7 @@ export class MqttBroker {
 
   /**
    * Publish a message from inside this process (the browser bridge), refused as a client's publish would be
-   * when it is over the payload limit or on a $-topic. Resolves once aedes has routed it (order kept when
+   * when it is over the payload limit or on a $-topic (the bridge drops other robots' itself). Resolves once aedes has routed it (order kept when
    * the caller waits for each).
    */
   inject(topic: string, payload: Buffer, retain: boolean): Promise<void> {
@@ -258,11 +258,6 @@ export class MqttBroker {
     if (payload.length > this.maxPayload)
       return Promise.reject(new Error(`payload of ${payload.length} bytes exceeds ${this.maxPayload}`));
     if (topic.startsWith("$")) return Promise.reject(new Error("$-topics are the broker's"));
-    const stranger = this.strangerIn(topic);
-    if (stranger) {
-      this.gate.count("unknown-robot");
-      return Promise.reject(new Error(stranger));
-    }
     return new Promise((resolve, reject) => {
       const packet = { cmd: "publish", topic, payload, qos: 0, retain, dup: false } as const;
       aedes.publish(packet, (err?: Error | null) => (err ? reject(err) : resolve()));

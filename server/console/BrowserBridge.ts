@@ -1,6 +1,8 @@
 import type { Logger } from "../../shared/logger.js";
+import { rejectedInput } from "../../shared/rejectedInput.js";
 import { BROWSER_RETAINED_FILTERS, BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
 import { MqttBroker } from "../broker/MqttBroker.js";
+import { unknownRobot } from "../broker/unknownRobot.js";
 import { topicMatches, type MqttBus } from "../mqtt/MqttBus.js";
 
 export function retainedForBrowsers(topic: string): boolean {
@@ -18,7 +20,10 @@ export interface BrowserBridgeOptions {
   logger: Logger;
   /** largest payload passed on to browsers, bytes (the embedded broker's limit by default) */
   maxPayloadBytes?: number;
-  /** the robots (ROBOTS): another robot's messages are not passed on, as the embedded broker refuses them */
+  /**
+   * the robots (ROBOTS): another robot's messages are not passed on and browsers may not subscribe to its
+   * topics, as on the embedded broker; absent: any
+   */
   robots?: readonly string[];
 }
 
@@ -38,8 +43,10 @@ export class BrowserBridge {
   /** each message is routed only after the one before it: browsers see them in the order they came */
   private queue: Promise<void> = Promise.resolve();
   private running = false;
+  private readonly robots: ReadonlySet<string> | null;
 
   constructor(private readonly opts: BrowserBridgeOptions) {
+    this.robots = opts.robots ? new Set(opts.robots) : null;
     this.broker = new MqttBroker({
       host: "127.0.0.1",
       port: 0,
@@ -85,6 +92,13 @@ export class BrowserBridge {
 
   private forward(topic: string, value: unknown): void {
     if (!this.running) return;
+    // A robot not of ROBOTS, which the external broker's ACL let through: dropped and counted as the embedded
+    // broker would, without a log line each (its sim snapshots may come 20 a second).
+    if (this.robots && unknownRobot(topic, this.robots)) {
+      this.dropped++;
+      rejectedInput.countBroker("unknown-robot");
+      return;
+    }
     const payload = Buffer.from(JSON.stringify(value), "utf8");
     const retain = retainedForBrowsers(topic);
     this.queue = this.queue

@@ -279,4 +279,19 @@ describe("the browsers' live view when the broker is external (Mosquitto)", () =
     expect(bystander.connected).toBe(true); // another session's socket stays open
     expect(await upgradeStatus(t.wsUrl, { cookie, origin: t.url })).toBe(401);
   });
+
+  it("passes on nothing about a robot that is not one of ROBOTS, nor lets a browser subscribe to one", async () => {
+    const browser = keep(await browserMqtt(t, await t.login()));
+    const inbox = new Inbox(browser);
+    await browser.subscribeAsync(["ddr/+/state"]);
+    await expect(browser.subscribeAsync("ddr/made-up/state")).rejects.toThrow(/Subscribe error/);
+    const madeUp = JSON.stringify({ robot: "made-up", phase: "cleaning", seq: 900 });
+    await publisher.publishAsync("ddr/made-up/state", madeUp, { qos: 1, retain: true });
+    // the marker after it, from the same publisher on the same subscription: in order behind it (last of
+    // these tests: the bridge keeps the marker as ddr's retained state)
+    await publisher.publishAsync("ddr/ddr/state", state(901), { qos: 1 });
+    await inbox.until(hasText('"seq":901'), "the marker");
+    // before, the bridge passed the made-up robot's state on, and kept it retained for every later browser
+    expect(inbox.all.filter((m) => m.topic === "ddr/made-up/state")).toEqual([]);
+  });
 });
