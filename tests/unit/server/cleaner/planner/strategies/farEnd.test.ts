@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import { parseScene } from "../../../../../../shared/scene.js";
 import type { Cell } from "../../../../../../shared/tiles.js";
 import { ObstacleLedger } from "../../../../../../server/cleaner/planner/ObstacleLedger.js";
 import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
@@ -6,6 +7,7 @@ import { deferredTiles } from "../../../../../../server/cleaner/planner/strategi
 import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
 import type { Learnt } from "../../../../../../server/cleaner/planner/strategies/RecheckPolicy.js";
 import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+import { runPlannerMicro } from "../../../../../bench/plannerMicro.js";
 import { inputFor } from "./drive.js";
 
 const strategy = defaultStrategy();
@@ -128,5 +130,31 @@ describe("the far-end rule (long thin objects)", () => {
     ]);
     const seen = strategy.rechecks.sawMove(moving.map, moving.ledger, "ball");
     expect(deferredTiles(seen.map, seen.ledger, "col")).toBeNull();
+  });
+});
+
+describe("the far-end rule on a first run (pure session and World)", () => {
+  /** A first run in a `cols`×`rows` room with one object: every tile cleaned; how many of its tiles it bumped. */
+  const tilesBumped = (cols: number, rows: number, box: { x: number; y: number; w: number; h: number }) => {
+    const scene = parseScene({
+      name: "one-object",
+      room: { cols, rows, tileSize: 0.3 },
+      robot: { col: 0, row: 0, facing: "s" },
+      staticObstacles: [{ name: "wall", ...box }],
+      movingObstacles: [],
+    });
+    const r = runPlannerMicro(scene, "default");
+    expect(r.cells.cleaned).toBe(r.cells.reachable);
+    return (r.bumpsByObject.wall ?? 0) - (r.rechecksByObject.wall ?? 0);
+  };
+
+  it("tries half the tiles of a wall ten long beside the last lane, on the grid or a thin strip", () => {
+    // tried tile by tile (the rule off) it was all ten, a turn, a bump and a turn back each
+    expect(tilesBumped(6, 12, { x: 5, y: 1, w: 1, h: 10 })).toBe(5);
+    expect(tilesBumped(6, 12, { x: 5.3, y: 1, w: 0.2, h: 10 })).toBe(5);
+  });
+
+  it("tries both tiles of a box two long, and no more", () => {
+    expect(tilesBumped(6, 6, { x: 5, y: 2, w: 1, h: 2 })).toBe(2);
   });
 });
