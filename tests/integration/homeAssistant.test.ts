@@ -1,6 +1,8 @@
 import mqtt, { type MqttClient } from "mqtt";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { rejectedInput } from "../../shared/rejectedInput.js";
+import type { Cmd } from "../../shared/messages.js";
+import { topics } from "../../shared/topics.js";
 import { eventually } from "../helpers/eventually.js";
 import { startTestSystem, TEST_PASSWORD, type TestSystem } from "../helpers/testSystem.js";
 
@@ -203,10 +205,16 @@ describe("Home Assistant discovery", () => {
     await eventually(() => messages.has("ddr/ddr/presence/cleaner"), "the cleaner's presence");
     expect(JSON.parse(messages.get("ddr/ddr/presence/cleaner") ?? "{}")).toMatchObject({ online: true });
 
+    const cmds: Cmd[] = [];
+    await (await t.system.connectBus("ha-cmd-watcher")).subscribe(topics.cmd("ddr"), (c) => cmds.push(c));
     const v = config("homeassistant/vacuum/ddr_ddr/vacuum/config");
     await ha.publishAsync(v.command_topic as string, v.payload_start as string, { qos: 1 });
     await t.runUntil(() => t.latest().phase === "cleaning", { what: "cleaning after HA's START" });
     expect(t.latest().user).toBe("home-assistant");
+    // the console's own command, stamped as the dashboard's are: a cleaner that got it late would refuse it
+    expect(cmds.map(({ cmd, user, ts }) => ({ cmd, user, stamped: typeof ts === "number" }))).toEqual([
+      { cmd: "start", user: "home-assistant", stamped: true },
+    ]);
     await t.runFor(2000);
     await eventually(() => haState().state === "cleaning", "HA state cleaning");
 
