@@ -19,6 +19,7 @@ import { lowerBound } from "../../server/cleaner/planner/lowerBound.js";
 import { reachableTiles } from "../../server/tools/groundTruth.js";
 import { floorRoom } from "./floorRoom.js";
 import { generateBenchScene } from "./generatedBenchRooms.js";
+import { ROOM_RANGE_OPTIONS, roomRange } from "./roomRange.js";
 import { generateWallScene } from "./generatedWallRooms.js";
 import { runPlannerMicro, type MoveKinds } from "./plannerMicro.js";
 import { truthRows } from "./runGeneratedRoom.js";
@@ -53,8 +54,7 @@ function total(runs: readonly MoveKinds[]): MoveKinds {
 function main(): void {
   const { values } = parseArgs({
     options: {
-      from: { type: "string", default: "1" },
-      to: { type: "string", default: "100" },
+      ...ROOM_RANGE_OPTIONS,
       ball: { type: "boolean", default: false },
       walls: { type: "boolean", default: false },
       each: { type: "boolean", default: false },
@@ -62,14 +62,7 @@ function main(): void {
     strict: true,
   });
   if (values.ball && values.walls) throw new RangeError("--ball and --walls pick different rooms: give one");
-  const from = Number(values.from);
-  const to = Number(values.to);
-  if (!Number.isInteger(from) || from < 1)
-    throw new RangeError(`--from must be an integer >= 1, got ${values.from}`);
-  if (!Number.isInteger(to) || to < from || to - from >= 10_000)
-    throw new RangeError(
-      `--to must be an integer from --from (${from}) to ${from + 9_999}, got ${values.to}`,
-    );
+  const { from, to } = roomRange(values.from, values.to);
   const firstRuns: MoveKinds[] = [];
   const mapRuns: MoveKinds[] = [];
   const ratios: number[] = [];

@@ -10,6 +10,8 @@ import { countCleaned, reachableTiles } from "../../server/tools/groundTruth.js"
 import { percentile, type PlannerTimings } from "../../server/tools/runSimulation.js";
 import type { SimEvent, WorldCommand } from "../../sim/simTypes.js";
 import { World } from "../../sim/World.js";
+import type { RobotState } from "../../shared/state.js";
+import { toRobotState } from "../../server/cleaner/session/toRobotState.js";
 
 export interface MicroResult {
   outcome: string;
@@ -73,6 +75,8 @@ export function runPlannerMicro(
   savedMap: string[] | null = null,
   /** settings other than the defaults (a 2018 scene's START_DISTANCE) */
   settings: Partial<CleanerSettings> = {},
+  /** told the state the cleaner would publish, after each step of the loop and at the end (bench:timeleft) */
+  onState?: (state: RobotState) => void,
 ): MicroResult {
   const began = performance.now();
   const world = new World(scene);
@@ -215,7 +219,9 @@ export function runPlannerMicro(
       nextTick += 250;
       feed({ type: "tick", now: t });
     }
+    onState?.(toRobotState(session, "bench", now));
   }
+  onState?.(toRobotState(session, "bench", now));
   const sorted = samples.sort((a, b) => a - b);
   const round = (v: number) => Math.round(v * 1000) / 1000;
   const reachable = reachableTiles(scene);
