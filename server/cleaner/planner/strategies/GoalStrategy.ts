@@ -25,6 +25,8 @@ export interface StrategyMemory {
   readonly lanes?: LanePlan | null;
   /** the whole-route tour being driven over the known map (issue 13), for a strategy that plans one */
   readonly tour?: TourProgress | null;
+  /** the goal a rollout chose over the rules' own (a tile index): driven to while it is still a 0 */
+  readonly target?: number | null;
   /** the run began with obstacles known (a saved map): the tour may back onto tiles not cleaned yet */
   readonly mapKnown?: boolean;
 }

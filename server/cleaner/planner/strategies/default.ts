@@ -21,6 +21,22 @@ import { backwardFirst } from "./backwardFirst.js";
 import { recedingMoverClearsAt } from "./recedingMover.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
+import { laneCells } from "./laneCells.js";
+import { rolloutCost } from "./rollout.js";
+
+/** endgame rollouts (NOT ON MAIN: too slow per call): the rules' goal and the best goals of 3 other cells */
+const ROLL_K = 4;
+/** ... compared by a rollout of the rules once at most 30 reachable 0s are left */
+const ROLL_LEFT = 30;
+
+/** Whether at most `n` 0s are left that known free tiles lead to. */
+function zerosAtMost(map: TileMap, known: Uint8Array, n: number): boolean {
+  const { cells } = map;
+  let left = 0;
+  for (let i = cells.indexOf("0"); i >= 0; i = cells.indexOf("0", i + 1))
+    if (known[i] === 1 && ++left > n) return false;
+  return true;
+}
 
 export interface DefaultStrategyOptions {
   /**
@@ -234,12 +250,52 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         if (due < Infinity) return out({ kind: "wait", until: due });
       }
       const score = goalScore(map, known, lanes, end, penalties, pose);
-      const found = nearest(map, pose, score, costs, scratch);
+      let target: number | null = null;
+      const kept = memory.target;
+      let found: ReturnType<typeof nearest> = null;
+      if (kept !== undefined && kept !== null && map.cells.charCodeAt(kept) === ZERO && known[kept] === 1) {
+        found = nearest(map, pose, (i, g, f) => (i === kept ? score(i, g, f) : Infinity), costs, scratch);
+        if (found) target = kept;
+      }
+      if (!found) found = nearest(map, pose, score, costs, scratch);
+      if (target === null && found && !mapKnown && ROLL_K > 1 && zerosAtMost(map, known, ROLL_LEFT)) {
+        const base = found;
+        const cellOf = laneCells(map, lanes.axis).cell;
+        const rules = { lanes, end, penalties, costs, scratch };
+        let best = found;
+        let bestCost = rolloutCost(map, pose, found, rules, Infinity);
+        const excluded = new Set<number>();
+        let candidate = found;
+        for (let k = 1; k < ROLL_K; k++) {
+          const last = candidate.poses[candidate.poses.length - 1] ?? pose;
+          excluded.add(cellOf[map.index(last)] as number);
+          const alt = nearest(
+            map,
+            pose,
+            (i, g, f) => (excluded.has(cellOf[i] as number) ? Infinity : score(i, g, f)),
+            costs,
+            scratch,
+          );
+          if (!alt) break;
+          const c = rolloutCost(map, pose, alt, rules, bestCost);
+          if (c < bestCost) {
+            best = alt;
+            bestCost = c;
+          }
+          candidate = alt;
+        }
+        found = best;
+        const goalPose = best.poses[best.poses.length - 1];
+        if (best !== base && goalPose) target = map.index(goalPose);
+      }
       // part-way into the tile ahead, backing up before a turn is a move a plan that starts backward spares
       const path =
         found && (input.partway ?? 0) > 0 ? backwardFirst(map, pose, found, score, costs, scratch) : found;
       const last = path?.poses[path.poses.length - 1];
-      if (path && last) return out({ kind: "goal", goal: { col: last.col, row: last.row }, path });
+      if (path && last) {
+        const decision: StrategyDecision = { kind: "goal", goal: { col: last.col, row: last.row }, path };
+        return { map, memory: { ...memory, target }, decision: held(decision) ?? decision };
+      }
       return out(nextDue === null ? { kind: "done" } : { kind: "wait", until: nextDue });
     },
     toEnd(input: StrategyInput): EndOutcome {
