@@ -131,7 +131,10 @@ describe("clean again: carry the robot back", () => {
       const { client, send } = await legacyClient(sys);
       try {
         const end = sys.world().pose();
-        await send(';{"type":"turnLeft","arg":300};');
+        // the end-point is the room's bottom-right corner: turn to face into the room (n or w), whichever
+        // way the run ended facing
+        const turn = end.facing === "s" || end.facing === "w" ? "turnRight" : "turnLeft";
+        await send(`;{"type":"${turn}","arg":300};`);
         await sys.t.runUntil(() => sys.world().pose().facing !== end.facing, {
           what: "the 2018 client's turn",
         });

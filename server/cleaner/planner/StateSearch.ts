@@ -4,6 +4,16 @@ import { BucketQueue } from "./BucketQueue.js";
 import { posesAlong, type DriveMove, type MoveCosts, type Path } from "./Path.js";
 import { TILE_CODE, isWalkableCode, type TileMap } from "./TileMap.js";
 
+/**
+ * What a search reads of a map: its size and a tile code (TILE_CODE) per tile, row by row. A TileMap is
+ * one; an endgame rollout (strategies/rollout.ts) searches a believed map of its own, mutated in place.
+ */
+export interface SearchGrid {
+  readonly cols: number;
+  readonly rows: number;
+  readonly codes: Uint8Array;
+}
+
 /** Facing index i is FACINGS[i] (n e s w): turning right is +1, left is +3 (mod 4). */
 const DC = [0, 1, 0, -1] as const;
 const DR = [-1, 0, 1, 0] as const;
@@ -42,6 +52,8 @@ export class StateSearch {
   private seen = new Uint32Array(0);
   private closed = new Uint32Array(0);
   private gen = 0;
+  /** states the last `run` expanded (a rollout's budget counts them: moves must not depend on the clock) */
+  expanded = 0;
   private readonly heap = new BinaryHeap();
   private readonly buckets = new Map<number, BucketQueue>();
 
@@ -49,20 +61,23 @@ export class StateSearch {
    * Search from `from` for the goal state with the lowest score. `score(tile, g, facing)` is Infinity when the tile
    * is no goal, else at least `g` (the path cost), so the search stops once no cheaper state is left:
    * `g` itself gives the nearest goal, `g` plus a penalty lets a strategy rank goals. Returns -1 when no
-   * goal is reachable.
+   * goal is reachable, or when `limit` states were expanded before the search could stop.
    */
   run(
-    map: TileMap,
+    map: SearchGrid,
     from: Pose,
     score: (tile: number, g: number, facing: number) => number,
     estimate: Estimate,
     costs: MoveCosts,
+    limit = Infinity,
   ): number {
-    const { cols, rows, cells } = map;
+    const { cols, rows, codes } = map;
+    if (!(from.col >= 0 && from.row >= 0 && from.col < cols && from.row < rows))
+      throw new RangeError(`tile (${from.col},${from.row}) is outside the ${cols}×${rows} map`);
     const gen = this.nextGen();
     const { g, parent, via, seen, closed } = this;
     const heap = this.queueFor(costs, estimate);
-    const start = map.index(from) * 4 + facingIndex(from.facing);
+    const start = (from.row * cols + from.col) * 4 + facingIndex(from.facing);
     heap.clear();
     seen[start] = gen;
     g[start] = 0;
@@ -73,6 +88,7 @@ export class StateSearch {
     const backwardUnknown = costs.backwardUnknown ?? -1;
     let best = -1;
     let bestScore = Infinity;
+    let expanded = 0;
     const relax = (s: number, to: number, cost: number, how: number): void => {
       if (seen[to] === gen && cost >= (g[to] as number)) return;
       seen[to] = gen;
@@ -85,6 +101,10 @@ export class StateSearch {
     while (heap.size > 0 && heap.peekKey() < bestScore) {
       const s = heap.pop();
       if (closed[s] === gen) continue;
+      if (expanded++ >= limit) {
+        best = -1;
+        break;
+      }
       closed[s] = gen;
       const cell = s >> 2;
       const f = s & 3;
@@ -98,7 +118,7 @@ export class StateSearch {
       const row = ((cell / cols) | 0) + (DR[f] as number);
       if (col >= 0 && row >= 0 && col < cols && row < rows) {
         const ahead = row * cols + col;
-        const code = cells.charCodeAt(ahead);
+        const code = codes[ahead] as number;
         if (isWalkableCode(code))
           relax(s, ahead * 4 + f, gs + costs.forward + (code === SUSPECT ? suspect : 0), VIA_FORWARD);
       }
@@ -109,14 +129,20 @@ export class StateSearch {
         const brow = ((cell / cols) | 0) - (DR[f] as number);
         if (bcol >= 0 && brow >= 0 && bcol < cols && brow < rows) {
           const behind = brow * cols + bcol;
-          const code = cells.charCodeAt(behind);
+          const code = codes[behind] as number;
           if (code === CLEAN) relax(s, behind * 4 + f, gs + backward, VIA_BACKWARD);
           else if (code === FREE && backwardUnknown >= 0)
             relax(s, behind * 4 + f, gs + backward + backwardUnknown, VIA_BACKWARD);
         }
       }
     }
+    this.expanded = expanded;
     return best;
+  }
+
+  /** The state `state` was reached from in the last `run` (-1 for its start): a path walked without a copy. */
+  parentOf(state: number): number {
+    return this.parent[state] as number;
   }
 
   /** The path from the search's start to `state`, one of the states `run` just returned. */

@@ -20,6 +20,7 @@ const CODE_FREE = TILE_CODE.free;
 const CODE_CLEAN = TILE_CODE.clean;
 const CODE_SUSPECT = TILE_CODE.recheck;
 const VALID_CELLS = /^[01xtp]*$/;
+const ENCODER = new TextEncoder();
 
 /** A tile code (a char code of `cells`) the robot may drive onto: 0, 1 and p (report §4.1, isWalkable/1). */
 export function isWalkableCode(code: number): boolean {
@@ -33,6 +34,9 @@ export function isWalkableCode(code: number): boolean {
  * cheap as a typed-array read in the planner's inner loop.
  */
 export class TileMap {
+  /** `codes`, made on first use (a private field: two equal maps stay equal whether searched or not) */
+  #codes: Uint8Array | null = null;
+
   private constructor(
     readonly cols: number,
     readonly rows: number,
@@ -72,6 +76,21 @@ export class TileMap {
 
   get size(): number {
     return this.cells.length;
+  }
+
+  /**
+   * The tiles' char codes (TILE_CODE) in a typed array, for the searches' inner loops, made once per map: a
+   * rollout (strategies/rollout.ts) searches a believed map of its own in the same form, mutated in place.
+   * Never written: the map stays immutable.
+   */
+  get codes(): Uint8Array {
+    if (this.#codes === null) {
+      const codes = new Uint8Array(this.cells.length);
+      // the tiles are ASCII (of() checks), so UTF-8 is one byte per tile
+      ENCODER.encodeInto(this.cells, codes);
+      this.#codes = codes;
+    }
+    return this.#codes;
   }
 
   contains(cell: Cell): boolean {

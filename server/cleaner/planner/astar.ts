@@ -32,8 +32,8 @@ export function minAxisTurns(f: number, dc: number, dr: number): number {
   return 0;
 }
 
-function towards(map: TileMap, goal: Cell, costs: MoveCosts): Estimate {
-  const { cols } = map;
+/** plan's A* estimate to `goal` on a map `cols` tiles wide: Manhattan steps plus the fewest turns. */
+export function towards(cols: number, goal: Cell, costs: MoveCosts): Estimate {
   const step = Math.min(costs.forward, costs.backward ?? Infinity);
   const turnsFor = costs.backward === undefined ? minTurns : minAxisTurns;
   return (cell, f) => {
@@ -65,7 +65,7 @@ export function plan(
     if (!map.contains(goal)) return null;
     const target = map.index(goal);
     score = (tile, g) => (tile === target ? g : Infinity);
-    estimate = towards(map, goal, costs);
+    estimate = towards(map.cols, goal, costs);
   }
   return scratch.withSearch(map.size, (search) => {
     const state = search.run(map, from, score, estimate, costs);

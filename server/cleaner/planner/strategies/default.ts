@@ -21,13 +21,26 @@ import { backwardFirst } from "./backwardFirst.js";
 import { recedingMoverClearsAt } from "./recedingMover.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
-import { laneCells } from "./laneCells.js";
-import { rolloutCost } from "./rollout.js";
+import { endgameGoal } from "./endgameGoal.js";
+import { Rollout } from "./rollout.js";
 
-/** endgame rollouts (NOT ON MAIN: too slow per call): the rules' goal and the best goals of 3 other cells */
+/** the endgame (endgameGoal): the rules' goal and the best goals of 3 other cells compared by a rollout ... */
 const ROLL_K = 4;
-/** ... compared by a rollout of the rules once at most 30 reachable 0s are left */
+/** ... once at most 30 reachable 0s are left ... */
 const ROLL_LEFT = 30;
+/**
+ * ... within this many search states per decision: a count, never a time, so moves are the same on any
+ * machine. About 1 ms on a busy 2-core EPYC (0.15 to 0.35 µs a state), half the planner's 2 ms per call
+ * (p99), the rest left for the decision's own searches; it cuts the endgame short in large rooms, where
+ * the goals left are far apart (furnished-50x50's decisions wanted 13,000 states at the median)
+ */
+const ROLL_BUDGET = 4000;
+/**
+ * ... and another goal is taken when its rollout saves more than 3 moves (rooms 1-100 median ×1.4177, mean
+ * ×1.4561 against ×1.4578 taking any saving; rooms 101-300 mean ×1.4831 against ×1.4880; ball rooms mean
+ * ×1.4964 against ×1.4998)
+ */
+const ROLL_MARGIN = 3;
 
 /** Whether at most `n` 0s are left that known free tiles lead to. */
 function zerosAtMost(map: TileMap, known: Uint8Array, n: number): boolean {
@@ -149,6 +162,8 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   };
   // the searches' memory, reused from one decision to the next of this strategy's session
   const scratch = new SearchScratch();
+  // the endgame rollouts' believed map and budget, reused likewise
+  const rollout = new Rollout();
   const fixedAfterMs = options.fixedAfterMs ?? 20_000;
   const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000, {
     fixedAfterMs,
@@ -258,35 +273,14 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         if (found) target = kept;
       }
       if (!found) found = nearest(map, pose, score, costs, scratch);
-      if (target === null && found && !mapKnown && ROLL_K > 1 && zerosAtMost(map, known, ROLL_LEFT)) {
-        const base = found;
-        const cellOf = laneCells(map, lanes.axis).cell;
+      // the rollout takes every suspect for furniture: once an object is seen to move, its guess is not worth
+      // the search (ball rooms: median ×1.4967, mean ×1.5063 with it, ×1.4936 and ×1.4998 without)
+      const moving = ledger.objects.some((o) => o.moving);
+      if (target === null && found && !mapKnown && !moving && zerosAtMost(map, known, ROLL_LEFT)) {
         const rules = { lanes, end, penalties, costs, scratch };
-        let best = found;
-        let bestCost = rolloutCost(map, pose, found, rules, Infinity);
-        const excluded = new Set<number>();
-        let candidate = found;
-        for (let k = 1; k < ROLL_K; k++) {
-          const last = candidate.poses[candidate.poses.length - 1] ?? pose;
-          excluded.add(cellOf[map.index(last)] as number);
-          const alt = nearest(
-            map,
-            pose,
-            (i, g, f) => (excluded.has(cellOf[i] as number) ? Infinity : score(i, g, f)),
-            costs,
-            scratch,
-          );
-          if (!alt) break;
-          const c = rolloutCost(map, pose, alt, rules, bestCost);
-          if (c < bestCost) {
-            best = alt;
-            bestCost = c;
-          }
-          candidate = alt;
-        }
-        found = best;
-        const goalPose = best.poses[best.poses.length - 1];
-        if (best !== base && goalPose) target = map.index(goalPose);
+        const chosen = endgameGoal(map, pose, found, score, rules, rollout, ROLL_K, ROLL_BUDGET, ROLL_MARGIN);
+        found = chosen.path;
+        target = chosen.target;
       }
       // part-way into the tile ahead, backing up before a turn is a move a plan that starts backward spares
       const path =

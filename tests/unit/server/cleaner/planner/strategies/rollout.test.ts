@@ -1,0 +1,116 @@
+import { describe, expect, it } from "vitest";
+import type { Pose } from "../../../../../../shared/tiles.js";
+import { nearest } from "../../../../../../server/cleaner/planner/nearest.js";
+import { reachable } from "../../../../../../server/cleaner/planner/reachable.js";
+import { SearchScratch } from "../../../../../../server/cleaner/planner/SearchScratch.js";
+import { TILE_CODE, TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
+import { endgameGoal } from "../../../../../../server/cleaner/planner/strategies/endgameGoal.js";
+import { goalScore } from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
+import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
+import { Rollout, type RolloutRules } from "../../../../../../server/cleaner/planner/strategies/rollout.js";
+import { inputFor, roomFor } from "./drive.js";
+
+// the default strategy's costs and penalties (DefaultStrategyOptions)
+const costs = { forward: 1, turn: 1, suspect: 2, backward: 1, backwardUnknown: 1 };
+const penalties = {
+  edge: 0.5,
+  lane: 1,
+  laneReach: 10,
+  cross: 1,
+  recheck: 1,
+  endBonus: 2,
+  endTile: 6,
+  nearby: 2,
+};
+
+/** The rules' goal on `map` from `pose` and what a rollout needs, as the default strategy sets them up. */
+function setUp(map: TileMap, pose: Pose) {
+  const scratch = new SearchScratch();
+  const known = reachable(map, pose, (c) => c === TILE_CODE.free || c === TILE_CODE.clean, scratch);
+  const room = roomFor(map, pose);
+  const lanes = planLanes(room, pose);
+  const score = goalScore(map, known, lanes, room.end, penalties, pose);
+  const own = nearest(map, pose, score, costs, scratch);
+  if (!own) throw new Error("no goal");
+  const rules: RolloutRules = { lanes, end: room.end, penalties, costs, scratch };
+  return { score, own, rules };
+}
+
+describe("the endgame rollout", () => {
+  // three 0s left: (0,0) in the far corner, (3,2) right behind the robot, (5,3) on the way to the end (6,3)
+  const map = TileMap.fromRows(["0111x11", "x111111", "1x10111", "1111101"]);
+  const pose: Pose = { col: 3, row: 3, facing: "s" };
+
+  it("counts the moves the rules would still need, the same each time and on a fresh instance", () => {
+    const { own, rules } = setUp(map, pose);
+    const rollout = new Rollout();
+    rollout.budget(1_000_000);
+    const first = rollout.cost(map, pose, own, rules, Infinity);
+    const spent = 1_000_000 - rollout.remaining;
+    rollout.budget(1_000_000);
+    expect(rollout.cost(map, pose, own, rules, Infinity)).toBe(first);
+    expect(1_000_000 - rollout.remaining).toBe(spent);
+    const fresh = new Rollout();
+    fresh.budget(1_000_000);
+    expect(fresh.cost(map, pose, own, rules, Infinity)).toBe(first);
+    // the rules' goal is the 0 behind: one move back, then the far corner, then back to the end
+    expect(own.moves).toEqual(["s"]);
+    expect(first).toBe(26);
+    // its believed map is its own: the map it was given is untouched
+    expect(map.toRows()).toEqual(["0111x11", "x111111", "1x10111", "1111101"]);
+  });
+
+  it("stops at `limit` moves: a rollout longer than the best so far need not finish", () => {
+    const { own, rules } = setUp(map, pose);
+    const rollout = new Rollout();
+    rollout.budget(1_000_000);
+    expect(rollout.cost(map, pose, own, rules, 10)).toBe(10);
+  });
+
+  it("drives to another cell's goal when the rules' own costs more in all: the far corner first puts the other 0s on the way home", () => {
+    const { score, own, rules } = setUp(map, pose);
+    const rollout = new Rollout();
+    const chosen = endgameGoal(map, pose, own, score, rules, rollout, 4, 1_000_000, 3);
+    expect(chosen.path.poses.at(-1)).toMatchObject({ col: 0, row: 0 });
+    expect(chosen.target).toBe(map.index({ col: 0, row: 0 }));
+    rollout.budget(1_000_000);
+    // 7 moves to the corner, then (3,2) and (5,3) on the way to the end: 18 moves against the rules' 26
+    expect(rollout.cost(map, pose, chosen.path, rules, Infinity)).toBe(18);
+    // a saving of 8 moves: taken over a margin of 7, not of 8 (the rollout's room is a guess)
+    expect(endgameGoal(map, pose, own, score, rules, rollout, 4, 1_000_000, 7).target).toBe(chosen.target);
+    expect(endgameGoal(map, pose, own, score, rules, rollout, 4, 1_000_000, 8)).toEqual({
+      path: own,
+      target: null,
+    });
+    // the strategy drives there (a first run: the x tiles were learnt, not given)
+    const input = inputFor(map, pose);
+    const decision = defaultStrategy().next({
+      ...input,
+      memory: { ...input.memory, mapKnown: false },
+    }).decision;
+    expect(decision).toMatchObject({ kind: "goal", goal: { col: 0, row: 0 } });
+  });
+
+  it("counts its searches' states against a budget: run out, the cost is unknown and the rules' goal stands", () => {
+    const { score, own, rules } = setUp(map, pose);
+    const rollout = new Rollout();
+    rollout.budget(1_000_000);
+    rollout.cost(map, pose, own, rules, Infinity);
+    const needs = 1_000_000 - rollout.remaining;
+    expect(needs).toBeGreaterThan(10);
+    rollout.budget(needs - 1);
+    expect(rollout.cost(map, pose, own, rules, Infinity)).toBeNull();
+    rollout.budget(needs);
+    expect(rollout.cost(map, pose, own, rules, Infinity)).toBe(26);
+    // the rules' own rollout fits, but not the other cells' search and rollout: nothing else is compared
+    expect(endgameGoal(map, pose, own, score, rules, rollout, 4, needs, 3)).toEqual({
+      path: own,
+      target: null,
+    });
+    expect(endgameGoal(map, pose, own, score, rules, rollout, 4, needs - 1, 3)).toEqual({
+      path: own,
+      target: null,
+    });
+  });
+});
