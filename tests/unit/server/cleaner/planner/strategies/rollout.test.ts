@@ -6,17 +6,21 @@ import { SearchScratch } from "../../../../../../server/cleaner/planner/SearchSc
 import { TILE_CODE, TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
 import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
 import { endgameGoal } from "../../../../../../server/cleaner/planner/strategies/endgameGoal.js";
-import { goalScore } from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
+import {
+  goalScore,
+  type GoalPenalties,
+} from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
 import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
 import { Rollout, type RolloutRules } from "../../../../../../server/cleaner/planner/strategies/rollout.js";
 import { inputFor, roomFor } from "./drive.js";
 
 // the default strategy's costs and penalties (DefaultStrategyOptions)
 const costs = { forward: 1, turn: 1, suspect: 2, backward: 1, backwardUnknown: 1 };
-const penalties = {
+const penalties: GoalPenalties = {
   edge: 0.5,
   lane: 1,
-  laneReach: 10,
+  laneReach: 16,
+  laneCap: 2,
   cross: 1,
   recheck: 1,
   endBonus: 2,
