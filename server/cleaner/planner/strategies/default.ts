@@ -22,6 +22,35 @@ import { farEnd } from "./farEnd.js";
 import { recedingMoverClearsAt } from "./recedingMover.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
+import { endgameGoal } from "./endgameGoal.js";
+import { Rollout } from "./rollout.js";
+
+/** the endgame (endgameGoal): the rules' goal and the best goals of 3 other cells compared by a rollout ... */
+const ROLL_K = 4;
+/** ... once at most 30 reachable 0s are left ... */
+const ROLL_LEFT = 30;
+/**
+ * ... within this many search states per decision: a count, never a time, so moves are the same on any
+ * machine. About 1 ms on a busy 2-core EPYC (0.15 to 0.35 µs a state), half the planner's 2 ms per call
+ * (p99), the rest left for the decision's own searches; it cuts the endgame short in large rooms, where
+ * the goals left are far apart (furnished-50x50's decisions wanted 13,000 states at the median)
+ */
+const ROLL_BUDGET = 4000;
+/**
+ * ... and another goal is taken when its rollout saves more than 3 moves (rooms 1-100 median ×1.4177, mean
+ * ×1.4561 against ×1.4578 taking any saving; rooms 101-300 mean ×1.4831 against ×1.4880; ball rooms mean
+ * ×1.4964 against ×1.4998)
+ */
+const ROLL_MARGIN = 3;
+
+/** Whether at most `n` 0s are left that known free tiles lead to. */
+function zerosAtMost(map: TileMap, known: Uint8Array, n: number): boolean {
+  const { cells } = map;
+  let left = 0;
+  for (let i = cells.indexOf("0"); i >= 0; i = cells.indexOf("0", i + 1))
+    if (known[i] === 1 && ++left > n) return false;
+  return true;
+}
 
 export interface DefaultStrategyOptions {
   /**
@@ -140,6 +169,8 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   };
   // the searches' memory, reused from one decision to the next of this strategy's session
   const scratch = new SearchScratch();
+  // the endgame rollouts' believed map and budget, reused likewise
+  const rollout = new Rollout();
   const fixedAfterMs = options.fixedAfterMs ?? 20_000;
   const rechecks = new RecheckPolicy(options.maxRechecks ?? 3, options.recheckBackoffMs ?? 1000, {
     fixedAfterMs,
@@ -242,12 +273,31 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         if (due < Infinity) return out({ kind: "wait", until: due });
       }
       const score = farEnd(map, ledger, lanes.axis, goalScore(map, known, lanes, end, penalties, pose));
-      const found = nearest(map, pose, score, costs, scratch);
+      let target: number | null = null;
+      const kept = memory.target;
+      let found: ReturnType<typeof nearest> = null;
+      if (kept !== undefined && kept !== null && map.cells.charCodeAt(kept) === ZERO && known[kept] === 1) {
+        found = nearest(map, pose, (i, g, f) => (i === kept ? score(i, g, f) : Infinity), costs, scratch);
+        if (found) target = kept;
+      }
+      if (!found) found = nearest(map, pose, score, costs, scratch);
+      // the rollout takes every suspect for furniture: once an object is seen to move, its guess is not worth
+      // the search (ball rooms: median ×1.4967, mean ×1.5063 with it, ×1.4936 and ×1.4998 without)
+      const moving = ledger.objects.some((o) => o.moving);
+      if (target === null && found && !mapKnown && !moving && zerosAtMost(map, known, ROLL_LEFT)) {
+        const rules = { lanes, end, penalties, costs, scratch };
+        const chosen = endgameGoal(map, pose, found, score, rules, rollout, ROLL_K, ROLL_BUDGET, ROLL_MARGIN);
+        found = chosen.path;
+        target = chosen.target;
+      }
       // part-way into the tile ahead, backing up before a turn is a move a plan that starts backward spares
       const path =
         found && (input.partway ?? 0) > 0 ? backwardFirst(map, pose, found, score, costs, scratch) : found;
       const last = path?.poses[path.poses.length - 1];
-      if (path && last) return out({ kind: "goal", goal: { col: last.col, row: last.row }, path });
+      if (path && last) {
+        const decision: StrategyDecision = { kind: "goal", goal: { col: last.col, row: last.row }, path };
+        return { map, memory: { ...memory, target }, decision: held(decision) ?? decision };
+      }
       return out(nextDue === null ? { kind: "done" } : { kind: "wait", until: nextDue });
     },
     toEnd(input: StrategyInput): EndOutcome {
