@@ -9,7 +9,7 @@ const running = (s: RobotState) => s.phase === "cleaning" || s.phase === "return
  * The dashboard's "time left" against finished runs: whole simulated runs of the public scenes (default
  * strategy, virtual clock, deterministic), every published state kept; at half the run's time the estimate
  * from that state is compared with the time the run really still took. Measured at half-way: empty 8×8
- * +2 %, fixed 8×8 +34 %, mobile 8×8 +24 % (the estimate that extrapolated the whole elapsed time, waits
+ * +2 %, fixed 8×8 +34 %, mobile 8×8 +19 % (the estimate that extrapolated the whole elapsed time, waits
  * included: +2 %, +110 %, +47 %; fixed 8×8 waits for three objects' rechecks, two of them in the first
  * half). The seed strategy's late wandering is underestimated more (about −50 %), which the estimate
  * cannot see from a state.
