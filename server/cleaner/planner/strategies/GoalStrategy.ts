@@ -29,6 +29,8 @@ export interface StrategyMemory {
   readonly target?: number | null;
   /** the run began with obstacles known (a saved map): the tour may back onto tiles not cleaned yet */
   readonly mapKnown?: boolean;
+  /** decisions taken since the map last changed, on `cells` (default strategy's guard against going round) */
+  readonly stall?: { readonly cells: string; readonly decisions: number } | null;
 }
 
 export interface StrategyInput {

@@ -11,6 +11,7 @@ import type {
   GoalStrategy,
   StrategyDecision,
   StrategyInput,
+  StrategyMemory,
   StrategyOutcome,
 } from "./GoalStrategy.js";
 import { followTour, tourGoesAhead } from "../coverage/followTour.js";
@@ -117,6 +118,23 @@ const LEARNT_BUDGET = 10_000;
 
 const { free: ZERO, clean: CLEAN } = TILE_CODE;
 
+/**
+ * Decisions on an unchanged map, per tile of the room, after which the goal chosen is kept until it is
+ * reached. A run that makes progress changes the map within a drive across the room (a tile cleaned, a bump
+ * learnt, a recheck due): at most about two moves a tile, and a wait or two for a mover on the way. Goals
+ * chosen afresh at every move can still go round: a goal's score depends on where the robot stands (the
+ * lane rank's reach, the far-end deferral), so two goals may each look better from the way to the other
+ * (seen in rooms with settings near the defaults; never in the bench's rooms with them). Then the map
+ * stops changing, and after this many decisions the robot drives the next goal to its end.
+ */
+const STALL_PER_TILE = 3;
+const STALL_SLACK = 30;
+
+/** The stall count after a decision on `cells`: one more while the map is the same, else from 0. */
+function stallAfter(stall: StrategyMemory["stall"], cells: string): NonNullable<StrategyMemory["stall"]> {
+  return stall && stall.cells === cells ? { cells, decisions: stall.decisions + 1 } : { cells, decisions: 0 };
+}
+
 /** Whether at least `share` of the tiles not known to be blocked (0 and 1) are cleaned. */
 function cleanedAtLeast(map: TileMap, share: number): boolean {
   const { cells } = map;
@@ -200,7 +218,8 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const seen = rechecks.observe(input.map.visit(pose), input.memory.ledger, pose);
       const lanes = input.memory.lanes ?? planLanes(input.room, pose);
       const mapKnown = input.memory.mapKnown ?? input.map.cells.includes("x");
-      const memory = { ...input.memory, ledger: seen.ledger, lanes, mapKnown };
+      const stall = stallAfter(input.memory.stall, seen.map.cells);
+      const memory = { ...input.memory, ledger: seen.ledger, lanes, mapKnown, stall };
       const { map, nextDue } = rechecks.recheckDue(seen.map, memory.ledger, now);
       const { ledger } = memory;
       // a forward (or backward) move into the way of a moving object rolling on ahead (behind) waits until it
@@ -289,6 +308,11 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         const chosen = endgameGoal(map, pose, found, score, rules, rollout, ROLL_K, ROLL_BUDGET, ROLL_MARGIN);
         found = chosen.path;
         target = chosen.target;
+      }
+      // going round without the map changing: the goal found now is driven to its end (STALL_PER_TILE)
+      if (target === null && found && stall.decisions >= STALL_PER_TILE * map.cells.length + STALL_SLACK) {
+        const goal = found.poses[found.poses.length - 1];
+        if (goal && map.get(goal) === "0") target = map.index(goal);
       }
       // part-way into the tile ahead, backing up before a turn is a move a plan that starts backward spares
       const path =

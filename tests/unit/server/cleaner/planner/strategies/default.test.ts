@@ -299,4 +299,47 @@ describe("default strategy", () => {
     const cleaned = TileMap.fromRows(rows.map((r) => r.replace(/0/g, "1")));
     expect(strategy.next({ ...input, map: cleaned.recheckAll() }).decision).toEqual({ kind: "done" });
   });
+
+  describe("a map that stops changing: the goal found is driven to its end", () => {
+    // 6×3, two 0s left: (0,0) and (5,0). The end-point (5,2) is clean
+    const map = TileMap.fromRows(["011110", "111111", "111111"]);
+    // the guard's limit for this room: 3 decisions a tile and 30 (default.ts, STALL_PER_TILE)
+    const limit = 3 * map.size + 30;
+    const west = { col: 1, row: 1, facing: "w" } as const;
+    const byTheOther = { col: 4, row: 1, facing: "n" } as const;
+    const goalOf = (out: ReturnType<typeof strategy.next>) =>
+      out.decision.kind === "goal" ? out.decision.goal : out.decision.kind;
+
+    it("chooses afresh at every decision while the map keeps changing, or has not been the same for long", () => {
+      const first = strategy.next(inputFor(map, west));
+      expect(goalOf(first)).toEqual({ col: 0, row: 0 });
+      expect(first.memory.stall).toEqual({ cells: map.cells, decisions: 0 });
+      // one decision short of the limit: counted, nothing kept
+      const before = { ...first.memory, stall: { cells: map.cells, decisions: limit - 2 } };
+      const next = strategy.next({ ...inputFor(map, west), memory: before });
+      expect(next.memory.stall?.decisions).toBe(limit - 1);
+      expect(next.memory.target ?? null).toBeNull();
+      // from beside the other 0, that one is the goal
+      const there = strategy.next({ ...inputFor(map, byTheOther), memory: next.memory });
+      expect(goalOf(there)).toEqual({ col: 5, row: 0 });
+    });
+
+    it("keeps the goal once the map has been the same for the limit's decisions, wherever the robot is next", () => {
+      const at = { ...inputFor(map, west).memory, stall: { cells: map.cells, decisions: limit - 1 } };
+      const kept = strategy.next({ ...inputFor(map, west), memory: at });
+      expect(goalOf(kept)).toEqual({ col: 0, row: 0 });
+      expect(kept.memory.target).toBe(map.index({ col: 0, row: 0 }));
+      // the robot, wherever it went round to, drives to that goal, not to the 0 beside it
+      const there = strategy.next({ ...inputFor(map, byTheOther), memory: kept.memory });
+      expect(goalOf(there)).toEqual({ col: 0, row: 0 });
+    });
+
+    it("counts from 0 again when the map changes", () => {
+      const other = TileMap.fromRows(["011100", "111111", "111111"]);
+      const at = { ...inputFor(map, west).memory, stall: { cells: other.cells, decisions: limit + 5 } };
+      const out = strategy.next({ ...inputFor(map, west), memory: at });
+      expect(out.memory.stall).toEqual({ cells: map.cells, decisions: 0 });
+      expect(out.memory.target ?? null).toBeNull();
+    });
+  });
 });
