@@ -37,16 +37,17 @@ export function endgameGoal(
   rollout.budget(budget);
   const own = rollout.cost(map, pose, found, rules, Infinity);
   if (own === null) return { path: found, target: null };
-  const cellOf = laneCells(map, rules.lanes.axis).cell;
+  const { cell: cellOf, count } = laneCells(map, rules.lanes.axis);
   let best = found;
   let bestCost = own;
-  const excluded = new Set<number>();
+  // per cell + 1 (a p goal's tile is in none, -1): whether its goals are left out
+  const excluded = new Uint8Array(count + 1);
+  const other: GoalScore = (i, g, f) =>
+    excluded[(cellOf[i] as number) + 1] === 1 ? Infinity : score(i, g, f);
   let candidate = found;
   for (let n = 1; n < k; n++) {
     const last = candidate.poses[candidate.poses.length - 1] ?? pose;
-    excluded.add(cellOf[map.index(last)] as number);
-    const other = (i: number, g: number, f: number) =>
-      excluded.has(cellOf[i] as number) ? Infinity : score(i, g, f);
+    excluded[(cellOf[map.index(last)] as number) + 1] = 1;
     const alt = rollout.nearest(map, pose, other, rules);
     if (!alt) break;
     const cost = rollout.cost(map, pose, alt, rules, bestCost - margin);
