@@ -113,7 +113,11 @@ export function robotRoutes(api: ApiRegistry, deps: RobotRoutesDeps): void {
             description: "the MQTT broker is unreachable: nothing was sent",
             schema: z.object({ error: z.string() }),
           },
-          504: { description: "the cleaner did not answer", schema: z.object({ error: z.string() }) },
+          504: {
+            description:
+              "the cleaner did not answer in time: the command was withdrawn, and a cleaner that gets it later refuses it",
+            schema: z.object({ error: z.string() }),
+          },
         },
       },
       async (req, res) => {

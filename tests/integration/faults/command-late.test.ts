@@ -1,23 +1,15 @@
-import { randomBytes } from "node:crypto";
 import { mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { afterEach, describe, expect, it } from "vitest";
-import { MqttBroker } from "../../../server/broker/MqttBroker.js";
-import { InFlightCounter } from "../../../server/InFlightCounter.js";
-import { startSystem, type System } from "../../../server/system.js";
-import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
-import { VirtualClock, type Clock } from "../../../shared/clock.js";
-import { silentLogger } from "../../../shared/logger.js";
+import type { MqttBroker } from "../../../server/broker/MqttBroker.js";
+import type { System } from "../../../server/system.js";
 import type { Cmd, CmdReply } from "../../../shared/messages.js";
 import type { RunFile } from "../../../shared/runFile.js";
 import { topics } from "../../../shared/topics.js";
-import { ApiClient } from "../../helpers/ApiClient.js";
-import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
 import { eventually } from "../../helpers/eventually.js";
-import { MqttLinkProxy } from "../../helpers/MqttLinkProxy.js";
-import { TEST_PASSWORD } from "../../helpers/testSystem.js";
-import { faultSystemConfig, FaultRecorder } from "./faultSupport.js";
+import type { MqttLinkProxy } from "../../helpers/MqttLinkProxy.js";
+import { startOnExternalBroker } from "./faultSupport.js";
 
 /** The console's and the cleaner's wall clock: the components' virtual clock, from a real-looking date. */
 const WALL_START = Date.UTC(2026, 0, 15, 9, 0, 0);
@@ -43,63 +35,16 @@ describe("fault: a command that comes late", () => {
 
   async function startBehindProxy() {
     root = await mkdtemp(path.join(os.tmpdir(), "ddr-command-late-"));
-    const account = { username: "ddr-late-test", password: randomBytes(18).toString("base64url") };
-    const routing = new InFlightCounter();
-    broker = new MqttBroker({
-      host: "127.0.0.1",
-      port: 0,
-      logger: silentLogger,
-      credentials: [account],
-      inFlight: { counter: routing, tracked: () => true },
-    });
-    const link = await MqttLinkProxy.start(await broker.start());
+    const started = await startOnExternalBroker(root, { proxy: true, wallStart: WALL_START });
+    ({ broker, system } = started);
+    const link = started.proxy;
+    if (!link) throw new Error("no proxy");
     proxy = link;
-    const clock = new VirtualClock(0);
-    const wallClock: Clock = {
-      now: () => WALL_START + clock.now(),
-      timeout: (ms, fn) => clock.timeout(ms, fn),
-      interval: (ms, fn) => clock.interval(ms, fn),
-    };
-    system = await startSystem(
-      faultSystemConfig(root, {
-        roles: ["console", "cleaner", "robot", "sim", "devices"],
-        mqttUrl: `mqtt://127.0.0.1:${link.port}`,
-        mqttUsername: account.username,
-        mqttPassword: account.password,
-        scene: "tests/requirements/scenes/room-4x4.json",
-        blinkMs: 2000,
-      }),
-      { clock, wallClock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
-    );
-    const counts = system.inFlight;
-    const driver = new VirtualTimeDriver({
-      clock,
-      inFlight: {
-        // what the proxy holds back or dropped is on no way anywhere; a dropped publish that its client
-        // sends again (the bug below) is routed once more, hence the floor
-        count: () =>
-          Math.max(
-            0,
-            counts.count() -
-              routing.routed +
-              routing.delivered -
-              link.heldPublishes -
-              link.droppedPublishes.toBroker -
-              link.droppedPublishes.toClient,
-          ),
-        activity: () => counts.activity() + routing.routed + routing.delivered,
-      },
-    });
-    const bus = await system.connectBus("recorder");
-    const rec = await FaultRecorder.on(bus);
     const cmds: Cmd[] = [];
     const replies: CmdReply[] = [];
-    await bus.subscribe(topics.cmd("ddr"), (c) => cmds.push(c));
-    await bus.subscribe(topics.cmdReply("ddr"), (r) => replies.push(r));
-    const api = new ApiClient(system.url);
-    expect((await api.login("admin", TEST_PASSWORD)).status).toBe(200);
-    await driver.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
-    return { broker, link, driver, rec, bus, cmds, replies, api, wallClock };
+    await started.bus.subscribe(topics.cmd("ddr"), (c) => cmds.push(c));
+    await started.bus.subscribe(topics.cmdReply("ddr"), (r) => replies.push(r));
+    return { ...started, link, cmds, replies };
   }
 
   it("a START not yet acknowledged when the console's link drops is never sent again after the 504", async () => {

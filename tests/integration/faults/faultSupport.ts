@@ -10,7 +10,7 @@ import { MqttBroker } from "../../../server/broker/MqttBroker.js";
 import { InFlightCounter } from "../../../server/InFlightCounter.js";
 import { startSystem, type System } from "../../../server/system.js";
 import { VirtualTimeDriver } from "../../../server/tools/VirtualTimeDriver.js";
-import { VirtualClock } from "../../../shared/clock.js";
+import { RealClock, VirtualClock, type Clock } from "../../../shared/clock.js";
 import { silentLogger } from "../../../shared/logger.js";
 import { ApiClient } from "../../helpers/ApiClient.js";
 import { CHEAP_SCRYPT } from "../../helpers/cheapScrypt.js";
@@ -24,6 +24,7 @@ import {
 import type { RobotState } from "../../../shared/state.js";
 import { topics } from "../../../shared/topics.js";
 import { eventually } from "../../helpers/eventually.js";
+import { MqttLinkProxy } from "../../helpers/MqttLinkProxy.js";
 
 /** What the fault tests watch on MQTT, in arrival order, from one extra connection (as a console is). */
 /**
@@ -180,11 +181,28 @@ export interface ExternalBrokerSystem {
   broker: MqttBroker;
   port: number;
   system: System;
+  clock: VirtualClock;
+  /** the console's and the cleaner's wall clock (see ExternalBrokerOptions.wallStart) */
+  wallClock: Clock;
   driver: VirtualTimeDriver;
+  /** between the system and the broker, with ExternalBrokerOptions.proxy */
+  proxy: MqttLinkProxy | null;
   /** watching MQTT since before the robot was ready */
   rec: FaultRecorder;
+  /** the recorder's connection (this process's own account: any topic) */
+  bus: MqttBus;
   /** logged in as the test admin */
   api: ApiClient;
+}
+
+export interface ExternalBrokerOptions {
+  /** reach the broker through an MqttLinkProxy, which can stall or cut one client's link */
+  proxy?: boolean;
+  /**
+   * the console's and the cleaner's wall clock: the virtual clock from this date (ms since the epoch), so the
+   * console's wait for a reply and the age of a command move with it; default the real clock
+   */
+  wallStart?: number;
 }
 
 /**
@@ -193,7 +211,10 @@ export interface ExternalBrokerSystem {
  * routing for every client (they are all this process's) into its own InFlightCounter. Resolves once the
  * robot and the sensors are ready, with the admin logged in.
  */
-export async function startOnExternalBroker(root: string): Promise<ExternalBrokerSystem> {
+export async function startOnExternalBroker(
+  root: string,
+  options: ExternalBrokerOptions = {},
+): Promise<ExternalBrokerSystem> {
   const account = { username: "ddr-fault-test", password: randomBytes(18).toString("base64url") };
   const routing = new InFlightCounter();
   const broker = new MqttBroker({
@@ -204,29 +225,48 @@ export async function startOnExternalBroker(root: string): Promise<ExternalBroke
     inFlight: { counter: routing, tracked: () => true },
   });
   const port = await broker.start();
+  const proxy = options.proxy ? await MqttLinkProxy.start(port) : null;
   const clock = new VirtualClock(0);
+  const { wallStart } = options;
+  const wallClock: Clock =
+    wallStart === undefined
+      ? new RealClock(1)
+      : {
+          now: () => wallStart + clock.now(),
+          timeout: (ms, fn) => clock.timeout(ms, fn),
+          interval: (ms, fn) => clock.interval(ms, fn),
+        };
   const system = await startSystem(
     faultSystemConfig(root, {
       roles: ["console", "cleaner", "robot", "sim", "devices"],
-      mqttUrl: `mqtt://127.0.0.1:${port}`,
+      mqttUrl: `mqtt://127.0.0.1:${proxy?.port ?? port}`,
       mqttUsername: account.username,
       mqttPassword: account.password,
       scene: "tests/requirements/scenes/room-4x4.json",
       blinkMs: 2000,
     }),
-    { clock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
+    { clock, wallClock, simTickMs: 250, passwordCost: CHEAP_SCRYPT },
   );
   const counts = system.inFlight;
+  const onTheWay = () => {
+    const count = counts.count() - routing.routed + routing.delivered;
+    if (!proxy) return count;
+    // what the proxy holds back or dropped is on no way anywhere; a dropped publish that its client sends
+    // again is routed once more, hence the floor
+    const { toBroker, toClient } = proxy.droppedPublishes;
+    return Math.max(0, count - proxy.heldPublishes - toBroker - toClient);
+  };
   const driver = new VirtualTimeDriver({
     clock,
     inFlight: {
-      count: () => counts.count() - routing.routed + routing.delivered,
+      count: onTheWay,
       activity: () => counts.activity() + routing.routed + routing.delivered,
     },
   });
-  const rec = await FaultRecorder.on(await system.connectBus("recorder"));
+  const bus = await system.connectBus("recorder");
+  const rec = await FaultRecorder.on(bus);
   const api = new ApiClient(system.url);
   expect((await api.login("admin", TEST_PASSWORD)).status).toBe(200);
   await driver.runUntil(() => rec.ready, { what: "the robot and the sensors ready" });
-  return { broker, port, system, driver, rec, api };
+  return { broker, port, system, clock, wallClock, driver, proxy, rec, bus, api };
 }
