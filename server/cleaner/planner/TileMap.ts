@@ -20,7 +20,6 @@ const CODE_FREE = TILE_CODE.free;
 const CODE_CLEAN = TILE_CODE.clean;
 const CODE_SUSPECT = TILE_CODE.recheck;
 const VALID_CELLS = /^[01xtp]*$/;
-const ENCODER = new TextEncoder();
 
 /** A tile code (a char code of `cells`) the robot may drive onto: 0, 1 and p (report §4.1, isWalkable/1). */
 export function isWalkableCode(code: number): boolean {
@@ -85,9 +84,11 @@ export class TileMap {
    */
   get codes(): Uint8Array {
     if (this.#codes === null) {
-      const codes = new Uint8Array(this.cells.length);
-      // the tiles are ASCII (of() checks), so UTF-8 is one byte per tile
-      ENCODER.encodeInto(this.cells, codes);
+      const { cells } = this;
+      const codes = new Uint8Array(cells.length);
+      // the tiles are ASCII (of() checks): a char code is a byte. A loop, not a module-level TextEncoder:
+      // the planner keeps no state at module level (moduleState.test.ts)
+      for (let i = 0; i < cells.length; i++) codes[i] = cells.charCodeAt(i);
       this.#codes = codes;
     }
     return this.#codes;
