@@ -77,7 +77,20 @@ interface Row {
   floor: FirstRunFloor | null;
   /** the floor of runs that ignore object names (nameBlindFloor), beside it: what names can save */
   blindFloor: number | null;
+  /** the wall-clock ms of each run of it, where the bench repeats a timed run (WALL_RUNS): the first is `result`'s */
+  wallRunsMs?: number[];
 }
+
+/**
+ * Runs of the furnished 20×20 first run the ≤ 1 s wall line is judged by (their median). One run's wall time
+ * on this 2-core machine swings by a third between runs of the same code (0.64–1.15 s on Dec 18), as the
+ * plan's line below has its median of 5; the runs' moves are checked to be the same (the run is deterministic).
+ */
+const WALL_RUNS = 3;
+
+/** The row the ≤ 1 s wall line is about: the furnished 20×20 room's first run. */
+const isWallTimed = (r: Row): boolean =>
+  r.size === "20x20" && r.kind === "furnished" && r.strategy === "default";
 
 /** The floor (and in it the bound) of the room the scene really is: its tiles, pose, end-point, objects. */
 function floorOf(scene: Scene): FirstRunFloor {
@@ -282,13 +295,15 @@ function targets(
       detail: `p99 ${m.result.planner.p99Ms} ms over ${m.result.planner.calls} calls, max ${m.result.planner.maxMs} ms`,
     });
   }
-  const twenty = rows.filter((r) => r.size === "20x20" && r.kind === "furnished" && r.strategy === "default");
-  for (const r of twenty)
+  for (const r of rows.filter(isWallTimed)) {
+    const runs = r.wallRunsMs ?? [r.result.wallTimeMs];
+    const ms = median(runs);
     out.push({
-      what: `${r.file} (default, first run) simulates to the end in ≤ 1 s wall`,
-      met: r.result.wallTimeMs <= 1000 && ["done", "stopped"].includes(r.result.outcome),
-      detail: `${fixed(r.result.wallTimeMs / 1000)} s (${r.result.outcome})`,
+      what: `${r.file} (default, first run) simulates to the end in ≤ 1 s wall (median of ${runs.length} runs)`,
+      met: ms <= 1000 && ["done", "stopped"].includes(r.result.outcome),
+      detail: `${fixed(ms / 1000)} s (${runs.map((v) => fixed(v / 1000)).join(", ")}; ${r.result.outcome})`,
     });
+  }
   return out;
 }
 
@@ -574,6 +589,20 @@ async function main(): Promise<void> {
         `${file} ${strategy}: ${result.outcome}, ${result.moves.total} moves, ${result.cells.cleaned}/${result.cells.reachable}, bound ${bound.moves}, ${fixed(result.wallTimeMs / 1000)} s\n`,
       );
     }
+  }
+  for (const r of rows.filter(isWallTimed)) {
+    r.wallRunsMs = [r.result.wallTimeMs];
+    for (let k = 1; k < WALL_RUNS; k++) {
+      const again = await runSimulation({ scene: path.join(ROOT, r.file), strategy: "default" });
+      if (again.moves.total !== r.result.moves.total)
+        throw new Error(
+          `${r.file}: a repeated run took ${again.moves.total} moves, the first ${r.result.moves.total}`,
+        );
+      r.wallRunsMs.push(again.wallTimeMs);
+    }
+    process.stdout.write(
+      `${r.file} default again: ${r.wallRunsMs.map((ms) => fixed(ms / 1000)).join(", ")} s\n`,
+    );
   }
   await rm(mapsDir, { recursive: true, force: true });
   // The generated rooms after the scenes, not beside them: their workers keep both cores busy, and the scenes'
