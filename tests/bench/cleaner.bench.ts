@@ -460,7 +460,7 @@ function floorTargets(
     out.push({
       what: "a repair of that plan after an obstacle is found on the way ≤ 5 ms (p99)",
       met: tour.repairP99Ms <= 5,
-      detail: `p99 ${tour.repairP99Ms} ms over ${tour.repairs} repairs, max ${tour.repairMaxMs} ms`,
+      detail: `p99 ${tour.repairP99Ms} ms over ${tour.repairs} repairs (${tour.repairRounds} drives of the same tour), max ${tour.repairMaxMs} ms`,
     });
   }
   return out;

@@ -15,8 +15,9 @@ export interface TourTimings {
   planRuns: number[];
   /** the same plans' CPU time (the process's, user + system), ms: what the machine's load does not inflate */
   planCpuMs: number;
-  /** repairs after an obstacle is found on the way, ms */
+  /** repairs after an obstacle is found on the way, over `repairRounds` drives of the same tour, ms */
   repairs: number;
+  repairRounds: number;
   repairP99Ms: number;
   repairMaxMs: number;
   /** moves of the plan */
@@ -27,9 +28,12 @@ export interface TourTimings {
  * Times the known-map coverage planner alone on `scene` with its true map: the whole plan (issue 13: ≤ 50
  * ms on 50×50), and repairs: the tour is driven, and every `every` moves the tile it drives onto next is
  * made an obstacle (a chair that was not on the saved map), the tour repaired from there and driven on;
- * a repaired tour drives a few sweeps at a time, so reaching the end of them is a repair too.
+ * a repaired tour drives a few sweeps at a time, so reaching the end of them is a repair too. The drive is
+ * the same every time (the planner is deterministic), so it is timed `rounds` times and the p99 taken over
+ * all their repairs: over one drive's 37 repairs of the 50×50 room the p99 is the largest, and one pause of
+ * the machine decides it (2.0 and 10.0 ms in two idle runs of the same code on Dec 18).
  */
-export function tourTimings(scene: Scene, runs = 5, every = 20): TourTimings {
+export function tourTimings(scene: Scene, runs = 5, every = 20, rounds = 3): TourTimings {
   const start: Pose = scene.robot;
   const base = TileMap.fromSaved(truthRows(scene)).visit(start);
   const planRuns: number[] = [];
@@ -47,32 +51,41 @@ export function tourTimings(scene: Scene, runs = 5, every = 20): TourTimings {
   const moves = tour.moves.length;
   const sorted = [...planRuns].sort((a, b) => a - b);
   const repairsMs: number[] = [];
-  let map = base;
-  let at = 0;
-  let pose = start;
-  for (let driven = 0; tour !== null && (at < tour.moves.length || tour.queued.length > 0); driven++) {
-    if (at >= tour.moves.length) {
-      // the repaired tour's driven part is done: the next sweeps are driven (the same repair)
-      const t0 = performance.now();
-      tour = repairTour(tour, at, map, pose, scene.end);
-      repairsMs.push(performance.now() - t0);
-      at = 0;
-      continue;
+  const planned = tour;
+  for (let round = 0; round < rounds; round++) driveRepairing(planned);
+  function driveRepairing(from: CoverageTour): void {
+    let tour: CoverageTour | null = from;
+    let map = base;
+    let at = 0;
+    let pose = start;
+    for (let driven = 0; tour !== null && (at < tour.moves.length || tour.queued.length > 0); driven++) {
+      if (at >= tour.moves.length) {
+        // the repaired tour's driven part is done: the next sweeps are driven (the same repair)
+        const t0 = performance.now();
+        tour = repairTour(tour, at, map, pose, scene.end);
+        repairsMs.push(performance.now() - t0);
+        at = 0;
+        continue;
+      }
+      const next = tour.poses[at] as Pose;
+      const move = tour.moves[at];
+      const onto = move === "w" || move === "s";
+      if (
+        onto &&
+        driven % every === every - 1 &&
+        !(next.col === scene.end.col && next.row === scene.end.row)
+      ) {
+        map = map.confirm(next);
+        const t0 = performance.now();
+        tour = repairTour(tour, at, map, pose, scene.end);
+        repairsMs.push(performance.now() - t0);
+        at = 0;
+        continue;
+      }
+      pose = next;
+      map = map.visit(pose);
+      at++;
     }
-    const next = tour.poses[at] as Pose;
-    const move = tour.moves[at];
-    const onto = move === "w" || move === "s";
-    if (onto && driven % every === every - 1 && !(next.col === scene.end.col && next.row === scene.end.row)) {
-      map = map.confirm(next);
-      const t0 = performance.now();
-      tour = repairTour(tour, at, map, pose, scene.end);
-      repairsMs.push(performance.now() - t0);
-      at = 0;
-      continue;
-    }
-    pose = next;
-    map = map.visit(pose);
-    at++;
   }
   const r = repairsMs.sort((a, b) => a - b);
   const round = (v: number) => Math.round(v * 1000) / 1000;
@@ -81,6 +94,7 @@ export function tourTimings(scene: Scene, runs = 5, every = 20): TourTimings {
     planRuns: planRuns.map(round),
     planCpuMs: round([...planCpu].sort((a, b) => a - b)[planCpu.length >> 1] ?? 0),
     repairs: r.length,
+    repairRounds: rounds,
     repairP99Ms: round(percentile(r, 0.99)),
     repairMaxMs: round(r[r.length - 1] ?? 0),
     moves,
