@@ -17,6 +17,7 @@ import { StatusPanel } from "./StatusPanel.js";
 import { TileMap2D } from "./TileMap2D.js";
 import { ViewTabs } from "./ViewTabs.js";
 import { withSavedMap } from "./withSavedMap.js";
+import { presenceAfterList } from "./presenceAfterList.js";
 
 export interface DashboardEvents {
   /** the session is gone (logout elsewhere, expiry, a removed user): back to the login form */
@@ -134,7 +135,9 @@ export class Dashboard {
   private async listRobots(): Promise<void> {
     const result = await this.api.robots();
     if (!result.ok) return;
-    for (const entry of result.value) this.known.set(entry.robot, entry.presence);
+    // before the answer, `known` holds only what the live link said: that wins (presenceAfterList)
+    for (const entry of result.value)
+      this.known.set(entry.robot, presenceAfterList(entry.presence, this.known.get(entry.robot)));
     const first = result.value[0]?.robot;
     if (first !== undefined && !this.known.has(this.api.robot) && this.state === null) this.watch(first);
     else this.showPresence();
