@@ -150,9 +150,7 @@ function cleanedAtLeast(map: TileMap, share: number): boolean {
 
 /** Whether a 0 is left that known free tiles lead to. */
 function hasKnownZero(map: TileMap, known: Uint8Array): boolean {
-  const { cells } = map;
-  for (let i = cells.indexOf("0"); i >= 0; i = cells.indexOf("0", i + 1)) if (known[i] === 1) return true;
-  return false;
+  return !zerosAtMost(map, known, 0);
 }
 
 /**
@@ -310,7 +308,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         target = chosen.target;
       }
       // going round without the map changing: the goal found now is driven to its end (STALL_PER_TILE)
-      if (target === null && found && stall.decisions >= STALL_PER_TILE * map.cells.length + STALL_SLACK) {
+      if (target === null && found && stall.decisions >= STALL_PER_TILE * map.size + STALL_SLACK) {
         const goal = found.poses[found.poses.length - 1];
         if (goal && map.get(goal) === "0") target = map.index(goal);
       }
