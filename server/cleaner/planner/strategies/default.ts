@@ -43,6 +43,16 @@ const ROLL_BUDGET = 4000;
  * ×1.4964 against ×1.4998)
  */
 const ROLL_MARGIN = 3;
+/**
+ * ... or more than 6 once an object has been seen to move: the rollout plays the rules as if the room held
+ * only what stays (a ball's tiles are free again by the time the rules search for a goal), so a saving of a
+ * jump to another cell is less sure with a ball rolling across the way. Ball rooms 1-100 median ×1.4451
+ * (the same), mean ×1.4804 → ×1.4776, rooms 101-300 ×1.4643 → ×1.4548, mean ×1.5105 → ×1.5039, against no
+ * rollout at all once anything moved; with the margin of 3 rooms 1-100 got worse (×1.4502, ×1.4827) and
+ * rooms 101-300 better (×1.4548, ×1.5032). Furnished rooms, where nothing moves, gain nothing from 6
+ * (median ×1.4089 → ×1.4124): docs/performance.md, "A ball on first runs"
+ */
+const ROLL_MARGIN_MOVING = 6;
 
 /** Whether at most `n` 0s are left that known free tiles lead to. */
 function zerosAtMost(map: TileMap, known: Uint8Array, n: number): boolean {
@@ -298,12 +308,10 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         if (found) target = kept;
       }
       if (!found) found = nearest(map, pose, score, costs, scratch);
-      // the rollout takes every suspect for furniture: once an object is seen to move, its guess is not worth
-      // the search (ball rooms: median ×1.4967, mean ×1.5063 with it, ×1.4936 and ×1.4998 without)
-      const moving = ledger.objects.some((o) => o.moving);
-      if (target === null && found && !mapKnown && !moving && zerosAtMost(map, known, ROLL_LEFT)) {
+      if (target === null && found && !mapKnown && zerosAtMost(map, known, ROLL_LEFT)) {
         const rules = { lanes, end, penalties, costs, scratch };
-        const chosen = endgameGoal(map, pose, found, score, rules, rollout, ROLL_K, ROLL_BUDGET, ROLL_MARGIN);
+        const margin = ledger.objects.some((o) => o.moving) ? ROLL_MARGIN_MOVING : ROLL_MARGIN;
+        const chosen = endgameGoal(map, pose, found, score, rules, rollout, ROLL_K, ROLL_BUDGET, margin);
         found = chosen.path;
         target = chosen.target;
       }
