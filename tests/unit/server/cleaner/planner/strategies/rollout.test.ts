@@ -96,6 +96,31 @@ describe("the endgame rollout", () => {
     expect(decision).toMatchObject({ kind: "goal", goal: { col: 0, row: 0 } });
   });
 
+  it("once an object has been seen to move, takes another cell's goal only for a saving over 6 moves, not 3", () => {
+    // the rules' goal (7,1) beyond the box, then the 0s far left and the way back to the end (7,3): 27 moves;
+    // the left first, then (7,1) on the way to the end: 23
+    const room = TileMap.fromRows(["11111111", "1111x110", "00011111", "00010111"]);
+    const at: Pose = { col: 4, row: 0, facing: "e" };
+    const { score, own, rules } = setUp(room, at);
+    const rollout = new Rollout();
+    const other = endgameGoal(room, at, own, score, rules, rollout, 4, 1_000_000, 3);
+    expect(own.poses.at(-1)).toMatchObject({ col: 7, row: 1 });
+    expect(other.path.poses.at(-1)).toMatchObject({ col: 2, row: 2 });
+    rollout.budget(1_000_000);
+    expect(rollout.cost(room, at, own, rules, Infinity)).toBe(27);
+    expect(rollout.cost(room, at, other.path, rules, Infinity)).toBe(23);
+    const input = inputFor(room, at);
+    const first = { ...input.memory, mapKnown: false };
+    const still = defaultStrategy().next({ ...input, memory: first }).decision;
+    expect(still).toMatchObject({ kind: "goal", goal: { col: 2, row: 2 } });
+    // a ball met earlier in the run: the rollout's guess of a room without it is less sure, the rules' goal stands
+    const moved = defaultStrategy().next({
+      ...input,
+      memory: { ...first, ledger: first.ledger.sawMove("ball") },
+    }).decision;
+    expect(moved).toMatchObject({ kind: "goal", goal: { col: 7, row: 1 } });
+  });
+
   it("counts its searches' states against a budget: run out, the cost is unknown and the rules' goal stands", () => {
     const { score, own, rules } = setUp(map, pose);
     const rollout = new Rollout();
