@@ -227,7 +227,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       const lanes = input.memory.lanes ?? planLanes(input.room, pose);
       const mapKnown = input.memory.mapKnown ?? input.map.cells.includes("x");
       const stall = stallAfter(input.memory.stall, seen.map.cells);
-      const memory = { ...input.memory, ledger: seen.ledger, lanes, mapKnown, stall };
+      let memory = { ...input.memory, ledger: seen.ledger, lanes, mapKnown, stall };
       const { map, nextDue } = rechecks.recheckDue(seen.map, memory.ledger, now);
       const { ledger } = memory;
       // a forward (or backward) move into the way of a moving object rolling on ahead (behind) waits until it
@@ -311,9 +311,26 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
       if (target === null && found && !mapKnown && zerosAtMost(map, known, ROLL_LEFT)) {
         const rules = { lanes, end, penalties, costs, scratch };
         const margin = ledger.objects.some((o) => o.moving) ? ROLL_MARGIN_MOVING : ROLL_MARGIN;
-        const chosen = endgameGoal(map, pose, found, score, rules, rollout, ROLL_K, ROLL_BUDGET, margin);
+        const relane = () => {
+          const anew = planLanes(input.room, pose);
+          const anewScore = goalScore(map, known, anew, end, penalties, pose);
+          return { lanes: anew, score: farEnd(map, ledger, anew.axis, anewScore) };
+        };
+        const chosen = endgameGoal(
+          map,
+          pose,
+          found,
+          score,
+          rules,
+          rollout,
+          ROLL_K,
+          ROLL_BUDGET,
+          margin,
+          relane,
+        );
         found = chosen.path;
         target = chosen.target;
+        if (chosen.lanes) memory = { ...memory, lanes: chosen.lanes };
       }
       // going round without the map changing: the goal found now is driven to its end (STALL_PER_TILE)
       if (target === null && found && stall.decisions >= STALL_PER_TILE * map.size + STALL_SLACK) {

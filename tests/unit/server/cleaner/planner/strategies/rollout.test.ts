@@ -86,6 +86,7 @@ describe("the endgame rollout", () => {
     expect(endgameGoal(map, pose, own, score, rules, rollout, 4, 1_000_000, 8)).toEqual({
       path: own,
       target: null,
+      lanes: null,
     });
     // the strategy drives there (a first run: the x tiles were learnt, not given)
     const input = inputFor(map, pose);
@@ -121,6 +122,44 @@ describe("the endgame rollout", () => {
     expect(moved).toMatchObject({ kind: "goal", goal: { col: 7, row: 1 } });
   });
 
+  it("sweeps lanes planned anew from where the robot stands when their rollout saves more than the margin and 2", () => {
+    const room = TileMap.fromRows(["010111", "111100", "111001", "111110", "110010"]);
+    const at: Pose = { col: 1, row: 3, facing: "w" };
+    const { score, own, rules } = setUp(room, at);
+    // the lanes planned at START from (0,0) facing s run along the rows; from (1,3) facing w, along the columns
+    const start = planLanes(roomFor(room, at), { col: 0, row: 0, facing: "s" });
+    const relanes = rules.lanes;
+    expect([start.axis, relanes.axis]).toEqual(["row", "col"]);
+    const scratch = new SearchScratch();
+    const known = reachable(room, at, (c) => c === TILE_CODE.free || c === TILE_CODE.clean, scratch);
+    const startScore = goalScore(room, known, start, rules.end, penalties, at);
+    const startRules = { ...rules, lanes: start };
+    const startGoal = nearest(room, at, startScore, costs, scratch);
+    if (!startGoal) throw new Error("no goal");
+    const rollout = new Rollout();
+    rollout.budget(1_000_000);
+    // the rules with the rows: (2,0) first, 34 moves in all; with the columns: (0,0) first, 28
+    expect(startGoal.poses.at(-1)).toMatchObject({ col: 2, row: 0 });
+    expect(rollout.cost(room, at, startGoal, startRules, Infinity)).toBe(34);
+    expect(own.poses.at(-1)).toMatchObject({ col: 0, row: 0 });
+    expect(rollout.cost(room, at, own, rules, Infinity)).toBe(28);
+    const relane = () => ({ lanes: relanes, score });
+    const chosen = endgameGoal(room, at, startGoal, startScore, startRules, rollout, 4, 1_000_000, 3, relane);
+    expect(chosen).toEqual({ path: own, target: null, lanes: relanes });
+    // a saving of 6 is not more than a margin of 4 and 2
+    expect(
+      endgameGoal(room, at, startGoal, startScore, startRules, rollout, 4, 1_000_000, 4, relane).lanes,
+    ).toBeNull();
+    // the strategy drives there and keeps the columns for the rest of the run
+    const input = inputFor(room, at);
+    const out = defaultStrategy().next({
+      ...input,
+      memory: { ...input.memory, mapKnown: false, lanes: start },
+    });
+    expect(out.decision).toMatchObject({ kind: "goal", goal: { col: 0, row: 0 } });
+    expect(out.memory.lanes?.axis).toBe("col");
+  });
+
   it("counts its searches' states against a budget: run out, the cost is unknown and the rules' goal stands", () => {
     const { score, own, rules } = setUp(map, pose);
     const rollout = new Rollout();
@@ -136,10 +175,12 @@ describe("the endgame rollout", () => {
     expect(endgameGoal(map, pose, own, score, rules, rollout, 4, needs, 3)).toEqual({
       path: own,
       target: null,
+      lanes: null,
     });
     expect(endgameGoal(map, pose, own, score, rules, rollout, 4, needs - 1, 3)).toEqual({
       path: own,
       target: null,
+      lanes: null,
     });
   });
 });
