@@ -44,6 +44,33 @@ function goal(to: Cell, path: Path): StrategyDecision {
   return { kind: "goal", goal: { col: to.col, row: to.row }, path };
 }
 
+/**
+ * Rule 3 across the lanes, along an edge, holds in rooms whose lanes are this many tiles long or more. With
+ * short lanes (rooms of 6 to 8 tiles along them) a run along the wall across them took the robot past the
+ * end-point early, or into furniture by it, and back: first runs, rooms 1-100, median ×1.3992 applied in
+ * every room, ×1.3973 from 9 tiles; unreachable-end-6x6 46 -> 54 moves, fixed-8x8 98 -> 106 without it
+ * (docs/performance.md, "First runs: along the edges")
+ */
+const EDGE_LANES = 9;
+
+/** Whether the lanes, which the robot faces across, are EDGE_LANES tiles long or more. */
+function edgeLanes(map: TileMap, pose: Pose): boolean {
+  // facing n or s across the lanes, they run along the rows: as long as the room is wide
+  return (pose.facing === "n" || pose.facing === "s" ? map.cols : map.rows) >= EDGE_LANES;
+}
+
+/** Whether `c` is the room's wall (outside it) or a known obstacle (x). */
+function edgeAt(map: TileMap, c: Cell): boolean {
+  return !map.contains(c) || map.get(c) === "x";
+}
+
+/** Whether the robot drives from `pose` to `ahead` along an edge: the wall or an x on one side of both. */
+function alongEdge(map: TileMap, pose: Pose, ahead: Cell): boolean {
+  for (const side of [turnLeft(pose.facing), turnRight(pose.facing)])
+    if (edgeAt(map, step(pose, side)) && edgeAt(map, step(ahead, side))) return true;
+  return false;
+}
+
 function isNextTo(a: Cell, b: Cell): boolean {
   return Math.abs(a.col - b.col) + Math.abs(a.row - b.row) === 1;
 }
@@ -57,7 +84,10 @@ function isNextTo(a: Cell, b: Cell): boolean {
  * 2. an uncleaned neighbour of the end-point right ahead or behind is looked at (forward, or backward): one
  *    move tells whether that way to the end-point is open (R-Obstacle), where finding out later costs a
  *    trip;
- * 3. straight on along the lane while the tile ahead is uncleaned (the boustrophedon);
+ * 3. straight on along the lane while the tile ahead is uncleaned (the boustrophedon); and across the lanes
+ *    along an edge (the room's wall or a known obstacle on one side of the robot's tile and of the tile
+ *    ahead, lanes of EDGE_LANES or more): the strip along a wall or a piece of furniture is swept in one run,
+ *    where lane ends would leave the part of it that furniture cuts off for a trip back;
  * 4. facing a suspect (t) of an object just met, or of a moving one (touring: only where the tour goes next):
  *    wait where the robot stands for its recheck, time and no moves, rather than come back for it or drive
  *    round it (a moving object moves on; going round it cost more on the generated ball rooms). Across the
@@ -100,7 +130,8 @@ export function nextToRobot(s: Surroundings): StrategyDecision | null {
     isNextTo(behind, end)
   )
     return goal(behind, { moves: ["s"], poses: [{ ...pose, ...behind }], cost: costs.backward });
-  if (!s.touring && aheadState === "0" && (s.alongLane || probeAhead)) return goal(ahead, forward);
+  const edgeRun = !s.alongLane && aheadState === "0" && edgeLanes(map, pose) && alongEdge(map, pose, ahead);
+  if (!s.touring && aheadState === "0" && (s.alongLane || probeAhead || edgeRun)) return goal(ahead, forward);
   if (aheadState === "t") {
     const index = map.index(ahead);
     const obj = s.ledger.objectAtTile(index);

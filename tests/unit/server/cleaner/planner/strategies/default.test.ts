@@ -1,9 +1,14 @@
 import { describe, expect, it } from "vitest";
 import { ObstacleLedger } from "../../../../../../server/cleaner/planner/ObstacleLedger.js";
 import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
-import type { StrategyInput } from "../../../../../../server/cleaner/planner/strategies/GoalStrategy.js";
+import type {
+  StrategyDecision,
+  StrategyInput,
+} from "../../../../../../server/cleaner/planner/strategies/GoalStrategy.js";
 import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
 import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+import { nextToRobot } from "../../../../../../server/cleaner/planner/strategies/nextToRobot.js";
+import type { Pose } from "../../../../../../shared/tiles.js";
 import { replay } from "../bruteForce.js";
 import { goalsInOrder, inputFor } from "./drive.js";
 
@@ -47,6 +52,52 @@ describe("default strategy", () => {
       kind: "goal",
       goal: { col: 1, row: 2 },
       path: { moves: ["a", "w"] },
+    });
+  });
+
+  describe("across the lanes along an edge, where the lanes are 9 tiles long or more", () => {
+    // 5 wide, lanes along the columns: lane 0 swept down to the wall, the robot stepped into lane 1
+    const room = (rows: number): string[] => [...Array<string>(rows - 1).fill("10000"), "11000"];
+    const near = (rows: string[], pose: Pose): StrategyDecision | null =>
+      nextToRobot({
+        map: TileMap.fromRows(rows),
+        ledger: ObstacleLedger.empty(rows.length * 5, 5),
+        pose,
+        end: { col: 4, row: rows.length - 1 },
+        alongLane: false,
+        costs: strategy.costs,
+        rechecks: strategy.rechecks,
+      });
+
+    it("runs on along the wall rather than turning into the next lane", () => {
+      const out = strategy.next(
+        columns(inputFor(TileMap.fromRows(room(9)), { col: 1, row: 8, facing: "e" })),
+      );
+      expect(out.decision).toMatchObject({ kind: "goal", goal: { col: 2, row: 8 }, path: { moves: ["w"] } });
+    });
+
+    it("runs on along a known obstacle on one side of both tiles, and not past its end", () => {
+      // a box known at (1,5) and (2,5): from (1,4) facing e, (2,4) has it on its right too, (3,4) not
+      const boxed = room(9).map((r, i) => (i === 5 ? "1xx00" : i === 4 ? "11000" : r));
+      expect(near(boxed, { col: 1, row: 4, facing: "e" })).toMatchObject({
+        kind: "goal",
+        goal: { col: 2, row: 4 },
+        path: { moves: ["w"] },
+      });
+      const past = boxed.map((r, i) => (i === 4 ? "11100" : r));
+      expect(near(past, { col: 2, row: 4, facing: "e" })).toBeNull();
+    });
+
+    it("turns into the next lane where the lanes are shorter (8 tiles)", () => {
+      expect(near(room(8), { col: 1, row: 7, facing: "e" })).toBeNull();
+      const out = strategy.next(
+        columns(inputFor(TileMap.fromRows(room(8)), { col: 1, row: 7, facing: "e" })),
+      );
+      expect(out.decision).toMatchObject({
+        kind: "goal",
+        goal: { col: 1, row: 6 },
+        path: { moves: ["a", "w"] },
+      });
     });
   });
 
