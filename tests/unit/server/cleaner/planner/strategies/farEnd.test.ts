@@ -148,10 +148,18 @@ describe("the far-end rule on a first run (pure session and World)", () => {
     return (r.bumpsByObject.wall ?? 0) - (r.rechecksByObject.wall ?? 0);
   };
 
-  it("tries half the tiles of a wall ten long beside the last lane, on the grid or a thin strip", () => {
-    // tried tile by tile (the rule off) it was all ten, a turn, a bump and a turn back each
-    expect(tilesBumped(6, 12, { x: 5, y: 1, w: 1, h: 10 })).toBe(5);
-    expect(tilesBumped(6, 12, { x: 5.3, y: 1, w: 0.2, h: 10 })).toBe(5);
+  it("tries 4 of the 6 tiles of a wall beside the last lane, on the grid or a thin strip", () => {
+    // tried tile by tile (the rule off) it was all of them, a turn, a bump and a turn back each. Lanes 8
+    // long: no run along the room's walls across them (nextToRobot's EDGE_LANES)
+    expect(tilesBumped(6, 8, { x: 5, y: 1, w: 1, h: 6 })).toBe(4);
+    expect(tilesBumped(6, 8, { x: 5.3, y: 1, w: 0.2, h: 6 })).toBe(4);
+  });
+
+  it("tries only the two ends of a wall ten long beside the last lane, met from the runs along the room's walls", () => {
+    // lanes 12 long: the robot runs along the bottom and the top wall across the lanes (nextToRobot), bumps
+    // the wall's two ends, and the tiles between are filled in (fillBox); before those runs it tried 5
+    expect(tilesBumped(6, 12, { x: 5, y: 1, w: 1, h: 10 })).toBe(2);
+    expect(tilesBumped(6, 12, { x: 5.3, y: 1, w: 0.2, h: 10 })).toBe(2);
   });
 
   it("tries both tiles of a box two long, and no more", () => {
