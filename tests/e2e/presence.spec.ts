@@ -16,7 +16,9 @@ test("the dashboard says the cleaner is offline when the broker delivers its las
   await expect(page.locator("#offline")).toBeHidden();
 
   // A connection of the cleaner's account whose will says the cleaner is gone, dropped without a goodbye:
-  // the broker publishes the will, exactly as when a cleaner process dies.
+  // the broker publishes the will, exactly as when a cleaner process dies. "cleaner online" above may be the
+  // robot list's, so the will may come while the page's retained copies are still on their way (LiveLink
+  // leaves out the older "online" then: tests/integration/liveLinkRetained.test.ts).
   const { services } = await loadOrCreateSecrets(system.config.dataDir);
   const offline = { component: "cleaner", online: false, at: 0 };
   const doomed = await mqtt.connectAsync(`mqtt://127.0.0.1:${system.ports.mqtt}`, {

@@ -47,6 +47,9 @@ export function liveUrl(location: Location): string {
 export class LiveLink {
   private client: MqttClient | null = null;
   private droppedCount = 0;
+  private staleCount = 0;
+  /** the topics a message came on since the link last (re)connected (see `receive`) */
+  private readonly heard = new Set<string>();
   private readonly decoder = new TextDecoder();
 
   constructor(
@@ -57,6 +60,11 @@ export class LiveLink {
 
   get dropped(): number {
     return this.droppedCount;
+  }
+
+  /** retained copies left out because a newer message had come on their topic (see `receive`) */
+  get staleRetained(): number {
+    return this.staleCount;
   }
 
   start(): void {
@@ -84,6 +92,8 @@ export class LiveLink {
     };
     client.on("connect", () => {
       if (!current()) return;
+      // a new connection (clean session): what was published while it was down comes only as retained copies
+      this.heard.clear();
       this.handlers.onConnection(true);
       client.subscribe(wanted, { qos: 0 });
     });
@@ -91,8 +101,8 @@ export class LiveLink {
     client.on("offline", down);
     // mqtt.js reports connection errors here and keeps reconnecting; the banner says so already.
     client.on("error", down);
-    client.on("message", (topic, payload) => {
-      if (current()) this.route(topic, payload);
+    client.on("message", (topic, payload, packet) => {
+      if (current()) this.receive(topic, payload, packet.retain);
     });
     this.client = client;
   }
@@ -101,6 +111,25 @@ export class LiveLink {
     const client = this.client;
     this.client = null;
     client?.end(true);
+  }
+
+  /**
+   * A retained copy (`retained`: sent because we subscribed, MQTT 3.1.1 §3.3.1.3) of a topic a message
+   * already came on since the link connected is older than that message, so it is left out. The broker
+   * (aedes) takes a new subscription's retained messages from its store ahead of sending them and writes
+   * them one after another once the SUBACK is out, each after the one before, while a message published
+   * meanwhile goes straight to the page: a cleaner's last will published in that window reached the page
+   * before the "cleaner online" retained before it, which then said the cleaner was back (presence.spec in
+   * CI; tests/integration/liveLinkRetained.test.ts). Anything newer than a retained copy comes live on the
+   * subscription, so nothing newer is left out. The server's MqttBus does the same (`dispatch`).
+   */
+  private receive(topic: string, payload: Uint8Array, retained: boolean): void {
+    if (retained && this.heard.has(topic)) {
+      this.staleCount++;
+      return;
+    }
+    this.heard.add(topic);
+    this.route(topic, payload);
   }
 
   private route(topic: string, payload: Uint8Array): void {
