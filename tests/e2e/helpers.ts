@@ -115,22 +115,30 @@ export function distance(a: Point, b: Point): number {
   return Math.hypot(a.x - b.x, a.y - b.y);
 }
 
-/** Wait until the drawn robot has not moved for `quietMs`; returns where it rests. */
-export async function waitUntilStill(page: Page, quietMs = 800, timeoutMs = 20_000): Promise<Point> {
-  const deadline = Date.now() + timeoutMs;
-  let last = await drawnRobot(page);
-  let since = Date.now();
-  while (Date.now() < deadline) {
-    await page.waitForTimeout(100);
+/** The system clock readings over which a still robot must not move (waitUntilStill), and the most it waits. */
+const QUIET_READINGS = 2;
+const MAX_READINGS = 40;
+
+/**
+ * Wait until the drawn robot has stayed where it is over QUIET_READINGS of the system's clock readings shown
+ * on the page (#clock) and the view draws no more frames; returns where it rests. Quiet is counted in the
+ * system's own time, never the test machine's (no sleeps, no Date.now): a machine too busy to deliver a
+ * snapshot for a while slows the system's clock too (PacedTimeDriver), so it cannot pass for a robot at rest.
+ */
+export async function waitUntilStill(page: Page): Promise<Point> {
+  const clock = page.locator("#clock");
+  let rest = await drawnRobot(page);
+  for (let readings = 0, quiet = 0; quiet < QUIET_READINGS; readings++) {
+    if (readings >= MAX_READINGS)
+      throw new Error(`the drawn robot kept moving over ${MAX_READINGS} of the system's clock readings`);
+    const shown = (await clock.textContent()) ?? "";
+    await expect(clock, "the system's clock readings go on").not.toHaveText(shown, { timeout: SIM_WAIT_MS });
     const now = await drawnRobot(page);
-    if (distance(now, last) > 0.001) {
-      last = now;
-      since = Date.now();
-    } else if (Date.now() - since >= quietMs) {
-      return now;
-    }
+    quiet = distance(now, rest) > 0.001 ? 0 : quiet + 1;
+    rest = now;
   }
-  throw new Error(`the drawn robot kept moving for ${timeoutMs} ms`);
+  await expect.poll(() => framesOverAnimationFrames(page, 12), { message: "frames drawn at rest" }).toBe(0);
+  return drawnRobot(page);
 }
 
 /** Save a screenshot in this test's folder under test-results/ and attach it to the report. */
