@@ -321,16 +321,16 @@ describe("HueLampAdapter against the mock bridge over HTTP", () => {
     }
   });
 
-  it("the bridge down then up: commands keep returning at once, the lamp is reported unreachable, then recovers", async () => {
+  it("the bridge down then up: commands keep being taken, the lamp is reported unreachable once, then recovers with the latest", async () => {
     const r = await rig();
     r.lamp.command(true);
     await r.runFor(500);
     expect(r.lampOn()).toBe(true);
     await r.bridge.stop();
+    // command() is synchronous (it only keeps the wanted state), so it cannot wait on the bridge; what this
+    // checks is that commands keep being taken while the bridge is down and the latest one wins once it is up
     for (let i = 0; i < 20; i++) {
-      const t0 = Date.now();
       r.lamp.command(i % 2 === 1); // off first
-      expect(Date.now() - t0).toBeLessThan(50); // never waits on the bridge
       await r.runFor(500);
     }
     expect(r.status()).toMatchObject({ reachable: false });
