@@ -9,7 +9,7 @@ import type { Rollout, RolloutRules } from "./rollout.js";
 /**
  * Lanes planned anew win on a saving of more than the margin and this many moves more: the rest of the run
  * follows them, a bigger step than one goal (with the margin alone, public fixed-8x8 went 98 → 101 moves
- * and unreachable-end-6x6 46 → 49; docs/performance.md, "Lanes planned anew in the endgame")
+ * and unreachable-end-6x6 46 → 49; docs/performance.md, "First runs: lanes planned anew in the endgame")
  */
 const RELANE_EXTRA = 2;
 
