@@ -51,7 +51,7 @@ function goal(to: Cell, path: Path): StrategyDecision {
  * every room, ×1.3973 from 9 tiles; unreachable-end-6x6 46 -> 54 moves, fixed-8x8 98 -> 106 without it
  * (docs/performance.md, "First runs: along the edges")
  */
-const EDGE_LANES = 9;
+export const EDGE_LANES = 9;
 
 /** Whether the lanes, which the robot faces across, are EDGE_LANES tiles long or more. */
 function edgeLanes(map: TileMap, pose: Pose): boolean {

@@ -8,6 +8,7 @@ import { TILE_CODE, type TileMap } from "../TileMap.js";
 import type { GoalScore } from "../nearest.js";
 import { FirstLane, GoalRanking, type GoalPenalties } from "./goalScore.js";
 import type { LanePlan } from "./lanePlan.js";
+import { EDGE_LANES } from "./nextToRobot.js";
 
 const { free: ZERO, clean: CLEAN, obstacle: BLOCKED, suspect: SUSPECT, recheck: RECHECK } = TILE_CODE;
 const DC = [0, 1, 0, -1] as const;
@@ -26,9 +27,9 @@ const passable = (code: number): boolean => code === ZERO || code === CLEAN;
 
 /**
  * The moves the goal-by-goal rules would still need after a goal, if the map were true (every tile not met
- * yet free, every suspect an obstacle): straight on along the lane while the tile ahead is uncleaned, else
- * the goal goalScore ranks first (the rules' own search, stopped at that goal's rank), driven to its end;
- * then the way to the end-point. The believed map is one typed array per instance, copied once per
+ * yet free, every suspect an obstacle): straight on along the lane while the tile ahead is uncleaned (and
+ * across the lanes along an edge, as the run does), else the goal goalScore ranks first (the rules' own
+ * search, stopped at that goal's rank), driven to its end; then the way to the end-point. The believed map is one typed array per instance, copied once per
  * rollout and mutated in place (a tile cleaned per move), so a rollout allocates nothing per step; its
  * reach (the tiles the rules may pick) is flooded once, since cleaning a tile never changes it. The
  * searches' expanded states are counted against a budget, never the clock: the same map gives the same
@@ -120,7 +121,8 @@ export class Rollout {
       const col = pose.col + (DC[f] as number);
       const row = pose.row + (DR[f] as number);
       const ahead = row * cols + col;
-      if (vertical === (f === 0 || f === 2) && col >= 0 && row >= 0 && col < cols && row < rows)
+      const inside = col >= 0 && row >= 0 && col < cols && row < rows;
+      if (inside && (vertical === (f === 0 || f === 2) || this.alongEdge(f, col, row)))
         if (codes[ahead] === ZERO) {
           codes[ahead] = CLEAN;
           pose.col = col;
@@ -161,6 +163,26 @@ export class Rollout {
     this.left -= search.expanded;
     if (home < 0 && this.left <= 0) return null;
     return moves + (home < 0 ? 0 : this.drive(search, home));
+  }
+
+  /**
+   * Whether the robot, facing `f` across the lanes, drives on from its tile to the tile ahead (col, row)
+   * along an edge, as nextToRobot's rule 3 does: the wall or an obstacle on the same side of both, in rooms
+   * whose lanes are EDGE_LANES long or more. A rollout without it played rules other than the run's (the
+   * goal after the run along a wall, not the run), so it judged a goal by a route the robot would not take.
+   */
+  private alongEdge(f: number, col: number, row: number): boolean {
+    const { cols, rows } = this.grid;
+    // facing n or s across the lanes, they run along the rows: as long as the room is wide
+    if ((f === 0 || f === 2 ? cols : rows) < EDGE_LANES) return false;
+    const edge = (c: number, r: number): boolean =>
+      c < 0 || r < 0 || c >= cols || r >= rows || this.codes[r * cols + c] === BLOCKED;
+    for (const side of [(f + 1) & 3, (f + 3) & 3]) {
+      const dc = DC[side] as number;
+      const dr = DR[side] as number;
+      if (edge(this.pose.col + dc, this.pose.row + dr) && edge(col + dc, row + dr)) return true;
+    }
+    return false;
   }
 
   /** Drives the path the search found to `state`: cleans its tiles, moves the pose there; its moves. */
