@@ -16,7 +16,7 @@ import type {
 } from "./GoalStrategy.js";
 import { followTour, tourGoesAhead } from "../coverage/followTour.js";
 import { goalScore, type GoalPenalties } from "./goalScore.js";
-import { planLanes } from "./lanePlan.js";
+import { planLanes, type LanePlan } from "./lanePlan.js";
 import { nextToRobot } from "./nextToRobot.js";
 import { backwardFirst } from "./backwardFirst.js";
 import { farEnd } from "./farEnd.js";
@@ -299,7 +299,10 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         const due = rechecks.dueAt(ledger, map.index(ahead));
         if (due < Infinity) return out({ kind: "wait", until: due });
       }
-      const score = farEnd(map, ledger, lanes.axis, goalScore(map, known, lanes, end, penalties, pose));
+      // the rules' goal score with a lane plan: the run's, or (the endgame's relane) one planned anew
+      const scoreWith = (plan: LanePlan) =>
+        farEnd(map, ledger, plan.axis, goalScore(map, known, plan, end, penalties, pose));
+      const score = scoreWith(lanes);
       let target: number | null = null;
       const kept = memory.target;
       let found: ReturnType<typeof nearest> = null;
@@ -313,8 +316,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         const margin = ledger.objects.some((o) => o.moving) ? ROLL_MARGIN_MOVING : ROLL_MARGIN;
         const relane = () => {
           const anew = planLanes(input.room, pose);
-          const anewScore = goalScore(map, known, anew, end, penalties, pose);
-          return { lanes: anew, score: farEnd(map, ledger, anew.axis, anewScore) };
+          return { lanes: anew, score: scoreWith(anew) };
         };
         const chosen = endgameGoal(
           map,

@@ -11,6 +11,7 @@ import {
 import type { ObstacleLedger } from "../ObstacleLedger.js";
 import type { MoveCosts, Path } from "../Path.js";
 import type { TileMap } from "../TileMap.js";
+import { alongEdge } from "./alongEdge.js";
 import type { StrategyDecision } from "./GoalStrategy.js";
 import type { RecheckPolicy } from "./RecheckPolicy.js";
 
@@ -42,33 +43,6 @@ function stateOf(map: TileMap, c: Cell): string | null {
 
 function goal(to: Cell, path: Path): StrategyDecision {
   return { kind: "goal", goal: { col: to.col, row: to.row }, path };
-}
-
-/**
- * Rule 3 across the lanes, along an edge, holds in rooms whose lanes are this many tiles long or more. With
- * short lanes (rooms of 6 to 8 tiles along them) a run along the wall across them took the robot past the
- * end-point early, or into furniture by it, and back: first runs, rooms 1-100, median ×1.3992 applied in
- * every room, ×1.3973 from 9 tiles; unreachable-end-6x6 46 -> 54 moves, fixed-8x8 98 -> 106 without it
- * (docs/performance.md, "First runs: along the edges")
- */
-export const EDGE_LANES = 9;
-
-/** Whether the lanes, which the robot faces across, are EDGE_LANES tiles long or more. */
-function edgeLanes(map: TileMap, pose: Pose): boolean {
-  // facing n or s across the lanes, they run along the rows: as long as the room is wide
-  return (pose.facing === "n" || pose.facing === "s" ? map.cols : map.rows) >= EDGE_LANES;
-}
-
-/** Whether `c` is the room's wall (outside it) or a known obstacle (x). */
-function edgeAt(map: TileMap, c: Cell): boolean {
-  return !map.contains(c) || map.get(c) === "x";
-}
-
-/** Whether the robot drives from `pose` to `ahead` along an edge: the wall or an x on one side of both. */
-function alongEdge(map: TileMap, pose: Pose, ahead: Cell): boolean {
-  for (const side of [turnLeft(pose.facing), turnRight(pose.facing)])
-    if (edgeAt(map, step(pose, side)) && edgeAt(map, step(ahead, side))) return true;
-  return false;
 }
 
 function isNextTo(a: Cell, b: Cell): boolean {
@@ -130,7 +104,8 @@ export function nextToRobot(s: Surroundings): StrategyDecision | null {
     isNextTo(behind, end)
   )
     return goal(behind, { moves: ["s"], poses: [{ ...pose, ...behind }], cost: costs.backward });
-  const edgeRun = !s.alongLane && aheadState === "0" && edgeLanes(map, pose) && alongEdge(map, pose, ahead);
+  const edgeRun =
+    !s.alongLane && aheadState === "0" && alongEdge(map, pose.col, pose.row, FACINGS.indexOf(pose.facing));
   if (!s.touring && aheadState === "0" && (s.alongLane || probeAhead || edgeRun)) return goal(ahead, forward);
   if (aheadState === "t") {
     const index = map.index(ahead);

@@ -8,7 +8,7 @@ import { TILE_CODE, type TileMap } from "../TileMap.js";
 import type { GoalScore } from "../nearest.js";
 import { FirstLane, GoalRanking, type GoalPenalties } from "./goalScore.js";
 import type { LanePlan } from "./lanePlan.js";
-import { EDGE_LANES } from "./nextToRobot.js";
+import { alongEdge } from "./alongEdge.js";
 
 const { free: ZERO, clean: CLEAN, obstacle: BLOCKED, suspect: SUSPECT, recheck: RECHECK } = TILE_CODE;
 const DC = [0, 1, 0, -1] as const;
@@ -122,7 +122,7 @@ export class Rollout {
       const row = pose.row + (DR[f] as number);
       const ahead = row * cols + col;
       const inside = col >= 0 && row >= 0 && col < cols && row < rows;
-      if (inside && (vertical === (f === 0 || f === 2) || this.alongEdge(f, col, row)))
+      if (inside && (vertical === (f === 0 || f === 2) || alongEdge(grid, pose.col, pose.row, f)))
         if (codes[ahead] === ZERO) {
           codes[ahead] = CLEAN;
           pose.col = col;
@@ -163,26 +163,6 @@ export class Rollout {
     this.left -= search.expanded;
     if (home < 0 && this.left <= 0) return null;
     return moves + (home < 0 ? 0 : this.drive(search, home));
-  }
-
-  /**
-   * Whether the robot, facing `f` across the lanes, drives on from its tile to the tile ahead (col, row)
-   * along an edge, as nextToRobot's rule 3 does: the wall or an obstacle on the same side of both, in rooms
-   * whose lanes are EDGE_LANES long or more. A rollout without it played rules other than the run's (the
-   * goal after the run along a wall, not the run), so it judged a goal by a route the robot would not take.
-   */
-  private alongEdge(f: number, col: number, row: number): boolean {
-    const { cols, rows } = this.grid;
-    // facing n or s across the lanes, they run along the rows: as long as the room is wide
-    if ((f === 0 || f === 2 ? cols : rows) < EDGE_LANES) return false;
-    const edge = (c: number, r: number): boolean =>
-      c < 0 || r < 0 || c >= cols || r >= rows || this.codes[r * cols + c] === BLOCKED;
-    for (const side of [(f + 1) & 3, (f + 3) & 3]) {
-      const dc = DC[side] as number;
-      const dr = DR[side] as number;
-      if (edge(this.pose.col + dc, this.pose.row + dr) && edge(col + dc, row + dr)) return true;
-    }
-    return false;
   }
 
   /** Drives the path the search found to `state`: cleans its tiles, moves the pose there; its moves. */

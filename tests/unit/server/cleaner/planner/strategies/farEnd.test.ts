@@ -150,7 +150,7 @@ describe("the far-end rule on a first run (pure session and World)", () => {
 
   it("tries 4 of the 6 tiles of a wall beside the last lane, on the grid or a thin strip", () => {
     // tried tile by tile (the rule off) it was all of them, a turn, a bump and a turn back each. Lanes 8
-    // long: no run along the room's walls across them (nextToRobot's EDGE_LANES)
+    // long: no run along the room's walls across them (alongEdge.ts's EDGE_LANES)
     expect(tilesBumped(6, 8, { x: 5, y: 1, w: 1, h: 6 })).toBe(4);
     expect(tilesBumped(6, 8, { x: 5.3, y: 1, w: 0.2, h: 6 })).toBe(4);
   });
