@@ -12,6 +12,8 @@ import {
 } from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
 import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
 import { Rollout, type RolloutRules } from "../../../../../../server/cleaner/planner/strategies/rollout.js";
+import { parseScene } from "../../../../../../shared/scene.js";
+import { runPlannerMicro } from "../../../../../bench/plannerMicro.js";
 import { inputFor, roomFor } from "./drive.js";
 
 // the default strategy's costs and penalties (DefaultStrategyOptions)
@@ -158,6 +160,27 @@ describe("the endgame rollout", () => {
     });
     expect(out.decision).toMatchObject({ kind: "goal", goal: { col: 0, row: 0 } });
     expect(out.memory.lanes?.axis).toBe("col");
+  });
+
+  it("plays the rules the run follows, the run along the walls included: in an empty room it counts the first run's moves", () => {
+    // nothing to bump in an empty room, so the believed map is the truth: the rollout from the rules' first goal
+    // must count what the first run does (109 moves in 10×9; 106 when it left out the edge rule, a route the
+    // robot never drives)
+    const empty = TileMap.fromRows(["1000000000", ...Array<string>(8).fill("0000000000")]);
+    const start: Pose = { col: 0, row: 0, facing: "s" };
+    const { own, rules } = setUp(empty, start);
+    const rollout = new Rollout();
+    rollout.budget(1_000_000);
+    const scene = parseScene({
+      name: "empty-10x9",
+      room: { cols: 10, rows: 9, tileSize: 0.3 },
+      robot: start,
+      staticObstacles: [],
+      movingObstacles: [],
+    });
+    const run = runPlannerMicro(scene, "default");
+    expect(run.moves).toBe(109);
+    expect(rollout.cost(empty, start, own, rules, Infinity)).toBe(run.moves);
   });
 
   it("counts its searches' states against a budget: run out, the cost is unknown and the rules' goal stands", () => {
