@@ -40,7 +40,7 @@ import { runSimulation, type SimulationResult } from "../../server/tools/runSimu
 import { floorRoom } from "./floorRoom.js";
 import { runPlannerMicro, type MicroResult } from "./plannerMicro.js";
 import { runGeneratedRoom, staticRechecks, truthRows, type GeneratedRow } from "./runGeneratedRoom.js";
-import { tourTimings, type TourTimings } from "./tourTimings.js";
+import type { TourTimings } from "./tourTimings.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 const SCENE_DIRS = ["sim/scenes", "tests/bench/scenes"];
@@ -49,6 +49,7 @@ const STRATEGIES = ["default", "seed"] as const;
 type Strategy = (typeof STRATEGIES)[number] | "map";
 const GENERATED = 100;
 const WORKER = fileURLToPath(new URL("./generatedWorker.ts", import.meta.url));
+const TOUR_WORKER = fileURLToPath(new URL("./tourWorker.ts", import.meta.url));
 
 /** The 2018 system on the public scenes (issue 4), replayed with one 200 ms command per move. */
 const FIGURES_2018: Record<string, { moves?: number; bumps?: number; cleaned?: number; reachable?: number }> =
@@ -501,6 +502,21 @@ async function runGenerated(count: number, workers: number): Promise<GeneratedRo
   );
 }
 
+/** The known-map planner's timings on `file` (tourTimings), measured in a child process of their own. */
+function tourTimingsApart(file: string): Promise<TourTimings> {
+  return new Promise((resolve, reject) => {
+    let timings: TourTimings | null = null;
+    const worker = fork(TOUR_WORKER, [file], { stdio: ["ignore", "inherit", "inherit", "ipc"] });
+    worker.on("message", (t: TourTimings) => (timings = t));
+    worker.on("error", reject);
+    worker.on("exit", (code) =>
+      code === 0 && timings !== null
+        ? resolve(timings)
+        : reject(new Error(`the tour timing worker exited with ${code} (${timings ? "" : "no "}timings)`)),
+    );
+  });
+}
+
 async function main(): Promise<void> {
   const { values } = parseArgs({
     options: {
@@ -610,8 +626,8 @@ async function main(): Promise<void> {
   // alone, as a user's `npm run simulate` is. Their move counts do not depend on it either way.
   const generated = await runGenerated(count, workers);
   process.stdout.write(`\n${table(rows)}\n\n`);
-  const fifty = [...scenes.entries()].find(([, sc]) => sc.room.cols === 50 && sc.room.rows === 50)?.[1];
-  const tour = fifty ? tourTimings(fifty) : null;
+  const fifty = [...scenes.entries()].find(([, sc]) => sc.room.cols === 50 && sc.room.rows === 50)?.[0];
+  const tour = fifty ? await tourTimingsApart(path.join(ROOT, fifty)) : null;
   const checked = [...targets(rows, micro), ...floorTargets(rows, generated, scenes, tour, rechecks)];
   for (const t of checked) process.stdout.write(`${t.met ? "met   " : "MISSED"}  ${t.what}: ${t.detail}\n`);
   const missed = checked.filter((t) => !t.met).length;

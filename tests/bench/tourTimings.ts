@@ -31,9 +31,11 @@ export interface TourTimings {
  * a repaired tour drives a few sweeps at a time, so reaching the end of them is a repair too. The drive is
  * the same every time (the planner is deterministic), so it is timed `rounds` times and the p99 taken over
  * all their repairs: over one drive's 37 repairs of the 50×50 room the p99 is the largest, and one pause of
- * the machine decides it (2.0 and 10.0 ms in two idle runs of the same code on Dec 18).
+ * the machine decides it (2.0 and 10.0 ms in two idle runs of the same code on Dec 18); over 3 drives it
+ * was the second largest, still one garbage collection's (a 23 ms scavenge was seen); over 10 drives (370
+ * repairs) it is the fourth largest, so a pause must hit four repairs to decide it.
  */
-export function tourTimings(scene: Scene, runs = 5, every = 20, rounds = 3): TourTimings {
+export function tourTimings(scene: Scene, runs = 5, every = 20, rounds = 10): TourTimings {
   const start: Pose = scene.robot;
   const base = TileMap.fromSaved(truthRows(scene)).visit(start);
   const planRuns: number[] = [];
