@@ -15,15 +15,8 @@ import {
 import { DriveScratch } from "./DriveScratch.js";
 import { fewestSegments } from "./fewestSegments.js";
 import { FloodCache } from "./FloodCache.js";
-import {
-  endsOf,
-  FLOOD_RADIUS,
-  greedyOrder,
-  improveOrder,
-  legTurns,
-  orderCost,
-  TourCosts,
-} from "./tourOrder.js";
+import { endsOf, FLOOD_RADIUS, legTurns, orderCost, TourCosts } from "./tourCosts.js";
+import { greedyOrder, improveOrder } from "./tourOrder.js";
 
 const DC = [0, 1, 0, -1] as const;
 const DR = [-1, 0, 1, 0] as const;

@@ -10,12 +10,11 @@ import { followTour, tourGoesAhead } from "../../../../../../server/cleaner/plan
 import { orientation, segmentsOf } from "../../../../../../server/cleaner/planner/coverage/segments.js";
 import {
   endsOf,
-  greedyOrder,
-  improveOrder,
   legTurns,
   orderCost,
   TourCosts,
-} from "../../../../../../server/cleaner/planner/coverage/tourOrder.js";
+} from "../../../../../../server/cleaner/planner/coverage/tourCosts.js";
+import { greedyOrder, improveOrder } from "../../../../../../server/cleaner/planner/coverage/tourOrder.js";
 import { lowerBound } from "../../../../../../server/cleaner/planner/lowerBound.js";
 import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
 import { seededRandom } from "../../../../../helpers/seededRandom.js";

@@ -3,13 +3,8 @@ import type { Pose } from "../../../../../../shared/tiles.js";
 import { coverageGrid } from "../../../../../../server/cleaner/planner/coverage/coverageGrid.js";
 import { FloodCache } from "../../../../../../server/cleaner/planner/coverage/FloodCache.js";
 import { orientation, segmentsOf } from "../../../../../../server/cleaner/planner/coverage/segments.js";
-import {
-  endsOf,
-  greedyOrder,
-  improveOrder,
-  orderCost,
-  TourCosts,
-} from "../../../../../../server/cleaner/planner/coverage/tourOrder.js";
+import { endsOf, orderCost, TourCosts } from "../../../../../../server/cleaner/planner/coverage/tourCosts.js";
+import { greedyOrder, improveOrder } from "../../../../../../server/cleaner/planner/coverage/tourOrder.js";
 import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
 import { seededRandom } from "../../../../../helpers/seededRandom.js";
 
