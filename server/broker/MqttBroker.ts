@@ -8,7 +8,7 @@ import { RealClock, type Clock } from "../../shared/clock.js";
 import type { Logger } from "../../shared/logger.js";
 import { rejectedInput, type BrokerRefusal, type RejectedInput } from "../../shared/rejectedInput.js";
 import { BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
-import { topicMatches } from "../mqtt/MqttBus.js";
+import { topicMatches } from "../mqtt/topicMatches.js";
 import type { InFlightCounter } from "../InFlightCounter.js";
 import { ConnectionGate } from "./ConnectionGate.js";
 import { filterCovers } from "./filterCovers.js";

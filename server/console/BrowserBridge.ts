@@ -3,7 +3,8 @@ import { rejectedInput } from "../../shared/rejectedInput.js";
 import { BROWSER_RETAINED_FILTERS, BROWSER_SUBSCRIBE_FILTERS } from "../../shared/topics.js";
 import { MqttBroker } from "../broker/MqttBroker.js";
 import { unknownRobot } from "../broker/unknownRobot.js";
-import { topicMatches, type MqttBus } from "../mqtt/MqttBus.js";
+import type { MqttBus } from "../mqtt/MqttBus.js";
+import { topicMatches } from "../mqtt/topicMatches.js";
 
 export function retainedForBrowsers(topic: string): boolean {
   return BROWSER_RETAINED_FILTERS.some((f) => topicMatches(f, topic));

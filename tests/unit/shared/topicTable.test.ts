@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { SERVICE_PUBLISH, SERVICE_ROLES, type ServiceRole } from "../../../server/broker/serviceAccounts.js";
 import { haRights } from "../../../server/homeassistant/haRights.js";
-import { topicMatches } from "../../../server/mqtt/MqttBus.js";
+import { topicMatches } from "../../../server/mqtt/topicMatches.js";
 import {
   TOPIC_TABLE,
   topicFilter,

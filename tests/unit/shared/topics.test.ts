@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { topicMatches } from "../../../server/mqtt/MqttBus.js";
+import { topicMatches } from "../../../server/mqtt/topicMatches.js";
 import {
   assertRobotId,
   BROWSER_SUBSCRIBE_FILTERS,

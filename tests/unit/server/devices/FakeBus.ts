@@ -1,4 +1,4 @@
-import { topicMatches } from "../../../../server/mqtt/MqttBus.js";
+import { topicMatches } from "../../../../server/mqtt/topicMatches.js";
 import {
   topicSchemaOf,
   type Topic,

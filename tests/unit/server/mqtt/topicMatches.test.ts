@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { topicMatches } from "../../../../server/mqtt/MqttBus.js";
+import { topicMatches } from "../../../../server/mqtt/topicMatches.js";
 
 /** MQTT 3.1.1 §4.7 by the book, levels split: what topicMatches must agree with. */
 function byLevels(filter: string, topic: string): boolean {
