@@ -12,6 +12,12 @@ export interface SearchGrid {
   readonly cols: number;
   readonly rows: number;
   readonly codes: Uint8Array;
+  /**
+   * per tile, a whole extra cost of driving forward onto it, at most `extraMax` (a tile the strategy expects
+   * to bump: strategies/farEnd.ts); absent: none
+   */
+  readonly extra?: Uint8Array;
+  readonly extraMax?: number;
 }
 
 /** Facing index i is FACINGS[i] (n e s w): turning right is +1, left is +3 (mod 4). */
@@ -71,12 +77,12 @@ export class StateSearch {
     costs: MoveCosts,
     limit = Infinity,
   ): number {
-    const { cols, rows, codes } = map;
+    const { cols, rows, codes, extra } = map;
     if (!(from.col >= 0 && from.row >= 0 && from.col < cols && from.row < rows))
       throw new RangeError(`tile (${from.col},${from.row}) is outside the ${cols}×${rows} map`);
     const gen = this.nextGen();
     const { g, parent, via, seen, closed } = this;
-    const heap = this.queueFor(costs, estimate);
+    const heap = this.queueFor(costs, estimate, extra ? (map.extraMax ?? 255) : 0);
     const start = (from.row * cols + from.col) * 4 + facingIndex(from.facing);
     heap.clear();
     seen[start] = gen;
@@ -120,7 +126,12 @@ export class StateSearch {
         const ahead = row * cols + col;
         const code = codes[ahead] as number;
         if (isWalkableCode(code))
-          relax(s, ahead * 4 + f, gs + costs.forward + (code === SUSPECT ? suspect : 0), VIA_FORWARD);
+          relax(
+            s,
+            ahead * 4 + f,
+            gs + costs.forward + (code === SUSPECT ? suspect : 0) + (extra ? (extra[ahead] as number) : 0),
+            VIA_FORWARD,
+          );
       }
       relax(s, cell * 4 + ((f + 3) & 3), gs + costs.turn, VIA_LEFT);
       relax(s, cell * 4 + ((f + 1) & 3), gs + costs.turn, VIA_RIGHT);
@@ -158,13 +169,13 @@ export class StateSearch {
    * Dijkstra over integer costs (the strategies' many-goal searches, the usual case) gets a bucket queue: a
    * key grows by one move's cost at most. A* keeps the heap, whose ties prefer the deeper state.
    */
-  private queueFor(costs: MoveCosts, estimate: Estimate): Queue {
+  private queueFor(costs: MoveCosts, estimate: Estimate, extraMax: number): Queue {
     const suspect = costs.suspect ?? 0;
     const backward = costs.backward ?? 0;
     const unknown = costs.backwardUnknown ?? 0;
     const integral = [costs.forward, costs.turn, suspect, backward, unknown].every(Number.isInteger);
     if (estimate || !integral) return this.heap;
-    const span = Math.max(costs.forward + suspect, costs.turn, backward + unknown, 1);
+    const span = Math.max(costs.forward + suspect + extraMax, costs.turn, backward + unknown, 1);
     let queue = this.buckets.get(span);
     if (!queue) {
       queue = new BucketQueue(span);

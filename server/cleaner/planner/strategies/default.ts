@@ -19,7 +19,7 @@ import { goalScore, type GoalPenalties } from "./goalScore.js";
 import { planLanes, type LanePlan } from "./lanePlan.js";
 import { nextToRobot } from "./nextToRobot.js";
 import { backwardFirst } from "./backwardFirst.js";
-import { farEnd } from "./farEnd.js";
+import { farEnd, farEndGrid } from "./farEnd.js";
 import { recedingMoverClearsAt } from "./recedingMover.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
@@ -310,7 +310,8 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         found = nearest(map, pose, (i, g, f) => (i === kept ? score(i, g, f) : Infinity), costs, scratch);
         if (found) target = kept;
       }
-      if (!found) found = nearest(map, pose, score, costs, scratch);
+      // a way across the next tile of a wall's line is dearer (farEndGrid)
+      if (!found) found = nearest(map, pose, score, costs, scratch, farEndGrid(map, ledger, lanes.axis));
       if (target === null && found && !mapKnown && zerosAtMost(map, known, ROLL_LEFT)) {
         const rules = { lanes, end, penalties, costs, scratch };
         const margin = ledger.objects.some((o) => o.moving) ? ROLL_MARGIN_MOVING : ROLL_MARGIN;

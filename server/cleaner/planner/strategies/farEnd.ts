@@ -1,6 +1,7 @@
 import { FACING_DELTA } from "../../../../shared/tiles.js";
 import type { GoalScore } from "../nearest.js";
 import type { ObstacleLedger } from "../ObstacleLedger.js";
+import type { SearchGrid } from "../StateSearch.js";
 import { TILE_CODE, type TileMap } from "../TileMap.js";
 import type { LanePlan } from "./lanePlan.js";
 
@@ -18,9 +19,16 @@ const DEFER = 4;
  */
 const ALONG_LINE = 2;
 const ACROSS_LINE = 4;
+/**
+ * A line this many tiles long or more is taken for a wall, no piece of furniture's face (the generated rooms'
+ * boxes are at most 4 tiles a side: a 4 × 4 box bumped along one face draws a line of 4, and the way past its
+ * end is free), and a way across a tile it defers costs CROSS more (farEndGrid)
+ */
+const WALL_LINE = 6;
+const CROSS = 4;
 
 /**
- * The tiles the far-end rule defers. For every object not seen to move whose bumped tiles lie in a line one
+ * The tiles the far-end rule defers (of lines `minLength` tiles long or more only, when given). For every object not seen to move whose bumped tiles lie in a line one
  * tile thick, ALONG_LINE tiles long or more along the lanes, ACROSS_LINE across them: the unknown tiles
  * beyond each end of the line, up to as far again as the line is long, all but the last (a line of 2 defers
  * the next tile, one of 4 the next three: a galloping search, 2, 4, 8...); the run of unknown tiles stops at
@@ -31,6 +39,7 @@ export function deferredTiles(
   map: TileMap,
   ledger: ObstacleLedger,
   axis: LanePlan["axis"],
+  minLength = 0,
 ): Uint8Array | null {
   let out: Uint8Array | null = null;
   const { cols, cells } = map;
@@ -40,7 +49,7 @@ export function deferredTiles(
     const horizontal = box.minRow === box.maxRow;
     if (horizontal === (box.minCol === box.maxCol)) continue;
     const length = horizontal ? box.maxCol - box.minCol + 1 : box.maxRow - box.minRow + 1;
-    if (length < (horizontal === (axis === "row") ? ALONG_LINE : ACROSS_LINE)) continue;
+    if (length < Math.max(minLength, horizontal === (axis === "row") ? ALONG_LINE : ACROSS_LINE)) continue;
     const ends = horizontal
       ? ([
           [box.minCol, box.minRow, FACING_DELTA.w],
@@ -89,4 +98,20 @@ export function farEnd(
     const s = score(i, g, f);
     return deferred[i] === 1 ? s + DEFER : s;
   };
+}
+
+/**
+ * What the goal search reads with the far-end rule: the map, and a way onto a tile that a wall's line (WALL_LINE
+ * tiles or more) defers CROSS dearer. Deferring such a tile as a goal is not enough: a robot beside a wall still
+ * tried it tile by tile, five moves a tile (forward, turn, bump, back-up, turn back), for the goals beyond it
+ * whose shortest way crossed the next tile of the line (`npm run bench:moves -- --walls`, wall room 12: a wall
+ * 15 tiles long). Wall rooms 1-100 50,062 → 49,811 moves, 101-300 99,668 → 99,550; the furnished and ball rooms
+ * the same; with lines of 4 or more too, ball rooms 1-100 took 100 moves more (docs/performance.md, "First runs:
+ * what not knowing costs, looked at again"). The map itself when there is no such line.
+ */
+export function farEndGrid(map: TileMap, ledger: ObstacleLedger, axis: LanePlan["axis"]): SearchGrid {
+  const deferred = deferredTiles(map, ledger, axis, WALL_LINE);
+  if (deferred === null) return map;
+  for (let i = 0; i < deferred.length; i++) if (deferred[i] === 1) deferred[i] = CROSS;
+  return { cols: map.cols, rows: map.rows, codes: map.codes, extra: deferred, extraMax: CROSS };
 }

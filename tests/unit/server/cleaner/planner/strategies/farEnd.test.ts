@@ -3,7 +3,8 @@ import { parseScene } from "../../../../../../shared/scene.js";
 import type { Cell } from "../../../../../../shared/tiles.js";
 import { ObstacleLedger } from "../../../../../../server/cleaner/planner/ObstacleLedger.js";
 import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
-import { deferredTiles } from "../../../../../../server/cleaner/planner/strategies/farEnd.js";
+import { nearest } from "../../../../../../server/cleaner/planner/nearest.js";
+import { deferredTiles, farEndGrid } from "../../../../../../server/cleaner/planner/strategies/farEnd.js";
 import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
 import type { Learnt } from "../../../../../../server/cleaner/planner/strategies/RecheckPolicy.js";
 import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
@@ -164,5 +165,48 @@ describe("the far-end rule on a first run (pure session and World)", () => {
 
   it("tries both tiles of a box two long, and no more", () => {
     expect(tilesBumped(6, 6, { x: 5, y: 2, w: 1, h: 2 })).toBe(2);
+  });
+});
+
+describe("the far-end rule's crossings (farEndGrid)", () => {
+  // a 5×10 room swept along its columns, lanes 0 to 2 clean, a wall on the grid in column 3 met from lane 2 at
+  // rows 0 and 5 (fixed at once, the four tiles between filled in): a line of 6, whose next tiles (3,6) to
+  // (3,8) are deferred; the goals are column 4's tiles, beyond the wall
+  const rows = Array.from({ length: 10 }, () => "11100");
+  /** `name` met from lane 2, facing east on the tile border, at column 3's `metAt` rows, 1 s apart */
+  const met = (name: string, metAt: readonly number[]): Learnt => {
+    let out: Learnt = { map: TileMap.fromRows(rows), ledger: ObstacleLedger.empty(50, 5) };
+    for (const [k, row] of metAt.entries())
+      out = strategy.rechecks.bump(out.map, out.ledger, { col: 3, row }, 1000 * k, {
+        object: name,
+        elapsedMs: 0,
+        facing: EAST,
+      });
+    return out;
+  };
+  const learnt = met("wall", [0, 5]);
+  const beyond = (i: number, g: number): number => (i % 5 === 4 ? g : Infinity);
+  const from = { col: 2, row: 8, facing: EAST };
+  const crosses = (poses: readonly Cell[] | undefined, col: number, row: number): boolean =>
+    (poses ?? []).some((p) => p.col === col && p.row === row);
+
+  it("makes a way across the next tile of a wall's line dearer: the robot goes round its likely end", () => {
+    const { map, ledger } = learnt;
+    expect(map.get({ col: 3, row: 3 })).toBe("x");
+    expect(deferredTiles(map, ledger, "col", 6)?.[8 * 5 + 3]).toBe(1);
+    // straight across (3,8), the next tile of the line: 2 moves, and a bump there when the wall goes on
+    const plain = nearest(map, from, beyond, strategy.costs);
+    expect(crosses(plain?.poses, 3, 8)).toBe(true);
+    // with the crossing 4 dearer, round by (3,9), beyond the deferred tiles: 5 moves
+    const round = nearest(map, from, beyond, strategy.costs, undefined, farEndGrid(map, ledger, "col"));
+    expect(crosses(round?.poses, 3, 8)).toBe(false);
+    expect(crosses(round?.poses, 3, 9)).toBe(true);
+    expect(round?.cost).toBe(5);
+  });
+
+  it("leaves the map as it is for lines shorter than a wall's (a box's face)", () => {
+    const short = met("box", [0, 3]);
+    expect(deferredTiles(short.map, short.ledger, "col")).not.toBeNull();
+    expect(farEndGrid(short.map, short.ledger, "col")).toBe(short.map);
   });
 });
