@@ -13,8 +13,8 @@ export interface SearchGrid {
   readonly rows: number;
   readonly codes: Uint8Array;
   /**
-   * per tile, a whole extra cost of driving forward onto it, at most `extraMax` (a tile the strategy expects
-   * to bump: strategies/farEnd.ts); absent: none
+   * per tile, a whole extra cost of driving onto it (forward, or backward onto an unknown tile), at most
+   * `extraMax`: a tile the strategy expects to bump (strategies/farEnd.ts); absent: none
    */
   readonly extra?: Uint8Array;
   readonly extraMax?: number;
@@ -143,7 +143,12 @@ export class StateSearch {
           const code = codes[behind] as number;
           if (code === CLEAN) relax(s, behind * 4 + f, gs + backward, VIA_BACKWARD);
           else if (code === FREE && backwardUnknown >= 0)
-            relax(s, behind * 4 + f, gs + backward + backwardUnknown, VIA_BACKWARD);
+            relax(
+              s,
+              behind * 4 + f,
+              gs + backward + backwardUnknown + (extra ? (extra[behind] as number) : 0),
+              VIA_BACKWARD,
+            );
         }
       }
     }
@@ -175,7 +180,7 @@ export class StateSearch {
     const unknown = costs.backwardUnknown ?? 0;
     const integral = [costs.forward, costs.turn, suspect, backward, unknown].every(Number.isInteger);
     if (estimate || !integral) return this.heap;
-    const span = Math.max(costs.forward + suspect + extraMax, costs.turn, backward + unknown, 1);
+    const span = Math.max(costs.forward + suspect + extraMax, costs.turn, backward + unknown + extraMax, 1);
     let queue = this.buckets.get(span);
     if (!queue) {
       queue = new BucketQueue(span);

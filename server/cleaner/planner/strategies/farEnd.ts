@@ -22,26 +22,32 @@ const ACROSS_LINE = 4;
 /**
  * A line this many tiles long or more is taken for a wall, no piece of furniture's face (the generated rooms'
  * boxes are at most 4 tiles a side: a 4 × 4 box bumped along one face draws a line of 4, and the way past its
- * end is free), and a way across a tile it defers costs CROSS more (farEndGrid)
+ * end is free), and a way onto a tile it defers costs more (farEndGrid): CROSS, plus 1 per tile the tile lies
+ * short of the first one tried (the galloping try stays the cheapest way across, however long the line), at
+ * most CROSS_MAX (two tries from the lane beside: a door just past a wall's end is deferred too, and dearer
+ * than that it is gone round by a longer way; furnished-50x50 3,320 moves with 7 to 9, 3,463 with 10 or more)
  */
 const WALL_LINE = 6;
 const CROSS = 4;
+const CROSS_MAX = 8;
 
 /**
- * The tiles the far-end rule defers (of lines `minLength` tiles long or more only, when given). For every object not seen to move whose bumped tiles lie in a line one
- * tile thick, ALONG_LINE tiles long or more along the lanes, ACROSS_LINE across them: the unknown tiles
- * beyond each end of the line, up to as far again as the line is long, all but the last (a line of 2 defers
- * the next tile, one of 4 the next three: a galloping search, 2, 4, 8...); the run of unknown tiles stops at
- * the first that is not unknown, and with nothing unknown beyond a tile, no bump could fill it in. Null when
- * none.
+ * The runs the far-end rule defers, each tile told to `mark` with how many tiles it lies short of the first
+ * tile tried beyond it (1 for the last deferred one). For every object not seen to move whose bumped tiles lie
+ * in a line one tile thick, ALONG_LINE tiles long or more along the lanes, ACROSS_LINE across them (and
+ * `minLength` or more): the unknown tiles beyond each end of the line, up to as far again as the line is long,
+ * all but the last (a line of 2 defers the next tile, one of 4 the next three: a galloping search, 2, 4, 8...);
+ * the run of unknown tiles stops at the first that is not unknown, and with nothing unknown beyond a tile, no
+ * bump could fill it in. Whether any was marked.
  */
-export function deferredTiles(
+function deferredRuns(
   map: TileMap,
   ledger: ObstacleLedger,
   axis: LanePlan["axis"],
-  minLength = 0,
-): Uint8Array | null {
-  let out: Uint8Array | null = null;
+  minLength: number,
+  mark: (tile: number, short: number) => void,
+): boolean {
+  let any = false;
   const { cols, cells } = map;
   for (const obj of ledger.objects) {
     const box = obj.box;
@@ -67,13 +73,22 @@ export function deferredTiles(
         run.push(c.row * cols + c.col);
       }
       run.pop();
-      for (const i of run) {
-        out ??= new Uint8Array(cells.length);
-        out[i] = 1;
-      }
+      run.forEach((i, k) => mark(i, run.length - k));
+      any ||= run.length > 0;
     }
   }
-  return out;
+  return any;
+}
+
+/** The tiles the far-end rule defers (deferredRuns; of lines `minLength` tiles long or more): 1 each. Null when none. */
+export function deferredTiles(
+  map: TileMap,
+  ledger: ObstacleLedger,
+  axis: LanePlan["axis"],
+  minLength = 0,
+): Uint8Array | null {
+  const out = new Uint8Array(map.size);
+  return deferredRuns(map, ledger, axis, minLength, (i) => (out[i] = 1)) ? out : null;
 }
 
 /**
@@ -102,16 +117,20 @@ export function farEnd(
 
 /**
  * What the goal search reads with the far-end rule: the map, and a way onto a tile that a wall's line (WALL_LINE
- * tiles or more) defers CROSS dearer. Deferring such a tile as a goal is not enough: a robot beside a wall still
- * tried it tile by tile, five moves a tile (forward, turn, bump, back-up, turn back), for the goals beyond it
- * whose shortest way crossed the next tile of the line (`npm run bench:moves -- --walls`, wall room 12: a wall
- * 15 tiles long). Wall rooms 1-100 50,062 → 49,811 moves, 101-300 99,668 → 99,550; the furnished and ball rooms
- * the same; with lines of 4 or more too, ball rooms 1-100 took 100 moves more (docs/performance.md, "First runs:
- * what not knowing costs, looked at again"). The map itself when there is no such line.
+ * tiles or more) defers dearer, forward or backward (CROSS, graded, at most CROSS_MAX). Deferring such a tile as
+ * a goal is not enough: a robot beside a wall still tried it tile by tile, four or five moves a tile (a turn or
+ * a backward move, the bump, the back-up, the way on), for the goals beyond it whose shortest way crossed the
+ * next tile of the line (`npm run bench:moves -- --walls`: wall room 12, a strip 15 tiles long in column 6,
+ * tried from column 7; room 59, a wall 26 tiles long tried backing into it from row 20 to row 4). Wall rooms
+ * 1-100 50,062 → 49,478 moves, 101-300 99,668 → 98,906, furnished-50x50 3,339 → 3,320; the furnished and ball
+ * rooms the same; with lines of 4 or more too, ball rooms 1-100 took 100 moves more (docs/performance.md,
+ * "First runs: what not knowing costs, looked at again"). The map itself when there is no such line.
  */
 export function farEndGrid(map: TileMap, ledger: ObstacleLedger, axis: LanePlan["axis"]): SearchGrid {
-  const deferred = deferredTiles(map, ledger, axis, WALL_LINE);
-  if (deferred === null) return map;
-  for (let i = 0; i < deferred.length; i++) if (deferred[i] === 1) deferred[i] = CROSS;
-  return { cols: map.cols, rows: map.rows, codes: map.codes, extra: deferred, extraMax: CROSS };
+  const extra = new Uint8Array(map.size);
+  const mark = (i: number, short: number): void => {
+    extra[i] = Math.max(extra[i] as number, Math.min(CROSS_MAX, CROSS + short - 1));
+  };
+  if (!deferredRuns(map, ledger, axis, WALL_LINE, mark)) return map;
+  return { cols: map.cols, rows: map.rows, codes: map.codes, extra, extraMax: CROSS_MAX };
 }

@@ -204,6 +204,26 @@ describe("the far-end rule's crossings (farEndGrid)", () => {
     expect(round?.cost).toBe(5);
   });
 
+  it("makes a crossing nearer the line dearer still: the way round to the first tile tried wins", () => {
+    const { map, ledger } = learnt;
+    const grid = farEndGrid(map, ledger, "col");
+    // (3,6), two tiles short of (3,9): 4 + 2 more, so 8 moves across against 7 round by (3,9)
+    const at6 = { col: 2, row: 6, facing: EAST };
+    expect(crosses(nearest(map, at6, beyond, strategy.costs)?.poses, 3, 6)).toBe(true);
+    const round = nearest(map, at6, beyond, strategy.costs, undefined, grid);
+    expect(crosses(round?.poses, 3, 6)).toBe(false);
+    expect(crosses(round?.poses, 3, 9)).toBe(true);
+    expect(round?.cost).toBe(7);
+  });
+
+  it("makes a crossing backward dearer too (a robot backing into the wall from the lane beside)", () => {
+    const { map, ledger } = learnt;
+    const facingAway = { col: 2, row: 8, facing: "w" as const };
+    expect(crosses(nearest(map, facingAway, beyond, strategy.costs)?.poses, 3, 8)).toBe(true);
+    const round = nearest(map, facingAway, beyond, strategy.costs, undefined, farEndGrid(map, ledger, "col"));
+    expect(crosses(round?.poses, 3, 8)).toBe(false);
+  });
+
   it("leaves the map as it is for lines shorter than a wall's (a box's face)", () => {
     const short = met("box", [0, 3]);
     expect(deferredTiles(short.map, short.ledger, "col")).not.toBeNull();
