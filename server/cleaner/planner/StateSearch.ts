@@ -61,7 +61,10 @@ export class StateSearch {
    * Search from `from` for the goal state with the lowest score. `score(tile, g, facing)` is Infinity when the tile
    * is no goal, else at least `g` (the path cost), so the search stops once no cheaper state is left:
    * `g` itself gives the nearest goal, `g` plus a penalty lets a strategy rank goals. Returns -1 when no
-   * goal is reachable, or when `limit` states were expanded before the search could stop.
+   * goal is reachable, or when `limit` states were expanded before the search could stop. `least(g)`, when
+   * given (a search without `estimate`), is a score no goal reached at a cost of `g` or more can beat
+   * (never below `g`, never smaller for a larger `g`): the search stops once it reaches the best score so far,
+   * with the same goal and fewer states expanded (a rollout's budget goes further).
    */
   run(
     map: SearchGrid,
@@ -70,6 +73,7 @@ export class StateSearch {
     estimate: Estimate,
     costs: MoveCosts,
     limit = Infinity,
+    least?: (g: number) => number,
   ): number {
     const { cols, rows, codes } = map;
     if (!(from.col >= 0 && from.row >= 0 && from.col < cols && from.row < rows))
@@ -98,7 +102,7 @@ export class StateSearch {
       // ties on f go to the deeper state, which finds the goal with fewer expansions
       heap.push(to, cost + (estimate ? estimate(to >> 2, to & 3) : 0), -cost);
     };
-    while (heap.size > 0 && heap.peekKey() < bestScore) {
+    while (heap.size > 0 && (least && !estimate ? least(heap.peekKey()) : heap.peekKey()) < bestScore) {
       const s = heap.pop();
       if (closed[s] === gen) continue;
       if (expanded++ >= limit) {

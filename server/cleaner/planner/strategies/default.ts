@@ -24,6 +24,7 @@ import { recedingMoverClearsAt } from "./recedingMover.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
 import { endgameGoal } from "./endgameGoal.js";
+import { closeCall } from "./closeCall.js";
 import { Rollout } from "./rollout.js";
 
 /** the endgame (endgameGoal): the rules' goal and the best goals of 3 other cells compared by a rollout ... */
@@ -53,6 +54,34 @@ const ROLL_MARGIN = 3;
  * (median ×1.4089 → ×1.4124): docs/performance.md, "A ball on first runs"
  */
 const ROLL_MARGIN_MOVING = 6;
+
+/**
+ * Before the endgame, a close call of the rules (the runner-up goal scores within 0.5 of theirs: a tie, or
+ * an uncleaned neighbour more) is settled by a rollout of each (closeCall.ts, within ROLL_BUDGET states),
+ * the runner-up taken when it saves more than 1 move ...
+ */
+const CLOSE_TIE = 0.5;
+const CLOSE_MARGIN = 1;
+/** ... once at most this many reachable 0s are left (ROLL_BUDGET's states seldom cover a rollout of more) ... */
+const CLOSE_LEFT = 150;
+/**
+ * ... while at most this share of the tiles the robot knows (cleaned or blocked) is blocked: the rollout
+ * takes every tile not met yet for floor, a guess that fails in a room ringed and crossed by walls
+ * (br-2018: 139 moves, 184 to 192 with the close call at every share from 0.3 up)
+ */
+const CLOSE_BLOCKED = 0.2;
+
+/** The share of the tiles known (cleaned, or blocked: x, t, p) that are blocked. */
+function blockedShare(map: TileMap): number {
+  const { codes } = map;
+  let blocked = 0;
+  let clean = 0;
+  for (const code of codes) {
+    if (code === CLEAN) clean++;
+    else if (code === BLOCKED || code === SUSPECT || code === RECHECK) blocked++;
+  }
+  return blocked / Math.max(1, blocked + clean);
+}
 
 /** Whether at most `n` 0s are left that known free tiles lead to. */
 function zerosAtMost(map: TileMap, known: Uint8Array, n: number): boolean {
@@ -117,6 +146,11 @@ export interface DefaultStrategyOptions {
    * the goal-by-goal rules on the generated rooms, so not the default); "off" never (default "known")
    */
   tour?: "known" | "learnt" | "off";
+  /**
+   * settle the rules' close calls before the endgame by a rollout of the goal and of the runner-up
+   * (closeCall.ts; default true): false leaves them to the search's order
+   */
+  closeCalls?: boolean;
   /** ms of a one-tile forward move (the session's tileMs), to tell how fast a moving object rolls away */
   tileMs?: number;
 }
@@ -126,7 +160,7 @@ const LEARNT_SHARE = 0.6;
 /** tour "learnt": local-search moves per decomposition of each plan (a fifth of a known map's: one per bump) */
 const LEARNT_BUDGET = 10_000;
 
-const { free: ZERO, clean: CLEAN } = TILE_CODE;
+const { free: ZERO, clean: CLEAN, obstacle: BLOCKED, suspect: SUSPECT, recheck: RECHECK } = TILE_CODE;
 
 /**
  * Decisions on an unchanged map, per tile of the room, after which the goal chosen is kept until it is
@@ -203,6 +237,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
   });
   const tileMs = options.tileMs ?? TILE_MS;
   const tourMode = options.tour ?? "known";
+  const closeCalls = options.closeCalls ?? true;
   const penalties: GoalPenalties = {
     edge: options.edgePenalty ?? 0.5,
     lane: options.lanePenalty ?? 1,
@@ -311,8 +346,26 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         if (found) target = kept;
       }
       if (!found) found = nearest(map, pose, score, costs, scratch);
-      if (target === null && found && !mapKnown && zerosAtMost(map, known, ROLL_LEFT)) {
-        const rules = { lanes, end, penalties, costs, scratch };
+      const rules = { lanes, end, penalties, costs, scratch };
+      const endgame = zerosAtMost(map, known, ROLL_LEFT);
+      const close = !endgame && zerosAtMost(map, known, CLOSE_LEFT) && blockedShare(map) <= CLOSE_BLOCKED;
+      if (closeCalls && target === null && found && !mapKnown && close) {
+        const call = closeCall(
+          map,
+          pose,
+          found,
+          score,
+          { ...rules, rollout },
+          {
+            budget: ROLL_BUDGET,
+            tie: CLOSE_TIE,
+            margin: CLOSE_MARGIN,
+          },
+        );
+        found = call.path;
+        target = call.target;
+      }
+      if (target === null && found && !mapKnown && endgame) {
         const margin = ledger.objects.some((o) => o.moving) ? ROLL_MARGIN_MOVING : ROLL_MARGIN;
         const relane = () => {
           const anew = planLanes(input.room, pose);

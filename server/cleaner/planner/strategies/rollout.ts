@@ -115,6 +115,10 @@ export class Rollout {
     // the robot of the first lane's reach is this.pose, moved in place
     const first = new FirstLane(cols, lanes.rank, penalties.laneReach, pose);
     const vertical = lanes.axis === "col";
+    // every goal farther than `nearby` pays endBonus (GoalRanking; no suspect is a goal here: all are
+    // obstacles), so a search may stop that much sooner, with the same goal: about half the states
+    const { nearby, endBonus } = penalties;
+    const least = (g: number): number => (g > nearby ? g + endBonus : g);
     let moves = 0;
     while (moves < limit) {
       const f = FACINGS.indexOf(pose.facing);
@@ -142,7 +146,7 @@ export class Rollout {
       count = kept;
       if (count === 0) break;
       ranking.firstLane = first.lane;
-      const state = search.run(grid, pose, ranking.score, null, costs, this.left);
+      const state = search.run(grid, pose, ranking.score, null, costs, this.left, least);
       this.left -= search.expanded;
       if (state < 0) {
         if (this.left <= 0) return null;

@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { nearest } from "../../../../../server/cleaner/planner/nearest.js";
 import { reachable } from "../../../../../server/cleaner/planner/reachable.js";
+import { SearchScratch } from "../../../../../server/cleaner/planner/SearchScratch.js";
 import { TileMap } from "../../../../../server/cleaner/planner/TileMap.js";
 import { bruteForceCost, replay } from "./bruteForce.js";
 import { seededRandom } from "../../../../helpers/seededRandom.js";
@@ -71,5 +72,27 @@ describe("reachable (flood fill)", () => {
     const map = TileMap.fromRows(["tp0", "000"]);
     const strict = reachable(map, { col: 0, row: 0 }, (code) => code === ZERO);
     expect([...strict]).toEqual([1, 0, 1, 1, 1, 1]);
+  });
+
+  it("stops sooner, with the same goal, given a score no goal beyond a cost can beat (least)", () => {
+    // every 0 but the one by the robot pays 2 more (as every goal but the end-point's neighbours does)
+    const rows: string[] = Array.from({ length: 12 }, (_, r) =>
+      r === 0 ? "1111111111110" : "1111111111111",
+    );
+    rows[11] = "0111111111111";
+    const map = TileMap.fromRows(rows);
+    const from = { col: 6, row: 6, facing: "n" as const };
+    const score = (i: number, g: number) => (map.cells.charCodeAt(i) === ZERO ? g + 2 : Infinity);
+    const scratch = new SearchScratch();
+    const run = (least?: (g: number) => number) =>
+      scratch.withSearch(map.size, (search) => {
+        const state = search.run(map, from, score, null, { forward: 1, turn: 1 }, Infinity, least);
+        return { state, expanded: search.expanded };
+      });
+    const plain = run();
+    const bounded = run((g) => g + 2);
+    expect(bounded.state).toBe(plain.state);
+    expect(bounded.state).toBeGreaterThanOrEqual(0);
+    expect(bounded.expanded).toBeLessThan(plain.expanded);
   });
 });

@@ -6,6 +6,21 @@ import type {
   StrategyInput,
 } from "../../../../../../server/cleaner/planner/strategies/GoalStrategy.js";
 import type { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+import type { GoalPenalties } from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
+
+/** The default strategy's costs and penalties (DefaultStrategyOptions), for tests that set its parts up. */
+export const costs = { forward: 1, turn: 1, suspect: 2, backward: 1, backwardUnknown: 1 };
+export const penalties: GoalPenalties = {
+  edge: 0.5,
+  lane: 1,
+  laneReach: 16,
+  laneCap: 2,
+  cross: 1,
+  recheck: 1,
+  endBonus: 2,
+  endTile: 6,
+  nearby: 2,
+};
 
 export function roomFor(map: TileMap, robot: Pose): RoomInfo {
   return {

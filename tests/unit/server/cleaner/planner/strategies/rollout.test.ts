@@ -6,29 +6,12 @@ import { SearchScratch } from "../../../../../../server/cleaner/planner/SearchSc
 import { TILE_CODE, TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
 import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
 import { endgameGoal } from "../../../../../../server/cleaner/planner/strategies/endgameGoal.js";
-import {
-  goalScore,
-  type GoalPenalties,
-} from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
+import { goalScore } from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
 import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
 import { Rollout, type RolloutRules } from "../../../../../../server/cleaner/planner/strategies/rollout.js";
 import { parseScene } from "../../../../../../shared/scene.js";
 import { runPlannerMicro } from "../../../../../bench/plannerMicro.js";
-import { inputFor, roomFor } from "./drive.js";
-
-// the default strategy's costs and penalties (DefaultStrategyOptions)
-const costs = { forward: 1, turn: 1, suspect: 2, backward: 1, backwardUnknown: 1 };
-const penalties: GoalPenalties = {
-  edge: 0.5,
-  lane: 1,
-  laneReach: 16,
-  laneCap: 2,
-  cross: 1,
-  recheck: 1,
-  endBonus: 2,
-  endTile: 6,
-  nearby: 2,
-};
+import { costs, inputFor, penalties, roomFor } from "./drive.js";
 
 /** The rules' goal on `map` from `pose` and what a rollout needs, as the default strategy sets them up. */
 function setUp(map: TileMap, pose: Pose) {
