@@ -1,6 +1,7 @@
 import { FACINGS, type Pose } from "../../../../shared/tiles.js";
 import type { GoalScore } from "../nearest.js";
 import type { Path } from "../Path.js";
+import type { SearchGrid } from "../StateSearch.js";
 import { TILE_CODE, type TileMap } from "../TileMap.js";
 import type { Rollout, RolloutRules } from "./rollout.js";
 
@@ -34,14 +35,15 @@ function scoreOf(map: TileMap, path: Path, score: GoalScore): number {
  * search for the runner-up and both rollouts share `budget` search states (a count, never a time); when
  * they run out, the rules' goal stands, so in a large room, early on, nothing changes. A rollout over a
  * guess misled the rules when it overruled them outright (docs/performance.md, "First runs: where the
- * moves go"); here it only settles what the rules leave open.
+ * moves go"); here it only settles what the rules leave open. `rules.grid`: what the rules' own search read
+ * (farEnd's crossings), so the runner-up's score is counted as theirs.
  */
 export function closeCall(
   map: TileMap,
   pose: Pose,
   found: Path,
   score: GoalScore,
-  rules: RolloutRules & { readonly rollout: Rollout },
+  rules: RolloutRules & { readonly rollout: Rollout; readonly grid?: SearchGrid },
   { budget, tie, margin }: CloseCallLimits,
 ): CloseCallChoice {
   const { rollout } = rules;
@@ -50,7 +52,8 @@ export function closeCall(
   if (!last) return own;
   const goal = map.index(last);
   rollout.budget(budget);
-  const alt = rollout.nearest(map, pose, (i, g, f) => (i === goal ? Infinity : score(i, g, f)), rules);
+  const others: GoalScore = (i, g, f) => (i === goal ? Infinity : score(i, g, f));
+  const alt = rollout.nearest(map, pose, others, rules, rules.grid);
   const altLast = alt?.poses[alt.poses.length - 1];
   if (!alt || !altLast || scoreOf(map, alt, score) - scoreOf(map, found, score) > tie) return own;
   const rulesCost = rollout.cost(map, pose, found, rules, Infinity);

@@ -19,7 +19,7 @@ import { goalScore, type GoalPenalties } from "./goalScore.js";
 import { planLanes, type LanePlan } from "./lanePlan.js";
 import { nextToRobot } from "./nextToRobot.js";
 import { backwardFirst } from "./backwardFirst.js";
-import { farEnd } from "./farEnd.js";
+import { farEnd, farEndGrid } from "./farEnd.js";
 import { recedingMoverClearsAt } from "./recedingMover.js";
 import { RecheckPolicy } from "./RecheckPolicy.js";
 import { routeToEnd } from "./routeToEnd.js";
@@ -345,7 +345,9 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
         found = nearest(map, pose, (i, g, f) => (i === kept ? score(i, g, f) : Infinity), costs, scratch);
         if (found) target = kept;
       }
-      if (!found) found = nearest(map, pose, score, costs, scratch);
+      // a way across the next tile of a wall's line is dearer (farEndGrid)
+      const grid = farEndGrid(map, ledger, lanes.axis);
+      if (!found) found = nearest(map, pose, score, costs, scratch, grid);
       const rules = { lanes, end, penalties, costs, scratch };
       const endgame = zerosAtMost(map, known, ROLL_LEFT);
       const close = !endgame && zerosAtMost(map, known, CLOSE_LEFT) && blockedShare(map) <= CLOSE_BLOCKED;
@@ -355,7 +357,7 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
           pose,
           found,
           score,
-          { ...rules, rollout },
+          { ...rules, rollout, grid },
           {
             budget: ROLL_BUDGET,
             tie: CLOSE_TIE,

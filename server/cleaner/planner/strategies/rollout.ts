@@ -3,7 +3,7 @@ import { towards } from "../astar.js";
 import type { MoveCosts, Path } from "../Path.js";
 import { reachable } from "../reachable.js";
 import type { SearchScratch } from "../SearchScratch.js";
-import type { StateSearch } from "../StateSearch.js";
+import type { SearchGrid, StateSearch } from "../StateSearch.js";
 import { TILE_CODE, type TileMap } from "../TileMap.js";
 import type { GoalScore } from "../nearest.js";
 import { FirstLane, GoalRanking, type GoalPenalties } from "./goalScore.js";
@@ -60,11 +60,18 @@ export class Rollout {
 
   /**
    * The goal `score` ranks first on `map` (nearest's search), its states counted against the budget: null
-   * when there is none, or when the budget runs out first (then `remaining` is 0 or less).
+   * when there is none, or when the budget runs out first (then `remaining` is 0 or less). `grid`: what the
+   * search reads, `map` by default (nearest's grid: one with farEnd's extra costs)
    */
-  nearest(map: TileMap, from: Pose, score: GoalScore, rules: RolloutRules): Path | null {
+  nearest(
+    map: TileMap,
+    from: Pose,
+    score: GoalScore,
+    rules: RolloutRules,
+    grid: SearchGrid = map,
+  ): Path | null {
     return rules.scratch.withSearch(map.size, (search) => {
-      const state = search.run(map, from, score, null, rules.costs, this.left);
+      const state = search.run(grid, from, score, null, rules.costs, this.left);
       this.left -= search.expanded;
       return state < 0 ? null : search.path(map, from, state);
     });
