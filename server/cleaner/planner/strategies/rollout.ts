@@ -3,7 +3,7 @@ import { towards } from "../astar.js";
 import type { MoveCosts, Path } from "../Path.js";
 import { reachable } from "../reachable.js";
 import type { SearchScratch } from "../SearchScratch.js";
-import type { StateSearch } from "../StateSearch.js";
+import type { SearchGrid, StateSearch } from "../StateSearch.js";
 import { TILE_CODE, type TileMap } from "../TileMap.js";
 import type { GoalScore } from "../nearest.js";
 import { FirstLane, GoalRanking, type GoalPenalties } from "./goalScore.js";
@@ -60,11 +60,18 @@ export class Rollout {
 
   /**
    * The goal `score` ranks first on `map` (nearest's search), its states counted against the budget: null
-   * when there is none, or when the budget runs out first (then `remaining` is 0 or less).
+   * when there is none, or when the budget runs out first (then `remaining` is 0 or less). `grid`: what the
+   * search reads, `map` by default (nearest's grid: one with farEnd's extra costs)
    */
-  nearest(map: TileMap, from: Pose, score: GoalScore, rules: RolloutRules): Path | null {
+  nearest(
+    map: TileMap,
+    from: Pose,
+    score: GoalScore,
+    rules: RolloutRules,
+    grid: SearchGrid = map,
+  ): Path | null {
     return rules.scratch.withSearch(map.size, (search) => {
-      const state = search.run(map, from, score, null, rules.costs, this.left);
+      const state = search.run(grid, from, score, null, rules.costs, this.left);
       this.left -= search.expanded;
       return state < 0 ? null : search.path(map, from, state);
     });
@@ -115,6 +122,10 @@ export class Rollout {
     // the robot of the first lane's reach is this.pose, moved in place
     const first = new FirstLane(cols, lanes.rank, penalties.laneReach, pose);
     const vertical = lanes.axis === "col";
+    // every goal farther than `nearby` pays endBonus (GoalRanking; no suspect is a goal here: all are
+    // obstacles), so a search may stop that much sooner, with the same goal: about half the states
+    const { nearby, endBonus } = penalties;
+    const least = (g: number): number => (g > nearby ? g + endBonus : g);
     let moves = 0;
     while (moves < limit) {
       const f = FACINGS.indexOf(pose.facing);
@@ -142,7 +153,7 @@ export class Rollout {
       count = kept;
       if (count === 0) break;
       ranking.firstLane = first.lane;
-      const state = search.run(grid, pose, ranking.score, null, costs, this.left);
+      const state = search.run(grid, pose, ranking.score, null, costs, this.left, least);
       this.left -= search.expanded;
       if (state < 0) {
         if (this.left <= 0) return null;
