@@ -21,13 +21,14 @@ const ALONG_LINE = 2;
 const ACROSS_LINE = 4;
 /**
  * A line this many tiles long or more is taken for a wall, no piece of furniture's face (the generated rooms'
- * boxes are at most 4 tiles a side: a 4 × 4 box bumped along one face draws a line of 4, and the way past its
- * end is free), and a way onto a tile it defers costs more (farEndGrid): CROSS, plus 1 per tile the tile lies
+ * boxes span 4 tiles at most: a 4 × 4 box bumped along one face draws a line of 4, and the way past its end is
+ * free; lines of 6 or 7: fewer moves saved on the wall rooms), and a way onto a tile it defers costs more
+ * (farEndGrid): CROSS, plus 1 per tile the tile lies
  * short of the first one tried (the galloping try stays the cheapest way across, however long the line), at
  * most CROSS_MAX (two tries from the lane beside: a door just past a wall's end is deferred too, and dearer
  * than that it is gone round by a longer way; furnished-50x50 3,320 moves with 7 to 9, 3,463 with 10 or more)
  */
-const WALL_LINE = 6;
+const WALL_LINE = 5;
 const CROSS = 4;
 const CROSS_MAX = 8;
 
@@ -122,8 +123,9 @@ export function farEnd(
  * a backward move, the bump, the back-up, the way on), for the goals beyond it whose shortest way crossed the
  * next tile of the line (`npm run bench:moves -- --walls`: wall room 12, a strip 15 tiles long in column 6,
  * tried from column 7; room 59, a wall 26 tiles long tried backing into it from row 20 to row 4). Wall rooms
- * 1-100 50,062 → 49,478 moves, 101-300 99,668 → 98,906, furnished-50x50 3,339 → 3,320; the furnished and ball
- * rooms the same; with lines of 4 or more too, ball rooms 1-100 took 100 moves more (docs/performance.md,
+ * 1-100 49,629 → 49,139 moves, 101-300 99,344 → 98,612 (main with the close calls, against its crossings 4 more,
+ * forward only, lines of 6), furnished-50x50 3,340 → 3,320; the furnished and ball rooms the same; with lines
+ * of 4 or more too, ball rooms 1-100 took 100 moves more (docs/performance.md,
  * "First runs: what not knowing costs, looked at again"). The map itself when there is no such line.
  */
 export function farEndGrid(map: TileMap, ledger: ObstacleLedger, axis: LanePlan["axis"]): SearchGrid {
