@@ -33,7 +33,9 @@ function scoreOf(map: TileMap, path: Path, score: GoalScore): number {
  * first decided. Then both are followed by a rollout of the rules over the believed map (every tile not met
  * yet free: strategies/rollout.ts), and the runner-up is taken when it saves more than `margin` moves. The
  * search for the runner-up and both rollouts share `budget` search states (a count, never a time); when
- * they run out, the rules' goal stands, so in a large room, early on, nothing changes. A rollout over a
+ * they run out, the rules' goal stands, so in a large room, early on, nothing changes. The rollouts remember
+ * the states they pass (Rollout.cost's `remember`): the rules' rollout at the next decision mostly starts
+ * where this one's goal ended, and costs no states then (close calls run out half as often). A rollout over a
  * guess misled the rules when it overruled them outright (docs/performance.md, "First runs: where the
  * moves go"); here it only settles what the rules leave open. `rules.grid`: what the rules' own search read
  * (farEnd's crossings), so the runner-up's score is counted as theirs.
@@ -56,9 +58,9 @@ export function closeCall(
   const alt = rollout.nearest(map, pose, others, rules, rules.grid);
   const altLast = alt?.poses[alt.poses.length - 1];
   if (!alt || !altLast || scoreOf(map, alt, score) - scoreOf(map, found, score) > tie) return own;
-  const rulesCost = rollout.cost(map, pose, found, rules, Infinity);
+  const rulesCost = rollout.cost(map, pose, found, rules, Infinity, true);
   if (rulesCost === null) return own;
-  const altCost = rollout.cost(map, pose, alt, rules, rulesCost - margin);
+  const altCost = rollout.cost(map, pose, alt, rules, rulesCost - margin, true);
   if (altCost === null || altCost + margin >= rulesCost) return own;
   const tile = map.index(altLast);
   return { path: alt, target: map.cells.charCodeAt(tile) === ZERO ? tile : null };

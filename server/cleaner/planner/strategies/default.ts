@@ -62,8 +62,14 @@ const ROLL_MARGIN_MOVING = 6;
  */
 const CLOSE_TIE = 0.5;
 const CLOSE_MARGIN = 1;
-/** ... once at most this many reachable 0s are left (ROLL_BUDGET's states seldom cover a rollout of more) ... */
-const CLOSE_LEFT = 150;
+/**
+ * ... once at most this many reachable 0s are left: ROLL_BUDGET's states seldom cover both rollouts of more,
+ * but the rules' rollout is mostly remembered from the decision before (Rollout.cost's `remember`). With it,
+ * 400 against 150: rooms 1-100 42,997 → 42,961 moves, 101-300 87,246 → 87,078, 301-500 87,072 → 86,866;
+ * without it 400 lost (rooms 1-100 43,047 against 43,039); no gate at all put furnished-50x50's planner p99
+ * at 2.5 ms (docs/performance.md, "First runs: close calls settled by a rollout")
+ */
+const CLOSE_LEFT = 400;
 /**
  * ... while at most this share of the tiles the robot knows (cleaned or blocked) is blocked: the rollout
  * takes every tile not met yet for floor, a guess that fails in a room ringed and crossed by walls

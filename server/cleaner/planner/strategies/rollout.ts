@@ -25,12 +25,29 @@ export interface RolloutRules {
 
 const passable = (code: number): boolean => code === ZERO || code === CLEAN;
 
+/** A 32-bit integer hash (xorshift-multiply): the key of a tile's code, or of a pose, in a state's hash. */
+function mix(x: number): number {
+  let h = x ^ (x >>> 16);
+  h = Math.imul(h, 0x7feb352d);
+  h ^= h >>> 15;
+  h = Math.imul(h, 0x846ca68b);
+  return (h ^ (h >>> 16)) >>> 0;
+}
+
+/** Two independent keys of tile `i` holding `code` (XORed into a 64-bit hash of the believed map). */
+const key1 = (i: number, code: number): number => mix(i * 256 + code);
+const key2 = (i: number, code: number): number => mix(key1(i, code) ^ 0x9e3779b9);
+
+/** States whose rest is known per lane plan at most; more, and the plan's entries start again. */
+const REMEMBERED = 50_000;
+
 /**
  * The moves the goal-by-goal rules would still need after a goal, if the map were true (every tile not met
  * yet free, every suspect an obstacle): straight on along the lane while the tile ahead is uncleaned (and
  * across the lanes along an edge, as the run does), else the goal goalScore ranks first (the rules' own
- * search, stopped at that goal's rank), driven to its end; then the way to the end-point. The believed map is one typed array per instance, copied once per
- * rollout and mutated in place (a tile cleaned per move), so a rollout allocates nothing per step; its
+ * search, stopped at that goal's rank), driven to its end; then the way to the end-point. The believed map
+ * is one typed array per instance, copied once per rollout and mutated in place (a tile cleaned per move),
+ * so a rollout allocates nothing per step (but a remembered state's key); its
  * reach (the tiles the rules may pick) is flooded once, since cleaning a tile never changes it. The
  * searches' expanded states are counted against a budget, never the clock: the same map gives the same
  * moves on any machine.
@@ -47,6 +64,18 @@ export class Rollout {
     codes: this.codes,
   };
   private readonly pose: { col: number; row: number; facing: Facing } = { col: 0, row: 0, facing: "n" };
+  /** the believed map's hash (two halves, tile keys XORed), kept as the rollout cleans tiles */
+  private hash1 = 0;
+  private hash2 = 0;
+  /**
+   * per lane plan, the moves the rules need from a state (believed map and pose, by hash) of a rollout
+   * played to its end: the rules are the same at every decision, so the next decision's rollout, which
+   * mostly starts where this one's next step ended, costs no search states (and none of its budget)
+   */
+  private readonly rests = new WeakMap<LanePlan, Map<string, number>>();
+  /** the states of the rollout being played (keys) and its moves on reaching each */
+  private readonly passed: string[] = [];
+  private readonly passedMoves: number[] = [];
 
   /** Search states the rollouts from now on may expand in all (a decision's share). */
   budget(states: number): void {
@@ -79,21 +108,44 @@ export class Rollout {
 
   /**
    * `path`'s moves (a goal's path from the rules' search on `map` from `from`) plus the moves a rollout from
-   * its end says are left; `limit` when that many are reached first (a rollout longer than the best so far
-   * need not finish), null when the budget runs out first (the cost is not known).
+   * its end says are left; `limit` (or more) when that many are reached first (a rollout longer than the best
+   * so far need not finish), null when the budget runs out first (the cost is not known). `remember`: look
+   * the states the rollout passes up among those of the rollouts played to their end before, and keep its
+   * own (a state met before costs no search states: its rest is known)
    */
-  cost(map: TileMap, from: Pose, path: Path, rules: RolloutRules, limit: number): number | null {
-    this.load(map, path);
+  cost(
+    map: TileMap,
+    from: Pose,
+    path: Path,
+    rules: RolloutRules,
+    limit: number,
+    remember = false,
+  ): number | null {
+    this.load(map, path, remember);
     const last = path.poses[path.poses.length - 1] ?? from;
     Object.assign(this.pose, { col: last.col, row: last.row, facing: last.facing });
+    const rests = remember ? this.restsOf(rules.lanes) : null;
     const rest = rules.scratch.withSearch(map.size, (search) =>
-      this.play(search, rules, limit - path.moves.length),
+      this.play(search, rules, limit - path.moves.length, rests),
     );
     return rest === null ? null : path.moves.length + rest;
   }
 
-  /** The believed map: `map` with `path` driven (0 and p on it cleaned), then every t and p an obstacle. */
-  private load(map: TileMap, path: Path): void {
+  /** The rests known for the rules with `lanes` (started again when REMEMBERED are). */
+  private restsOf(lanes: LanePlan): Map<string, number> {
+    let rests = this.rests.get(lanes);
+    if (!rests || rests.size >= REMEMBERED) {
+      rests = new Map();
+      this.rests.set(lanes, rests);
+    }
+    return rests;
+  }
+
+  /**
+   * The believed map: `map` with `path` driven (0 and p on it cleaned), then every t and p an obstacle; its
+   * hash too when `hashed`
+   */
+  private load(map: TileMap, path: Path, hashed: boolean): void {
     const { size, cols, rows } = map;
     if (this.codes.length < size) {
       this.codes = new Uint8Array(size);
@@ -107,14 +159,33 @@ export class Rollout {
       if (codes[i] === ZERO || codes[i] === RECHECK) codes[i] = CLEAN;
     }
     for (let i = 0; i < size; i++) if (codes[i] === SUSPECT || codes[i] === RECHECK) codes[i] = BLOCKED;
+    let h1 = 0;
+    let h2 = 0;
+    if (hashed)
+      for (let i = 0; i < size; i++) {
+        h1 ^= key1(i, codes[i] as number);
+        h2 ^= key2(i, codes[i] as number);
+      }
+    this.hash1 = h1;
+    this.hash2 = h2;
     Object.assign(this.grid, { cols, rows, codes });
   }
 
-  /** The rules played from `this.pose` on the believed map: the moves, `limit` at most, or null (budget). */
-  private play(search: StateSearch, rules: RolloutRules, limit: number): number | null {
-    const { grid, codes, known, zeros, pose } = this;
+  /**
+   * The rules played from `this.pose` on the believed map: the moves (`limit` or more once that many are
+   * reached), or null (budget). `rests`: the states met before and their rest (null: none looked up or kept)
+   */
+  private play(
+    search: StateSearch,
+    rules: RolloutRules,
+    limit: number,
+    rests: Map<string, number> | null,
+  ): number | null {
+    const { grid, codes, known, zeros, pose, passed, passedMoves } = this;
     const { cols, rows } = grid;
     const { lanes, end, penalties, costs, scratch } = rules;
+    passed.length = 0;
+    passedMoves.length = 0;
     reachable(grid, pose, passable, scratch, known);
     let count = 0;
     for (let i = 0; i < cols * rows; i++) if (codes[i] === ZERO && known[i] === 1) zeros[count++] = i;
@@ -127,7 +198,19 @@ export class Rollout {
     const { nearby, endBonus } = penalties;
     const least = (g: number): number => (g > nearby ? g + endBonus : g);
     let moves = 0;
-    while (moves < limit) {
+    // a state met before (at the start, or after a goal's drive): its rest is known, no search needed
+    let restKnown = -1;
+    const lookUp = (): boolean => {
+      if (!rests) return false;
+      const state = this.stateKey();
+      restKnown = rests.get(state) ?? -1;
+      if (restKnown >= 0) return true;
+      passed.push(state);
+      passedMoves.push(moves);
+      return false;
+    };
+    let hit = lookUp();
+    while (!hit && moves < limit) {
       const f = FACINGS.indexOf(pose.facing);
       const col = pose.col + (DC[f] as number);
       const row = pose.row + (DR[f] as number);
@@ -135,7 +218,7 @@ export class Rollout {
       const inside = col >= 0 && row >= 0 && col < cols && row < rows;
       if (inside && (vertical === (f === 0 || f === 2) || alongEdge(grid, pose.col, pose.row, f)))
         if (codes[ahead] === ZERO) {
-          codes[ahead] = CLEAN;
+          this.clean(ahead);
           pose.col = col;
           pose.row = row;
           moves++;
@@ -160,20 +243,44 @@ export class Rollout {
         break;
       }
       moves += this.drive(search, state);
+      hit = lookUp();
     }
-    if (moves >= limit) return limit;
-    const endIndex = end.row * cols + end.col;
-    const home = search.run(
-      grid,
-      pose,
-      (tile, g) => (tile === endIndex ? g : Infinity),
-      towards(cols, end, costs),
-      costs,
-      this.left,
-    );
-    this.left -= search.expanded;
-    if (home < 0 && this.left <= 0) return null;
-    return moves + (home < 0 ? 0 : this.drive(search, home));
+    let total: number;
+    if (hit) total = moves + restKnown;
+    else {
+      if (moves >= limit) return limit;
+      const endIndex = end.row * cols + end.col;
+      const home = search.run(
+        grid,
+        pose,
+        (tile, g) => (tile === endIndex ? g : Infinity),
+        towards(cols, end, costs),
+        costs,
+        this.left,
+      );
+      this.left -= search.expanded;
+      if (home < 0 && this.left <= 0) return null;
+      total = moves + (home < 0 ? 0 : this.drive(search, home));
+    }
+    // a rollout played to its end (or to a state met before): the rest from every state it passed is known
+    if (rests)
+      for (let k = 0; k < passed.length; k++)
+        rests.set(passed[k] as string, total - (passedMoves[k] as number));
+    return total;
+  }
+
+  /** The believed map's and the pose's hash: the key of a rollout's state. */
+  private stateKey(): string {
+    const { pose, grid } = this;
+    const at = (pose.row * grid.cols + pose.col) * 4 + FACINGS.indexOf(pose.facing);
+    return `${(this.hash1 ^ mix(at + 0x51ed27)) >>> 0}:${(this.hash2 ^ mix(at ^ 0x2545f491)) >>> 0}`;
+  }
+
+  /** Cleans tile `i` of the believed map (a 0), its hash kept. */
+  private clean(i: number): void {
+    this.codes[i] = CLEAN;
+    this.hash1 ^= key1(i, ZERO) ^ key1(i, CLEAN);
+    this.hash2 ^= key2(i, ZERO) ^ key2(i, CLEAN);
   }
 
   /** Drives the path the search found to `state`: cleans its tiles, moves the pose there; its moves. */
@@ -181,7 +288,7 @@ export class Rollout {
     let moves = 0;
     for (let s = state; search.parentOf(s) >= 0; s = search.parentOf(s)) {
       const i = s >> 2;
-      if (this.codes[i] === ZERO) this.codes[i] = CLEAN;
+      if (this.codes[i] === ZERO) this.clean(i);
       moves++;
     }
     const tile = state >> 2;

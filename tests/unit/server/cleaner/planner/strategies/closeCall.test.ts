@@ -32,8 +32,8 @@ function setUp() {
   const own = nearest(map, pose, score, costs, scratch);
   if (!own) throw new Error("no goal");
   const rules: RolloutRules = { lanes, end: room.end, penalties, costs, scratch };
-  const call = (limits: CloseCallLimits) =>
-    closeCall(map, pose, own, score, { ...rules, rollout: new Rollout() }, limits);
+  const call = (limits: CloseCallLimits, rollout = new Rollout()) =>
+    closeCall(map, pose, own, score, { ...rules, rollout }, limits);
   return { own, call };
 }
 
@@ -67,6 +67,19 @@ describe("a close call of the rules", () => {
       col: 3,
       row: 1,
     });
+  });
+
+  it("remembers the rollouts it played to their end: the next call needs only the runner-up's states", () => {
+    const { own, call: decide } = setUp();
+    // 1,100 states cover the runner-up's search (86) and the rules' rollout (951), not the runner-up's (777)
+    const limits = { budget: 1100, tie: 0.5, margin: 1 };
+    const rollout = new Rollout();
+    expect(decide(limits, rollout).path).toBe(own);
+    // the same decision again (the next one starts mostly where this one's goal ends): the rules' rollout
+    // is known, costs no states, and the runner-up's rollout fits
+    expect(goalOf(decide(limits, rollout).path)).toEqual({ col: 3, row: 1 });
+    // what a rollout remembers is its own: a fresh one runs out again
+    expect(decide(limits, new Rollout()).path).toBe(own);
   });
 
   it("is what the default strategy decides there on a first run, and not with closeCalls off", () => {

@@ -50,6 +50,28 @@ describe("the endgame rollout", () => {
     expect(map.toRows()).toEqual(["0111x11", "x111111", "1x10111", "1111101"]);
   });
 
+  it("remembers the rest from every state a rollout played to its end passed: met again, it costs no states", () => {
+    const { own, rules } = setUp(map, pose);
+    const rollout = new Rollout();
+    const spent = (remember: boolean) => {
+      rollout.budget(1_000_000);
+      expect(rollout.cost(map, pose, own, rules, Infinity, remember)).toBe(26);
+      return 1_000_000 - rollout.remaining;
+    };
+    const once = spent(false);
+    expect(once).toBeGreaterThan(0);
+    expect(spent(false)).toBe(once);
+    expect(spent(true)).toBe(once);
+    expect(spent(true)).toBe(0);
+    // the next decision, on (3,2) once the 0 behind is cleaned: its rollout starts where this one's did
+    const moved = TileMap.fromRows(["0111x11", "x111111", "1x11111", "1111101"]);
+    const later = nearest(moved, { col: 3, row: 2, facing: "s" }, () => 0, costs);
+    if (!later) throw new Error("no path");
+    rollout.budget(1_000_000);
+    expect(rollout.cost(moved, { col: 3, row: 2, facing: "s" }, later, rules, Infinity, true)).toBe(25);
+    expect(1_000_000 - rollout.remaining).toBe(0);
+  });
+
   it("stops at `limit` moves: a rollout longer than the best so far need not finish", () => {
     const { own, rules } = setUp(map, pose);
     const rollout = new Rollout();
