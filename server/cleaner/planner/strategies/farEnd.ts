@@ -39,7 +39,7 @@ const CROSS_MAX = 8;
  * `minLength` or more): the unknown tiles beyond each end of the line, up to as far again as the line is long,
  * all but the last (a line of 2 defers the next tile, one of 4 the next three: a galloping search, 2, 4, 8...);
  * the run of unknown tiles stops at the first that is not unknown, and with nothing unknown beyond a tile, no
- * bump could fill it in. Whether any was marked.
+ * bump could fill it in.
  */
 function deferredRuns(
   map: TileMap,
@@ -47,8 +47,7 @@ function deferredRuns(
   axis: LanePlan["axis"],
   minLength: number,
   mark: (tile: number, short: number) => void,
-): boolean {
-  let any = false;
+): void {
   const { cols, cells } = map;
   for (const obj of ledger.objects) {
     const box = obj.box;
@@ -75,10 +74,8 @@ function deferredRuns(
       }
       run.pop();
       run.forEach((i, k) => mark(i, run.length - k));
-      any ||= run.length > 0;
     }
   }
-  return any;
 }
 
 /** The tiles the far-end rule defers (deferredRuns; of lines `minLength` tiles long or more): 1 each. Null when none. */
@@ -88,8 +85,10 @@ export function deferredTiles(
   axis: LanePlan["axis"],
   minLength = 0,
 ): Uint8Array | null {
-  const out = new Uint8Array(map.size);
-  return deferredRuns(map, ledger, axis, minLength, (i) => (out[i] = 1)) ? out : null;
+  // allocated at the first deferred tile: most decisions have none, and this runs at every one
+  let out: Uint8Array | null = null;
+  deferredRuns(map, ledger, axis, minLength, (i) => ((out ??= new Uint8Array(map.size))[i] = 1));
+  return out;
 }
 
 /**
@@ -129,10 +128,13 @@ export function farEnd(
  * "First runs: what not knowing costs, looked at again"). The map itself when there is no such line.
  */
 export function farEndGrid(map: TileMap, ledger: ObstacleLedger, axis: LanePlan["axis"]): SearchGrid {
-  const extra = new Uint8Array(map.size);
-  const mark = (i: number, short: number): void => {
+  // allocated at the first deferred tile, as deferredTiles does
+  let extra: Uint8Array | null = null;
+  deferredRuns(map, ledger, axis, WALL_LINE, (i, short) => {
+    extra ??= new Uint8Array(map.size);
     extra[i] = Math.max(extra[i] as number, Math.min(CROSS_MAX, CROSS + short - 1));
-  };
-  if (!deferredRuns(map, ledger, axis, WALL_LINE, mark)) return map;
-  return { cols: map.cols, rows: map.rows, codes: map.codes, extra, extraMax: CROSS_MAX };
+  });
+  return extra === null
+    ? map
+    : { cols: map.cols, rows: map.rows, codes: map.codes, extra, extraMax: CROSS_MAX };
 }
