@@ -379,18 +379,8 @@ export function defaultStrategy(options: DefaultStrategyOptions = {}): GoalStrat
           const anew = planLanes(input.room, pose);
           return { lanes: anew, score: scoreWith(anew) };
         };
-        const chosen = endgameGoal(
-          map,
-          pose,
-          found,
-          score,
-          rules,
-          rollout,
-          ROLL_K,
-          ROLL_BUDGET,
-          margin,
-          relane,
-        );
+        const limits = { k: ROLL_K, budget: ROLL_BUDGET, margin };
+        const chosen = endgameGoal(map, pose, found, score, rules, rollout, limits, relane);
         found = chosen.path;
         target = chosen.target;
         if (chosen.lanes) memory = { ...memory, lanes: chosen.lanes };

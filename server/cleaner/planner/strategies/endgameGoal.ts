@@ -23,6 +23,13 @@ export interface EndgameChoice {
   readonly lanes: LanePlan | null;
 }
 
+/** How many candidates the endgame compares (`k`), the search states they share, and the saving that wins. */
+export interface EndgameLimits {
+  readonly k: number;
+  readonly budget: number;
+  readonly margin: number;
+}
+
 /** Lanes planned anew from where the robot stands, and the rules' goal score with them. */
 export interface Relane {
   readonly lanes: LanePlan;
@@ -51,9 +58,7 @@ export function endgameGoal(
   score: GoalScore,
   rules: RolloutRules,
   rollout: Rollout,
-  k: number,
-  budget: number,
-  margin: number,
+  { k, budget, margin }: EndgameLimits,
   relane?: () => Relane,
 ): EndgameChoice {
   if (k < 2) return { path: found, target: null, lanes: null };

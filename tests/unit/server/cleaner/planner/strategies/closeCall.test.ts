@@ -1,18 +1,14 @@
 import { describe, expect, it } from "vitest";
 import type { Pose } from "../../../../../../shared/tiles.js";
-import { nearest } from "../../../../../../server/cleaner/planner/nearest.js";
-import { reachable } from "../../../../../../server/cleaner/planner/reachable.js";
-import { SearchScratch } from "../../../../../../server/cleaner/planner/SearchScratch.js";
-import { TILE_CODE, TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
 import {
   closeCall,
   type CloseCallLimits,
 } from "../../../../../../server/cleaner/planner/strategies/closeCall.js";
 import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
-import { goalScore } from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
 import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
-import { Rollout, type RolloutRules } from "../../../../../../server/cleaner/planner/strategies/rollout.js";
-import { costs, inputFor, penalties, roomFor } from "./drive.js";
+import { Rollout } from "../../../../../../server/cleaner/planner/strategies/rollout.js";
+import { inputFor, roomFor, rulesAt } from "./drive.js";
 
 // Generated room 27 (8×7) on its first run: the robot swept row 0 east from (0,0) and met a shelf at (5,0);
 // now on (4,1) facing s, it has row 1 on both sides. The rules' goal is (5,1), on east into the shelf's
@@ -24,14 +20,7 @@ const start: Pose = { col: 0, row: 0, facing: "s" };
 const pose: Pose = { col: 4, row: 1, facing: "s" };
 
 function setUp() {
-  const scratch = new SearchScratch();
-  const known = reachable(map, pose, (c) => c === TILE_CODE.free || c === TILE_CODE.clean, scratch);
-  const room = roomFor(map, start);
-  const lanes = planLanes(room, start);
-  const score = goalScore(map, known, lanes, room.end, penalties, pose);
-  const own = nearest(map, pose, score, costs, scratch);
-  if (!own) throw new Error("no goal");
-  const rules: RolloutRules = { lanes, end: room.end, penalties, costs, scratch };
+  const { own, score, rules } = rulesAt(map, pose, start);
   const call = (limits: CloseCallLimits, rollout = new Rollout()) =>
     closeCall(map, pose, own, score, { ...rules, rollout }, limits);
   return { own, call };

@@ -5,7 +5,13 @@ import type {
   GoalStrategy,
   StrategyInput,
 } from "../../../../../../server/cleaner/planner/strategies/GoalStrategy.js";
-import type { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+import { nearest } from "../../../../../../server/cleaner/planner/nearest.js";
+import { reachable } from "../../../../../../server/cleaner/planner/reachable.js";
+import { SearchScratch } from "../../../../../../server/cleaner/planner/SearchScratch.js";
+import { TILE_CODE, type TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+import { goalScore } from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
+import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
+import type { RolloutRules } from "../../../../../../server/cleaner/planner/strategies/rollout.js";
 import type { GoalPenalties } from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
 
 /** The default strategy's costs and penalties (DefaultStrategyOptions), for tests that set its parts up. */
@@ -66,4 +72,20 @@ export function goalsInOrder(strategy: GoalStrategy, start: StrategyInput, limit
     }
   }
   throw new Error(`no end after ${limit} goals`);
+}
+
+/**
+ * The rules' goal score on `map` from `pose`, their goal, and what a rollout needs, as the default strategy
+ * sets them up (lanes planned from `start`, the robot's pose at START).
+ */
+export function rulesAt(map: TileMap, pose: Pose, start: Pose = pose) {
+  const scratch = new SearchScratch();
+  const known = reachable(map, pose, (c) => c === TILE_CODE.free || c === TILE_CODE.clean, scratch);
+  const room = roomFor(map, start);
+  const lanes = planLanes(room, start);
+  const score = goalScore(map, known, lanes, room.end, penalties, pose);
+  const own = nearest(map, pose, score, costs, scratch);
+  if (!own) throw new Error("no goal");
+  const rules: RolloutRules = { lanes, end: room.end, penalties, costs, scratch };
+  return { score, own, rules };
 }

@@ -1,30 +1,13 @@
 import { describe, expect, it } from "vitest";
 import type { Pose } from "../../../../../../shared/tiles.js";
 import { nearest } from "../../../../../../server/cleaner/planner/nearest.js";
-import { reachable } from "../../../../../../server/cleaner/planner/reachable.js";
-import { SearchScratch } from "../../../../../../server/cleaner/planner/SearchScratch.js";
-import { TILE_CODE, TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
+import { TileMap } from "../../../../../../server/cleaner/planner/TileMap.js";
 import { defaultStrategy } from "../../../../../../server/cleaner/planner/strategies/default.js";
 import { endgameGoal } from "../../../../../../server/cleaner/planner/strategies/endgameGoal.js";
-import { goalScore } from "../../../../../../server/cleaner/planner/strategies/goalScore.js";
-import { planLanes } from "../../../../../../server/cleaner/planner/strategies/lanePlan.js";
-import { Rollout, type RolloutRules } from "../../../../../../server/cleaner/planner/strategies/rollout.js";
+import { Rollout } from "../../../../../../server/cleaner/planner/strategies/rollout.js";
 import { parseScene } from "../../../../../../shared/scene.js";
 import { runPlannerMicro } from "../../../../../bench/plannerMicro.js";
-import { costs, inputFor, penalties, roomFor } from "./drive.js";
-
-/** The rules' goal on `map` from `pose` and what a rollout needs, as the default strategy sets them up. */
-function setUp(map: TileMap, pose: Pose) {
-  const scratch = new SearchScratch();
-  const known = reachable(map, pose, (c) => c === TILE_CODE.free || c === TILE_CODE.clean, scratch);
-  const room = roomFor(map, pose);
-  const lanes = planLanes(room, pose);
-  const score = goalScore(map, known, lanes, room.end, penalties, pose);
-  const own = nearest(map, pose, score, costs, scratch);
-  if (!own) throw new Error("no goal");
-  const rules: RolloutRules = { lanes, end: room.end, penalties, costs, scratch };
-  return { score, own, rules };
-}
+import { costs, inputFor, rulesAt } from "./drive.js";
 
 describe("the endgame rollout", () => {
   // three 0s left: (0,0) in the far corner, (3,2) right behind the robot, (5,3) on the way to the end (6,3)
@@ -32,7 +15,7 @@ describe("the endgame rollout", () => {
   const pose: Pose = { col: 3, row: 3, facing: "s" };
 
   it("counts the moves the rules would still need, the same each time and on a fresh instance", () => {
-    const { own, rules } = setUp(map, pose);
+    const { own, rules } = rulesAt(map, pose);
     const rollout = new Rollout();
     rollout.budget(1_000_000);
     const first = rollout.cost(map, pose, own, rules, Infinity);
@@ -51,7 +34,7 @@ describe("the endgame rollout", () => {
   });
 
   it("remembers the rest from every state a rollout played to its end passed: met again, it costs no states", () => {
-    const { own, rules } = setUp(map, pose);
+    const { own, rules } = rulesAt(map, pose);
     const rollout = new Rollout();
     const spent = (remember: boolean) => {
       rollout.budget(1_000_000);
@@ -73,24 +56,28 @@ describe("the endgame rollout", () => {
   });
 
   it("stops at `limit` moves: a rollout longer than the best so far need not finish", () => {
-    const { own, rules } = setUp(map, pose);
+    const { own, rules } = rulesAt(map, pose);
     const rollout = new Rollout();
     rollout.budget(1_000_000);
     expect(rollout.cost(map, pose, own, rules, 10)).toBe(10);
   });
 
   it("drives to another cell's goal when the rules' own costs more in all: the far corner first puts the other 0s on the way home", () => {
-    const { score, own, rules } = setUp(map, pose);
+    const { score, own, rules } = rulesAt(map, pose);
     const rollout = new Rollout();
-    const chosen = endgameGoal(map, pose, own, score, rules, rollout, 4, 1_000_000, 3);
+    const chosen = endgameGoal(map, pose, own, score, rules, rollout, { k: 4, budget: 1_000_000, margin: 3 });
     expect(chosen.path.poses.at(-1)).toMatchObject({ col: 0, row: 0 });
     expect(chosen.target).toBe(map.index({ col: 0, row: 0 }));
     rollout.budget(1_000_000);
     // 7 moves to the corner, then (3,2) and (5,3) on the way to the end: 18 moves against the rules' 26
     expect(rollout.cost(map, pose, chosen.path, rules, Infinity)).toBe(18);
     // a saving of 8 moves: taken over a margin of 7, not of 8 (the rollout's room is a guess)
-    expect(endgameGoal(map, pose, own, score, rules, rollout, 4, 1_000_000, 7).target).toBe(chosen.target);
-    expect(endgameGoal(map, pose, own, score, rules, rollout, 4, 1_000_000, 8)).toEqual({
+    expect(
+      endgameGoal(map, pose, own, score, rules, rollout, { k: 4, budget: 1_000_000, margin: 7 }).target,
+    ).toBe(chosen.target);
+    expect(
+      endgameGoal(map, pose, own, score, rules, rollout, { k: 4, budget: 1_000_000, margin: 8 }),
+    ).toEqual({
       path: own,
       target: null,
       lanes: null,
@@ -109,9 +96,9 @@ describe("the endgame rollout", () => {
     // the left first, then (7,1) on the way to the end: 23
     const room = TileMap.fromRows(["11111111", "1111x110", "00011111", "00010111"]);
     const at: Pose = { col: 4, row: 0, facing: "e" };
-    const { score, own, rules } = setUp(room, at);
+    const { score, own, rules } = rulesAt(room, at);
     const rollout = new Rollout();
-    const other = endgameGoal(room, at, own, score, rules, rollout, 4, 1_000_000, 3);
+    const other = endgameGoal(room, at, own, score, rules, rollout, { k: 4, budget: 1_000_000, margin: 3 });
     expect(own.poses.at(-1)).toMatchObject({ col: 7, row: 1 });
     expect(other.path.poses.at(-1)).toMatchObject({ col: 2, row: 2 });
     rollout.budget(1_000_000);
@@ -132,17 +119,16 @@ describe("the endgame rollout", () => {
   it("sweeps lanes planned anew from where the robot stands when their rollout saves more than the margin and 2", () => {
     const room = TileMap.fromRows(["010111", "111100", "111001", "111110", "110010"]);
     const at: Pose = { col: 1, row: 3, facing: "w" };
-    const { score, own, rules } = setUp(room, at);
+    const { score, own, rules } = rulesAt(room, at);
     // the lanes planned at START from (0,0) facing s run along the rows; from (1,3) facing w, along the columns
-    const start = planLanes(roomFor(room, at), { col: 0, row: 0, facing: "s" });
+    const {
+      score: startScore,
+      own: startGoal,
+      rules: startRules,
+    } = rulesAt(room, at, { col: 0, row: 0, facing: "s" });
+    const start = startRules.lanes;
     const relanes = rules.lanes;
     expect([start.axis, relanes.axis]).toEqual(["row", "col"]);
-    const scratch = new SearchScratch();
-    const known = reachable(room, at, (c) => c === TILE_CODE.free || c === TILE_CODE.clean, scratch);
-    const startScore = goalScore(room, known, start, rules.end, penalties, at);
-    const startRules = { ...rules, lanes: start };
-    const startGoal = nearest(room, at, startScore, costs, scratch);
-    if (!startGoal) throw new Error("no goal");
     const rollout = new Rollout();
     rollout.budget(1_000_000);
     // the rules with the rows: (2,0) first, 34 moves in all; with the columns: (0,0) first, 28
@@ -151,12 +137,20 @@ describe("the endgame rollout", () => {
     expect(own.poses.at(-1)).toMatchObject({ col: 0, row: 0 });
     expect(rollout.cost(room, at, own, rules, Infinity)).toBe(28);
     const relane = () => ({ lanes: relanes, score });
-    const chosen = endgameGoal(room, at, startGoal, startScore, startRules, rollout, 4, 1_000_000, 3, relane);
-    expect(chosen).toEqual({ path: own, target: null, lanes: relanes });
+    const choose = (margin: number) =>
+      endgameGoal(
+        room,
+        at,
+        startGoal,
+        startScore,
+        startRules,
+        rollout,
+        { k: 4, budget: 1_000_000, margin },
+        relane,
+      );
+    expect(choose(3)).toEqual({ path: own, target: null, lanes: relanes });
     // a saving of 6 is not more than a margin of 4 and 2
-    expect(
-      endgameGoal(room, at, startGoal, startScore, startRules, rollout, 4, 1_000_000, 4, relane).lanes,
-    ).toBeNull();
+    expect(choose(4).lanes).toBeNull();
     // the strategy drives there and keeps the columns for the rest of the run
     const input = inputFor(room, at);
     const out = defaultStrategy().next({
@@ -173,7 +167,7 @@ describe("the endgame rollout", () => {
     // robot never drives)
     const empty = TileMap.fromRows(["1000000000", ...Array<string>(8).fill("0000000000")]);
     const start: Pose = { col: 0, row: 0, facing: "s" };
-    const { own, rules } = setUp(empty, start);
+    const { own, rules } = rulesAt(empty, start);
     const rollout = new Rollout();
     rollout.budget(1_000_000);
     const scene = parseScene({
@@ -189,7 +183,7 @@ describe("the endgame rollout", () => {
   });
 
   it("counts its searches' states against a budget: run out, the cost is unknown and the rules' goal stands", () => {
-    const { score, own, rules } = setUp(map, pose);
+    const { score, own, rules } = rulesAt(map, pose);
     const rollout = new Rollout();
     rollout.budget(1_000_000);
     rollout.cost(map, pose, own, rules, Infinity);
@@ -200,12 +194,14 @@ describe("the endgame rollout", () => {
     rollout.budget(needs);
     expect(rollout.cost(map, pose, own, rules, Infinity)).toBe(26);
     // the rules' own rollout fits, but not the other cells' search and rollout: nothing else is compared
-    expect(endgameGoal(map, pose, own, score, rules, rollout, 4, needs, 3)).toEqual({
+    expect(endgameGoal(map, pose, own, score, rules, rollout, { k: 4, budget: needs, margin: 3 })).toEqual({
       path: own,
       target: null,
       lanes: null,
     });
-    expect(endgameGoal(map, pose, own, score, rules, rollout, 4, needs - 1, 3)).toEqual({
+    expect(
+      endgameGoal(map, pose, own, score, rules, rollout, { k: 4, budget: needs - 1, margin: 3 }),
+    ).toEqual({
       path: own,
       target: null,
       lanes: null,
